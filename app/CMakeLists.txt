@@ -1,0 +1,17 @@
+# The `hbf` executable: the workbench GUI by default, headless sub-commands (docs/cli.md).
+set(CMAKE_AUTOMOC ON)
+
+add_executable(hbf
+  main.cpp
+  Cli.cpp
+  Cli.h
+  Commands.cpp
+  Commands.h
+)
+target_link_libraries(hbf PRIVATE hbf_core Qt6::Core)
+if(HBF_BUILD_GUI)
+  target_sources(hbf PRIVATE GuiCommand.cpp)
+  target_link_libraries(hbf PRIVATE hbf_widgets)
+  target_compile_definitions(hbf PRIVATE HBF_WITH_GUI=1)
+endif()
+hbf_set_warnings(hbf)

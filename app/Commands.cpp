@@ -1,0 +1,31 @@
+#include "Commands.h"
+
+#include <cstdlib>
+
+namespace hbf::cli {
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> table = {
+#ifdef HBF_WITH_GUI
+        {"gui", "Open the workbench window (the default), optionally on a scene file", true, &runGui},
+#endif
+    };
+    return table;
+}
+
+bool haveDisplay() {
+    for (const char* var : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+        const char* value = std::getenv(var);
+        if (value && *value) return true;
+    }
+    return false;
+}
+
+const Command* findCommand(const QString& name) {
+    for (const Command& c : commands()) {
+        if (name == QLatin1String(c.name)) return &c;
+    }
+    return nullptr;
+}
+
+}  // namespace hbf::cli

@@ -1,0 +1,4 @@
+target_sources(hbf_core PRIVATE
+  Pose.cpp
+  Shape.cpp
+)

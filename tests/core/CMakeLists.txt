@@ -1,0 +1,2 @@
+# Core test suites, one executable per area. Each area adds its own sub-folder here.
+add_subdirectory(util)

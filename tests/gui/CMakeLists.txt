@@ -1,0 +1,2 @@
+set(CMAKE_AUTOMOC ON)
+hbf_add_gui_test(gui_main_window MainWindowTest.cpp)

@@ -1,0 +1,18 @@
+# hbf_widgets: the workbench's Qt models, views and the OpenSceneGraph 3D view. Uses core, Qt and OSG.
+set(CMAKE_AUTOMOC ON)
+
+add_library(hbf_widgets STATIC
+  MainWindow.cpp
+  MainWindow.h
+  SceneGraph.cpp
+  SceneGraph.h
+  SceneView.cpp
+  SceneView.h
+  SurfaceFormat.cpp
+  SurfaceFormat.h
+)
+add_library(hbf::widgets ALIAS hbf_widgets)
+target_include_directories(hbf_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbf_widgets
+  PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets hbf_dep_osg)
+hbf_set_warnings(hbf_widgets)
