@@ -7,6 +7,10 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QPixmap>
+#include <QTimer>
+
+#include "SceneView.h"
 
 namespace hbf::cli {
 
@@ -16,6 +20,10 @@ int runGui(int& argc, char** argv, const QStringList& args) {
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Scene file to open (optional)."),
                                  QStringLiteral("[FILE]"));
+    const QCommandLineOption screenshot(QStringList{QStringLiteral("screenshot")},
+                                        QStringLiteral("Save a PNG of the window once it has drawn, then exit."),
+                                        QStringLiteral("out.png"));
+    parser.addOption(screenshot);
     if (!parser.parse(args)) {
         printError(QStringLiteral("gui"), parser.errorText());
         return kExitBadInput;
@@ -50,7 +58,22 @@ int runGui(int& argc, char** argv, const QStringList& args) {
     hbf::gui::MainWindow window;
     window.setScenePath(path);
     window.show();
-    return QApplication::exec();
+    int status = kExitOk;
+    if (parser.isSet(screenshot)) {
+        const QString out = parser.value(screenshot);
+        // Wait for the 3D view's first frame, then grab the whole window (the GL view included).
+        QObject::connect(window.sceneView(), &hbf::gui::SceneView::frameRendered, &window, [&window, out, &status] {
+            QTimer::singleShot(200, &window, [&window, out, &status] {
+                if (!window.grab().save(out, "PNG")) {
+                    printError(QStringLiteral("gui"), QStringLiteral("%1: cannot write the screenshot").arg(out));
+                    status = kExitBadInput;
+                }
+                QApplication::quit();
+            });
+        }, Qt::SingleShotConnection);
+    }
+    const int code = QApplication::exec();
+    return code != 0 ? code : status;
 }
 
 }  // namespace hbf::cli
