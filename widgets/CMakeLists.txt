@@ -2,12 +2,20 @@
 set(CMAKE_AUTOMOC ON)
 
 add_library(hbf_widgets STATIC
+  EmptyState.cpp
+  EmptyState.h
+  LogPanel.cpp
+  LogPanel.h
   MainWindow.cpp
   MainWindow.h
+  RecentFiles.cpp
+  RecentFiles.h
   SceneGraph.cpp
   SceneGraph.h
   SceneView.cpp
   SceneView.h
+  Settings.cpp
+  Settings.h
   SurfaceFormat.cpp
   SurfaceFormat.h
 )

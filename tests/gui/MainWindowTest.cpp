@@ -1,8 +1,15 @@
 #include "MainWindow.h"
+#include "RecentFiles.h"
 #include "SceneView.h"
+#include "Settings.h"
 #include "SurfaceFormat.h"
 
+#include <QAction>
+#include <QDockWidget>
+#include <QMenu>
+
 #include <QApplication>
+#include <QDir>
 #include <QImage>
 #include <QSet>
 #include <QSignalSpy>
@@ -45,6 +52,98 @@ private slots:
         MainWindow window;
         window.setScenePath(QStringLiteral("/tmp/some/push_cabinet.json"));
         QVERIFY(window.windowTitle().startsWith(QStringLiteral("push_cabinet.json")));
+        // The modified marker is Qt's "[*]" placeholder, shown once the window is modified.
+        QVERIFY(window.windowTitle().contains(QStringLiteral("[*]")));
+        window.setWindowModified(true);
+        QVERIFY(window.isWindowModified());
+        window.setScenePath({});
+        QVERIFY(window.windowTitle().startsWith(QStringLiteral("untitled")));
+    }
+
+    void settingsAreIsolatedInTests() {
+        QVERIFY(hbf::gui::settingsIsolated());
+        auto settings = hbf::gui::openSettings();
+        QVERIFY(settings->fileName().startsWith(QDir::tempPath()));
+        QVERIFY(!settings->fileName().contains(QDir::homePath() + QStringLiteral("/.config")));
+    }
+
+    void hasEveryDockAndTheyAreMovable() {
+        MainWindow window;
+        const QStringList names{"sceneDock",         "propertiesDock",      "goalsDock",
+                                "plannerDock",       "backwardSearchDock",  "approximatePlanDock",
+                                "forwardSearchDock", "planDock",            "benchmarkDock",
+                                "logDock"};
+        QCOMPARE(window.docks().size(), names.size());
+        for (const QString& name : names) {
+            QDockWidget* dock = window.dock(name);
+            QVERIFY2(dock, qPrintable(name));
+            QVERIFY(dock->features().testFlag(QDockWidget::DockWidgetMovable));
+            QVERIFY(dock->features().testFlag(QDockWidget::DockWidgetFloatable));
+            QVERIFY(dock->widget());
+        }
+    }
+
+    void dockLayoutIsRememberedBetweenSessions() {
+        {
+            MainWindow window;
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.dock(QStringLiteral("benchmarkDock"))->hide();
+            window.dock(QStringLiteral("goalsDock"))->setFloating(true);
+            window.removeDockWidget(window.dock(QStringLiteral("logDock")));
+            window.addDockWidget(Qt::TopDockWidgetArea, window.dock(QStringLiteral("logDock")));
+            window.dock(QStringLiteral("logDock"))->show();
+            window.close();
+        }
+        {
+            MainWindow window;
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            QVERIFY(window.dock(QStringLiteral("benchmarkDock"))->isHidden());
+            QVERIFY(window.dock(QStringLiteral("goalsDock"))->isFloating());
+            QCOMPARE(window.dockWidgetArea(window.dock(QStringLiteral("logDock"))),
+                     Qt::TopDockWidgetArea);
+            window.resetLayout();
+            QVERIFY(!window.dock(QStringLiteral("benchmarkDock"))->isHidden());
+            QVERIFY(!window.dock(QStringLiteral("goalsDock"))->isFloating());
+            QCOMPARE(window.dockWidgetArea(window.dock(QStringLiteral("logDock"))),
+                     Qt::BottomDockWidgetArea);
+            window.close();
+        }
+    }
+
+    void recentFilesAreKeptNewestFirstAndListedInTheMenu() {
+        MainWindow window;
+        window.recentFiles()->clear();
+        for (int i = 0; i < hbf::gui::RecentFiles::kMaxFiles + 3; ++i) {
+            window.recentFiles()->add(QStringLiteral("/tmp/scene%1.json").arg(i));
+        }
+        window.recentFiles()->add(QStringLiteral("/tmp/scene5.json"));
+        const QStringList files = window.recentFiles()->files();
+        QCOMPARE(files.size(), hbf::gui::RecentFiles::kMaxFiles);
+        QCOMPARE(files.front(), QStringLiteral("/tmp/scene5.json"));
+        QCOMPARE(files.count(QStringLiteral("/tmp/scene5.json")), 1);
+        // A second window (the next session) reads the same list.
+        hbf::gui::RecentFiles again;
+        QCOMPARE(again.files(), files);
+        QAction* first = window.action(QStringLiteral("fileRecent1"));
+        QVERIFY(first);
+        QCOMPARE(first->data().toString(), QStringLiteral("/tmp/scene5.json"));
+        window.recentFiles()->clear();
+        QVERIFY(!window.action(QStringLiteral("fileRecent1")));
+    }
+
+    void actionsHaveShortcuts() {
+        MainWindow window;
+        QCOMPARE(window.action(QStringLiteral("fileQuit"))->shortcut(), QKeySequence(QKeySequence::Quit));
+        QCOMPARE(window.action(QStringLiteral("viewFit"))->shortcut(), QKeySequence(Qt::Key_F));
+    }
+
+    void logKeepsMessages() {
+        MainWindow window;
+        window.log(hbf::gui::LogPanel::Level::Error, QStringLiteral("scene.json:3: bad field"));
+        QCOMPARE(window.logPanel()->lineCount(), 1);
+        QVERIFY(window.logPanel()->text().contains(QStringLiteral("error: scene.json:3: bad field")));
     }
 
     void orbitingChangesTheFrame() {
