@@ -1,0 +1,190 @@
+#include "geometry/MeshLoader.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace hbf::geometry {
+
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// Counts a header declares, checked before assimp allocates anything for them. Binary STL: an
+// 80-byte header then a uint32 triangle count; PLY: "element vertex N" in the ASCII header.
+void precheckDeclaredCounts(const std::filesystem::path& file, const std::string& ext, std::uintmax_t bytes,
+                            const MeshLoadOptions& options) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw MeshError(file, "cannot open the file");
+    if (ext == ".stl" && bytes >= 84) {
+        std::array<char, 84> head{};
+        in.read(head.data(), head.size());
+        std::uint32_t triangles = 0;
+        std::memcpy(&triangles, head.data() + 80, sizeof triangles);
+        const bool binary = bytes == 84 + 50ull * triangles;
+        if (binary && 3ull * triangles > options.maxVertices) {
+            throw MeshError(file, "declares " + std::to_string(triangles) + " triangles (" +
+                                      std::to_string(3ull * triangles) + " vertices), more than the limit of " +
+                                      std::to_string(options.maxVertices) + " vertices");
+        }
+    } else if (ext == ".ply") {
+        std::string line;
+        for (int i = 0; i < 200 && std::getline(in, line); ++i) {
+            if (line.rfind("end_header", 0) == 0) break;
+            std::istringstream ls(line);
+            std::string element, name;
+            unsigned long long count = 0;
+            if (ls >> element >> name >> count && element == "element" && name == "vertex" &&
+                count > options.maxVertices) {
+                throw MeshError(file, "declares " + std::to_string(count) + " vertices, more than the limit of " +
+                                          std::to_string(options.maxVertices));
+            }
+        }
+    }
+}
+
+Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+    Eigen::Matrix4d out;
+    out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+    return out;
+}
+
+}  // namespace
+
+MeshError::MeshError(const std::filesystem::path& file, const std::string& what)
+    : std::runtime_error("mesh '" + file.string() + "': " + what), file_(file) {}
+
+bool MeshLoader::isSupportedExtension(const std::filesystem::path& file) {
+    static const std::array<const char*, 6> exts{".obj", ".stl", ".ply", ".dae", ".gltf", ".glb"};
+    const std::string ext = lowerExtension(file);
+    return std::any_of(exts.begin(), exts.end(), [&](const char* e) { return ext == e; });
+}
+
+const char* MeshLoader::supportedExtensionsText() { return "obj, stl, ply, dae, gltf, glb"; }
+
+std::shared_ptr<const TriangleMesh> MeshLoader::loadShared(const std::filesystem::path& file,
+                                                            const MeshLoadOptions& options) {
+    return std::make_shared<const TriangleMesh>(load(file, options));
+}
+
+TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadOptions& options) {
+    namespace fs = std::filesystem;
+    if (!isSupportedExtension(file)) {
+        const std::string ext = file.extension().string();
+        throw MeshError(file, "unsupported format '" + (ext.empty() ? std::string("(no extension)") : ext) +
+                                  "' (supported: " + supportedExtensionsText() + ")");
+    }
+    if (!options.scale.allFinite() || (options.scale.array() == 0.0).any()) {
+        throw MeshError(file, "scale must be finite and non-zero on every axis");
+    }
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw MeshError(file, "file not found");
+    if (!fs::is_regular_file(file, ec)) throw MeshError(file, "not a regular file");
+    const std::uintmax_t bytes = fs::file_size(file, ec);
+    if (ec) throw MeshError(file, "cannot read the file size: " + ec.message());
+    if (bytes > options.maxFileBytes) {
+        throw MeshError(file, "file is " + std::to_string(bytes) + " bytes, more than the limit of " +
+                                  std::to_string(options.maxFileBytes));
+    }
+    if (bytes == 0) throw MeshError(file, "file is empty");
+    const std::string ext = lowerExtension(file);
+    precheckDeclaredCounts(file, ext, bytes, options);
+
+    Assimp::Importer importer;
+    // Points and lines are dropped: only triangles collide.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    // Keep the authored frame (ROS convention): assimp would otherwise rotate Z-up COLLADA to Y-up.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                           aiProcess_FindDegenerates | aiProcess_ValidateDataStructure;
+    const aiScene* scene = importer.ReadFile(file.string(), flags);
+    if (scene == nullptr) throw MeshError(file, std::string("cannot parse: ") + importer.GetErrorString());
+    if (scene->mRootNode == nullptr) throw MeshError(file, "the file has no scene graph");
+
+    std::size_t total = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
+    if (total > options.maxVertices) {
+        throw MeshError(file, "has " + std::to_string(total) + " vertices, more than the limit of " +
+                                  std::to_string(options.maxVertices));
+    }
+
+    // COLLADA's <unit meter="..."/> arrives as a scale on the root node; honour or strip it.
+    Eigen::Matrix4d rootFix = Eigen::Matrix4d::Identity();
+    if (!options.honourFileUnits && ext == ".dae") {
+        const Eigen::Matrix4d root = toEigen(scene->mRootNode->mTransformation);
+        const double unit = root.block<3, 1>(0, 0).norm();
+        if (unit > 0 && std::isfinite(unit)) rootFix.topLeftCorner<3, 3>() /= unit;
+    }
+
+    TriangleMesh out;
+    out.vertices.reserve(total);
+    struct Item {
+        const aiNode* node;
+        Eigen::Matrix4d transform;
+    };
+    std::vector<Item> stack{{scene->mRootNode, rootFix * toEigen(scene->mRootNode->mTransformation)}};
+    int depth = 0;
+    while (!stack.empty()) {
+        if (++depth > 1'000'000) throw MeshError(file, "scene graph too large");
+        const Item item = stack.back();
+        stack.pop_back();
+        const aiNode* node = item.node;
+        for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+            const unsigned mi = node->mMeshes[k];
+            if (mi >= scene->mNumMeshes) throw MeshError(file, "node refers to a missing mesh");
+            const aiMesh* mesh = scene->mMeshes[mi];
+            if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+            if (out.vertices.size() + mesh->mNumVertices > options.maxVertices) {
+                throw MeshError(file, "instanced meshes exceed the limit of " + std::to_string(options.maxVertices) +
+                                          " vertices");
+            }
+            const auto base = static_cast<std::uint32_t>(out.vertices.size());
+            for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+                const aiVector3D& a = mesh->mVertices[v];
+                if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
+                    throw MeshError(file, "vertex " + std::to_string(v) + " of mesh " + std::to_string(mi) +
+                                              " has a non-finite coordinate");
+                }
+                const Eigen::Vector4d p = item.transform * Eigen::Vector4d(a.x, a.y, a.z, 1.0);
+                Eigen::Vector3d s = p.head<3>().cwiseProduct(options.scale);
+                if (!s.allFinite()) throw MeshError(file, "vertex " + std::to_string(v) + " overflows after scaling");
+                out.vertices.push_back(s);
+            }
+            for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+                const aiFace& face = mesh->mFaces[f];
+                if (face.mNumIndices != 3) continue;
+                std::array<std::uint32_t, 3> tri{};
+                for (int c = 0; c < 3; ++c) {
+                    if (face.mIndices[c] >= mesh->mNumVertices) throw MeshError(file, "face index out of range");
+                    tri[static_cast<std::size_t>(c)] = base + face.mIndices[c];
+                }
+                out.triangles.push_back(tri);
+            }
+        }
+        for (unsigned c = 0; c < node->mNumChildren; ++c) {
+            stack.push_back({node->mChildren[c], item.transform * toEigen(node->mChildren[c]->mTransformation)});
+        }
+    }
+    // A negative scale determinant mirrors the mesh: flip windings so normals stay outward.
+    if (options.scale.prod() < 0) {
+        for (auto& t : out.triangles) std::swap(t[1], t[2]);
+    }
+    if (out.triangles.empty()) throw MeshError(file, "contains no triangle");
+    return out;
+}
+
+}  // namespace hbf::geometry
