@@ -15,3 +15,4 @@ hbf_set_warnings(hbf_core)
 # Each sub-folder lists its own sources with target_sources(hbf_core ...).
 add_subdirectory(util)
 add_subdirectory(geometry)
+add_subdirectory(robot)

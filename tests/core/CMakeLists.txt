@@ -1,2 +1,3 @@
 # Core test suites, one executable per area. Each area adds its own sub-folder here.
 add_subdirectory(util)
+add_subdirectory(robot)
