@@ -1,11 +1,16 @@
 #include "SceneGraph.h"
 
+#include <osg/BlendFunc>
+#include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/LineWidth>
 #include <osg/Material>
 #include <osg/Shape>
 #include <osg/ShapeDrawable>
+#include <osgUtil/SmoothingVisitor>
+
+#include <cmath>
 
 namespace hbf::gui {
 
@@ -78,6 +83,144 @@ osg::ref_ptr<osg::Group> makeTable(float cx, float cy, float length, float width
         }
     }
     return table;
+}
+
+namespace {
+const char* const kEntityKey = "hbf.entity";
+
+osg::ref_ptr<osg::Drawable> meshDrawable(const geometry::TriangleMesh& mesh) {
+    osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+    vertices->reserve(mesh.triangles.size() * 3);
+    // Unshared vertices give flat facets after smoothing, which reads better for CAD-like meshes.
+    for (const auto& t : mesh.triangles) {
+        for (std::uint32_t i : t) {
+            const Eigen::Vector3d& v = mesh.vertices[i];
+            vertices->push_back(osg::Vec3(float(v.x()), float(v.y()), float(v.z())));
+        }
+    }
+    osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
+    geometry->setVertexArray(vertices);
+    geometry->addPrimitiveSet(
+        new osg::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices->size())));
+    osgUtil::SmoothingVisitor::smooth(*geometry, osg::PI / 6);
+    return geometry;
+}
+}  // namespace
+
+osg::Matrixd toOsg(const geometry::Pose& pose) {
+    // Eigen is column-major with column vectors; OSG uses row vectors, i.e. the transpose.
+    const Eigen::Matrix4d m = pose.matrix();
+    osg::Matrixd out;
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) out(c, r) = m(r, c);
+    }
+    return out;
+}
+
+void makeTranslucent(osg::Node* node) {
+    osg::StateSet* state = node->getOrCreateStateSet();
+    state->setMode(GL_BLEND, osg::StateAttribute::ON);
+    state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+    state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+}
+
+osg::ref_ptr<osg::Node> makeShape(const geometry::Shape& shape, const osg::Vec4& colour) {
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    osg::ref_ptr<osg::TessellationHints> hints = new osg::TessellationHints;
+    hints->setDetailRatio(0.6f);
+    const float r = static_cast<float>(shape.radius);
+    const float len = static_cast<float>(shape.length);
+    osg::ref_ptr<osg::ShapeDrawable> drawable;
+    switch (shape.kind) {
+        case geometry::ShapeKind::Box:
+            drawable = new osg::ShapeDrawable(
+                new osg::Box(osg::Vec3(), float(shape.size.x()), float(shape.size.y()),
+                             float(shape.size.z())),
+                hints);
+            break;
+        case geometry::ShapeKind::Cylinder:
+            drawable = new osg::ShapeDrawable(new osg::Cylinder(osg::Vec3(), r, len), hints);
+            break;
+        case geometry::ShapeKind::Sphere:
+            drawable = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), r), hints);
+            break;
+        case geometry::ShapeKind::Capsule:
+            // osg::Capsule's height is the cylindrical part, like core's `length`.
+            drawable = new osg::ShapeDrawable(new osg::Capsule(osg::Vec3(), r, len), hints);
+            break;
+        case geometry::ShapeKind::Mesh:
+            if (shape.mesh && !shape.mesh->triangles.empty()) {
+                osg::ref_ptr<osg::Drawable> mesh = meshDrawable(*shape.mesh);
+                auto* geometry = static_cast<osg::Geometry*>(mesh.get());
+                osg::ref_ptr<osg::Vec4Array> colours = new osg::Vec4Array;
+                colours->push_back(colour);
+                geometry->setColorArray(colours, osg::Array::BIND_OVERALL);
+                geode->addDrawable(mesh);
+            }
+            break;
+    }
+    if (drawable) {
+        drawable->setColor(colour);
+        geode->addDrawable(drawable);
+    }
+    if (colour.a() < 0.999f) makeTranslucent(geode);
+    return geode;
+}
+
+osg::ref_ptr<osg::MatrixTransform> makePlacedShape(const geometry::Shape& shape,
+                                                   const geometry::Pose& pose,
+                                                   const osg::Vec4& colour) {
+    osg::ref_ptr<osg::MatrixTransform> transform = new osg::MatrixTransform(toOsg(pose));
+    transform->addChild(makeShape(shape, colour));
+    return transform;
+}
+
+osg::ref_ptr<osg::Node> makeGoalMarker(const osg::Vec3& target, float size, const osg::Vec4& colour) {
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    // An osg::Cone's tip is 3/4 of its height above its centre: turned over, the tip sits just
+    // above the target.
+    osg::ref_ptr<osg::Cone> shape =
+        new osg::Cone(target + osg::Vec3(0, 0, size * 0.85f), size * 0.35f, size);
+    shape->setRotation(osg::Quat(osg::PI, osg::Vec3(1, 0, 0)));
+    osg::ref_ptr<osg::ShapeDrawable> cone = new osg::ShapeDrawable(shape);
+    cone->setColor(colour);
+    geode->addDrawable(cone);
+    osg::ref_ptr<osg::Vec3Array> ring = new osg::Vec3Array;
+    constexpr int kSegments = 40;
+    for (int i = 0; i < kSegments; ++i) {
+        const double a = 2.0 * osg::PI * i / kSegments;
+        ring->push_back(target + osg::Vec3(float(std::cos(a)) * size * 0.6f,
+                                           float(std::sin(a)) * size * 0.6f, 0.002f));
+    }
+    osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
+    lines->setVertexArray(ring);
+    osg::ref_ptr<osg::Vec4Array> colours = new osg::Vec4Array;
+    colours->push_back(colour);
+    lines->setColorArray(colours, osg::Array::BIND_OVERALL);
+    lines->addPrimitiveSet(new osg::DrawArrays(GL_LINE_LOOP, 0, kSegments));
+    lines->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    lines->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(2.f));
+    geode->addDrawable(lines);
+    return geode;
+}
+
+void tagEntity(osg::Node* node, const std::string& entityId) {
+    node->setUserValue(kEntityKey, entityId);
+}
+
+std::string entityOf(const osg::Node* node) {
+    std::string id;
+    if (node) node->getUserValue(kEntityKey, id);
+    return id;
+}
+
+std::string entityOf(const osg::NodePath& path) {
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+        std::string id = entityOf(*it);
+        if (!id.empty()) return id;
+    }
+    return {};
 }
 
 }  // namespace hbf::gui

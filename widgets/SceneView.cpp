@@ -7,8 +7,56 @@
 #include <QWheelEvent>
 
 #include <osg/ComputeBoundsVisitor>
+#include <osg/Geode>
+#include <osg/Geometry>
 #include <osg/LightModel>
+#include <osg/LineWidth>
+#include <osg/Material>
+#include <osg/NodeVisitor>
 #include <osgGA/OrbitManipulator>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+
+namespace {
+
+// Collects the nodes tagged with one entity id.
+class FindEntity : public osg::NodeVisitor {
+public:
+    explicit FindEntity(std::string id)
+        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), id_(std::move(id)) {}
+    void apply(osg::Node& node) override {
+        if (hbf::gui::entityOf(&node) == id_) {
+            found.push_back(&node);
+            return;
+        }
+        traverse(node);
+    }
+    std::vector<osg::Node*> found;
+
+private:
+    std::string id_;
+};
+
+osg::ref_ptr<osg::Node> makeBoundsOutline(const osg::BoundingBox& box, const osg::Vec4& colour) {
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                              {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    for (const auto& e : edges) {
+        v->push_back(box.corner(static_cast<unsigned>(e[0])));
+        v->push_back(box.corner(static_cast<unsigned>(e[1])));
+    }
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    g->setVertexArray(v);
+    osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
+    c->push_back(colour);
+    g->setColorArray(c, osg::Array::BIND_OVERALL);
+    g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(g);
+    return geode;
+}
+
+}  // namespace
 
 namespace hbf::gui {
 
@@ -25,6 +73,23 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
     root_->addChild(grid_);
     root_->addChild(axes_);
     root_->addChild(content_);
+    overlay_ = new osg::Group;
+    overlay_->setName("selectionOverlay");
+    {
+        osg::StateSet* state = overlay_->getOrCreateStateSet();
+        state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+        state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+        state->setAttributeAndModes(new osg::LineWidth(2.f));
+        state->setRenderBinDetails(100, "RenderBin");
+    }
+    root_->addChild(overlay_);
+    {
+        // The selection glows: an emissive material that keeps the drawable's own colour.
+        auto* material = new osg::Material;
+        material->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
+        material->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.45f, 0.38f, 0.05f, 1.f));
+        highlight_ = material;
+    }
     root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel, osg::StateAttribute::ON);
 
     viewer_ = new osgViewer::Viewer;
@@ -49,9 +114,96 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
 SceneView::~SceneView() = default;
 
 void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
+    clearHighlight();
     content_->removeChildren(0, content_->getNumChildren());
     if (node) content_->addChild(node);
+    refreshSelection();
     update();
+}
+
+void SceneView::clearHighlight() {
+    for (auto& weak : highlighted_) {
+        osg::ref_ptr<osg::Node> node;
+        if (weak.lock(node) && node->getStateSet()) {
+            node->getStateSet()->removeAttribute(highlight_.get());
+        }
+    }
+    highlighted_.clear();
+    overlay_->removeChildren(0, overlay_->getNumChildren());
+}
+
+void SceneView::setSelectedEntity(const QString& entityId) {
+    if (entityId == selected_) return;
+    selected_ = entityId;
+    refreshSelection();
+    emit selectionChanged(selected_);
+}
+
+void SceneView::refreshSelection() {
+    clearHighlight();
+    if (!selected_.isEmpty()) {
+        FindEntity find(selected_.toStdString());
+        content_->accept(find);
+        osg::BoundingBox world;
+        for (osg::Node* node : find.found) {
+            node->getOrCreateStateSet()->setAttributeAndModes(
+                highlight_.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+            highlighted_.emplace_back(node);
+            osg::ComputeBoundsVisitor bounds;
+            node->accept(bounds);
+            const osg::BoundingBox local = bounds.getBoundingBox();
+            if (!local.valid()) continue;
+            const osg::NodePathList paths = node->getParentalNodePaths();
+            // The bounds visitor already applied the node's own transform; add its parents'.
+            osg::NodePath path = paths.empty() ? osg::NodePath{} : paths.front();
+            if (!path.empty()) path.pop_back();
+            const osg::Matrix toWorld = osg::computeLocalToWorld(path);
+            for (unsigned i = 0; i < 8; ++i) world.expandBy(local.corner(i) * toWorld);
+        }
+        if (world.valid()) {
+            overlay_->addChild(makeBoundsOutline(world, osg::Vec4(1.f, 0.85f, 0.2f, 1.f)));
+        }
+    }
+    update();
+}
+
+void SceneView::syncCamera() const {
+    auto* camera = viewer_->getCamera();
+    camera->setViewMatrix(orbit_->getInverseMatrix());
+}
+
+QString SceneView::entityAt(const QPoint& widgetPos) const {
+    syncCamera();
+    auto* camera = viewer_->getCamera();
+    const double x = widgetPos.x() * scale();
+    // OSG's window coordinates start at the bottom left.
+    const double y = (height() - widgetPos.y()) * scale();
+    // A ray through the pixel in world coordinates, intersected with the content only (not the
+    // grid, axes or selection overlay).
+    const osg::Matrixd vpw = camera->getViewMatrix() * camera->getProjectionMatrix() *
+                             camera->getViewport()->computeWindowMatrix();
+    const osg::Matrixd inverse = osg::Matrixd::inverse(vpw);
+    const osg::Vec3d nearPoint = osg::Vec3d(x, y, 0.0) * inverse;
+    const osg::Vec3d farPoint = osg::Vec3d(x, y, 1.0) * inverse;
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> picker =
+        new osgUtil::LineSegmentIntersector(osgUtil::Intersector::MODEL, nearPoint, farPoint);
+    osgUtil::IntersectionVisitor visitor(picker.get());
+    content_->accept(visitor);
+    if (!picker->containsIntersections()) return {};
+    for (const auto& hit : picker->getIntersections()) {
+        const std::string id = hbf::gui::entityOf(hit.nodePath);
+        if (!id.empty()) return QString::fromStdString(id);
+    }
+    return {};
+}
+
+QPointF SceneView::project(const osg::Vec3d& world) const {
+    syncCamera();
+    auto* camera = viewer_->getCamera();
+    const osg::Matrixd m = camera->getViewMatrix() * camera->getProjectionMatrix() *
+                           camera->getViewport()->computeWindowMatrix();
+    const osg::Vec3d w = world * m;
+    return {w.x() / scale(), height() - w.y() / scale()};
 }
 
 void SceneView::fitToScene() {
@@ -114,6 +266,10 @@ int SceneView::osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) con
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        pressed_ = true;
+        pressPos_ = event->position().toPoint();
+    }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseButtonPress(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
     update();
@@ -122,6 +278,13 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {
     const QPointF p = event->position() * scale();
     eventQueue()->mouseButtonRelease(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
+    if (event->button() == Qt::LeftButton && pressed_) {
+        pressed_ = false;
+        // A press and release within a few pixels is a click (select); more is an orbit drag.
+        if ((event->position().toPoint() - pressPos_).manhattanLength() <= 4) {
+            emit entityClicked(entityAt(event->position().toPoint()), event->modifiers());
+        }
+    }
     update();
 }
 

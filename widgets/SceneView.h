@@ -1,8 +1,12 @@
 #pragma once
 
 #include <QOpenGLWidget>
+#include <QString>
+
+#include <vector>
 
 #include <osg/Group>
+#include <osg/observer_ptr>
 #include <osg/ref_ptr>
 #include <osgViewer/GraphicsWindow>
 #include <osgViewer/Viewer>
@@ -35,8 +39,26 @@ public:
     // Number of frames rendered so far (tests and the frame-time monitor read it).
     quint64 framesRendered() const { return frames_; }
 
+    // The entity (SceneGraph.h tagEntity) drawn at this widget position, nearest first; "" for
+    // none. Uses the camera as it is now, whether or not a frame has been drawn since it moved.
+    QString entityAt(const QPoint& widgetPos) const;
+    // Where a world point lands in widget coordinates (tests click there).
+    QPointF project(const osg::Vec3d& world) const;
+
+    QString selectedEntity() const { return selected_; }
+
+public slots:
+    // Highlights the entity's nodes (and draws their bounds); "" clears. Emits selectionChanged
+    // when the selection actually changes.
+    void setSelectedEntity(const QString& entityId);
+    // Re-applies the highlight after the content was rebuilt.
+    void refreshSelection();
+
 signals:
     void frameRendered();
+    // A left click (press and release without dragging) on the view; entityId is "" on empty space.
+    void entityClicked(const QString& entityId, Qt::KeyboardModifiers modifiers);
+    void selectionChanged(const QString& entityId);
 
 protected:
     void initializeGL() override;
@@ -52,6 +74,8 @@ protected:
 
 private:
     osgGA::EventQueue* eventQueue() const;
+    void syncCamera() const;
+    void clearHighlight();
     int osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const;
     double scale() const;
 
@@ -62,6 +86,12 @@ private:
     osg::ref_ptr<osg::Node> grid_;
     osg::ref_ptr<osg::Node> axes_;
     osg::ref_ptr<osgGA::OrbitManipulator> orbit_;
+    osg::ref_ptr<osg::Group> overlay_;  // selection bounds, drawn over the content
+    osg::ref_ptr<osg::StateAttribute> highlight_;
+    std::vector<osg::observer_ptr<osg::Node>> highlighted_;
+    QString selected_;
+    QPoint pressPos_;
+    bool pressed_ = false;
     quint64 frames_ = 0;
 };
 
