@@ -10,6 +10,8 @@ add_library(hbf_widgets STATIC
   MainWindow.h
   RecentFiles.cpp
   RecentFiles.h
+  RobotNode.cpp
+  RobotNode.h
   SceneGraph.cpp
   SceneGraph.h
   SceneView.cpp

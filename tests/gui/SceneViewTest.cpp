@@ -1,3 +1,4 @@
+#include "RobotNode.h"
 #include "SceneGraph.h"
 #include "SceneView.h"
 #include "SurfaceFormat.h"
@@ -143,6 +144,34 @@ private slots:
         QVERIFY2(translucent.blue() >= opaque.blue() + 8,
                  qPrintable(opaque.name() + QLatin1Char(' ') + translucent.name()));
         QVERIFY(translucent.red() > translucent.blue());
+    }
+
+    void robotIsDrawnAndFollowsItsJoints() {
+        const auto model = hbf::robot::RobotModel::builtin("panda");
+        hbf::gui::RobotNode robot(model, {0.85f, 0.85f, 0.88f, 1.f});
+        hbf::gui::tagEntity(robot.node(), "robot");
+        robot.setConfiguration(model.middleConfiguration(), geometry::Pose::Identity());
+        SceneView view;
+        view.setGridVisible(false);
+        view.setAxesVisible(false);
+        view.setContent(robot.node());
+        view.fitToScene();
+        showAndDraw(view);
+        const QImage before = view.grabFramebuffer();
+        int lit = 0;
+        for (int y = 0; y < before.height(); y += 3) {
+            for (int x = 0; x < before.width(); x += 3) lit += qGray(before.pixel(x, y)) > 120;
+        }
+        QVERIFY2(lit > 100, qPrintable(QString::number(lit)));
+        // The base link sits at the origin: a click there picks the robot.
+        QCOMPARE(view.entityAt(view.project(osg::Vec3d(0, 0, 0.05)).toPoint()),
+                 QStringLiteral("robot"));
+        Eigen::VectorXd q = model.middleConfiguration();
+        q[0] += 1.0;
+        q[1] += 0.5;
+        robot.setConfiguration(q, geometry::Pose::Identity());
+        view.update();
+        QVERIFY(view.grabFramebuffer() != before);
     }
 
     void goalMarkerIsDrawn() {
