@@ -1,3 +1,4 @@
 # Core test suites, one executable per area. Each area adds its own sub-folder here.
 add_subdirectory(util)
 add_subdirectory(robot)
+add_subdirectory(blocksworld)

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "planner/ActionPayload.h"
+#include "planner/Effect.h"
+#include "planner/Ids.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hbf::planner {
+
+// A ground action: preconditions (constraint ids), effects, cost. `args` are the template's
+// parameter bindings (value ids or domain indices); with the template and effects they identify the
+// action, so a sampler that proposes an existing action gets the existing id (reuse, §3).
+struct Action {
+    ActionId id = kNoId;
+    TemplateId actionTemplate = kNoId;
+    std::string name;
+    std::vector<std::int64_t> args;
+    std::vector<ConstraintId> preconditions;
+    std::vector<Effect> effects;
+    double cost = 1.0;
+    std::shared_ptr<const ActionPayload> payload;
+};
+
+}  // namespace hbf::planner

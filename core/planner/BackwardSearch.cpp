@@ -1,0 +1,150 @@
+#include "planner/BackwardSearch.h"
+
+#include <stdexcept>
+
+namespace hbf::planner {
+namespace {
+const std::vector<int> kNoSamplers;
+}
+
+BackwardSearch::BackwardSearch(Problem& problem, const PlannerOptions& options, Control& control,
+                               SearchObserver* observer)
+    : problem_(problem),
+      options_(options),
+      control_(control),
+      observer_(observer),
+      rng_(Rng(options.seed).fork(0x5A4D)),
+      graph_(problem, observer) {
+    graph_.setGoal(problem.goal());
+}
+
+const std::vector<int>& BackwardSearch::samplersOf(ConstraintId c) const {
+    if (c < 0 || static_cast<size_t>(c) >= samplersOf_.size()) return kNoSamplers;
+    return samplersOf_[static_cast<size_t>(c)];
+}
+
+void BackwardSearch::ensureSamplers(ConstraintId c) {
+    const auto n = static_cast<size_t>(problem_.constraints().size());
+    if (samplersCreated_.size() < n) {
+        samplersCreated_.resize(n, 0);
+        samplersOf_.resize(n);
+    }
+    if (samplersCreated_[static_cast<size_t>(c)]) return;
+    samplersCreated_[static_cast<size_t>(c)] = 1;
+    auto created = problem_.samplers().create(c, problem_.constraints().get(c), problem_);
+    for (auto& s : created) {
+        SamplerRecord rec;
+        rec.name = s->name();
+        rec.sampler = std::move(s);
+        rec.constraint = c;
+        // Forked in creation order, which is deterministic: every sampler has its own stream.
+        rec.rng = rng_.fork(static_cast<std::uint64_t>(samplers_.size()));
+        samplersOf_[static_cast<size_t>(c)].push_back(static_cast<int>(samplers_.size()));
+        samplers_.push_back(std::move(rec));
+    }
+}
+
+void BackwardSearch::activateConstraint(ConstraintId c) { work_.emplace_back(false, c); }
+void BackwardSearch::activateAction(ActionId a) { work_.emplace_back(true, a); }
+
+void BackwardSearch::drainActivation() {
+    const bool greedy = options_.greedyGrowth;
+    while (!work_.empty()) {
+        const auto [isAction, id] = work_.front();
+        work_.pop_front();
+        if (isAction) {
+            if (activeA_.size() <= static_cast<size_t>(id)) activeA_.resize(static_cast<size_t>(problem_.actions().size()) * 2 + 16, -1);
+            if (activeA_[static_cast<size_t>(id)] == stamp_) continue;
+            activeA_[static_cast<size_t>(id)] = stamp_;
+            if (greedy && graph_.actionReached(id)) continue;
+            for (ConstraintId p : graph_.preconditions(id)) work_.emplace_back(false, p);
+        } else {
+            if (activeC_.size() <= static_cast<size_t>(id)) activeC_.resize(static_cast<size_t>(problem_.constraints().size()) * 2 + 16, -1);
+            if (activeC_[static_cast<size_t>(id)] == stamp_) continue;
+            activeC_[static_cast<size_t>(id)] = stamp_;
+            // A constraint that holds in s needs no achiever (the author never activates start
+            // vertices); in greedy mode neither does one already reachable.
+            if (graph_.satisfied(id) || (greedy && graph_.reached(id))) continue;
+            ensureSamplers(id);
+            for (int i : samplersOf_[static_cast<size_t>(id)]) {
+                SamplerRecord& rec = samplers_[static_cast<size_t>(i)];
+                if (!rec.exhausted && rec.queuedStamp != stamp_) {
+                    rec.queuedStamp = stamp_;
+                    queue_.push_back(i);
+                }
+            }
+            for (ActionId a : graph_.achievers(id)) work_.emplace_back(true, a);
+        }
+    }
+}
+
+GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
+    ++stamp_;
+    graph_.setState(s);
+    queue_.clear();
+    for (ConstraintId g : graph_.goal()) activateConstraint(g);
+    drainActivation();
+
+    const std::int64_t budget =
+        options_.samplerCallsPerExpansion > 0 ? options_.samplerCallsPerExpansion * std::max(1, generation) : -1;
+    GrowthResult result;
+    bool budgetHit = false;
+    while (!queue_.empty()) {
+        if (control_.shouldStop()) {
+            result.stopped = true;
+            break;
+        }
+        if (options_.greedyGrowth && graph_.goalReached()) break;
+        if (budget >= 0 && result.samplerCalls >= budget) {
+            budgetHit = true;
+            break;
+        }
+        const int index = queue_.front();
+        queue_.pop_front();
+        SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
+        rec.queuedStamp = -1;
+        if (options_.greedyGrowth && graph_.reached(rec.constraint)) continue;
+        if (!control_.awaitSamplerCall()) {
+            result.stopped = true;
+            break;
+        }
+        SamplerContext ctx{problem_, s, id, rec.rng, control_};
+        SampleBatch batch = rec.sampler->next(ctx);
+        ++result.samplerCalls;
+        ++samplerCalls_;
+        ++rec.calls;
+        samplesTried_ += batch.stats.tried;
+        samplesAccepted_ += batch.stats.accepted;
+        rec.total.merge(batch.stats);
+        rec.exhausted = batch.exhausted;
+
+        int newActions = 0;
+        const int yielded = static_cast<int>(batch.actions.size());
+        const ConstraintId served = rec.constraint;
+        for (Action& action : batch.actions) {
+            const ActionId a = problem_.actions().add(std::move(action)).first;
+            graph_.clearNewLinks();
+            if (graph_.addAction(a, served)) ++newActions;
+            for (const auto& [la, lc] : graph_.newLinks()) {
+                if (static_cast<size_t>(lc) < activeC_.size() && activeC_[static_cast<size_t>(lc)] == stamp_) activateAction(la);
+            }
+            drainActivation();
+        }
+        graph_.clearNewLinks();
+        // Adding actions may have created samplers (and moved the records): look it up again.
+        SamplerRecord& after = samplers_[static_cast<size_t>(index)];
+        if (observer_) {
+            observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats, yielded,
+                                             newActions, after.exhausted});
+        }
+        if (!after.exhausted && after.queuedStamp != stamp_) {
+            after.queuedStamp = stamp_;
+            queue_.push_back(index);
+        }
+    }
+    result.goalReachable = graph_.goalReached();
+    result.exhausted = queue_.empty() && !budgetHit && !result.stopped;
+    return result;
+}
+
+}  // namespace hbf::planner

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace hbf::planner {
+
+enum class HeuristicKind { Zero, Ff, Add, Max };
+enum class SearchKind { HillClimbing, GreedyBestFirst };
+
+struct PlannerOptions {
+    HeuristicKind heuristic = HeuristicKind::Ff;
+    SearchKind search = SearchKind::GreedyBestFirst;
+    std::uint64_t seed = 1;
+    // Stop growing the relaxed graph as soon as the goal is reachable from the state (the author's
+    // `greedy=True`). Off by default, as in the author's released configuration: the graph is grown
+    // until the constraint queue empties or the per-expansion budget below is used.
+    bool greedyGrowth = false;
+    // Resampling schedule: the k-th expansion of a state may make up to k * samplerCallsPerExpansion
+    // sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers that exhaust).
+    std::int64_t samplerCallsPerExpansion = 100000;
+    // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
+    bool macroActions = true;
+};
+
+const char* toString(HeuristicKind kind);
+const char* toString(SearchKind kind);
+std::optional<HeuristicKind> parseHeuristic(std::string_view name);  // zero|ff|add|max
+std::optional<SearchKind> parseSearch(std::string_view name);        // hill|gbfs
+
+}  // namespace hbf::planner

@@ -1,0 +1,51 @@
+#pragma once
+
+#include "planner/Action.h"
+#include "planner/Ids.h"
+#include "planner/SamplerStats.h"
+#include "planner/State.h"
+
+#include <string>
+#include <vector>
+
+namespace hbf {
+class Rng;
+}
+
+namespace hbf::planner {
+
+class Control;
+class Problem;
+
+// One batch from a sampler: actions whose effects achieve the sampler's constraint (they may have
+// new preconditions, interned through ctx.problem), whether the sampler can ever produce more, and
+// what the call cost.
+struct SampleBatch {
+    std::vector<Action> actions;
+    bool exhausted = false;
+    SamplerStats stats;
+};
+
+// What a sampler call gets: the (append-only) problem to intern values and constraints into, the
+// forward state the backward search is growing from (so a sampler can offer "relevant existing
+// values", §3), its own random stream, and the control to poll inside long computations (IK, motion
+// planning) so that cancel returns within 100 ms.
+struct SamplerContext {
+    Problem& problem;
+    const State& state;
+    StateId stateId;
+    Rng& rng;
+    const Control& control;
+};
+
+// A generator of achievers for one constraint (the paper's "samplers", the author's code's
+// subplanners). Created once per constraint by a factory and cached in the backward search; called
+// round-robin from the constraint queue, one batch per call.
+class Sampler {
+public:
+    virtual ~Sampler() = default;
+    virtual std::string name() const = 0;
+    virtual SampleBatch next(SamplerContext& ctx) = 0;
+};
+
+}  // namespace hbf::planner

@@ -1,0 +1,3 @@
+hbf_add_core_test(blocksworld_tests
+  BlocksWorldPlanTest.cpp
+)
