@@ -8,3 +8,4 @@ function(hbf_add_bench name)
 endfunction()
 
 hbf_add_bench(bench_util UtilBench.cpp)
+hbf_add_bench(bench_planner PlannerBench.cpp)
