@@ -1,4 +1,5 @@
 # Core test suites, one executable per area. Each area adds its own sub-folder here.
 add_subdirectory(util)
 add_subdirectory(robot)
+add_subdirectory(scene)
 add_subdirectory(blocksworld)

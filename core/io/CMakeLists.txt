@@ -1,0 +1,7 @@
+target_sources(hbf_core PRIVATE
+  FileIo.cpp
+  JsonReader.cpp
+  JsonValue.cpp
+  JsonWriter.cpp
+  NumberFormat.cpp
+)

@@ -1,0 +1,8 @@
+target_sources(hbf_core PRIVATE
+  Scene.cpp
+  SceneError.cpp
+  SceneLoader.cpp
+  ScenePose.cpp
+  SceneWriter.cpp
+  Suggest.cpp
+)
