@@ -11,27 +11,41 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
+// Plane arithmetic type. (long double was tried: it does not change results on thin slabs, whose
+// residual non-convexity comes from the tolerance, not from rounding.)
+using Ext = double;
+using VecX = Eigen::Matrix<Ext, 3, 1>;
+
 struct Face {
     std::array<int, 3> v{};         // counter-clockwise seen from outside
     std::array<int, 3> neighbor{};  // face across edge v[i] -> v[(i + 1) % 3]
-    Vec normal = Vec::Zero();
-    double offset = 0.0;
+    VecX normal = VecX::Zero();
+    Ext offset = 0.0;
     std::vector<int> outside;  // points strictly above this face, the conflict list
     bool alive = true;
     int visited = -1;
 };
 
 void setPlane(Face& f, const std::vector<Vec>& p) {
-    const Vec& a = p[static_cast<std::size_t>(f.v[0])];
-    const Vec& b = p[static_cast<std::size_t>(f.v[1])];
-    const Vec& c = p[static_cast<std::size_t>(f.v[2])];
-    Vec n = (b - a).cross(c - a);
-    const double len = n.norm();
-    f.normal = len > 0 ? Vec(n / len) : Vec::Zero();
+    const VecX a = p[static_cast<std::size_t>(f.v[0])].cast<Ext>();
+    const VecX b = p[static_cast<std::size_t>(f.v[1])].cast<Ext>();
+    const VecX c = p[static_cast<std::size_t>(f.v[2])].cast<Ext>();
+    // The cross product of the two edges from the vertex opposite the longest edge is the most
+    // accurate of the three choices.
+    const VecX ab = b - a, bc = c - b, ca = a - c;
+    const Ext lab = ab.squaredNorm(), lbc = bc.squaredNorm(), lca = ca.squaredNorm();
+    VecX n;
+    if (lab >= lbc && lab >= lca) n = bc.cross(ca);        // opposite c
+    else if (lbc >= lab && lbc >= lca) n = ca.cross(ab);   // opposite a
+    else n = ab.cross(bc);                                 // opposite b
+    const Ext len = n.norm();
+    f.normal = len > 0 ? VecX(n / len) : VecX::Zero();
     f.offset = f.normal.dot(a);
 }
 
-double distance(const Face& f, const Vec& x) { return f.normal.dot(x) - f.offset; }
+double distance(const Face& f, const Vec& x) {
+    return static_cast<double>(f.normal.dot(x.cast<Ext>()) - f.offset);
+}
 
 // Planar hull (Andrew's monotone chain) of points projected on the plane spanned by u, w.
 std::vector<int> planarHull(const std::vector<Vec>& pts, const Vec& origin, const Vec& u, const Vec& w,
@@ -218,6 +232,7 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
 
     std::vector<int> work{0, 1, 2, 3};
     std::vector<int> visible, stack;
+    std::vector<std::pair<int, int>> cycle;
     std::vector<std::pair<int, int>> horizon;  // (visible face, edge index) whose neighbour is hidden
     std::vector<int> newFaces;
     int pass = 0;
@@ -237,61 +252,72 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
         }
         const Vec& e = pts[static_cast<std::size_t>(eye)];
 
-        // Visible region by flood fill from the seed face.
-        ++pass;
-        visible.clear();
-        horizon.clear();
-        stack.assign(1, fi);
-        faces[static_cast<std::size_t>(fi)].visited = pass;
-        while (!stack.empty()) {
-            const int f = stack.back();
-            stack.pop_back();
-            visible.push_back(f);
-            for (int k = 0; k < 3; ++k) {
-                const int nb = faces[static_cast<std::size_t>(f)].neighbor[static_cast<std::size_t>(k)];
-                Face& n = faces[static_cast<std::size_t>(nb)];
-                if (n.visited == pass) {
-                    continue;
-                }
-                if (distance(n, e) > eps) {
-                    n.visited = pass;
-                    stack.push_back(nb);
-                } else {
-                    horizon.emplace_back(f, k);
+        // Visible region by flood fill from the seed face, and its boundary (the horizon), which
+        // must be one simple cycle for the new cone to close the surface. Near-coplanar faces can
+        // pinch the region at a vertex; counting faces the eye lies (almost) on as visible too
+        // repairs that at the cost of a dent of at most a few eps.
+        auto findVisible = [&](double threshold) {
+            ++pass;
+            visible.clear();
+            horizon.clear();
+            stack.assign(1, fi);
+            faces[static_cast<std::size_t>(fi)].visited = pass;
+            while (!stack.empty()) {
+                const int f = stack.back();
+                stack.pop_back();
+                visible.push_back(f);
+                for (int k = 0; k < 3; ++k) {
+                    const int nb = faces[static_cast<std::size_t>(f)].neighbor[static_cast<std::size_t>(k)];
+                    Face& n = faces[static_cast<std::size_t>(nb)];
+                    if (n.visited == pass) continue;
+                    if (distance(n, e) > threshold) {
+                        n.visited = pass;
+                        stack.push_back(nb);
+                    } else {
+                        horizon.emplace_back(f, k);
+                    }
                 }
             }
+            // A face first seen from one side may have become visible from another.
+            horizon.erase(std::remove_if(horizon.begin(), horizon.end(),
+                                         [&](const auto& h) {
+                                             const int nb = faces[static_cast<std::size_t>(h.first)]
+                                                                .neighbor[static_cast<std::size_t>(h.second)];
+                                             return faces[static_cast<std::size_t>(nb)].visited == pass;
+                                         }),
+                          horizon.end());
+            if (horizon.size() < 3) return false;
+            cycle.clear();
+            for (const auto& [f, k] : horizon) {
+                const Face& vf = faces[static_cast<std::size_t>(f)];
+                cycle.emplace_back(vf.v[static_cast<std::size_t>(k)], vf.v[static_cast<std::size_t>((k + 1) % 3)]);
+            }
+            std::vector<std::pair<int, int>> sorted = cycle;
+            std::sort(sorted.begin(), sorted.end());
+            for (std::size_t x = 1; x < sorted.size(); ++x) {
+                if (sorted[x].first == sorted[x - 1].first) return false;  // pinched vertex
+            }
+            // Walk the cycle: it must visit every horizon edge once (no second loop round a hole).
+            std::size_t steps = 0;
+            int at = sorted.front().second;
+            while (at != sorted.front().first && steps <= sorted.size()) {
+                const auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(at, std::numeric_limits<int>::min()));
+                if (it == sorted.end() || it->first != at) return false;
+                at = it->second;
+                ++steps;
+            }
+            return steps + 1 == sorted.size();
+        };
+        bool ok = false;
+        for (const double threshold : {eps, 0.0, -eps, -4 * eps}) {
+            if ((ok = findVisible(threshold))) break;
         }
-        // A hidden face reached from two visible faces is still one horizon edge each time: edges
-        // are distinct because each (face, edge) pair is visited once.
-        for (auto& [f, k] : horizon) {
-            const int nb = faces[static_cast<std::size_t>(f)].neighbor[static_cast<std::size_t>(k)];
-            if (faces[static_cast<std::size_t>(nb)].visited == pass) k = -1;  // became visible later
-        }
-        horizon.erase(std::remove_if(horizon.begin(), horizon.end(), [](const auto& h) { return h.second < 0; }),
-                      horizon.end());
-
-        // The horizon must be one simple cycle (each vertex starts and ends exactly one edge); a
-        // near-degenerate eye can break that. Such an eye lies within rounding of the hull: drop it.
-        {
-            bool simple = true;
-            for (std::size_t x = 0; x < horizon.size() && simple; ++x) {
-                const Face& fx = faces[static_cast<std::size_t>(horizon[x].first)];
-                const int ax = fx.v[static_cast<std::size_t>(horizon[x].second)];
-                const int bx = fx.v[static_cast<std::size_t>((horizon[x].second + 1) % 3)];
-                int starts = 0, ends = 0;
-                for (const auto& [fy, ky] : horizon) {
-                    const Face& f2 = faces[static_cast<std::size_t>(fy)];
-                    if (f2.v[static_cast<std::size_t>(ky)] == ax) ++starts;
-                    if (f2.v[static_cast<std::size_t>((ky + 1) % 3)] == bx) ++ends;
-                }
-                simple = starts == 1 && ends == 1;
-            }
-            if (!simple || horizon.size() < 3) {
-                Face& sf = faces[static_cast<std::size_t>(fi)];
-                sf.outside.erase(std::find(sf.outside.begin(), sf.outside.end(), eye));
-                work.push_back(fi);
-                continue;
-            }
+        if (!ok) {
+            // Give up on this point: it lies within a few eps of the current hull.
+            Face& sf = faces[static_cast<std::size_t>(fi)];
+            sf.outside.erase(std::find(sf.outside.begin(), sf.outside.end(), eye));
+            work.push_back(fi);
+            continue;
         }
         newFaces.clear();
         for (const auto& [f, k] : horizon) {

@@ -1,4 +1,5 @@
 target_sources(hbf_core PRIVATE
+  InverseKinematics.cpp
   RobotModel.cpp
 )
 target_link_libraries(hbf_core PRIVATE hbf_dep_urdfdom)

@@ -4,6 +4,7 @@
 #include "geometry/MeshLoader.h"
 #include "util/Random.h"
 
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <regex>
 #include <sstream>
@@ -39,6 +41,33 @@ geometry::Pose toPose(const urdf::Pose& p) {
     p.rotation.getQuaternion(x, y, z, w);
     return geometry::makePose(Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
                               Eigen::Quaterniond(w, x, y, z));
+}
+
+// urdfdom reports why a parse failed through console_bridge, a process-wide logger: capture its
+// messages for the exception instead of letting them reach stderr. The handler is global, hence the
+// mutex (robots may be loaded from several threads).
+class CapturingHandler : public console_bridge::OutputHandler {
+public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+        if (!messages.empty()) messages += "; ";
+        messages += text;
+    }
+    std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& messages) {
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    CapturingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    struct Restore {
+        ~Restore() { console_bridge::restorePreviousOutputHandler(); }
+    } restore;
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    messages = handler.messages;
+    while (!messages.empty() && (messages.back() == '\n' || messages.back() == ' ')) messages.pop_back();
+    return model;
 }
 
 bool finite(const geometry::Pose& p) { return p.matrix().allFinite(); }
@@ -192,14 +221,15 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
                                       const RobotLoadOptions& options, const std::string& sourceName) {
     if (xml.empty()) throw loadError(sourceName, "the description is empty");
     urdf::ModelInterfaceSharedPtr urdfModel;
+    std::string parserMessages;
     try {
-        urdfModel = urdf::parseURDF(xml);
+        urdfModel = parseCapturing(xml, parserMessages);
     } catch (const std::exception& e) {
         throw loadError(sourceName, std::string("parse failed: ") + e.what());
     }
     if (!urdfModel) {
-        throw loadError(sourceName, "not a valid URDF (malformed XML, missing <robot>, a joint naming an "
-                                    "unknown link, missing limits, or more than one root link)");
+        throw loadError(sourceName, "not a valid URDF: " +
+                                        (parserMessages.empty() ? std::string("urdfdom rejected it") : parserMessages));
     }
     urdf::LinkConstSharedPtr root = urdfModel->getRoot();
     if (!root) throw loadError(sourceName, "no root link");

@@ -1,1 +1,1 @@
-hbf_add_core_test(robot_tests RobotModelTest.cpp)
+hbf_add_core_test(robot_tests RobotModelTest.cpp InverseKinematicsTest.cpp UrdfLoadingTest.cpp)

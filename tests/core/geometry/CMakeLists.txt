@@ -1,0 +1,1 @@
+hbf_add_core_test(geometry_tests ConvexHullTest.cpp MeshLoaderTest.cpp)
