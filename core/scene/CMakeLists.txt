@@ -1,4 +1,5 @@
 target_sources(hbf_core PRIVATE
+  RobotJointCount.cpp
   Scene.cpp
   SceneError.cpp
   SceneLoader.cpp

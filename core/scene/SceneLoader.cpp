@@ -301,7 +301,7 @@ public:
                     spec.meshScale = {s[0], s[1], s[2]};
                 }
             }
-            spec.meshFile = file(pathValue, o.at("path"), {"stl", "obj", "ply", "dae"}, SceneLimits::kMaxMeshBytes);
+            spec.meshFile = file(pathValue, o.at("path"), {"stl", "obj", "ply", "dae", "gltf", "glb"}, SceneLimits::kMaxMeshBytes);
             std::shared_ptr<const geometry::TriangleMesh> mesh;
             if (options_.meshImporter) {
                 std::shared_ptr<const geometry::TriangleMesh> raw;
@@ -361,7 +361,14 @@ public:
             }
         }
         if (options_.robotJointCount) {
-            if (const auto n = options_.robotJointCount(r); n && *n != r.initial.size()) {
+            std::optional<std::size_t> n;
+            const JsonValue& source = model ? *model : *urdf;
+            try {
+                n = options_.robotJointCount(r);
+            } catch (const std::exception& e) {
+                fail(source, o.at(model ? "model" : "urdf"), "cannot load the robot: " + std::string(e.what()));
+            }
+            if (n && *n != r.initial.size()) {
                 const std::string who = r.model.empty() ? "'" + r.urdf + "'" : "the " + r.model + " robot";
                 fail(initial, o.at("initial"), who + " has " + std::to_string(*n) + " joints, got " +
                                                    std::to_string(r.initial.size()) + " values");

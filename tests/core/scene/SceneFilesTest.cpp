@@ -1,3 +1,4 @@
+#include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
@@ -34,19 +35,11 @@ std::string readText(const fs::path& file) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-std::size_t builtInJoints(const std::string& model) {
-    if (model == "pusher") return 2;
-    if (model == "gripper") return 4;
-    return 7;
-}
-
 TEST(SceneFiles, EveryShippedSceneLoadsAndIsInCanonicalForm) {
     const std::vector<fs::path> files = tabletopScenes();
     EXPECT_GE(files.size(), 10u);
     SceneLoadOptions options;
-    options.robotJointCount = [](const RobotSpec& r) -> std::optional<std::size_t> {
-        return r.model.empty() ? std::nullopt : std::optional<std::size_t>(builtInJoints(r.model));
-    };
+    options.robotJointCount = &robotJointCount;  // the shipped URDFs' joint counts
     for (const fs::path& file : files) {
         SCOPED_TRACE(file.string());
         Scene s;
