@@ -7,6 +7,7 @@ add_executable(hbf
   Cli.h
   Commands.cpp
   Commands.h
+  PlanCommand.cpp
 )
 target_link_libraries(hbf PRIVATE hbf_core Qt6::Core)
 if(HBF_BUILD_GUI)

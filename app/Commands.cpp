@@ -9,6 +9,7 @@ const std::vector<Command>& commands() {
 #ifdef HBF_WITH_GUI
         {"gui", "Open the workbench window (the default), optionally on a scene file", true, &runGui},
 #endif
+        {"plan", "Plan with HBF on a problem file (headless) and print the outcome", false, &runPlan},
     };
     return table;
 }

@@ -20,7 +20,7 @@ struct PlannerOptions {
     bool greedyGrowth = false;
     // Resampling schedule: the k-th expansion of a state may make up to k * samplerCallsPerExpansion
     // sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers that exhaust).
-    std::int64_t samplerCallsPerExpansion = 100000;
+    std::int64_t samplerCallsPerExpansion = 1000;
     // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
     bool macroActions = true;
 };

@@ -1,3 +1,4 @@
 hbf_add_core_test(blocksworld_tests
+  BlocksWorldLoaderTest.cpp
   BlocksWorldPlanTest.cpp
 )

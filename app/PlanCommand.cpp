@@ -1,0 +1,204 @@
+// `hbf plan FILE`: run HBF headless on a problem file and print the outcome (docs/cli.md).
+#include "Cli.h"
+#include "Commands.h"
+
+#include "blocksworld/BlocksWorldDomain.h"
+#include "blocksworld/BlocksWorldLoader.h"
+#include "planner/PlanValidator.h"
+#include "planner/Planner.h"
+
+#include <QCommandLineParser>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <memory>
+#include <stdexcept>
+
+namespace hbf::cli {
+namespace {
+
+using blocksworld::ProblemFileError;
+
+// The problem-kind dispatch: one entry per kind of problem file. The tabletop kind adds a branch.
+std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
+    const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
+    kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
+    if (kind == "blocksworld") {
+        try {
+            return blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::parse(text, path)).makeProblem();
+        } catch (const std::invalid_argument& e) {
+            throw ProblemFileError(path + ": " + e.what(), path);
+        }
+    }
+    if (kind.empty()) throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld)", path);
+    throw ProblemFileError(path + ": field 'kind': unknown problem kind '" + kind + "' (supported: blocksworld)", path);
+}
+
+QJsonObject statsJson(const planner::SearchStatistics& s) {
+    QJsonObject o;
+    o[QStringLiteral("expansions")] = static_cast<qint64>(s.expansions);
+    o[QStringLiteral("generated")] = static_cast<qint64>(s.statesGenerated);
+    o[QStringLiteral("successors")] = static_cast<qint64>(s.successors);
+    o[QStringLiteral("dead_ends")] = static_cast<qint64>(s.deadEnds);
+    o[QStringLiteral("sampler_calls")] = static_cast<qint64>(s.samplerCalls);
+    o[QStringLiteral("samples_tried")] = static_cast<qint64>(s.samplesTried);
+    o[QStringLiteral("samples_accepted")] = static_cast<qint64>(s.samplesAccepted);
+    o[QStringLiteral("graph_constraints")] = static_cast<qint64>(s.graphConstraints);
+    o[QStringLiteral("graph_actions")] = static_cast<qint64>(s.graphActions);
+    o[QStringLiteral("graph_edges")] = static_cast<qint64>(s.graphEdges);
+    return o;
+}
+
+}  // namespace
+
+int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
+    const QString cmd = QStringLiteral("plan");
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Plan with HBF on a problem file (headless)."));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Problem file (kind: blocksworld)."));
+    const QCommandLineOption heuristic(QStringLiteral("heuristic"), QStringLiteral("ff (default), zero, add or max."),
+                                       QStringLiteral("name"), QStringLiteral("ff"));
+    const QCommandLineOption search(QStringLiteral("search"),
+                                    QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
+                                    QStringLiteral("name"), QStringLiteral("gbfs"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("N"),
+                                  QStringLiteral("1"));
+    const QCommandLineOption timeout(QStringLiteral("timeout"), QStringLiteral("Wall-time budget in seconds (default 60)."),
+                                     QStringLiteral("S"), QStringLiteral("60"));
+    const QCommandLineOption maxIterations(QStringLiteral("max-iterations"),
+                                           QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N"));
+    const QCommandLineOption greedy(QStringLiteral("greedy-growth"),
+                                    QStringLiteral("Stop growing the backward graph once the goal is reachable."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object instead of a summary line."));
+    const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Write the plan as JSON to this file."),
+                                 QStringLiteral("plan.json"));
+    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, json, out});
+    if (!parser.parse(args)) {
+        printError(cmd, parser.errorText());
+        return kExitBadInput;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        printOut(parser.helpText());
+        return kExitOk;
+    }
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 1) {
+        printError(cmd, QStringLiteral("expected one FILE, got %1 (see hbf plan --help)").arg(files.size()));
+        return kExitBadInput;
+    }
+
+    planner::PlannerOptions options;
+    const auto h = planner::parseHeuristic(parser.value(heuristic).toStdString());
+    if (!h) {
+        printError(cmd, QStringLiteral("--heuristic: unknown heuristic '%1' (ff, zero, add, max)").arg(parser.value(heuristic)));
+        return kExitBadInput;
+    }
+    options.heuristic = *h;
+    const auto s = planner::parseSearch(parser.value(search).toStdString());
+    if (!s) {
+        printError(cmd, QStringLiteral("--search: unknown search '%1' (gbfs, hill)").arg(parser.value(search)));
+        return kExitBadInput;
+    }
+    options.search = *s;
+    bool ok = false;
+    options.seed = parser.value(seed).toULongLong(&ok);
+    if (!ok) {
+        printError(cmd, QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)));
+        return kExitBadInput;
+    }
+    const double seconds = parser.value(timeout).toDouble(&ok);
+    if (!ok || !(seconds > 0)) {
+        printError(cmd, QStringLiteral("--timeout: '%1' is not a positive number of seconds").arg(parser.value(timeout)));
+        return kExitBadInput;
+    }
+    qint64 iterations = -1;
+    if (parser.isSet(maxIterations)) {
+        iterations = parser.value(maxIterations).toLongLong(&ok);
+        if (!ok || iterations < 0) {
+            printError(cmd, QStringLiteral("--max-iterations: '%1' is not a non-negative integer").arg(parser.value(maxIterations)));
+            return kExitBadInput;
+        }
+    }
+    options.greedyGrowth = parser.isSet(greedy);
+
+    const std::string path = files.front().toStdString();
+    std::unique_ptr<planner::Problem> problem;
+    std::string kind;
+    try {
+        problem = loadProblemFile(path, kind);
+    } catch (const ProblemFileError& e) {
+        printError(cmd, QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+
+    planner::Control control;
+    control.setTimeLimit(seconds);
+    control.setIterationLimit(iterations);
+    const planner::Result result = planner::Planner(options).solve(*problem, control);
+    if (result.status == planner::PlanStatus::Error) {
+        printError(cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
+        return kExitInternalError;
+    }
+    planner::ValidationReport validation;
+    if (result.solved()) validation = planner::PlanValidator(*problem).validate(result.plan);
+
+    QJsonArray planJson;
+    for (const planner::Action& a : result.plan) planJson.append(QString::fromStdString(a.name));
+    QJsonObject o;
+    o[QStringLiteral("file")] = files.front();
+    o[QStringLiteral("kind")] = QString::fromStdString(kind);
+    o[QStringLiteral("problem")] = QString::fromStdString(problem->name);
+    o[QStringLiteral("status")] = QString::fromLatin1(planner::toString(result.status));
+    o[QStringLiteral("message")] = QString::fromStdString(result.message);
+    o[QStringLiteral("length")] = static_cast<qint64>(result.plan.size());
+    o[QStringLiteral("cost")] = result.cost;
+    o[QStringLiteral("visited")] = static_cast<qint64>(result.stats.statesVisited);
+    o[QStringLiteral("expanded")] = static_cast<qint64>(result.stats.statesExpanded);
+    o[QStringLiteral("time_s")] = result.stats.timeSeconds;
+    o[QStringLiteral("seed")] = static_cast<qint64>(options.seed);
+    o[QStringLiteral("heuristic")] = QString::fromLatin1(planner::toString(options.heuristic));
+    o[QStringLiteral("search")] = QString::fromLatin1(planner::toString(options.search));
+    o[QStringLiteral("statistics")] = statsJson(result.stats);
+    if (result.solved()) {
+        o[QStringLiteral("valid")] = validation.valid;
+        o[QStringLiteral("plan")] = planJson;
+    } else {
+        o[QStringLiteral("why")] = QString::fromStdString(result.diagnosis.summary);
+    }
+
+    if (parser.isSet(out)) {
+        QFile file(parser.value(out));
+        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+            printError(cmd, QStringLiteral("%1: cannot write: %2").arg(parser.value(out), file.errorString()));
+            return kExitBadInput;
+        }
+        file.write(QJsonDocument(o).toJson(QJsonDocument::Indented));
+    }
+    if (parser.isSet(json)) {
+        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
+    } else {
+        QString line = QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
+                           .arg(QString::fromLatin1(planner::toString(result.status)))
+                           .arg(result.plan.size())
+                           .arg(result.stats.statesVisited)
+                           .arg(result.stats.statesExpanded)
+                           .arg(result.stats.timeSeconds, 0, 'f', 3)
+                           .arg(QString::fromLatin1(planner::toString(options.search)),
+                                QString::fromLatin1(planner::toString(options.heuristic)))
+                           .arg(options.seed);
+        printOut(line + QLatin1Char('\n'));
+        if (!result.solved() && !result.diagnosis.summary.empty()) {
+            printOut(QString::fromStdString(result.diagnosis.summary));
+        }
+    }
+    if (result.solved() && !validation.valid) {
+        printError(cmd, QStringLiteral("plan failed validation: %1").arg(QString::fromStdString(validation.message)));
+        return kExitNotSolved;
+    }
+    return result.solved() ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace hbf::cli

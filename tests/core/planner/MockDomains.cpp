@@ -1,0 +1,171 @@
+#include "MockDomains.h"
+
+#include "planner/Control.h"
+#include "planner/Sampler.h"
+#include "util/Random.h"
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+namespace hbf::planner::testing {
+namespace {
+
+// Yields, in one batch, every listed action whose effects achieve the equality constraint.
+class ListSampler final : public Sampler {
+public:
+    ListSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value)
+        : actions_(std::move(actions)), var_(var), value_(value) {}
+    std::string name() const override { return "list"; }
+    SampleBatch next(SamplerContext&) override {
+        SampleBatch b;
+        b.exhausted = true;
+        for (const Action& a : *actions_) {
+            for (const Effect& e : a.effects) {
+                if (e.var == var_ && e.value == value_) {
+                    b.actions.push_back(a);
+                    b.stats.accept();
+                    break;
+                }
+            }
+        }
+        return b;
+    }
+
+private:
+    std::shared_ptr<const std::vector<Action>> actions_;
+    VarId var_;
+    ValueId value_;
+};
+
+class InRegion final : public TestConstraint {
+public:
+    InRegion(VarId x, double lo, double hi, const Problem& p) : x_(x), lo_(lo), hi_(hi), vars_{x}, problem_(p) {}
+    bool holds(const State& s) const override {
+        const auto& d = problem_.variable(x_).values.data(s[x_]);
+        return !d.empty() && d[0] >= lo_ && d[0] <= hi_;
+    }
+    const std::vector<VarId>& variables() const override { return vars_; }
+    std::string type() const override { return "InRegion"; }
+    std::string key() const override {
+        std::ostringstream o;
+        o << x_ << ":" << lo_ << ":" << hi_;
+        return o.str();
+    }
+    std::string describe(const Problem&) const override {
+        std::ostringstream o;
+        o << "x in [" << lo_ << ", " << hi_ << "]";
+        return o.str();
+    }
+    double lo() const { return lo_; }
+    double hi() const { return hi_; }
+
+private:
+    VarId x_;
+    double lo_, hi_;
+    std::vector<VarId> vars_;
+    const Problem& problem_;
+};
+
+class RegionSampler final : public Sampler {
+public:
+    RegionSampler(VarId x, double lo, double hi, TemplateId t, int draws, int delay)
+        : x_(x), lo_(lo), hi_(hi), t_(t), draws_(draws), delay_(delay) {}
+    std::string name() const override { return "region"; }
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch b;
+        for (int i = 0; i < draws_; ++i) {
+            if (ctx.control.shouldStop()) break;
+            if (delay_ > 0) std::this_thread::sleep_for(std::chrono::microseconds(delay_));
+            const double v = ctx.rng.uniform(0.0, 10.0);
+            if (v < lo_ || v > hi_) {
+                b.stats.reject("outside region");
+                continue;
+            }
+            b.stats.accept();
+            std::ostringstream label;
+            label << v;
+            const ValueId id = ctx.problem.values(x_).addSample({v}, label.str());
+            Action a;
+            a.actionTemplate = t_;
+            a.name = "move-to(" + label.str() + ")";
+            a.args = {id};
+            a.effects = {{x_, id}};
+            b.actions.push_back(std::move(a));
+        }
+        return b;
+    }
+
+private:
+    VarId x_;
+    double lo_, hi_;
+    TemplateId t_;
+    int draws_, delay_;
+};
+
+}  // namespace
+
+std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
+    auto p = std::make_unique<Problem>();
+    p->name = "key-door";
+    const VarId robot = p->addVariable("robot");
+    const ValueId r0 = p->values(robot).addDiscrete("r0");
+    const ValueId r1 = p->values(robot).addDiscrete("r1");
+    const ValueId r2 = p->values(robot).addDiscrete("r2");
+    const VarId key = p->addVariable("key");
+    const ValueId atR1 = p->values(key).addDiscrete("at-r1");
+    const ValueId held = p->values(key).addDiscrete("held");
+    const VarId door = p->addVariable("door");
+    const ValueId locked = p->values(door).addDiscrete("locked");
+    const ValueId open = p->values(door).addDiscrete("open");
+    const TemplateId move = p->addTemplate({"move", {"from", "to"}, ""});
+    const TemplateId pick = p->addTemplate({"pick-key", {}, ""});
+    const TemplateId unlock = p->addTemplate({"unlock", {}, ""});
+    ConstraintRegistry& c = p->constraints();
+    auto actions = std::make_shared<std::vector<Action>>();
+    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args, std::vector<ConstraintId> pre,
+                   std::vector<Effect> eff) {
+        Action a;
+        a.actionTemplate = t;
+        a.name = std::move(name);
+        a.args = std::move(args);
+        a.preconditions = std::move(pre);
+        a.effects = std::move(eff);
+        actions->push_back(std::move(a));
+    };
+    add(move, "move(r0,r1)", {0, 1}, {c.equality(robot, r0)}, {{robot, r1}});
+    add(move, "move(r1,r0)", {1, 0}, {c.equality(robot, r1)}, {{robot, r0}});
+    add(move, "move(r1,r2)", {1, 2}, {c.equality(robot, r1), c.equality(door, open)}, {{robot, r2}});
+    if (withKey) add(pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)}, {{key, held}});
+    add(unlock, "unlock", {}, {c.equality(robot, r1), c.equality(key, held)}, {{door, open}});
+    p->setInitialState(State({r0, atR1, locked}));
+    if (returnHome) {
+        p->addGoal(c.equality(robot, r0));
+        p->addGoal(c.equality(door, open));
+    } else {
+        p->addGoal(c.equality(robot, r2));
+    }
+    std::shared_ptr<const std::vector<Action>> list = actions;
+    p->samplers().add("equality", [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+        const auto& eq = static_cast<const EqualityConstraint&>(k);
+        return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+    });
+    return p;
+}
+
+std::unique_ptr<Problem> regionProblem(double lo, double hi, int drawsPerCall, int delayMicros) {
+    auto p = std::make_unique<Problem>();
+    p->name = "region";
+    const VarId x = p->addVariable("x", VariableKind::Continuous);
+    const ValueId x0 = p->values(x).addSample({0.0}, "0");
+    const TemplateId t = p->addTemplate({"move-to", {"x"}, ""});
+    p->setInitialState(State({x0}));
+    p->addGoal(p->constraints().intern(std::make_unique<InRegion>(x, lo, hi, *p)));
+    p->samplers().add("InRegion", [=](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+        const auto& r = static_cast<const InRegion&>(k);
+        return std::make_unique<RegionSampler>(x, r.lo(), r.hi(), t, drawsPerCall, delayMicros);
+    });
+    return p;
+}
+
+}  // namespace hbf::planner::testing

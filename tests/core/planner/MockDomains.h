@@ -1,0 +1,26 @@
+#pragma once
+
+#include "planner/Problem.h"
+
+#include <memory>
+#include <string>
+
+namespace hbf::planner::testing {
+
+// Key and door. Variables robot ∈ {r0, r1, r2}, key ∈ {at-r1, held}, door ∈ {locked, open}.
+// Actions: move(r0,r1), move(r1,r0), move(r1,r2) [needs door = open], pick-key [robot = r1,
+// key = at-r1], unlock [robot = r1, key = held]. Goal robot = r2: the optimal plan is move(r0,r1),
+// pick-key, unlock, move(r1,r2) (4 actions). From the initial state, by hand: h_add = 6, h_max = 4,
+// H_FF = 4. With `returnHome`, the goal is {robot = r0, door = open}: optimal plan 4 actions
+// (…, unlock, move(r1,r0)), but the relaxation thinks robot = r0 still holds: H_FF = 3, h_add = 4.
+// Without `withKey` there is no pick-key: infeasible, and every sampler exhausts.
+std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = true);
+
+// A continuous mock: one continuous variable `x` (the pose of an object), initially 0, and a test
+// goal InRegion(x, [lo, hi]). Its sampler draws x uniformly in [0, 10) from its Rng, rejects draws
+// outside the region ("outside region") and yields move-to(x) actions for the accepted ones; it
+// never exhausts. With lo > 10 it never succeeds. `delayMicros` makes each draw slow and the
+// sampler poll cancel between draws (as an IK or motion-planner call would).
+std::unique_ptr<Problem> regionProblem(double lo, double hi, int drawsPerCall = 4, int delayMicros = 0);
+
+}  // namespace hbf::planner::testing

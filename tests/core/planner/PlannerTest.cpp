@@ -1,0 +1,370 @@
+#include "MockDomains.h"
+
+#include "planner/EventLog.h"
+#include "planner/PlanValidator.h"
+#include "planner/Planner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+using namespace hbf::planner;
+using hbf::planner::testing::keyDoorProblem;
+using hbf::planner::testing::regionProblem;
+
+namespace {
+
+std::vector<std::string> names(const std::vector<Action>& plan) {
+    std::vector<std::string> out;
+    for (const Action& a : plan) out.push_back(a.name);
+    return out;
+}
+
+// h of the initial state, read from the first StateExpanded event.
+double rootH(HeuristicKind kind, bool returnHome) {
+    auto p = keyDoorProblem(returnHome);
+    EventLog log;
+    PlannerOptions o;
+    o.heuristic = kind;
+    Planner planner(o);
+    planner.setObserver(&log);
+    Control control;
+    planner.solve(*p, control);
+    for (const SearchEvent& e : log.events()) {
+        if (const auto* x = std::get_if<StateExpanded>(&e)) return x->h;
+    }
+    return -1.0;
+}
+
+}  // namespace
+
+TEST(Planner, KeyDoorOptimalPlanWithEverySearchAndHeuristic) {
+    for (SearchKind search : {SearchKind::GreedyBestFirst, SearchKind::HillClimbing}) {
+        for (HeuristicKind h : {HeuristicKind::Ff, HeuristicKind::Add, HeuristicKind::Max, HeuristicKind::Zero}) {
+            auto p = keyDoorProblem();
+            PlannerOptions o;
+            o.search = search;
+            o.heuristic = h;
+            Control control;
+            control.setTimeLimit(10);
+            const Result r = Planner(o).solve(*p, control);
+            ASSERT_TRUE(r.solved()) << toString(search) << "/" << toString(h) << ": " << r.message;
+            EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
+            EXPECT_DOUBLE_EQ(r.cost, 4.0);
+            EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
+        }
+    }
+}
+
+TEST(Planner, ReturnHomeNeedsTheDeletedFactBack) {
+    auto p = keyDoorProblem(true);
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r0)"}));
+    EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
+}
+
+TEST(Heuristics, MatchHandComputedValues) {
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Ff, false), 4.0);
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Add, false), 6.0);
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Max, false), 4.0);
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Zero, false), 0.0);
+    // The delete relaxation believes robot = r0 still holds after leaving: one action short.
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Ff, true), 3.0);
+    EXPECT_DOUBLE_EQ(rootH(HeuristicKind::Add, true), 4.0);
+}
+
+TEST(Heuristics, ApproximatePlanIsTheRelaxedPlanInOrder) {
+    auto p = keyDoorProblem();
+    EventLog log;
+    Planner planner;
+    planner.setObserver(&log);
+    Control control;
+    planner.solve(*p, control);
+    const ApproximatePlan* first = nullptr;
+    for (const SearchEvent& e : log.events()) {
+        if ((first = std::get_if<ApproximatePlan>(&e))) break;
+    }
+    ASSERT_NE(first, nullptr);
+    std::vector<std::string> plan;
+    for (ActionId a : first->actions) plan.push_back(p->actions().get(a).name);
+    EXPECT_EQ(plan, (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
+}
+
+TEST(PlanValidator, RejectsCorruptedPlans) {
+    auto p = keyDoorProblem();
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    ASSERT_TRUE(r.solved());
+    const PlanValidator v(*p);
+    EXPECT_TRUE(v.validate(r.plan).valid);
+
+    auto swapped = r.plan;
+    std::swap(swapped[1], swapped[2]);
+    const ValidationReport s = v.validate(swapped);
+    EXPECT_FALSE(s.valid);
+    EXPECT_EQ(s.failedStep, 1);
+    EXPECT_NE(s.message.find("key = held"), std::string::npos) << s.message;
+
+    auto truncated = r.plan;
+    truncated.pop_back();
+    const ValidationReport t = v.validate(truncated);
+    EXPECT_FALSE(t.valid);
+    EXPECT_NE(t.message.find("goal 'robot = r2'"), std::string::npos) << t.message;
+
+    auto badEffect = r.plan;
+    badEffect[0].effects[0].value = 99;
+    EXPECT_FALSE(v.validate(badEffect).valid);
+
+    auto badPre = r.plan;
+    badPre[0].preconditions.push_back(12345);
+    EXPECT_FALSE(v.validate(badPre).valid);
+}
+
+TEST(Planner, ContinuousSamplerSolvesTestGoal) {
+    auto p = regionProblem(4.0, 5.0);
+    Control control;
+    control.setIterationLimit(200);
+    const Result r = Planner().solve(*p, control);
+    ASSERT_TRUE(r.solved()) << r.message;
+    ASSERT_EQ(r.plan.size(), 1u);
+    EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
+    EXPECT_GT(r.stats.samplesTried, r.stats.samplesAccepted);
+}
+
+TEST(Planner, InfeasibleWhenEverySamplerIsExhaustedAndSaysWhy) {
+    auto p = keyDoorProblem(false, /*withKey=*/false);
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    EXPECT_EQ(r.status, PlanStatus::Infeasible) << r.message;
+    ASSERT_EQ(r.diagnosis.unreachedGoals.size(), 1u);
+    const UnreachedGoal& g = r.diagnosis.unreachedGoals[0];
+    EXPECT_EQ(g.text, "robot = r2");
+    bool keyOnFrontier = false;
+    for (const auto& f : g.frontier) keyOnFrontier = keyOnFrontier || f.text == "key = held";
+    EXPECT_TRUE(keyOnFrontier) << r.diagnosis.summary;
+}
+
+TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
+    auto p = regionProblem(20.0, 30.0);
+    Control control;
+    control.setIterationLimit(5);
+    PlannerOptions o;
+    o.samplerCallsPerExpansion = 3;
+    const Result r = Planner(o).solve(*p, control);
+    EXPECT_EQ(r.status, PlanStatus::Timeout);  // never "infeasible": the sampler can still produce
+    EXPECT_EQ(r.stats.expansions, 5);
+    ASSERT_EQ(r.diagnosis.unreachedGoals.size(), 1u);
+    const auto& frontier = r.diagnosis.unreachedGoals[0].frontier;
+    ASSERT_EQ(frontier.size(), 1u);
+    ASSERT_EQ(frontier[0].samplers.size(), 1u);
+    const SamplerReport& s = frontier[0].samplers[0];
+    ASSERT_EQ(s.stats.rejected.size(), 1u);
+    EXPECT_EQ(s.stats.rejected[0].first, "outside region");
+    EXPECT_EQ(s.stats.rejected[0].second, s.stats.tried);
+    EXPECT_NE(r.diagnosis.summary.find("rejected: outside region"), std::string::npos) << r.diagnosis.summary;
+}
+
+TEST(Planner, ResamplingGrowsWithRegeneration) {
+    // The k-th expansion of a state may make k * samplerCallsPerExpansion calls.
+    auto p = regionProblem(20.0, 30.0);
+    Control control;
+    control.setIterationLimit(3);
+    PlannerOptions o;
+    o.samplerCallsPerExpansion = 2;
+    const Result r = Planner(o).solve(*p, control);
+    EXPECT_EQ(r.stats.samplerCalls, 2 + 4 + 6);
+}
+
+TEST(Planner, SamplerBugBecomesErrorResult) {
+    auto p = keyDoorProblem();
+    // A sampler that claims to achieve door = open with an action that does not.
+    p->samplers() = SamplerRegistry();
+    struct Liar final : Sampler {
+        std::string name() const override { return "liar"; }
+        SampleBatch next(SamplerContext&) override {
+            SampleBatch b;
+            Action a;
+            a.name = "noop";
+            b.actions.push_back(a);
+            b.exhausted = true;
+            return b;
+        }
+    };
+    p->samplers().add("equality", [](ConstraintId, const Constraint&, const Problem&) -> std::unique_ptr<Sampler> {
+        return std::make_unique<Liar>();
+    });
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    EXPECT_EQ(r.status, PlanStatus::Error);
+    EXPECT_NE(r.message.find("noop"), std::string::npos) << r.message;
+}
+
+TEST(Determinism, SameSeedSameEventLogAndPlan) {
+    auto run = [](std::uint64_t seed, std::vector<std::string>& lines) {
+        auto p = regionProblem(4.0, 4.3, 2);
+        EventLog log;
+        PlannerOptions o;
+        o.seed = seed;
+        o.samplerCallsPerExpansion = 3;
+        Planner planner(o);
+        planner.setObserver(&log);
+        Control control;
+        control.setIterationLimit(500);
+        const Result r = planner.solve(*p, control);
+        lines = log.lines();
+        return r;
+    };
+    std::vector<std::string> a, b, c;
+    const Result ra = run(7, a);
+    const Result rb = run(7, b);
+    ASSERT_TRUE(ra.solved());
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(names(ra.plan), names(rb.plan));
+    EXPECT_EQ(ra.stats.samplesTried, rb.stats.samplesTried);
+    run(8, c);
+    EXPECT_NE(a, c);  // the seed matters
+}
+
+TEST(Control, CancelReturnsWithin100Milliseconds) {
+    // A slow sampler (1 ms per draw) that never succeeds; cancel from another thread.
+    auto p = regionProblem(20.0, 30.0, 1000, 1000);
+    Control control;
+    Result r;
+    std::thread worker([&] { r = Planner().solve(*p, control); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    const auto t0 = std::chrono::steady_clock::now();
+    control.cancel();
+    worker.join();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, PlanStatus::Cancelled);
+    EXPECT_LT(ms, 100.0);
+}
+
+namespace {
+
+// Counts expansions and lets a test wait for a number of them.
+class ExpansionCounter : public SearchObserver {
+public:
+    void onEvent(const SearchEvent& e) override {
+        if (std::holds_alternative<StateExpanded>(e)) {
+            std::lock_guard lock(m_);
+            ++n_;
+            cv_.notify_all();
+        }
+        if (const auto* s = std::get_if<SamplerCalled>(&e)) {
+            std::lock_guard lock(m_);
+            ++calls_;
+            (void)s;
+            cv_.notify_all();
+        }
+    }
+    int expansions() {
+        std::lock_guard lock(m_);
+        return n_;
+    }
+    int calls() {
+        std::lock_guard lock(m_);
+        return calls_;
+    }
+    bool waitFor(int n, int calls = 0) {
+        std::unique_lock lock(m_);
+        return cv_.wait_for(lock, std::chrono::seconds(5), [&] { return n_ >= n && calls_ >= calls; });
+    }
+
+private:
+    std::mutex m_;
+    std::condition_variable cv_;
+    int n_ = 0;
+    int calls_ = 0;
+};
+
+}  // namespace
+
+TEST(Control, NSingleStepsGiveNExpansions) {
+    auto p = regionProblem(20.0, 30.0);
+    PlannerOptions o;
+    o.samplerCallsPerExpansion = 2;
+    Planner planner(o);
+    ExpansionCounter counter;
+    planner.setObserver(&counter);
+    Control control;
+    control.pause();
+    Result r;
+    std::thread worker([&] { r = planner.solve(*p, control); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    EXPECT_EQ(counter.expansions(), 0);
+    constexpr int kSteps = 5;
+    for (int i = 0; i < kSteps; ++i) control.stepExpansion();
+    EXPECT_TRUE(counter.waitFor(kSteps));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(counter.expansions(), kSteps);
+    // One sampler step: exactly one more sampler call.
+    const int calls = counter.calls();
+    control.stepSamplerCall();
+    EXPECT_TRUE(counter.waitFor(kSteps, calls + 1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(counter.calls(), calls + 1);
+    control.cancel();
+    worker.join();
+    EXPECT_EQ(r.status, PlanStatus::Cancelled);
+}
+
+TEST(Control, PauseAndResumeGiveTheSamePlan) {
+    auto run = [](bool pauseFirst, std::vector<std::string>& lines) {
+        auto p = regionProblem(4.0, 4.3, 2);
+        EventLog log;
+        PlannerOptions o;
+        o.seed = 3;
+        o.samplerCallsPerExpansion = 3;
+        Planner planner(o);
+        planner.setObserver(&log);
+        Control control;
+        if (pauseFirst) control.pause();
+        Result r;
+        std::thread worker([&] { r = planner.solve(*p, control); });
+        if (pauseFirst) {
+            for (int i = 0; i < 3; ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                control.stepSamplerCall();
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            control.stepExpansion();
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            control.resume();
+        }
+        worker.join();
+        lines = log.lines();
+        return r;
+    };
+    std::vector<std::string> a, b;
+    const Result ra = run(false, a);
+    const Result rb = run(true, b);
+    ASSERT_TRUE(ra.solved());
+    ASSERT_TRUE(rb.solved());
+    EXPECT_EQ(names(ra.plan), names(rb.plan));
+    EXPECT_EQ(a, b);
+}
+
+TEST(Planner, GoalAlreadyTrueGivesEmptyPlan) {
+    auto p = keyDoorProblem();
+    p->setInitialState(State({2, 0, 0}));
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    ASSERT_TRUE(r.solved());
+    EXPECT_TRUE(r.plan.empty());
+}
+
+TEST(Planner, InvalidProblemIsAnError) {
+    auto p = keyDoorProblem();
+    p->setInitialState(State({0, 0}));
+    Control control;
+    const Result r = Planner().solve(*p, control);
+    EXPECT_EQ(r.status, PlanStatus::Error);
+    EXPECT_NE(r.message.find("initial state"), std::string::npos);
+}
