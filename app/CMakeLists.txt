@@ -8,6 +8,7 @@ add_executable(hbf
   Commands.cpp
   Commands.h
   PlanCommand.cpp
+  ValidateCommand.cpp
 )
 target_link_libraries(hbf PRIVATE hbf_core Qt6::Core)
 if(HBF_BUILD_GUI)

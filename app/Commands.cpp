@@ -10,6 +10,7 @@ const std::vector<Command>& commands() {
         {"gui", "Open the workbench window (the default), optionally on a scene file", true, &runGui},
 #endif
         {"plan", "Plan with HBF on a problem file (headless) and print the outcome", false, &runPlan},
+        {"validate", "Check scene or problem files and print a one-line summary of each", false, &runValidate},
     };
     return table;
 }

@@ -24,6 +24,7 @@ const Command* findCommand(const QString& name);
 // Sub-command entry points (one file each).
 int runGui(int& argc, char** argv, const QStringList& args);
 int runPlan(int& argc, char** argv, const QStringList& args);
+int runValidate(int& argc, char** argv, const QStringList& args);
 
 // True when a window system is reachable (DISPLAY, WAYLAND_DISPLAY, or an explicit QT_QPA_PLATFORM).
 bool haveDisplay();

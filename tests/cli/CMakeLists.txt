@@ -32,3 +32,140 @@ hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error.json:4:[0-9]+: JS
 hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "field 'initial\\[1\\]\\[1\\]': a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
 hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown problem kind 'warehouse'" ARGS plan tests/data/blocksworld/unknown-kind.json)
 hbf_add_cli_test(plan_bad_heuristic EXIT 2 STDERR "unknown heuristic 'fast'" ARGS plan scenes/blocksworld/sussman.json --heuristic fast)
+
+# hbf validate (scene helper): every shipped problem file is valid; every file of the invalid-input
+# corpus (tests/data/scenes/invalid, one per loader rule) gives its own error, at its line, and exit 2.
+hbf_add_cli_test(validate_help EXIT 0 STDOUT "Check scene or problem files" ARGS validate --help)
+hbf_add_cli_test(validate_no_file EXIT 2 STDERR "expected a FILE" ARGS validate)
+hbf_add_cli_test(validate_default_scene EXIT 0
+  STDOUT "^scenes/examples/push_cabinet\\.json: OK: tabletop scene \"Push A into the yellow cabinet\": robot pusher \\(2 joints\\), 4 fixtures, 1 region, 2 objects, 1 goal constraint\n$"
+  ARGS validate scenes/examples/push_cabinet.json)
+file(GLOB_RECURSE HBF_SHIPPED_SCENES RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/*.json)
+list(SORT HBF_SHIPPED_SCENES)
+hbf_add_cli_test(validate_all_shipped_scenes EXIT 0 STDOUT "sussman\\.json: OK: blocksworld problem.*push_cabinet\\.json: OK: tabletop scene.*p6_separate\\.json: OK: tabletop scene"
+  ARGS validate ${HBF_SHIPPED_SCENES})
+hbf_add_cli_test(validate_one_bad_among_good EXIT 2 STDOUT "minimal\\.json: OK" STDERR "^hbf validate: [^\n]*nan\\.json:14:"
+  ARGS validate tests/data/scenes/valid/minimal.json tests/data/scenes/invalid/nan.json)
+hbf_add_cli_test(validate_missing_file EXIT 2 STDERR "no-such-scene\\.json: cannot open: no such file" ARGS validate no-such-scene.json)
+hbf_add_cli_test(validate_invalid_malformed_json EXIT 2 STDERR "malformed_json\\.json:3:3: .*malformed JSON: expected ',' or '}' after an object member"
+  ARGS validate tests/data/scenes/invalid/malformed_json.json)
+hbf_add_cli_test(validate_invalid_trailing_comma EXIT 2 STDERR "trailing_comma\\.json:17:72: goal\\[1\\]: .*trailing comma"
+  ARGS validate tests/data/scenes/invalid/trailing_comma.json)
+hbf_add_cli_test(validate_invalid_unknown_key EXIT 2 STDERR "unknown_key\\.json:14:105: objects\\[1\\]\\.colr: .*unknown key 'colr' \\(did you mean 'color'\\?\\)"
+  ARGS validate tests/data/scenes/invalid/unknown_key.json)
+hbf_add_cli_test(validate_invalid_missing_field EXIT 2 STDERR "missing_field\\.json:14:5: objects\\[1\\]: .*missing required field 'pose'"
+  ARGS validate tests/data/scenes/invalid/missing_field.json)
+hbf_add_cli_test(validate_invalid_wrong_type EXIT 2 STDERR "wrong_type\\.json:4:44: robot\\.initial: .*must be an array of joint values, got a string"
+  ARGS validate tests/data/scenes/invalid/wrong_type.json)
+hbf_add_cli_test(validate_invalid_nan EXIT 2 STDERR "nan\\.json:14:88: objects\\[1\\]\\.pose\\.xyz\\[0\\]: .*'NaN' is not a JSON number: JSON has no NaN or Infinity"
+  ARGS validate tests/data/scenes/invalid/nan.json)
+hbf_add_cli_test(validate_invalid_infinity EXIT 2 STDERR "infinity\\.json:14:93: objects\\[1\\]\\.pose\\.xyz\\[1\\]: .*'-Infinity' is not a JSON number"
+  ARGS validate tests/data/scenes/invalid/infinity.json)
+hbf_add_cli_test(validate_invalid_overflow EXIT 2 STDERR "overflow\\.json:14:96: objects\\[1\\]\\.pose\\.xyz\\[2\\]: .*number 1e999 is too large for a double \\(overflows to infinity\\)"
+  ARGS validate tests/data/scenes/invalid/overflow.json)
+hbf_add_cli_test(validate_invalid_negative_size EXIT 2 STDERR "negative_size\\.json:15:57: objects\\[2\\]\\.shape\\.size\\[1\\]: .*must be positive, got -0\\.1"
+  ARGS validate tests/data/scenes/invalid/negative_size.json)
+hbf_add_cli_test(validate_invalid_zero_size EXIT 2 STDERR "zero_size\\.json:6:75: fixtures\\[0\\]\\.shape\\.size\\[1\\]: .*must be positive, got 0"
+  ARGS validate tests/data/scenes/invalid/zero_size.json)
+hbf_add_cli_test(validate_invalid_nan_size EXIT 2 STDERR "nan_size\\.json:6:75: fixtures\\[0\\]\\.shape\\.size\\[1\\]: .*'nan' is not a JSON number"
+  ARGS validate tests/data/scenes/invalid/nan_size.json)
+hbf_add_cli_test(validate_invalid_huge_extent EXIT 2 STDERR "huge_extent\\.json:14:88: objects\\[1\\]\\.pose\\.xyz\\[0\\]: .*must be within "
+  ARGS validate tests/data/scenes/invalid/huge_extent.json)
+hbf_add_cli_test(validate_invalid_huge_size EXIT 2 STDERR "huge_size\\.json:6:75: fixtures\\[0\\]\\.shape\\.size\\[1\\]: .*must be at most 1000 m, got 2000"
+  ARGS validate tests/data/scenes/invalid/huge_size.json)
+hbf_add_cli_test(validate_invalid_zero_quaternion EXIT 2 STDERR "zero_quaternion\\.json:14:112: objects\\[1\\]\\.pose\\.quat: .*zero quaternion"
+  ARGS validate tests/data/scenes/invalid/zero_quaternion.json)
+hbf_add_cli_test(validate_invalid_duplicate_id EXIT 2 STDERR "duplicate_id\\.json:15:12: objects\\[2\\]\\.id: .*duplicate id 'A' \\(already used by objects\\[0\\] at line 13\\)"
+  ARGS validate tests/data/scenes/invalid/duplicate_id.json)
+hbf_add_cli_test(validate_invalid_duplicate_id_across_kinds EXIT 2 STDERR "duplicate_id_across_kinds\\.json:15:12: objects\\[2\\]\\.id: .*duplicate id 'table' \\(already used by fixtures\\[0\\] at line 6\\)"
+  ARGS validate tests/data/scenes/invalid/duplicate_id_across_kinds.json)
+hbf_add_cli_test(validate_invalid_unknown_object EXIT 2 STDERR "unknown_object\\.json:17:44: goal\\[0\\]\\.object: .*unknown object 'D'"
+  ARGS validate tests/data/scenes/invalid/unknown_object.json)
+hbf_add_cli_test(validate_invalid_unknown_region EXIT 2 STDERR "unknown_region\\.json:17:59: goal\\[0\\]\\.region: .*unknown region 'goal_aera' \\(did you mean 'goal_area'\\?\\)"
+  ARGS validate tests/data/scenes/invalid/unknown_region.json)
+hbf_add_cli_test(validate_invalid_unknown_fixture EXIT 2 STDERR "unknown_fixture\\.json:10:36: regions\\[0\\]\\.fixture: .*unknown fixture 'tabel' \\(did you mean 'table'\\?\\)"
+  ARGS validate tests/data/scenes/invalid/unknown_fixture.json)
+hbf_add_cli_test(validate_invalid_reference_wrong_kind EXIT 2 STDERR "reference_wrong_kind\\.json:17:59: goal\\[0\\]\\.region: .*'table' is a fixture, not a region"
+  ARGS validate tests/data/scenes/invalid/reference_wrong_kind.json)
+hbf_add_cli_test(validate_invalid_missing_mesh EXIT 2 STDERR "missing_mesh\\.json:15:51: objects\\[2\\]\\.shape\\.path: .*'meshes/missing\\.stl' not found"
+  ARGS validate tests/data/scenes/invalid/missing_mesh.json)
+hbf_add_cli_test(validate_invalid_mesh_escapes_folder EXIT 2 STDERR "mesh_escapes_folder\\.json:15:51: objects\\[2\\]\\.shape\\.path: .*leads outside the scene's folder"
+  ARGS validate tests/data/scenes/invalid/mesh_escapes_folder.json)
+hbf_add_cli_test(validate_invalid_mesh_absolute_path EXIT 2 STDERR "mesh_absolute_path\\.json:15:51: objects\\[2\\]\\.shape\\.path: .*must be relative to the scene's folder, not absolute"
+  ARGS validate tests/data/scenes/invalid/mesh_absolute_path.json)
+hbf_add_cli_test(validate_invalid_mesh_unsupported_type EXIT 2 STDERR "mesh_unsupported_type\\.json:15:51: objects\\[2\\]\\.shape\\.path: .*unsupported file type"
+  ARGS validate tests/data/scenes/invalid/mesh_unsupported_type.json)
+hbf_add_cli_test(validate_invalid_wrong_version EXIT 2 STDERR "wrong_version\\.json:2:14: version: .*unsupported format version 2 \\(this build reads version 1\\)"
+  ARGS validate tests/data/scenes/invalid/wrong_version.json)
+hbf_add_cli_test(validate_invalid_missing_version EXIT 2 STDERR "missing_version\\.json:1:1: .*missing required field 'version'"
+  ARGS validate tests/data/scenes/invalid/missing_version.json)
+hbf_add_cli_test(validate_invalid_duplicate_key EXIT 2 STDERR "duplicate_key\\.json:4:60: robot\\.model: .*duplicate key 'model' \\(first at line 4\\)"
+  ARGS validate tests/data/scenes/invalid/duplicate_key.json)
+hbf_add_cli_test(validate_invalid_unknown_kind EXIT 2 STDERR "unknown_kind\\.json:3:11: kind: .*unknown kind 'tabletpo' \\(did you mean 'tabletop'\\?\\)"
+  ARGS validate tests/data/scenes/invalid/unknown_kind.json)
+hbf_add_cli_test(validate_invalid_color_out_of_range EXIT 2 STDERR "color_out_of_range\\.json:14:115: objects\\[1\\]\\.color\\[0\\]: .*must be within \\[0, 1\\], got 1\\.5"
+  ARGS validate tests/data/scenes/invalid/color_out_of_range.json)
+hbf_add_cli_test(validate_invalid_angle_in_degrees EXIT 2 STDERR "angle_in_degrees\\.json:14:118: objects\\[1\\]\\.pose\\.rpy\\[2\\]: .*must be within "
+  ARGS validate tests/data/scenes/invalid/angle_in_degrees.json)
+hbf_add_cli_test(validate_invalid_region_off_fixture EXIT 2 STDERR "region_off_fixture\\.json:10:53: regions\\[0\\]\\.area: .*extends beyond the top of fixture 'table'"
+  ARGS validate tests/data/scenes/invalid/region_off_fixture.json)
+hbf_add_cli_test(validate_invalid_region_empty EXIT 2 STDERR "region_empty\\.json:10:86: regions\\[0\\]\\.area\\.max\\[1\\]: .*must be greater than min\\[1\\] \\(0\\.2\\), got 0\\.2"
+  ARGS validate tests/data/scenes/invalid/region_empty.json)
+hbf_add_cli_test(validate_invalid_home_length_mismatch EXIT 2 STDERR "home_length_mismatch\\.json:4:68: robot\\.home: .*must have as many values as 'initial' \\(4\\), got 3"
+  ARGS validate tests/data/scenes/invalid/home_length_mismatch.json)
+hbf_add_cli_test(validate_invalid_robot_at_home_without_home EXIT 2 STDERR "robot_at_home_without_home\\.json:17:12: goal\\[0\\]: .*'robot_at_home' needs the robot's 'home' configuration"
+  ARGS validate tests/data/scenes/invalid/robot_at_home_without_home.json)
+hbf_add_cli_test(validate_invalid_pusher_holding EXIT 2 STDERR "pusher_holding\\.json:17:12: goal\\[0\\]: .*the pusher robot cannot hold objects"
+  ARGS validate tests/data/scenes/invalid/pusher_holding.json)
+hbf_add_cli_test(validate_invalid_cleaned_without_sink EXIT 2 STDERR "cleaned_without_sink\\.json:17:12: goal\\[0\\]: .*'cleaned' needs a region with role 'sink'"
+  ARGS validate tests/data/scenes/invalid/cleaned_without_sink.json)
+hbf_add_cli_test(validate_invalid_contradictory_goal EXIT 2 STDERR "contradictory_goal\\.json:17:48: goal\\[1\\]: .*contradicts goal\\[0\\]: the robot has one hand"
+  ARGS validate tests/data/scenes/invalid/contradictory_goal.json)
+hbf_add_cli_test(validate_invalid_duplicate_goal EXIT 2 STDERR "duplicate_goal\\.json:17:48: goal\\[1\\]: .*repeats goal\\[0\\]"
+  ARGS validate tests/data/scenes/invalid/duplicate_goal.json)
+hbf_add_cli_test(validate_invalid_on_itself EXIT 2 STDERR "on_itself\\.json:17:50: goal\\[0\\]\\.base: .*an object cannot rest on itself"
+  ARGS validate tests/data/scenes/invalid/on_itself.json)
+hbf_add_cli_test(validate_invalid_empty_goal EXIT 2 STDERR "empty_goal\\.json:17:11: goal: .*must have at least one constraint"
+  ARGS validate tests/data/scenes/invalid/empty_goal.json)
+hbf_add_cli_test(validate_invalid_unknown_robot_model EXIT 2 STDERR "unknown_robot_model\\.json:4:22: robot\\.model: .*unknown value 'pandas' \\(did you mean 'panda'\\?\\)"
+  ARGS validate tests/data/scenes/invalid/unknown_robot_model.json)
+hbf_add_cli_test(validate_invalid_unknown_goal_type EXIT 2 STDERR "unknown_goal_type\\.json:17:21: goal\\[0\\]\\.type: .*unknown value 'inside'"
+  ARGS validate tests/data/scenes/invalid/unknown_goal_type.json)
+hbf_add_cli_test(validate_invalid_not_an_object EXIT 2 STDERR "not_an_object\\.json:1:1: .*a scene must be a JSON object, got an array"
+  ARGS validate tests/data/scenes/invalid/not_an_object.json)
+hbf_add_cli_test(validate_invalid_empty_file EXIT 2 STDERR "empty_file\\.json:1:1: .*malformed JSON: empty document"
+  ARGS validate tests/data/scenes/invalid/empty_file.json)
+hbf_add_cli_test(validate_invalid_comment EXIT 2 STDERR "comment\\.json:2:3: .*comments are not allowed in JSON"
+  ARGS validate tests/data/scenes/invalid/comment.json)
+hbf_add_cli_test(validate_invalid_unterminated_string EXIT 2 STDERR "unterminated_string\\.json:3:11: name: .*unterminated string"
+  ARGS validate tests/data/scenes/invalid/unterminated_string.json)
+hbf_add_cli_test(validate_invalid_bad_id EXIT 2 STDERR "bad_id\\.json:14:12: objects\\[1\\]\\.id: .*'my object' is not a valid id"
+  ARGS validate tests/data/scenes/invalid/bad_id.json)
+hbf_add_cli_test(validate_invalid_negative_seed EXIT 2 STDERR "negative_seed\\.json:17:23: planner\\.seed: .*must not be negative, got -1"
+  ARGS validate tests/data/scenes/invalid/negative_seed.json)
+hbf_add_cli_test(validate_invalid_zero_timeout EXIT 2 STDERR "zero_timeout\\.json:17:28: planner\\.timeout_s: .*must be within \\(0, 1e\\+06. seconds, got 0"
+  ARGS validate tests/data/scenes/invalid/zero_timeout.json)
+hbf_add_cli_test(validate_invalid_fractional_iterations EXIT 2 STDERR "fractional_iterations\\.json:17:33: planner\\.max_iterations: .*must be a whole number, got 2\\.5"
+  ARGS validate tests/data/scenes/invalid/fractional_iterations.json)
+hbf_add_cli_test(validate_invalid_unknown_search EXIT 2 STDERR "unknown_search\\.json:17:25: planner\\.search: .*unknown value 'hill_climbing'"
+  ARGS validate tests/data/scenes/invalid/unknown_search.json)
+hbf_add_cli_test(validate_invalid_both_rpy_and_quat EXIT 2 STDERR "both_rpy_and_quat\\.json:14:122: objects\\[1\\]\\.pose\\.quat: .*give either 'rpy' or 'quat', not both"
+  ARGS validate tests/data/scenes/invalid/both_rpy_and_quat.json)
+hbf_add_cli_test(validate_invalid_blocksworld_kind EXIT 2 STDERR "blocksworld_kind\\.json: "
+  ARGS validate tests/data/scenes/invalid/blocksworld_kind.json)
+hbf_add_cli_test(validate_invalid_missing_robot EXIT 2 STDERR "missing_robot\\.json:1:1: .*missing required field 'robot'"
+  ARGS validate tests/data/scenes/invalid/missing_robot.json)
+hbf_add_cli_test(validate_invalid_leading_zero EXIT 2 STDERR "leading_zero\\.json:14:93: objects\\[1\\]\\.pose\\.xyz\\[1\\]: .*numbers must not have leading zeros"
+  ARGS validate tests/data/scenes/invalid/leading_zero.json)
+hbf_add_cli_test(validate_invalid_invalid_utf8 EXIT 2 STDERR "invalid_utf8\\.json:3:21: name: .*invalid UTF-8 in string"
+  ARGS validate tests/data/scenes/invalid/invalid_utf8.json)
+hbf_add_cli_test(validate_invalid_deep_nesting EXIT 2 STDERR "deep_nesting\\.json:3:74: name\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]: .*malformed JSON: nesting deeper than 64 levels"
+  ARGS validate tests/data/scenes/invalid/deep_nesting.json)
+# A 100 MB file is refused from its size alone (a sparse file: no disk used).
+add_test(NAME cli_make_huge_scene COMMAND truncate -s 100M ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
+add_test(NAME cli_remove_huge_scene COMMAND ${CMAKE_COMMAND} -E rm -f ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
+set_tests_properties(cli_make_huge_scene PROPERTIES LABELS cli FIXTURES_SETUP huge_scene)
+set_tests_properties(cli_remove_huge_scene PROPERTIES LABELS cli FIXTURES_CLEANUP huge_scene)
+hbf_add_cli_test(validate_huge_file EXIT 2 STDERR "huge_scene\\.json: file too large \\(104857600 bytes. the limit is 16777216\\)"
+  ARGS validate ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
+set_tests_properties(cli_validate_huge_file PROPERTIES FIXTURES_REQUIRED huge_scene)

@@ -1,4 +1,7 @@
+#include "robot/InverseKinematics.h"
+#include "robot/RobotModel.h"
 #include "scene/RobotJointCount.h"
+#include "util/Random.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
@@ -107,6 +110,61 @@ TEST(SceneFiles, PaperObjectsAreWithinThePandasReach) {
             for (const auto corner : {Eigen::AlignedBox3d::BottomLeftFloor, Eigen::AlignedBox3d::BottomRightFloor,
                                       Eigen::AlignedBox3d::TopLeftFloor, Eigen::AlignedBox3d::TopRightFloor}) {
                 EXPECT_LT((box.corner(corner) - shoulder).norm(), 0.85) << entry.path() << " " << r.id;
+            }
+        }
+    }
+}
+
+// Reachable in the sense that matters: the Panda's inverse kinematics finds a top-down hand pose
+// over every object (the TCP level with the object's upper half) and over every region's centre.
+TEST(SceneFiles, PaperObjectsAndRegionsHaveTopDownHandPoses) {
+    const hbf::robot::RobotModel panda = hbf::robot::RobotModel::builtin("panda");
+    const hbf::robot::InverseKinematics ik(panda);
+    for (const auto& entry : fs::directory_iterator(kScenes / "paper")) {
+        if (entry.path().extension() != ".json") continue;
+        const Scene s = loadScene(entry.path());
+        const hbf::geometry::Pose base = s.robot.base.isometry();
+        const Eigen::VectorXd seed = Eigen::Map<const Eigen::VectorXd>(s.robot.initial.data(), 7);
+        hbf::Rng rng(7);
+        auto reachable = [&](const Eigen::Vector3d& p) {
+            for (const double yaw : {0.0, 1.5707963267948966}) {
+                if (ik.solve(hbf::robot::IkTarget::topDown(p, yaw, true), base, seed, rng).solved()) return true;
+            }
+            return false;
+        };
+        for (const MovableObject& m : s.objects) {
+            const Eigen::AlignedBox3d b = m.shape.shape.worldBounds(m.pose.isometry());
+            const Eigen::Vector3d grasp(b.center().x(), b.center().y(), b.max().z() - 0.02);
+            EXPECT_TRUE(reachable(grasp)) << entry.path() << " " << m.id;
+        }
+        for (const Region& r : s.regions) {
+            const Eigen::AlignedBox3d b = s.regionBox(r);
+            EXPECT_TRUE(reachable({b.center().x(), b.center().y(), b.min().z() + 0.05})) << entry.path() << " " << r.id;
+        }
+    }
+}
+
+// The robot's initial configuration is clear of every fixture and object (bounding boxes of its
+// links' collision shapes: conservative, so a pass means clear; resting contact, such as the
+// pusher's disk on the table, is allowed within 0.5 mm).
+TEST(SceneFiles, TheRobotStartsClearOfEverything) {
+    for (const fs::path& file : tabletopScenes()) {
+        const Scene s = loadScene(file);
+        const hbf::robot::RobotModel robot = hbf::robot::RobotModel::builtin(s.robot.model);
+        const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.robot.initial.data(),
+                                                                    static_cast<Eigen::Index>(s.robot.initial.size()));
+        const std::vector<hbf::geometry::Pose> links = robot.linkPoses(q, s.robot.base.isometry());
+        std::vector<std::pair<std::string, Eigen::AlignedBox3d>> bodies;
+        for (const Fixture& f : s.fixtures) bodies.emplace_back(f.id, f.shape.shape.worldBounds(f.pose.isometry()));
+        for (const MovableObject& m : s.objects) bodies.emplace_back(m.id, m.shape.shape.worldBounds(m.pose.isometry()));
+        for (std::size_t i = 0; i < robot.links().size(); ++i) {
+            for (const auto& c : robot.links()[i].collision) {
+                const Eigen::AlignedBox3d box = c.shape.worldBounds(links[i] * c.origin);
+                for (const auto& [id, body] : bodies) {
+                    const Eigen::AlignedBox3d overlap = box.intersection(body);
+                    const bool penetrates = !overlap.isEmpty() && (overlap.sizes().array() > 5e-4).all();
+                    EXPECT_FALSE(penetrates) << file << ": link " << robot.links()[i].name << " and " << id;
+                }
             }
         }
     }
