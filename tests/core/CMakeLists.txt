@@ -2,6 +2,7 @@
 add_subdirectory(util)
 add_subdirectory(robot)
 add_subdirectory(scene)
+add_subdirectory(collision)
 add_subdirectory(blocksworld)
 add_subdirectory(geometry)
 add_subdirectory(planner)

@@ -1,0 +1,152 @@
+#pragma once
+
+#include "collision/RobotGeometry.h"
+#include "geometry/Pose.h"
+#include "geometry/Shape.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hbf::collision {
+
+class BulletShape;
+
+enum class BodyKind { Fixture, Object, Link, Held };
+
+const char* toString(BodyKind kind);
+
+// A body of the world: fixture index, movable-object index, robot link index, or the held object
+// (index = its object index).
+struct BodyRef {
+    BodyKind kind = BodyKind::Fixture;
+    int index = 0;
+    auto operator<=>(const BodyRef&) const = default;
+};
+
+// Two bodies found interpenetrating; `a` is the robot side (a link or the held object) or the
+// queried object, `b` what it hit.
+struct Contact {
+    BodyRef a, b;
+    auto operator<=>(const Contact&) const = default;
+};
+
+// A movable object at a pose, for one query (object poses belong to search states, not the world).
+struct ObjectPlacement {
+    int object = 0;
+    geometry::Pose pose = geometry::Pose::Identity();
+};
+
+// The object in the hand: its pose is the tool link's pose composed with `grasp` (DESIGN.md §3,
+// Pose(q, o, g)).
+struct Attachment {
+    int object = 0;
+    geometry::Pose grasp = geometry::Pose::Identity();
+};
+
+struct CollisionOptions {
+    // Collision margin of every shape, metres (at most 1 mm; more than twice the tolerance). Boxes,
+    // cylinders and hulls are rounded by it at their edges and corners (inside their true
+    // surface), so answers there can err by at most margin·(√3−1) ≈ 0.22 mm; faces are exact.
+    // Spheres and capsules are exact.
+    double margin = 0.0003;
+    // Bodies collide when they interpenetrate by more than this (metres): touching is free, so an
+    // object resting on the table or on another object is not in collision.
+    double tolerance = 1e-4;
+};
+
+// One collision world: static fixtures (any shape, triangle meshes kept as BVH meshes), movable
+// objects (convex: primitives or the hull of their mesh), and a robot whose links and held object
+// are placed per query. Set up once (add*, setRobot: not thread-safe), then query from any number
+// of threads at once: every query is const and keeps its scratch state per thread, and Bullet's
+// shapes are only read. No persistent contact manifolds exist, so no query sees another's contacts.
+class CollisionWorld {
+public:
+    explicit CollisionWorld(CollisionOptions options = {});
+    ~CollisionWorld();
+    CollisionWorld(CollisionWorld&&) noexcept;
+    CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+    int addFixture(std::string name, const geometry::Shape& shape, const geometry::Pose& pose);
+    int addObject(std::string name, const geometry::Shape& shape);
+    void setRobot(RobotGeometry robot);
+
+    const CollisionOptions& options() const { return options_; }
+    int fixtureCount() const;
+    int objectCount() const { return static_cast<int>(objects_.size()); }
+    const std::string& fixtureName(int fixture) const;
+    const std::string& objectName(int object) const;
+    std::string bodyName(const BodyRef& body) const;
+    bool hasRobot() const { return robot_.has_value(); }
+    const RobotGeometry& robot() const;
+
+    // --- robot queries (q has robot().dof() entries; held is the object in the hand, if any) ---
+
+    // Self-collision (filtered pairs excluded) or contact with a fixture: the validity test of
+    // motion planning, which plans against the fixed obstacles only (DESIGN.md §3).
+    bool robotCollidesWithFixtures(const Eigen::VectorXd& q, const std::optional<Attachment>& held = {}) const;
+    // The robot and held object against the given movable objects only (the held one is skipped).
+    bool robotCollidesWithObjects(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
+                                  std::span<const ObjectPlacement> objects) const;
+    // Both of the above.
+    bool robotCollides(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
+                       std::span<const ObjectPlacement> objects) const;
+    // Every interpenetrating pair (self, fixtures, the given objects), sorted: rejection reasons.
+    std::vector<Contact> robotContacts(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
+                                       std::span<const ObjectPlacement> objects) const;
+
+    // --- object queries (placement sampling) ---
+
+    // Object `object` at `pose` against the fixtures (when withFixtures) and the other objects
+    // given (its own entry, if present, is skipped).
+    bool objectCollides(int object, const geometry::Pose& pose, std::span<const ObjectPlacement> others,
+                        bool withFixtures = true) const;
+    // The bodies it hits, sorted: the fixtures and objects in its way.
+    std::vector<BodyRef> objectContacts(int object, const geometry::Pose& pose,
+                                        std::span<const ObjectPlacement> others, bool withFixtures = true) const;
+
+    // World pose of every link at q, and of the held object (tool pose * grasp).
+    std::vector<geometry::Pose> linkPoses(const Eigen::VectorXd& q) const;
+    geometry::Pose heldPose(const Eigen::VectorXd& q, const Attachment& held) const;
+
+    // Internal to core/collision (SweptVolume shares the shapes).
+    struct Body {
+        std::string name;
+        std::shared_ptr<const BulletShape> shape;
+    };
+    struct RobotElement {
+        int link = 0;
+        std::shared_ptr<const BulletShape> shape;
+        geometry::Pose origin;
+    };
+    const std::vector<RobotElement>& robotElements() const { return robotElements_; }
+    const Body& objectBody(int object) const;
+
+private:
+    struct Fixture;
+    struct Scratch;
+    static Scratch& threadScratch();
+
+    void requireRobot(const char* query) const;
+    void requireObject(int object, const char* query) const;
+    void placeRobot(const Eigen::VectorXd& q, const std::optional<Attachment>& held, Scratch& s) const;
+    bool robotVsFixtures(Scratch& s, std::vector<Contact>* contacts) const;
+    bool robotVsSelf(Scratch& s, std::vector<Contact>* contacts) const;
+    bool robotVsObjects(Scratch& s, std::span<const ObjectPlacement> objects, int heldObject,
+                        std::vector<Contact>* contacts) const;
+
+    CollisionOptions options_;
+    std::vector<Fixture> fixtures_;
+    std::vector<Body> objects_;
+    std::optional<RobotGeometry> robot_;
+    std::vector<RobotElement> robotElements_;
+    std::vector<std::pair<int, int>> selfPairs_;  // element index pairs checked for self-collision
+    std::vector<char> elementTouchesHeld_;        // per element: 1 = a hand link, may touch the held object
+    std::vector<char> elementIsStatic_;           // per element: 1 = on a static link, skips fixtures
+};
+
+}  // namespace hbf::collision

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "geometry/Pose.h"
+#include "geometry/Shape.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hbf::robot {
+class RobotModel;
+}
+
+namespace hbf::collision {
+
+// What collision checking and motion planning need to know about a robot: rigid links carrying
+// shapes, the kinematics that place them, the joint limits, which link pairs never self-collide,
+// and where a held object is attached. Built from a robot::RobotModel (fromModel) or, for tests
+// and simple robots, directly.
+struct RobotGeometry {
+    struct LinkShape {
+        int link = 0;
+        geometry::Shape shape;
+        geometry::Pose origin = geometry::Pose::Identity();  // link frame -> shape frame
+    };
+    // World pose of every link for configuration q; `out` has linkCount() entries on return.
+    using LinkPosesFunction = std::function<void(const Eigen::VectorXd& q, std::vector<geometry::Pose>& out)>;
+
+    std::string name;
+    std::vector<std::string> linkNames;
+    std::vector<LinkShape> shapes;
+    LinkPosesFunction linkPoses;
+    Eigen::VectorXd lower, upper;
+    // Link pairs (i < j) excluded from self-collision: adjacent links and rigidly joined links.
+    std::vector<std::pair<int, int>> filteredPairs;
+    // The held object's pose is linkPose[toolLink] * grasp.
+    int toolLink = -1;
+    // Links the held object may touch without it counting as a collision (the hand and fingers).
+    std::vector<int> handLinks;
+    // Links that no joint moves (the mounted base): never tested against fixtures, since a base
+    // bolted to the table touches it at every configuration. Still tested against movable objects
+    // and part of swept volumes.
+    std::vector<int> staticLinks;
+
+    int linkCount() const { return static_cast<int>(linkNames.size()); }
+    int dof() const { return static_cast<int>(lower.size()); }
+    bool isFiltered(int a, int b) const;
+
+    // Throws std::invalid_argument naming the first inconsistency (bad link index, limits of
+    // different sizes or inverted, missing kinematics).
+    void validate() const;
+
+    // The robot fixed at `base`. Filtered pairs are the model's adjacentLinkPairs(); the hand is the
+    // tool link's parent and every link below it (palm and fingers); static links are the root and
+    // the links welded to it by fixed joints.
+    static RobotGeometry fromModel(std::shared_ptr<const robot::RobotModel> model,
+                                   const geometry::Pose& base = geometry::Pose::Identity());
+};
+
+}  // namespace hbf::collision
