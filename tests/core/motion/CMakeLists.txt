@@ -1,0 +1,1 @@
+hbf_add_core_test(motion_tests MotionPlannerTest.cpp)
