@@ -9,3 +9,4 @@ endfunction()
 
 hbf_add_bench(bench_util UtilBench.cpp)
 hbf_add_bench(bench_planner PlannerBench.cpp)
+hbf_add_bench(bench_robot RobotBench.cpp)

@@ -234,7 +234,7 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
     std::vector<int> visible, stack;
     std::vector<std::pair<int, int>> cycle;
     std::vector<std::pair<int, int>> horizon;  // (visible face, edge index) whose neighbour is hidden
-    std::vector<int> newFaces;
+    std::vector<int> newFaces, freeFaces;
     int pass = 0;
     while (!work.empty()) {
         const int fi = work.back();
@@ -328,14 +328,27 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
             nf.v = {a, b, eye};
             nf.neighbor = {hidden, -1, -1};
             setPlane(nf, pts);
-            const int idx = static_cast<int>(faces.size());
+            // Dead faces are recycled: nothing refers to them any more, and a large hull would
+            // otherwise spend its time growing this vector (page faults, moves).
+            int idx = static_cast<int>(faces.size());
+            if (!freeFaces.empty()) {
+                idx = freeFaces.back();
+                freeFaces.pop_back();
+            }
             Face& hf = faces[static_cast<std::size_t>(hidden)];
             for (int g = 0; g < 3; ++g) {
                 if (hf.v[static_cast<std::size_t>(g)] == b && hf.v[static_cast<std::size_t>((g + 1) % 3)] == a) {
                     hf.neighbor[static_cast<std::size_t>(g)] = idx;
                 }
             }
-            faces.push_back(std::move(nf));
+            if (idx == static_cast<int>(faces.size())) {
+                faces.push_back(std::move(nf));
+            } else {
+                Face& slot = faces[static_cast<std::size_t>(idx)];
+                nf.outside.swap(slot.outside);  // keep the old list's capacity
+                nf.outside.clear();
+                slot = std::move(nf);
+            }
             newFaces.push_back(idx);
         }
         // Stitch the cone: face (a, b, eye) meets (b, c, eye) across b -> eye, (x, a, eye) across eye -> a.
@@ -362,8 +375,9 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
                     }
                 }
             }
-            std::vector<int>().swap(vf.outside);
+            vf.outside.clear();
         }
+        freeFaces.insert(freeFaces.end(), visible.begin(), visible.end());
         for (int nfi : newFaces) {
             if (!faces[static_cast<std::size_t>(nfi)].outside.empty()) work.push_back(nfi);
         }

@@ -178,6 +178,36 @@ struct MeshCacheKey {
     }
 };
 
+// Moves frame t (the joint frame) by the joint value. Axis-aligned revolute axes (all of the Panda's
+// are z) take a fast path: two columns mixed by cos/sin instead of a rotation matrix product.
+inline void applyJoint(geometry::Pose& t, const Joint& j, double value) {
+    switch (j.type) {
+        case JointType::Fixed: return;
+        case JointType::Prismatic: t.translation() += t.linear() * (j.axis * value); return;
+        case JointType::Revolute:
+        case JointType::Continuous: {
+            const double c = std::cos(value), s = std::sin(value);
+            auto r = t.linear();
+            if (j.axis.z() == 1.0) {
+                const Eigen::Vector3d x = r.col(0), y = r.col(1);
+                r.col(0) = c * x + s * y;
+                r.col(1) = c * y - s * x;
+            } else if (j.axis.x() == 1.0) {
+                const Eigen::Vector3d y = r.col(1), z = r.col(2);
+                r.col(1) = c * y + s * z;
+                r.col(2) = c * z - s * y;
+            } else if (j.axis.y() == 1.0) {
+                const Eigen::Vector3d z = r.col(2), x = r.col(0);
+                r.col(2) = c * z + s * x;
+                r.col(0) = c * x - s * z;
+            } else {
+                t.linear() = t.linear() * Eigen::AngleAxisd(value, j.axis).toRotationMatrix();
+            }
+            return;
+        }
+    }
+}
+
 }  // namespace
 
 const char* toString(JointType type) {
@@ -467,14 +497,7 @@ void RobotModel::linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base,
         const Joint& j = joints_[static_cast<std::size_t>(link.parentJoint)];
         geometry::Pose& t = out[l];
         t = out[static_cast<std::size_t>(link.parent)] * j.origin;
-        switch (j.type) {
-            case JointType::Fixed: break;
-            case JointType::Prismatic: t.translation() += t.linear() * (j.axis * q[j.qIndex]); break;
-            case JointType::Revolute:
-            case JointType::Continuous:
-                t.linear() = t.linear() * Eigen::AngleAxisd(q[j.qIndex], j.axis).toRotationMatrix();
-                break;
-        }
+        applyJoint(t, j, j.qIndex >= 0 ? q[j.qIndex] : 0.0);
     }
 }
 
@@ -499,14 +522,7 @@ geometry::Pose RobotModel::toolPose(const Eigen::VectorXd& q, const geometry::Po
         const Link& link = links_[static_cast<std::size_t>(chain[static_cast<std::size_t>(k)])];
         const Joint& j = joints_[static_cast<std::size_t>(link.parentJoint)];
         t = t * j.origin;
-        switch (j.type) {
-            case JointType::Fixed: break;
-            case JointType::Prismatic: t.translation() += t.linear() * (j.axis * q[j.qIndex]); break;
-            case JointType::Revolute:
-            case JointType::Continuous:
-                t.linear() = t.linear() * Eigen::AngleAxisd(q[j.qIndex], j.axis).toRotationMatrix();
-                break;
-        }
+        applyJoint(t, j, j.qIndex >= 0 ? q[j.qIndex] : 0.0);
     }
     return t;
 }

@@ -71,9 +71,9 @@
     <limit lower="-2.8973" upper="2.8973" velocity="2.61" effort="12"/>
   </joint>
   <link name="panda_link5">
-    <collision><origin xyz="0 0 -0.24" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.08"/></geometry></collision>
-    <collision><origin xyz="0 0 -0.28" rpy="0 0 0"/><geometry><sphere radius="0.06"/></geometry></collision>
-    <collision><origin xyz="0 0 -0.2" rpy="0 0 0"/><geometry><sphere radius="0.06"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.22" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.08"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.26" rpy="0 0 0"/><geometry><sphere radius="0.06"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.18" rpy="0 0 0"/><geometry><sphere radius="0.06"/></geometry></collision>
     <collision><origin xyz="0 0.075 -0.105" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.13"/></geometry></collision>
     <collision><origin xyz="0 0.075 -0.17" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
     <collision><origin xyz="0 0.075 -0.04" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
