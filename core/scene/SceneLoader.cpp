@@ -228,6 +228,9 @@ public:
                   std::uintmax_t maxBytes) const {
         const std::string& s = string(v, path);
         if (s.empty()) fail(v, path, "must not be empty");
+        if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+            fail(v, path, "a file path must not contain control characters");
+        }
         const fs::path rel(s);
         if (rel.is_absolute() || rel.has_root_name()) {
             fail(v, path, "'" + s + "' must be relative to the scene's folder, not absolute");

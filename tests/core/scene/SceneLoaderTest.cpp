@@ -1,5 +1,6 @@
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
+#include "util/Random.h"
 
 #include <gtest/gtest.h>
 
@@ -289,6 +290,48 @@ TEST(SceneLoader, JointCountIsCheckedWhenTheRobotModelIsKnown) {
     EXPECT_EQ(e.field(), "robot.initial");
     EXPECT_EQ(e.message(), "the gripper robot has 3 joints, got 4 values");
     EXPECT_EQ(e.line(), 3u);
+}
+
+TEST(SceneLoader, RefusesControlCharactersInFilePaths) {
+    std::string text = readText(kValid / "minimal.json");
+    const std::string box = "{\"type\": \"box\", \"size\": [0.05, 0.05, 0.05]}";
+    text.replace(text.rfind(box), box.size(), "{\"type\": \"mesh\", \"path\": \"\\u0000../../x.stl\"}");
+    try {
+        hbf::scene::parseScene(text, "nul.json", kValid);
+        FAIL() << "accepted a NUL in a path";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.message(), "a file path must not contain control characters");
+    }
+}
+
+// Damaged files (truncated anywhere, bytes flipped, tokens duplicated) give a SceneError and nothing
+// else: no crash, no other exception type. A cheap, deterministic cousin of the fuzz target.
+TEST(SceneLoader, DamagedFilesOnlyEverGiveASceneError) {
+    const std::string original = readText(kValid / "all_features.json");
+    hbf::Rng rng(2015);
+    int errors = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::string text = original;
+        switch (trial % 3) {
+            case 0: text.resize(rng.below(text.size())); break;
+            case 1:
+                for (int k = 0; k < 3; ++k) text[rng.below(text.size())] = static_cast<char>(rng.below(256));
+                break;
+            default: {
+                const std::size_t at = rng.below(text.size());
+                text.insert(at, text.substr(rng.below(text.size()), 1 + rng.below(12)));
+            }
+        }
+        try {
+            hbf::scene::parseScene(text, "damaged.json", kValid);
+        } catch (const SceneError& e) {
+            ++errors;
+            EXPECT_FALSE(e.message().empty());
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "trial " << trial << ": " << e.what();
+        }
+    }
+    EXPECT_GT(errors, 2500);
 }
 
 TEST(SceneLoader, DetectsTheKindOfAProblemFile) {
