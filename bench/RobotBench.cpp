@@ -67,7 +67,7 @@ void BM_PandaJacobian(benchmark::State& state) {
 BENCHMARK(BM_PandaJacobian);
 
 // Targets are the tool poses of random configurations (so reachable), solved from the middle of the
-// joint ranges with the default options (30 attempts, 100 iterations each).
+// joint ranges with the default options (30 attempts, 30 iterations each).
 void runIk(benchmark::State& state, const RobotModel& robot, const std::vector<IkTarget>& targets,
            const Eigen::VectorXd& seed) {
     const InverseKinematics ik(robot);

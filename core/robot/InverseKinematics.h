@@ -39,7 +39,7 @@ struct IkTarget {
 struct IkOptions {
     double positionTolerance = 1e-3;     // metres
     double orientationTolerance = 1e-3;  // radians, the angle of the residual rotation
-    int maxIterations = 100;             // per attempt
+    int maxIterations = 30;              // per attempt (tuned: more rarely helps, a restart does)
     int maxAttempts = 30;                // the seed first, then uniform random restarts
     // Levenberg-Marquardt style damping of the least-squares step: grows when a step fails, shrinks
     // when it succeeds, so the solver is Gauss-Newton far from singularities and gradient descent
