@@ -15,6 +15,7 @@ static void BM_Restack(benchmark::State& state) {
     options.search = state.range(2) == 0 ? SearchKind::GreedyBestFirst : SearchKind::HillClimbing;
     options.heuristic = state.range(3) == 0 ? HeuristicKind::Ff : HeuristicKind::Zero;
     options.seed = 1;
+    options.greedyGrowth = state.range(4) == 1;
     const BlocksWorldDomain domain(restackSpec(n, h));
     Result last;
     for (auto _ : state) {
@@ -29,15 +30,24 @@ static void BM_Restack(benchmark::State& state) {
     state.counters["visited"] = static_cast<double>(last.stats.statesVisited);
     state.counters["expanded"] = static_cast<double>(last.stats.statesExpanded);
     state.counters["graph_actions"] = static_cast<double>(last.stats.graphActions);
-    state.SetLabel(std::string(toString(options.search)) + "/" + toString(options.heuristic));
+    state.SetLabel(std::string(toString(options.search)) + "/" + toString(options.heuristic) +
+                   (options.greedyGrowth ? "/greedy-growth" : ""));
 }
 
-// Args: N, H, search (0 gbfs, 1 hill), heuristic (0 ff, 1 zero).
+// Args: N, H, search (0 gbfs, 1 hill), heuristic (0 ff, 1 zero), growth (0 default, 1 greedy).
 static void restackArgs(benchmark::internal::Benchmark* b) {
     for (int search : {0, 1}) {
         for (int heuristic : {0, 1}) {
-            for (int h : {5, 10, 20, 40, 80}) b->Args({2 * h, h, search, heuristic});
+            for (int h : {5, 10, 20, 40, 80}) {
+                // H_0 gives no guidance (breadth-first over helpful actions): 20/10 already takes
+                // seconds, 40/20 does not finish in minutes, as in the paper's H_0 column.
+                if (heuristic == 1 && h > 10) continue;
+                b->Args({2 * h, h, search, heuristic, 0});
+            }
         }
+    }
+    for (int search : {0, 1}) {
+        for (int h : {5, 10, 20, 40, 80}) b->Args({2 * h, h, search, 0, 1});
     }
 }
 BENCHMARK(BM_Restack)->Apply(restackArgs)->Unit(benchmark::kMillisecond)->MinTime(0.5);

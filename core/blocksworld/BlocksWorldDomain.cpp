@@ -17,7 +17,7 @@ BlocksWorldSpec restackSpec(int blocks, int height) {
     }
     BlocksWorldSpec spec;
     spec.name = "restack-" + std::to_string(blocks) + "-" + std::to_string(height);
-    auto name = [](int i) { return "b" + std::to_string(i + 1); };
+    auto name = [](int i) { return std::string("b").append(std::to_string(i + 1)); };
     std::vector<std::string> tower;
     for (int i = 0; i < height; ++i) tower.push_back(name(i));
     spec.initial.push_back(tower);
@@ -44,11 +44,22 @@ struct Layout {
     std::vector<std::pair<int, int>> varRole;
 };
 
+// "f(a)" / "f(a, b)". Built with append: GCC 12 warns falsely (-Wrestrict) on `"f(" + a + ")"`.
+std::string callName(const char* f, const std::string& a, const std::string* b = nullptr) {
+    std::string out(f);
+    out.append("(").append(a);
+    if (b) out.append(", ").append(*b);
+    out.append(")");
+    return out;
+}
+
+std::string varName(const char* f, const std::string& a) { return callName(f, a); }
+
 Action makePick(Problem& p, const Layout& l, int b) {
     ConstraintRegistry& r = p.constraints();
     Action a;
     a.actionTemplate = l.pick;
-    a.name = "pick(" + l.names[b] + ")";
+    a.name = callName("pick", l.names[b]);
     a.args = {b};
     a.preconditions = {r.equality(l.on[b], l.onTable[b]), r.equality(l.clear[b], l.clearYes),
                        r.equality(l.holding, l.holdingNone)};
@@ -60,7 +71,7 @@ Action makePlace(Problem& p, const Layout& l, int b) {
     ConstraintRegistry& r = p.constraints();
     Action a;
     a.actionTemplate = l.place;
-    a.name = "place(" + l.names[b] + ")";
+    a.name = callName("place", l.names[b]);
     a.args = {b};
     a.preconditions = {r.equality(l.holding, l.holdingBlock[b])};
     a.effects = {{l.on[b], l.onTable[b]}, {l.holding, l.holdingNone}};
@@ -71,7 +82,7 @@ Action makeUnstack(Problem& p, const Layout& l, int b, int c) {
     ConstraintRegistry& r = p.constraints();
     Action a;
     a.actionTemplate = l.unstack;
-    a.name = "unstack(" + l.names[b] + ", " + l.names[c] + ")";
+    a.name = callName("unstack", l.names[b], &l.names[c]);
     a.args = {b, c};
     a.preconditions = {r.equality(l.on[b], l.onBlock[b][c]), r.equality(l.clear[b], l.clearYes),
                        r.equality(l.holding, l.holdingNone)};
@@ -83,7 +94,7 @@ Action makeStack(Problem& p, const Layout& l, int b, int c) {
     ConstraintRegistry& r = p.constraints();
     Action a;
     a.actionTemplate = l.stack;
-    a.name = "stack(" + l.names[b] + ", " + l.names[c] + ")";
+    a.name = callName("stack", l.names[b], &l.names[c]);
     a.args = {b, c};
     a.preconditions = {r.equality(l.holding, l.holdingBlock[b]), r.equality(l.clear[c], l.clearYes)};
     a.effects = {{l.on[b], l.onBlock[b][c]}, {l.holding, l.holdingNone}, {l.clear[c], l.clearNo}};
@@ -190,7 +201,7 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
     l->onHeld.resize(static_cast<size_t>(l->n));
     l->onBlock.assign(static_cast<size_t>(l->n), std::vector<ValueId>(static_cast<size_t>(l->n), kNoId));
     for (int b = 0; b < l->n; ++b) {
-        const VarId v = p.addVariable("on(" + blocks_[static_cast<size_t>(b)] + ")");
+        const VarId v = p.addVariable(varName("on", blocks_[static_cast<size_t>(b)]));
         l->on.push_back(v);
         l->onTable[b] = p.values(v).addDiscrete("table");
         l->onHeld[b] = p.values(v).addDiscrete("held");
@@ -200,7 +211,7 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
         l->varRole.emplace_back(0, b);
     }
     for (int b = 0; b < l->n; ++b) {
-        const VarId v = p.addVariable("clear(" + blocks_[static_cast<size_t>(b)] + ")");
+        const VarId v = p.addVariable(varName("clear", blocks_[static_cast<size_t>(b)]));
         l->clear.push_back(v);
         l->clearNo = p.values(v).addDiscrete("no");
         l->clearYes = p.values(v).addDiscrete("yes");

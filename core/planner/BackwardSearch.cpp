@@ -44,38 +44,47 @@ void BackwardSearch::ensureSamplers(ConstraintId c) {
     }
 }
 
-void BackwardSearch::activateConstraint(ConstraintId c) { work_.emplace_back(false, c); }
-void BackwardSearch::activateAction(ActionId a) { work_.emplace_back(true, a); }
+void BackwardSearch::activateConstraint(ConstraintId c) { work_.push_back(c); }
+void BackwardSearch::activateAction(ActionId a) { work_.push_back(~a); }
 
 void BackwardSearch::drainActivation() {
     const bool greedy = options_.greedyGrowth;
-    while (!work_.empty()) {
-        const auto [isAction, id] = work_.front();
-        work_.pop_front();
-        if (isAction) {
-            if (activeA_.size() <= static_cast<size_t>(id)) activeA_.resize(static_cast<size_t>(problem_.actions().size()) * 2 + 16, -1);
-            if (activeA_[static_cast<size_t>(id)] == stamp_) continue;
-            activeA_[static_cast<size_t>(id)] = stamp_;
-            if (greedy && graph_.actionReached(id)) continue;
-            for (ConstraintId p : graph_.preconditions(id)) work_.emplace_back(false, p);
+    const auto nc = static_cast<size_t>(problem_.constraints().size());
+    const auto na = static_cast<size_t>(problem_.actions().size());
+    if (activeC_.size() < nc) activeC_.resize(nc * 2 + 16, -1);
+    if (activeA_.size() < na) activeA_.resize(na * 2 + 16, -1);
+    while (workHead_ < work_.size()) {
+        const std::int32_t item = work_[workHead_++];
+        if (item < 0) {
+            const ActionId a = ~item;
+            if (activeA_[static_cast<size_t>(a)] == stamp_) continue;
+            activeA_[static_cast<size_t>(a)] = stamp_;
+            if (greedy && graph_.actionReached(a)) continue;
+            for (ConstraintId p : graph_.preconditions(a)) {
+                if (activeC_[static_cast<size_t>(p)] != stamp_) work_.push_back(p);
+            }
         } else {
-            if (activeC_.size() <= static_cast<size_t>(id)) activeC_.resize(static_cast<size_t>(problem_.constraints().size()) * 2 + 16, -1);
-            if (activeC_[static_cast<size_t>(id)] == stamp_) continue;
-            activeC_[static_cast<size_t>(id)] = stamp_;
+            const ConstraintId c = item;
+            if (activeC_[static_cast<size_t>(c)] == stamp_) continue;
+            activeC_[static_cast<size_t>(c)] = stamp_;
             // A constraint that holds in s needs no achiever (the author never activates start
             // vertices); in greedy mode neither does one already reachable.
-            if (graph_.satisfied(id) || (greedy && graph_.reached(id))) continue;
-            ensureSamplers(id);
-            for (int i : samplersOf_[static_cast<size_t>(id)]) {
+            if (graph_.satisfied(c) || (greedy && graph_.reached(c))) continue;
+            ensureSamplers(c);
+            for (int i : samplersOf_[static_cast<size_t>(c)]) {
                 SamplerRecord& rec = samplers_[static_cast<size_t>(i)];
                 if (!rec.exhausted && rec.queuedStamp != stamp_) {
                     rec.queuedStamp = stamp_;
                     queue_.push_back(i);
                 }
             }
-            for (ActionId a : graph_.achievers(id)) work_.emplace_back(true, a);
+            for (ActionId a : graph_.achievers(c)) {
+                if (activeA_[static_cast<size_t>(a)] != stamp_) work_.push_back(~a);
+            }
         }
     }
+    work_.clear();
+    workHead_ = 0;
 }
 
 GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {

@@ -76,7 +76,9 @@ private:
     std::deque<int> queue_;
     std::int64_t stamp_ = 0;
     std::vector<std::int64_t> activeC_, activeA_;
-    std::deque<std::pair<bool, std::int32_t>> work_;  // (is action, id)
+    // Activation worklist, FIFO: a constraint c is stored as c, an action a as ~a.
+    std::vector<std::int32_t> work_;
+    size_t workHead_ = 0;
     std::int64_t samplerCalls_ = 0;
     std::int64_t samplesTried_ = 0;
     std::int64_t samplesAccepted_ = 0;

@@ -50,6 +50,7 @@ void RelaxedConnectivityGraph::growArrays() {
         ensureSize(remaining_, n, 0);
         ensureSize(costA_, n, kInfinity);
         ensureSize(accA_, n, 0.0);
+        ensureSize(ownCost_, n, 0.0);
         ensureSize(costRemaining_, n, 0);
     }
 }
@@ -147,6 +148,8 @@ bool RelaxedConnectivityGraph::addAction(ActionId a, ConstraintId served) {
     }
     inGraphA_[static_cast<size_t>(a)] = 1;
     actionNodes_.push_back(a);
+    ownCost_[static_cast<size_t>(a)] = act.cost;
+    if (act.cost != static_cast<double>(static_cast<std::int64_t>(act.cost)) || act.cost > 1000.0) integerCosts_ = false;
     ++version_;
     for (ConstraintId p : act.preconditions) addConstraint(p);
     if (observer_) {
@@ -253,51 +256,74 @@ void RelaxedConnectivityGraph::setState(const State& s) {
 }
 
 void RelaxedConnectivityGraph::computeCosts(bool useMax) {
+    // Generalised Dijkstra (Knuth 1977): a constraint's cost is final when popped; an action's cost
+    // is known when its last precondition is popped. Ties pop in insertion order (bucket queue) or
+    // by constraint id (heap), both deterministic.
     costsUseMax_ = useMax;
-    using Entry = std::pair<double, ConstraintId>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (ConstraintId c : constraintNodes_) {
         costC_[static_cast<size_t>(c)] = kInfinity;
         supporter_[static_cast<size_t>(c)] = kNoId;
     }
-    const ActionTable& actions = problem_.actions();
+    for (ActionId a : actionNodes_) {
+        costA_[static_cast<size_t>(a)] = kInfinity;
+        accA_[static_cast<size_t>(a)] = 0.0;
+        costRemaining_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
+    }
+    using Entry = std::pair<double, ConstraintId>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    for (auto& b : buckets_) b.clear();
+    auto push = [&](double k, ConstraintId c) {
+        if (integerCosts_) {
+            const auto i = static_cast<size_t>(k);
+            if (buckets_.size() <= i) buckets_.resize(i + 1);
+            buckets_[i].push_back(c);
+        } else {
+            heap.emplace(k, c);
+        }
+    };
     auto relaxFrom = [&](ActionId a) {
         const double ca = costA_[static_cast<size_t>(a)];
         for (ConstraintId c2 : achieved_[static_cast<size_t>(a)]) {
             if (ca < costC_[static_cast<size_t>(c2)]) {
                 costC_[static_cast<size_t>(c2)] = ca;
                 supporter_[static_cast<size_t>(c2)] = a;
-                heap.emplace(ca, c2);
+                push(ca, c2);
             }
         }
     };
-    for (ActionId a : actionNodes_) {
-        costA_[static_cast<size_t>(a)] = kInfinity;
-        accA_[static_cast<size_t>(a)] = 0.0;
-        costRemaining_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
-    }
-    for (ConstraintId c : constraintNodes_) {
-        if (satC_[static_cast<size_t>(c)]) {
-            costC_[static_cast<size_t>(c)] = 0.0;
-            heap.emplace(0.0, c);
-        }
-    }
-    for (ActionId a : actionNodes_) {
-        if (pre_[static_cast<size_t>(a)].empty()) {
-            costA_[static_cast<size_t>(a)] = actions.get(a).cost;
-            relaxFrom(a);
-        }
-    }
-    while (!heap.empty()) {
-        const auto [k, c] = heap.top();
-        heap.pop();
-        if (k > costC_[static_cast<size_t>(c)]) continue;
+    auto settle = [&](double k, ConstraintId c) {
+        if (k > costC_[static_cast<size_t>(c)]) return;  // a stale entry
         for (ActionId a : consumers_[static_cast<size_t>(c)]) {
             double& acc = accA_[static_cast<size_t>(a)];
             acc = useMax ? std::max(acc, k) : acc + k;
             if (--costRemaining_[static_cast<size_t>(a)] != 0) continue;
-            costA_[static_cast<size_t>(a)] = acc + actions.get(a).cost;
+            costA_[static_cast<size_t>(a)] = acc + ownCost_[static_cast<size_t>(a)];
             relaxFrom(a);
+        }
+    };
+    for (ConstraintId c : constraintNodes_) {
+        if (satC_[static_cast<size_t>(c)]) {
+            costC_[static_cast<size_t>(c)] = 0.0;
+            push(0.0, c);
+        }
+    }
+    for (ActionId a : actionNodes_) {
+        if (pre_[static_cast<size_t>(a)].empty()) {
+            costA_[static_cast<size_t>(a)] = ownCost_[static_cast<size_t>(a)];
+            relaxFrom(a);
+        }
+    }
+    if (integerCosts_) {
+        // Costs are integers and only grow along the queue: sweep the buckets in order (a bucket may
+        // receive entries while it is swept, with zero-cost actions).
+        for (size_t i = 0; i < buckets_.size(); ++i) {
+            for (size_t j = 0; j < buckets_[i].size(); ++j) settle(static_cast<double>(i), buckets_[i][j]);
+        }
+    } else {
+        while (!heap.empty()) {
+            const auto [k, c] = heap.top();
+            heap.pop();
+            settle(k, c);
         }
     }
     goalCost_ = 0.0;

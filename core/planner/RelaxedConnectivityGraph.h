@@ -96,7 +96,11 @@ private:
     std::int32_t goalRemaining_ = 0;
     std::vector<ConstraintId> stack_;
 
-    std::vector<double> costC_, costA_, accA_;
+    std::vector<double> costC_, costA_, accA_, ownCost_;
+    // Every action cost so far is a small non-negative integer (unit costs): Dijkstra then uses a
+    // bucket queue instead of a binary heap.
+    bool integerCosts_ = true;
+    std::vector<std::vector<ConstraintId>> buckets_;
     std::vector<ActionId> supporter_;
     std::vector<std::int32_t> costRemaining_;
     double goalCost_ = kInfinity;
