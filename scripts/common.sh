@@ -3,6 +3,9 @@
 HBF_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 HBF_BUILD_DIR="${HBF_BUILD_DIR:-$HBF_ROOT/build/release}"
 HBF_JOBS="${HBF_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+# ccache keys on absolute paths unless told the project root: with it, every clone (CI's included)
+# shares one cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$HBF_ROOT}"
 
 # hbf_build [targets...]: configure (Release, ccache when present) and build.
 hbf_build() {
