@@ -170,12 +170,29 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     }
 
     if (parser.isSet(out)) {
+        // The file also gets each action's template and arguments, for playback and other tools.
+        QJsonArray actions;
+        for (const planner::Action& a : result.plan) {
+            QJsonObject ja;
+            ja[QStringLiteral("name")] = QString::fromStdString(a.name);
+            ja[QStringLiteral("template")] =
+                a.actionTemplate >= 0 && a.actionTemplate < problem->numTemplates()
+                    ? QString::fromStdString(problem->actionTemplate(a.actionTemplate).name)
+                    : QString();
+            QJsonArray jargs;
+            for (std::int64_t x : a.args) jargs.append(static_cast<qint64>(x));
+            ja[QStringLiteral("args")] = jargs;
+            ja[QStringLiteral("cost")] = a.cost;
+            actions.append(ja);
+        }
+        QJsonObject fileJson = o;
+        fileJson[QStringLiteral("actions")] = actions;
         QFile file(parser.value(out));
         if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
             printError(cmd, QStringLiteral("%1: cannot write: %2").arg(parser.value(out), file.errorString()));
             return kExitBadInput;
         }
-        file.write(QJsonDocument(o).toJson(QJsonDocument::Indented));
+        file.write(QJsonDocument(fileJson).toJson(QJsonDocument::Indented));
     }
     if (parser.isSet(json)) {
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));

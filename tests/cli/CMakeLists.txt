@@ -169,3 +169,4 @@ set_tests_properties(cli_remove_huge_scene PROPERTIES LABELS cli FIXTURES_CLEANU
 hbf_add_cli_test(validate_huge_file EXIT 2 STDERR "huge_scene\\.json: file too large \\(104857600 bytes. the limit is 16777216\\)"
   ARGS validate ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
 set_tests_properties(cli_validate_huge_file PROPERTIES FIXTURES_REQUIRED huge_scene)
+hbf_add_cli_test(plan_out_file EXIT 0 STDOUT "^solved: 4 actions" ARGS plan scenes/blocksworld/example.json --out ${CMAKE_CURRENT_BINARY_DIR}/example-plan.json)
