@@ -110,6 +110,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         }
         const int index = queue_.front();
         queue_.pop_front();
+        ++queuePops_;
         SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
         rec.queuedStamp = -1;
         if (options_.greedyGrowth && graph_.reached(rec.constraint)) continue;

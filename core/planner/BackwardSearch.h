@@ -54,6 +54,7 @@ public:
     const std::vector<SamplerRecord>& samplers() const { return samplers_; }
     const std::vector<int>& samplersOf(ConstraintId c) const;
     std::int64_t samplerCalls() const { return samplerCalls_; }
+    std::int64_t queuePops() const { return queuePops_; }
     std::int64_t samplesTried() const { return samplesTried_; }
     std::int64_t samplesAccepted() const { return samplesAccepted_; }
 
@@ -80,6 +81,7 @@ private:
     std::vector<std::int32_t> work_;
     size_t workHead_ = 0;
     std::int64_t samplerCalls_ = 0;
+    std::int64_t queuePops_ = 0;
     std::int64_t samplesTried_ = 0;
     std::int64_t samplesAccepted_ = 0;
 };

@@ -115,7 +115,7 @@ SearchStatistics SearchCore::statistics() const {
     SearchStatistics s = stats_;
     s.timeSeconds = control_.elapsedSeconds();
     s.samplerCalls = backward_.samplerCalls();
-    s.backwardIterations = backward_.samplerCalls();
+    s.backwardIterations = backward_.queuePops();
     s.samplesTried = backward_.samplesTried();
     s.samplesAccepted = backward_.samplesAccepted();
     s.graphConstraints = static_cast<std::int64_t>(backward_.graph().constraintNodes().size());

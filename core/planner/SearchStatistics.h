@@ -13,7 +13,7 @@ struct SearchStatistics {
     std::int64_t statesGenerated = 0;  // distinct states created (the initial state included)
     std::int64_t successors = 0;       // successor edges generated, duplicates included
     std::int64_t deadEnds = 0;
-    std::int64_t backwardIterations = 0;  // constraint-queue pops that called a sampler
+    std::int64_t backwardIterations = 0;  // constraint-queue pops (each calls a sampler or skips it)
     std::int64_t samplerCalls = 0;
     std::int64_t samplesTried = 0;
     std::int64_t samplesAccepted = 0;
