@@ -1,4 +1,5 @@
 hbf_add_core_test(planner_tests
   MockDomains.cpp
+  HybridDomainTest.cpp
   PlannerTest.cpp
 )
