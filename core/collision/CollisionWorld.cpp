@@ -390,6 +390,8 @@ std::vector<geometry::Pose> CollisionWorld::linkPoses(const Eigen::VectorXd& q) 
 }
 
 geometry::Pose CollisionWorld::heldPose(const Eigen::VectorXd& q, const Attachment& held) const {
+    requireRobot("heldPose");
+    if (robot_->toolLink < 0) throw std::logic_error("robot '" + robot_->name + "' has no tool link to hold an object");
     return linkPoses(q)[std::size_t(robot_->toolLink)] * held.grasp;
 }
 

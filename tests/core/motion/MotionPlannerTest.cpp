@@ -233,6 +233,31 @@ TEST(MotionPlanner, PandaReachesOverTheTable) {
     expectValidPath(planner, r, req);
 }
 
+TEST(MotionPlanner, GripperCarriesABlockFromTableToTableAroundAWall) {
+    auto model = std::make_shared<const robot::RobotModel>(robot::RobotModel::builtin("gripper"));
+    CollisionWorld world;
+    world.setRobot(collision::RobotGeometry::fromModel(model));
+    world.addFixture("table", Shape::box(2.0, 2.0, 0.04), makePose(0, 0, -0.02));
+    world.addFixture("wall", Shape::box(0.1, 1.0, 0.5), makePose(0, 0, 0.25));
+    const int block = world.addObject("block", Shape::box(0.08, 0.08, 0.08));
+    // The block rests on the table between the fingers; the grasp is fixed by that start.
+    Eigen::VectorXd start(4), goal(4);
+    start << -0.4, 0.0, 0.01, 0.0;
+    goal << 0.4, 0.2, 0.01, 1.0;
+    const geometry::Pose blockAtStart = makePose(-0.4, 0.0, 0.04);
+    const Attachment held{block, model->toolPose(start).inverse() * blockAtStart};
+    ASSERT_FALSE(world.robotCollidesWithFixtures(start, held)) << "resting on the table is touching, not colliding";
+    const MotionPlanner planner(world);
+    Rng rng(12);
+    const MotionRequest req{start, goal, held};
+    const MotionResult r = planner.plan(req, rng);
+    expectValidPath(planner, r, req);
+    // The block ends resting on the table at the goal, turned with the hand.
+    const geometry::Pose end = world.heldPose(goal, held);
+    EXPECT_NEAR(end.translation().z(), 0.04, 1e-9);
+    EXPECT_NEAR(geometry::yawOf(end), 1.0, 1e-9);
+}
+
 TEST(Trajectory, DensifyKeepsEndpointsAndSpacing) {
     const Trajectory t({Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0.5)});
     EXPECT_DOUBLE_EQ(t.length(), 1.5);
