@@ -16,7 +16,8 @@ namespace hbf::collision {
 
 // The volume a motion sweeps: every robot link shape and the held object, placed at each
 // configuration of a densely sampled trajectory (sampled at the resolution the motion was
-// validated at, so the swept volume is exactly what the motion checks saw). Testing whether an
+// certified at, motion::MotionPlanner::certifiedResolution(), so the swept volume holds exactly
+// the samples the plan validator checks). Testing whether an
 // object at a pose collides with it is the paper's CollisionFree(o, τ) constraint: motions are
 // planned against the fixtures only, movable objects are checked against their swept volume.
 // Immutable and self-contained (it shares the world's shapes), so it may outlive the world's
@@ -24,7 +25,7 @@ namespace hbf::collision {
 class SweptVolume {
 public:
     SweptVolume() = default;
-    // `configurations` are the samples (see motion::Trajectory::densify); `held` the object carried.
+    // `configurations` are the samples (motion::Trajectory::densify); `held` the object carried.
     SweptVolume(const CollisionWorld& world, std::span<const Eigen::VectorXd> configurations,
                 const std::optional<Attachment>& held = {});
 
