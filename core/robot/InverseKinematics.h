@@ -71,9 +71,11 @@ const char* toString(IkResult::Status status);
 // Numerical inverse kinematics by damped least squares with joint limits (steps are projected on
 // the limit box) and seeded random restarts. Deterministic: the same seed, target and Rng state give
 // the same answer. For the floating gripper (prismatic x, y, z + yaw) and the pusher the same
-// solver converges in a few iterations because their kinematics are nearly linear.
+// solver converges in 3-4 iterations because their kinematics are nearly linear.
 class InverseKinematics {
 public:
+    // Keeps a reference: `robot` must outlive the solver. solve() is const and may run on several
+    // threads at once (each with its own Rng).
     explicit InverseKinematics(const RobotModel& robot, IkOptions options = {});
 
     // `seed` is tried first (use the current configuration to get a nearby solution); restarts

@@ -115,6 +115,26 @@ TEST_F(MeshLoaderTest, LoadsGltfWithEmbeddedBuffer) {
     EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(0.5, 0.25, 1.0), 1e-6)) << m.bounds().max().transpose();
 }
 
+TEST_F(MeshLoaderTest, LoadsBinaryGlb) {
+    const float positions[9] = {0, 0, 0, 0.5f, 0, 0, 0, 0.25f, 0};
+    const std::uint16_t indices[4] = {0, 1, 2, 0};
+    std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
+    bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":44}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[0.5,0.25,0]},
+{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})";
+    while (json.size() % 4 != 0) json += ' ';
+    auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
+    const std::string glb = u32(0x46546C67) + u32(2) + u32(total) + u32(static_cast<std::uint32_t>(json.size())) +
+                            u32(0x4E4F534A) + json + u32(static_cast<std::uint32_t>(bin.size())) + u32(0x004E4942) + bin;
+    const TriangleMesh m = MeshLoader::load(write("tri.GLB", glb));
+    ASSERT_EQ(m.triangles.size(), 1u);
+    EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(0.5, 0.25, 0.0), 1e-6));
+}
+
 TEST_F(MeshLoaderTest, ColladaUnitIsHonoured) {
     // One triangle authored in centimetres; <unit meter="0.01"/> must make it 1 cm, not 1 m.
     const std::string dae = R"(<?xml version="1.0" encoding="utf-8"?>
