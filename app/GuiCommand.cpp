@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QPixmap>
 #include <QTimer>
 
@@ -56,21 +57,43 @@ int runGui(int& argc, char** argv, const QStringList& args) {
     QApplication::setApplicationName(QStringLiteral("hbf"));
     QApplication::setOrganizationName(QStringLiteral("HBF Workbench"));
     hbf::gui::MainWindow window;
-    window.setScenePath(path);
     window.show();
     int status = kExitOk;
-    if (parser.isSet(screenshot)) {
-        const QString out = parser.value(screenshot);
-        // Wait for the 3D view's first frame, then grab the whole window (the GL view included).
+    const bool screenshotMode = parser.isSet(screenshot);
+    if (screenshotMode) {
+        // A screenshot run is unattended: no question may block it.
+        hbf::gui::MainWindow::Prompts prompts;
+        prompts.error = [&status](const QString&, const QString& text) {
+            printError(QStringLiteral("gui"), text);
+            status = kExitBadInput;
+        };
+        prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
+        window.setPrompts(prompts);
+    }
+    auto takeScreenshot = [&window, &status, out = parser.value(screenshot)] {
+        // Wait for the 3D view's next frame, then grab the whole window (the GL view included).
         QObject::connect(window.sceneView(), &hbf::gui::SceneView::frameRendered, &window, [&window, out, &status] {
             QTimer::singleShot(200, &window, [&window, out, &status] {
                 if (!window.grab().save(out, "PNG")) {
                     printError(QStringLiteral("gui"), QStringLiteral("%1: cannot write the screenshot").arg(out));
                     status = kExitBadInput;
                 }
+                window.close();
                 QApplication::quit();
             });
         }, Qt::SingleShotConnection);
+        window.sceneView()->update();
+    };
+    if (!path.isEmpty()) {
+        if (screenshotMode) {
+            QObject::connect(&window, &hbf::gui::MainWindow::documentOpened, &window, takeScreenshot);
+            QObject::connect(&window, &hbf::gui::MainWindow::openFailed, &window, [] { QApplication::exit(kExitBadInput); });
+        }
+        window.openFile(path);
+    } else if (screenshotMode) {
+        takeScreenshot();
+    } else {
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     }
     const int code = QApplication::exec();
     return code != 0 ? code : status;

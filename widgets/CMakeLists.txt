@@ -2,18 +2,31 @@
 set(CMAKE_AUTOMOC ON)
 
 add_library(hbf_widgets STATIC
+  Autosave.cpp
+  Autosave.h
   EmptyState.cpp
   EmptyState.h
+  EntityId.h
   LogPanel.cpp
   LogPanel.h
   MainWindow.cpp
   MainWindow.h
+  PropertiesPanel.cpp
+  PropertiesPanel.h
   RecentFiles.cpp
   RecentFiles.h
   RobotNode.cpp
   RobotNode.h
+  SceneDocument.cpp
+  SceneDocument.h
+  SceneEditCommand.cpp
+  SceneEditCommand.h
   SceneGraph.cpp
   SceneGraph.h
+  SceneRenderer.cpp
+  SceneRenderer.h
+  SceneTreeModel.cpp
+  SceneTreeModel.h
   SceneView.cpp
   SceneView.h
   Settings.cpp
@@ -24,5 +37,5 @@ add_library(hbf_widgets STATIC
 add_library(hbf::widgets ALIAS hbf_widgets)
 target_include_directories(hbf_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbf_widgets
-  PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets hbf_dep_osg)
+  PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent hbf_dep_osg)
 hbf_set_warnings(hbf_widgets)

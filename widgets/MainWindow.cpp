@@ -1,42 +1,92 @@
 #include "MainWindow.h"
 
+#include "Autosave.h"
 #include "EmptyState.h"
+#include "EntityId.h"
+#include "PropertiesPanel.h"
 #include "RecentFiles.h"
+#include "SceneDocument.h"
 #include "SceneGraph.h"
+#include "SceneRenderer.h"
+#include "SceneTreeModel.h"
 #include "SceneView.h"
 #include "Settings.h"
+#include "robot/RobotModel.h"
+#include "scene/SceneError.h"
 #include "util/Version.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLabel>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeView>
+#include <QUndoGroup>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace hbf::gui {
+
+// What a background load hands back to the GUI thread: the scene, or the loader's message.
+struct SceneLoadResult {
+    std::shared_ptr<const scene::Scene> scene;
+    QString error;
+};
 
 namespace {
 const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
 const QString kStateKey = QStringLiteral("mainWindow/state");
+const QString kSceneFilter = QStringLiteral("Scene files (*.json);;All files (*)");
+
+// The bundled scenes: scenes/ beside resources/ in the source tree (or $HBF_RESOURCES_DIR/..).
+QString bundledScenesDirectory() {
+    const QString resources = QString::fromStdString(robot::resourcesDirectory().string());
+    return QDir(resources).absoluteFilePath(QStringLiteral("../scenes"));
+}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName(QStringLiteral("mainWindow"));
     view_ = new SceneView(this);
     setCentralWidget(view_);
-    // The default tabletop: a 1.2 m x 0.8 m table whose top is at 0.74 m.
-    view_->setContent(makeTable(0.f, 0.f, 1.2f, 0.8f, 0.74f));
-    view_->fitToScene();
+    renderer_ = std::make_unique<SceneRenderer>();
     recent_ = new RecentFiles(this);
+    undoGroup_ = new QUndoGroup(this);
+    autosave_ = new Autosave(this);
+    prompts_.unsavedChanges = [this](const QString& name) {
+        return QMessageBox::warning(
+            this, tr("Unsaved changes"),
+            tr("The scene \"%1\" has unsaved changes. Save them?").arg(name),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    };
+    prompts_.error = [this](const QString& title, const QString& text) {
+        QMessageBox::critical(this, title, text);
+    };
+    prompts_.recover = [this](const QString& text) {
+        return QMessageBox::question(this, tr("Recover unsaved changes"), text,
+                                     QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) ==
+               QMessageBox::Yes;
+    };
+    prompts_.saveFileName = [this] {
+        const QString start = document_ && !document_->filePath().isEmpty()
+                                  ? document_->filePath()
+                                  : QDir::home().filePath(QStringLiteral("scene.json"));
+        return QFileDialog::getSaveFileName(this, tr("Save Scene"), start, kSceneFilter);
+    };
     setDockNestingEnabled(true);
     createDocks();
     createActions();
-    setScenePath({});
+    connect(view_, &SceneView::entityClicked, this, [this](const QString& entity) {
+        if (document_) document_->setSelection(entity);
+    });
+    setDocument(new SceneDocument(SceneDocument::defaultScene(), {}, this));
     resize(1280, 800);
     plannerStatus_ = new QLabel(tr("Planner: idle"), this);
     statusBar()->addPermanentWidget(plannerStatus_);
@@ -52,6 +102,206 @@ void MainWindow::setScenePath(const QString& path) {
     const QString name = path.isEmpty() ? tr("untitled") : QFileInfo(path).fileName();
     // "[*]" is where Qt shows the modified marker once setWindowModified(true) is called.
     setWindowTitle(QStringLiteral("%1[*] — HBF Workbench").arg(name));
+}
+
+void MainWindow::setPrompts(Prompts prompts) {
+    if (prompts.unsavedChanges) prompts_.unsavedChanges = std::move(prompts.unsavedChanges);
+    if (prompts.error) prompts_.error = std::move(prompts.error);
+    if (prompts.recover) prompts_.recover = std::move(prompts.recover);
+    if (prompts.saveFileName) prompts_.saveFileName = std::move(prompts.saveFileName);
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+    log(LogPanel::Level::Error, text);
+    prompts_.error(title, text);
+}
+
+void MainWindow::setDocument(SceneDocument* document) {
+    SceneDocument* old = document_;
+    document_ = document;
+    document_->setParent(this);
+    undoGroup_->addStack(document_->undoStack());
+    undoGroup_->setActiveStack(document_->undoStack());
+    treeModel_->setDocument(document_);
+    tree_->expandAll();
+    properties_->setDocument(document_);
+    autosave_->setDocument(document_);
+    connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::rebuildView);
+    connect(document_, &SceneDocument::structureChanged, tree_, &QTreeView::expandAll);
+    connect(document_, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(document_, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(document_, &SceneDocument::selectionChanged, this, [this](const QString& entity) {
+        view_->setSelectedEntity(entity);
+        const QModelIndex index = treeModel_->indexOf(entity);
+        if (index.isValid()) {
+            tree_->selectionModel()->setCurrentIndex(
+                index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+            tree_->scrollTo(index);
+        } else {
+            tree_->selectionModel()->clearSelection();
+        }
+        updateEditActions();
+        if (!entity.isEmpty()) statusBar()->showMessage(tr("Selected %1").arg(entity), 4000);
+    });
+    view_->setSelectedEntity({});
+    fitOnNextBuild_ = true;
+    rebuildView();
+    updateTitle();
+    updateEditActions();
+    if (old) {
+        undoGroup_->removeStack(old->undoStack());
+        old->deleteLater();
+    }
+}
+
+void MainWindow::rebuildView() {
+    view_->setContent(renderer_->build(document_->scene()));
+    if (!renderer_->robotError().empty()) {
+        log(LogPanel::Level::Warning,
+            tr("the robot cannot be drawn: %1").arg(QString::fromStdString(renderer_->robotError())));
+    }
+    if (fitOnNextBuild_) {
+        view_->fitToScene();
+        fitOnNextBuild_ = false;
+    }
+}
+
+void MainWindow::updateTitle() {
+    setScenePath(document_->filePath());
+    setWindowModified(document_->isModified());
+}
+
+void MainWindow::updateEditActions() {
+    const EntityId e = EntityId::parse(document_ ? document_->selection() : QString());
+    const bool body = e.kind == EntityId::Kind::Fixture || e.kind == EntityId::Kind::Object ||
+                      e.kind == EntityId::Kind::Region;
+    if (QAction* a = action(QStringLiteral("editDelete"))) a->setEnabled(body || e.kind == EntityId::Kind::Goal);
+    if (QAction* a = action(QStringLiteral("editDuplicate"))) a->setEnabled(body);
+    if (QAction* a = action(QStringLiteral("editRename"))) a->setEnabled(body);
+}
+
+bool MainWindow::maybeSave() {
+    if (!document_ || !document_->isModified()) return true;
+    switch (prompts_.unsavedChanges(document_->displayName())) {
+        case QMessageBox::Save: return save();
+        case QMessageBox::Discard: return true;
+        default: return false;
+    }
+}
+
+bool MainWindow::newScene() {
+    if (!maybeSave()) return false;
+    autosave_->clear();
+    setDocument(new SceneDocument(SceneDocument::defaultScene(), {}, this));
+    log(LogPanel::Level::Info, tr("new scene"));
+    return true;
+}
+
+bool MainWindow::openFile(const QString& path) {
+    if (!maybeSave()) return false;
+    startLoading(path, false);
+    return true;
+}
+
+bool MainWindow::openCopy(const QString& path) {
+    if (!maybeSave()) return false;
+    startLoading(path, true);
+    return true;
+}
+
+void MainWindow::startLoading(const QString& path, bool asCopy) {
+    if (loader_ && loader_->isRunning()) {
+        log(LogPanel::Level::Warning, tr("still opening %1; try again in a moment").arg(loadingPath_));
+        return;
+    }
+    if (!loader_) {
+        loader_ = new QFutureWatcher<SceneLoadResult>(this);
+        connect(loader_, &QFutureWatcherBase::finished, this, &MainWindow::finishLoading);
+    }
+    loadingPath_ = path;
+    loadingAsCopy_ = asCopy;
+    statusBar()->showMessage(tr("Opening %1…").arg(path));
+    // Reading, checking and importing meshes happen off the GUI thread.
+    loader_->setFuture(QtConcurrent::run([path] {
+        SceneLoadResult result;
+        try {
+            result.scene = std::make_shared<const scene::Scene>(SceneDocument::readFile(path));
+        } catch (const std::exception& e) {
+            result.error = QString::fromUtf8(e.what());
+        }
+        return result;
+    }));
+}
+
+void MainWindow::finishLoading() {
+    const SceneLoadResult result = loader_->result();
+    const QString path = loadingPath_;
+    if (!result.scene) {
+        showError(tr("Cannot open scene"), result.error);
+        statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+        emit openFailed(path, result.error);
+        return;
+    }
+    autosave_->clear();
+    setDocument(new SceneDocument(*result.scene, loadingAsCopy_ ? QString() : path, this));
+    if (!loadingAsCopy_) recent_->add(path);
+    log(LogPanel::Level::Info, loadingAsCopy_ ? tr("new scene from %1").arg(path)
+                                              : tr("opened %1").arg(path));
+    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 4000);
+    emit documentOpened(path);
+}
+
+bool MainWindow::save() {
+    if (document_->filePath().isEmpty()) return saveAs();
+    return saveTo(document_->filePath());
+}
+
+bool MainWindow::saveAs() {
+    const QString path = prompts_.saveFileName();
+    if (path.isEmpty()) return false;
+    return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+    try {
+        document_->save(path);
+    } catch (const std::exception& e) {
+        showError(tr("Cannot save scene"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    recent_->add(path);
+    autosave_->clear();
+    updateTitle();
+    log(LogPanel::Level::Info, tr("saved %1").arg(path));
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
+    return true;
+}
+
+void MainWindow::offerRecovery() {
+    for (const Autosave::Recovery& r : Autosave::pending()) {
+        const QString name = r.originalFile.isEmpty() ? tr("an untitled scene") : r.originalFile;
+        const QString text =
+            tr("HBF Workbench did not close normally. Unsaved changes to %1 were autosaved at "
+               "%2.\n\nRecover them?")
+                .arg(name, r.saved.toString(Qt::TextDate));
+        if (!prompts_.recover(text)) {
+            Autosave::discard(r);
+            continue;
+        }
+        try {
+            adoptDocument(Autosave::recover(r, this));
+            Autosave::discard(r);
+            log(LogPanel::Level::Info, tr("recovered unsaved changes to %1").arg(name));
+        } catch (const std::exception& e) {
+            showError(tr("Cannot recover"), QString::fromUtf8(e.what()));
+        }
+        return;  // one scene per window
+    }
+}
+
+void MainWindow::adoptDocument(SceneDocument* document) {
+    setDocument(document);
+    autosave_->saveNow();
 }
 
 QList<QDockWidget*> MainWindow::docks() const { return dockOrder_; }
@@ -82,17 +332,37 @@ void MainWindow::createDocks() {
     auto empty = [this](const QString& title, const QString& text) {
         return new EmptyState(title, text, this);
     };
-    QDockWidget* scene = addDock(
-        tr("Scene"), QStringLiteral("sceneDock"),
-        empty(tr("No scene model yet"),
-              tr("The robot, fixtures, objects and regions of the open scene will be listed here.")),
-        Qt::LeftDockWidgetArea);
-    QDockWidget* properties = addDock(
-        tr("Properties"), QStringLiteral("propertiesDock"),
-        empty(tr("Nothing selected"),
-              tr("Select something in the Scene tree or the 3D view to edit its pose, size and "
-                 "colour.")),
-        Qt::LeftDockWidgetArea);
+    treeModel_ = new SceneTreeModel(this);
+    tree_ = new QTreeView(this);
+    tree_->setObjectName(QStringLiteral("sceneTree"));
+    tree_->setModel(treeModel_);
+    tree_->setSelectionMode(QAbstractItemView::SingleSelection);
+    tree_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
+    tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    tree_->header()->setStretchLastSection(false);
+    tree_->setUniformRowHeights(true);
+    connect(treeModel_, &SceneTreeModel::renameRefused, this,
+            [this](const QString& why) { log(LogPanel::Level::Warning, why); });
+    // Clicks in the tree select in the document (whose signal selects in the 3D view).
+    connect(tree_, &QTreeView::clicked, this, [this](const QModelIndex& index) {
+        if (document_) document_->setSelection(treeModel_->entityAt(index));
+    });
+    connect(tree_, &QTreeView::activated, this, [this](const QModelIndex& index) {
+        if (document_) document_->setSelection(treeModel_->entityAt(index));
+    });
+    // A rebuilt tree shows the document's selection again.
+    connect(treeModel_, &QAbstractItemModel::modelReset, this, [this] {
+        const QModelIndex index = document_ ? treeModel_->indexOf(document_->selection()) : QModelIndex();
+        if (index.isValid()) {
+            tree_->selectionModel()->setCurrentIndex(
+                index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        }
+    });
+    QDockWidget* scene = addDock(tr("Scene"), QStringLiteral("sceneDock"), tree_,
+                                 Qt::LeftDockWidgetArea);
+    properties_ = new PropertiesPanel(this);
+    QDockWidget* properties = addDock(tr("Properties"), QStringLiteral("propertiesDock"),
+                                      properties_, Qt::LeftDockWidgetArea);
     QDockWidget* goals = addDock(
         tr("Goals"), QStringLiteral("goalsDock"),
         empty(tr("No goals yet"),
@@ -161,14 +431,112 @@ void MainWindow::createActions() {
     };
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newScene = make(tr("&New Scene"), QStringLiteral("fileNew"), QKeySequence::New);
+    connect(newScene, &QAction::triggered, this, &MainWindow::newScene);
+    file->addAction(newScene);
+    QMenu* examples = file->addMenu(tr("New From &Example"));
+    examples->menuAction()->setObjectName(QStringLiteral("fileExamples"));
+    connect(examples, &QMenu::aboutToShow, this, [this, examples] {
+        examples->clear();
+        const QDir root(bundledScenesDirectory());
+        for (const QString& sub : {QStringLiteral("examples"), QStringLiteral("paper")}) {
+            const QDir dir(root.filePath(sub));
+            for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files,
+                                                           QDir::Name)) {
+                const QString path = info.absoluteFilePath();
+                examples->addAction(sub + QLatin1Char('/') + info.fileName(), this,
+                                    [this, path] { openCopy(path); });
+            }
+        }
+        if (examples->isEmpty()) examples->addAction(tr("No bundled scenes found"))->setEnabled(false);
+    });
+    QAction* open = make(tr("&Open…"), QStringLiteral("fileOpen"), QKeySequence::Open);
+    connect(open, &QAction::triggered, this, [this] {
+        const QString start = document_->filePath().isEmpty() ? bundledScenesDirectory()
+                                                              : QFileInfo(document_->filePath()).absolutePath();
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), start, kSceneFilter);
+        if (!path.isEmpty()) openFile(path);
+    });
+    file->addAction(open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->menuAction()->setObjectName(QStringLiteral("fileRecent"));
+    connect(recentMenu_, &QMenu::triggered, this, [this](QAction* a) {
+        const QString path = a->data().toString();
+        if (path.isEmpty()) return;
+        if (!QFileInfo::exists(path)) {
+            showError(tr("Cannot open scene"), tr("%1: no such file (removed from the recent list)").arg(path));
+            recent_->remove(path);
+            return;
+        }
+        openFile(path);
+    });
     connect(recent_, &RecentFiles::changed, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
+    file->addSeparator();
+    QAction* saveAction = make(tr("&Save"), QStringLiteral("fileSave"), QKeySequence::Save);
+    connect(saveAction, &QAction::triggered, this, &MainWindow::save);
+    file->addAction(saveAction);
+    QAction* saveAsAction = make(tr("Save &As…"), QStringLiteral("fileSaveAs"), QKeySequence::SaveAs);
+    connect(saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
+    file->addAction(saveAsAction);
     file->addSeparator();
     QAction* quit = make(tr("&Quit"), QStringLiteral("fileQuit"), QKeySequence::Quit);
     connect(quit, &QAction::triggered, this, &QWidget::close);
     file->addAction(quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("editUndo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("editRedo"));
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    struct AddKind {
+        const char* text;
+        const char* name;
+        geometry::ShapeKind kind;
+        QKeySequence key;
+    };
+    const AddKind adds[] = {
+        {"Add &Box", "editAddBox", geometry::ShapeKind::Box, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)},
+        {"Add &Cylinder", "editAddCylinder", geometry::ShapeKind::Cylinder, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C)},
+        {"Add S&phere", "editAddSphere", geometry::ShapeKind::Sphere, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P)},
+    };
+    QList<QAction*> addActions;
+    for (const AddKind& a : adds) {
+        QAction* add = make(tr(a.text), QString::fromLatin1(a.name), a.key);
+        const geometry::ShapeKind kind = a.kind;
+        connect(add, &QAction::triggered, this, [this, kind] { document_->addObject(kind); });
+        edit->addAction(add);
+        addActions << add;
+    }
+    edit->addSeparator();
+    QAction* duplicate = make(tr("D&uplicate"), QStringLiteral("editDuplicate"),
+                              QKeySequence(Qt::CTRL | Qt::Key_D));
+    connect(duplicate, &QAction::triggered, this,
+            [this] { document_->duplicateEntity(document_->selection()); });
+    edit->addAction(duplicate);
+    QAction* rename = make(tr("Re&name"), QStringLiteral("editRename"), Qt::Key_F2);
+    connect(rename, &QAction::triggered, this, [this] {
+        const QModelIndex index = treeModel_->indexOf(document_->selection());
+        if (!index.isValid()) return;
+        dock(QStringLiteral("sceneDock"))->show();
+        dock(QStringLiteral("sceneDock"))->raise();
+        tree_->setFocus();
+        tree_->edit(index);
+    });
+    edit->addAction(rename);
+    QAction* remove = make(tr("&Delete"), QStringLiteral("editDelete"), QKeySequence::Delete);
+    // The 3D view and the tree both take Delete; a text field being edited keeps its own.
+    remove->setShortcutContext(Qt::WindowShortcut);
+    connect(remove, &QAction::triggered, this, [this] {
+        const QString entity = document_->selection();
+        if (document_->removeEntity(entity)) log(LogPanel::Level::Info, tr("deleted %1").arg(entity));
+    });
+    edit->addAction(remove);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* fit = make(tr("&Fit to Scene"), QStringLiteral("viewFit"), Qt::Key_F);
@@ -206,6 +574,17 @@ void MainWindow::createActions() {
 
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setObjectName("mainToolBar");
+    bar->addAction(newScene);
+    bar->addAction(open);
+    bar->addAction(saveAction);
+    bar->addSeparator();
+    bar->addAction(undo);
+    bar->addAction(redo);
+    bar->addSeparator();
+    for (QAction* a : addActions) bar->addAction(a);
+    bar->addAction(duplicate);
+    bar->addAction(remove);
+    bar->addSeparator();
     bar->addAction(fit);
     bar->addAction(grid);
 }
@@ -250,6 +629,13 @@ void MainWindow::resetLayout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    // Closed on purpose: the autosaved copy is not needed for recovery.
+    autosave_->clear();
+    if (loader_) loader_->waitForFinished();
     saveLayout();
     event->accept();
 }

@@ -2,19 +2,36 @@
 
 #include "LogPanel.h"
 
+#include <QFutureWatcher>
 #include <QHash>
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QString>
+
+#include <functional>
+#include <memory>
 
 class QAction;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QTreeView;
+class QUndoGroup;
+
+namespace hbf::scene {
+struct Scene;
+}
 
 namespace hbf::gui {
 
+class Autosave;
+class PropertiesPanel;
 class RecentFiles;
+class SceneDocument;
+class SceneRenderer;
+class SceneTreeModel;
 class SceneView;
+struct SceneLoadResult;
 
 // The workbench window: the 3D view in the centre, the docks around it (docs/gui.md), the
 // window-level actions, menus, toolbar and status bar. Dock layout and window geometry are saved
@@ -29,9 +46,47 @@ public:
     ~MainWindow() override;
 
     SceneView* sceneView() const { return view_; }
-    // Shows the given scene file's name in the title (the file itself is loaded by the document layer).
+    // Shows the given scene file's name in the title (openFile() calls it; so can a caller that
+    // names the window after a file without loading it).
     void setScenePath(const QString& path);
     QString scenePath() const { return scenePath_; }
+
+    // The open scene; never null (a new window holds an untitled default scene).
+    SceneDocument* document() const { return document_; }
+    SceneTreeModel* sceneTreeModel() const { return treeModel_; }
+    QTreeView* sceneTree() const { return tree_; }
+    PropertiesPanel* propertiesPanel() const { return properties_; }
+    Autosave* autosave() const { return autosave_; }
+
+    // Reads a scene file in the background and shows it when read (documentOpened), or shows its
+    // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
+    // first when the current scene has unsaved changes. Returns false when the user cancelled.
+    bool openFile(const QString& path);
+    // An untitled copy of a scene file (File > New From Example).
+    bool openCopy(const QString& path);
+    bool newScene();
+    // Saves to the document's file, or asks for one. False when it failed or was cancelled.
+    bool save();
+    bool saveAs();
+    bool saveTo(const QString& path);
+    // Offers the autosaved copies of sessions that ended without saving (called at start-up).
+    void offerRecovery();
+    // Installs a document recovered from an autosave.
+    void adoptDocument(SceneDocument* document);
+
+    // The questions the window asks (tests replace them; defaults are message boxes).
+    struct Prompts {
+        // Unsaved changes in `name`: Save, Discard or Cancel.
+        std::function<QMessageBox::StandardButton(const QString& name)> unsavedChanges;
+        std::function<void(const QString& title, const QString& text)> error;
+        // Recover the autosaved copy described by `text`?
+        std::function<bool(const QString& text)> recover;
+        // A file name to save to ("" cancels).
+        std::function<QString()> saveFileName;
+    };
+    void setPrompts(Prompts prompts);
+    // True when there is nothing unsaved, or the user saved or discarded it.
+    bool maybeSave();
 
     // The dock with this object name ("sceneDock", "propertiesDock", "goalsDock", "plannerDock",
     // "backwardSearchDock", "approximatePlanDock", "forwardSearchDock", "planDock",
@@ -50,12 +105,23 @@ public:
     // Puts every dock back where a fresh install has it.
     void resetLayout();
 
+signals:
+    void documentOpened(const QString& path);
+    void openFailed(const QString& path, const QString& message);
+
 protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
     void createDocks();
     void createActions();
+    void setDocument(SceneDocument* document);
+    void rebuildView();
+    void updateTitle();
+    void updateEditActions();
+    void startLoading(const QString& path, bool asCopy);
+    void finishLoading();
+    void showError(const QString& title, const QString& text);
     void rebuildRecentMenu();
     void restoreLayout();
     QDockWidget* addDock(const QString& title, const QString& objectName, QWidget* content,
@@ -71,6 +137,18 @@ private:
     QList<QDockWidget*> dockOrder_;
     QByteArray defaultLayout_;
     QString scenePath_;
+    SceneDocument* document_ = nullptr;
+    std::unique_ptr<SceneRenderer> renderer_;
+    SceneTreeModel* treeModel_ = nullptr;
+    QTreeView* tree_ = nullptr;
+    PropertiesPanel* properties_ = nullptr;
+    Autosave* autosave_ = nullptr;
+    QUndoGroup* undoGroup_ = nullptr;
+    Prompts prompts_;
+    QFutureWatcher<SceneLoadResult>* loader_ = nullptr;
+    QString loadingPath_;
+    bool loadingAsCopy_ = false;
+    bool fitOnNextBuild_ = true;
 };
 
 }  // namespace hbf::gui
