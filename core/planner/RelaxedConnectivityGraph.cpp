@@ -230,9 +230,52 @@ void RelaxedConnectivityGraph::propagate() {
     }
 }
 
+void RelaxedConnectivityGraph::compile() {
+    if (compiledVersion_ == version_) return;
+    compiledVersion_ = version_;
+    const size_t nc = inGraphC_.size();
+    const size_t na = inGraphA_.size();
+    consOff_.assign(nc + 1, 0);
+    for (ConstraintId c : constraintNodes_) consOff_[static_cast<size_t>(c) + 1] = static_cast<std::int32_t>(consumers_[static_cast<size_t>(c)].size());
+    for (size_t i = 0; i < nc; ++i) consOff_[i + 1] += consOff_[i];
+    consIdx_.resize(static_cast<size_t>(consOff_[nc]));
+    for (ConstraintId c : constraintNodes_) {
+        const auto& v = consumers_[static_cast<size_t>(c)];
+        std::copy(v.begin(), v.end(), consIdx_.begin() + consOff_[static_cast<size_t>(c)]);
+    }
+    achOff_.assign(na + 1, 0);
+    preCount_.assign(na, 0);
+    for (ActionId a : actionNodes_) {
+        achOff_[static_cast<size_t>(a) + 1] = static_cast<std::int32_t>(achieved_[static_cast<size_t>(a)].size());
+        preCount_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
+    }
+    for (size_t i = 0; i < na; ++i) achOff_[i + 1] += achOff_[i];
+    achIdx_.resize(static_cast<size_t>(achOff_[na]));
+    for (ActionId a : actionNodes_) {
+        const auto& v = achieved_[static_cast<size_t>(a)];
+        std::copy(v.begin(), v.end(), achIdx_.begin() + achOff_[static_cast<size_t>(a)]);
+    }
+}
+
+void RelaxedConnectivityGraph::propagateCompiled() {
+    while (!stack_.empty()) {
+        const ConstraintId c = stack_.back();
+        stack_.pop_back();
+        for (std::int32_t i = consOff_[static_cast<size_t>(c)], e = consOff_[static_cast<size_t>(c) + 1]; i < e; ++i) {
+            const ActionId a = consIdx_[static_cast<size_t>(i)];
+            if (--remaining_[static_cast<size_t>(a)] != 0) continue;
+            for (std::int32_t j = achOff_[static_cast<size_t>(a)], f = achOff_[static_cast<size_t>(a) + 1]; j < f; ++j) {
+                const ConstraintId c2 = achIdx_[static_cast<size_t>(j)];
+                if (!reachedC_[static_cast<size_t>(c2)]) markReached(c2);
+            }
+        }
+    }
+}
+
 void RelaxedConnectivityGraph::setState(const State& s) {
     state_ = s;
     growArrays();
+    compile();
     goalRemaining_ = static_cast<std::int32_t>(goal_.size());
     const ConstraintRegistry& reg = problem_.constraints();
     for (ConstraintId c : constraintNodes_) {
@@ -241,18 +284,18 @@ void RelaxedConnectivityGraph::setState(const State& s) {
         reachedC_[static_cast<size_t>(c)] = 0;
     }
     for (ActionId a : actionNodes_) {
-        remaining_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
+        remaining_[static_cast<size_t>(a)] = preCount_[static_cast<size_t>(a)];
     }
     for (ConstraintId c : constraintNodes_) {
         if (satC_[static_cast<size_t>(c)]) markReached(c);
     }
     for (ActionId a : actionNodes_) {
-        if (!pre_[static_cast<size_t>(a)].empty()) continue;
+        if (preCount_[static_cast<size_t>(a)] != 0) continue;
         for (ConstraintId c2 : achieved_[static_cast<size_t>(a)]) {
             if (!reachedC_[static_cast<size_t>(c2)]) markReached(c2);
         }
     }
-    propagate();
+    propagateCompiled();
 }
 
 void RelaxedConnectivityGraph::computeCosts(bool useMax) {
@@ -260,6 +303,7 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     // is known when its last precondition is popped. Ties pop in insertion order (bucket queue) or
     // by constraint id (heap), both deterministic.
     costsUseMax_ = useMax;
+    compile();
     for (ConstraintId c : constraintNodes_) {
         costC_[static_cast<size_t>(c)] = kInfinity;
         supporter_[static_cast<size_t>(c)] = kNoId;
@@ -267,7 +311,7 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     for (ActionId a : actionNodes_) {
         costA_[static_cast<size_t>(a)] = kInfinity;
         accA_[static_cast<size_t>(a)] = 0.0;
-        costRemaining_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
+        costRemaining_[static_cast<size_t>(a)] = preCount_[static_cast<size_t>(a)];
     }
     using Entry = std::pair<double, ConstraintId>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -283,7 +327,8 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     };
     auto relaxFrom = [&](ActionId a) {
         const double ca = costA_[static_cast<size_t>(a)];
-        for (ConstraintId c2 : achieved_[static_cast<size_t>(a)]) {
+        for (std::int32_t j = achOff_[static_cast<size_t>(a)], f = achOff_[static_cast<size_t>(a) + 1]; j < f; ++j) {
+            const ConstraintId c2 = achIdx_[static_cast<size_t>(j)];
             if (ca < costC_[static_cast<size_t>(c2)]) {
                 costC_[static_cast<size_t>(c2)] = ca;
                 supporter_[static_cast<size_t>(c2)] = a;
@@ -293,7 +338,8 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     };
     auto settle = [&](double k, ConstraintId c) {
         if (k > costC_[static_cast<size_t>(c)]) return;  // a stale entry
-        for (ActionId a : consumers_[static_cast<size_t>(c)]) {
+        for (std::int32_t i = consOff_[static_cast<size_t>(c)], e = consOff_[static_cast<size_t>(c) + 1]; i < e; ++i) {
+            const ActionId a = consIdx_[static_cast<size_t>(i)];
             double& acc = accA_[static_cast<size_t>(a)];
             acc = useMax ? std::max(acc, k) : acc + k;
             if (--costRemaining_[static_cast<size_t>(a)] != 0) continue;
@@ -308,7 +354,7 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
         }
     }
     for (ActionId a : actionNodes_) {
-        if (pre_[static_cast<size_t>(a)].empty()) {
+        if (preCount_[static_cast<size_t>(a)] == 0) {
             costA_[static_cast<size_t>(a)] = ownCost_[static_cast<size_t>(a)];
             relaxFrom(a);
         }

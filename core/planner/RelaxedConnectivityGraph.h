@@ -68,6 +68,11 @@ public:
 
 private:
     void growArrays();
+    // Flat (CSR) copies of the consumer and achiever lists, rebuilt when the graph has changed: the
+    // whole-graph passes (setState, computeCosts) run over contiguous arrays; incremental updates
+    // during growth use the per-node vectors.
+    void compile();
+    void propagateCompiled();
     void link(ActionId a, ConstraintId c);
     void markReached(ConstraintId c);
     void propagate();
@@ -89,6 +94,9 @@ private:
     std::vector<std::pair<ActionId, ConstraintId>> newLinks_;
     std::int64_t version_ = 0;
     std::int64_t edges_ = 0;
+
+    std::int64_t compiledVersion_ = -1;
+    std::vector<std::int32_t> consOff_, consIdx_, achOff_, achIdx_, preCount_;
 
     State state_;
     std::vector<std::uint8_t> satC_, reachedC_;
