@@ -89,7 +89,8 @@ void runIk(benchmark::State& state, const RobotModel& robot, const std::vector<I
 
 void BM_PandaIkFullPose(benchmark::State& state) {
     std::vector<IkTarget> targets;
-    for (const auto& q : configurations(panda(), 500)) targets.push_back(IkTarget::fullPose(panda().toolPose(q)));
+    for (const auto& q : configurations(panda(), 500))
+        targets.push_back(IkTarget::fullPose(panda().toolPose(q)));
     runIk(state, panda(), targets, panda().middleConfiguration());
 }
 BENCHMARK(BM_PandaIkFullPose)->Iterations(2000);
@@ -99,8 +100,10 @@ void BM_PandaIkTopDownOverTable(benchmark::State& state) {
     Rng rng(4);
     std::vector<IkTarget> targets;
     for (int k = 0; k < 500; ++k) {
-        const Eigen::Vector3d p(rng.uniform(0.3, 0.7), rng.uniform(-0.4, 0.4), rng.uniform(0.05, 0.4));
-        targets.push_back(IkTarget::topDown(p, rng.uniform(-std::numbers::pi, std::numbers::pi), true));
+        const Eigen::Vector3d p(rng.uniform(0.3, 0.7), rng.uniform(-0.4, 0.4),
+                                rng.uniform(0.05, 0.4));
+        targets.push_back(
+            IkTarget::topDown(p, rng.uniform(-std::numbers::pi, std::numbers::pi), true));
     }
     runIk(state, panda(), targets, panda().middleConfiguration());
 }
@@ -111,8 +114,8 @@ void BM_GripperIkTopDown(benchmark::State& state) {
     Rng rng(5);
     std::vector<IkTarget> targets;
     for (int k = 0; k < 500; ++k) {
-        targets.push_back(IkTarget::topDown({rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.1, 1)},
-                                            rng.uniform(-3, 3)));
+        targets.push_back(IkTarget::topDown(
+            {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.1, 1)}, rng.uniform(-3, 3)));
     }
     runIk(state, gripper, targets, Eigen::VectorXd::Zero(4));
 }
@@ -122,7 +125,8 @@ void BM_ConvexHullSphereCloud(benchmark::State& state) {
     Rng rng(6);
     std::vector<Eigen::Vector3d> pts;
     for (int i = 0; i < state.range(0); ++i) {
-        pts.push_back(Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized() * 0.05);
+        pts.push_back(Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized() *
+                      0.05);
     }
     for (auto _ : state) benchmark::DoNotOptimize(hbf::geometry::computeConvexHull(pts));
     state.SetItemsProcessed(state.iterations() * state.range(0));

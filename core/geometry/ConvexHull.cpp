@@ -35,9 +35,12 @@ void setPlane(Face& f, const std::vector<Vec>& p) {
     const VecX ab = b - a, bc = c - b, ca = a - c;
     const Ext lab = ab.squaredNorm(), lbc = bc.squaredNorm(), lca = ca.squaredNorm();
     VecX n;
-    if (lab >= lbc && lab >= lca) n = bc.cross(ca);        // opposite c
-    else if (lbc >= lab && lbc >= lca) n = ca.cross(ab);   // opposite a
-    else n = ab.cross(bc);                                 // opposite b
+    if (lab >= lbc && lab >= lca)
+        n = bc.cross(ca);  // opposite c
+    else if (lbc >= lab && lbc >= lca)
+        n = ca.cross(ab);  // opposite a
+    else
+        n = ab.cross(bc);  // opposite b
     const Ext len = n.norm();
     f.normal = len > 0 ? VecX(n / len) : VecX::Zero();
     f.offset = f.normal.dot(a);
@@ -48,8 +51,8 @@ double distance(const Face& f, const Vec& x) {
 }
 
 // Planar hull (Andrew's monotone chain) of points projected on the plane spanned by u, w.
-std::vector<int> planarHull(const std::vector<Vec>& pts, const Vec& origin, const Vec& u, const Vec& w,
-                            double eps) {
+std::vector<int> planarHull(const std::vector<Vec>& pts, const Vec& origin, const Vec& u,
+                            const Vec& w, double eps) {
     std::vector<std::pair<Eigen::Vector2d, int>> q;
     q.reserve(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -57,7 +60,8 @@ std::vector<int> planarHull(const std::vector<Vec>& pts, const Vec& origin, cons
         q.push_back({Eigen::Vector2d(d.dot(u), d.dot(w)), static_cast<int>(i)});
     }
     std::sort(q.begin(), q.end(), [](const auto& a, const auto& b) {
-        return a.first.x() < b.first.x() || (a.first.x() == b.first.x() && a.first.y() < b.first.y());
+        return a.first.x() < b.first.x() ||
+               (a.first.x() == b.first.x() && a.first.y() < b.first.y());
     });
     auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
         return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -95,7 +99,9 @@ bool ConvexHull::contains(const Eigen::Vector3d& p, double tolerance) const {
     return true;
 }
 
-ConvexHull computeConvexHull(const TriangleMesh& mesh) { return computeConvexHull(mesh.vertices); }
+ConvexHull computeConvexHull(const TriangleMesh& mesh) {
+    return computeConvexHull(mesh.vertices);
+}
 
 ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
     ConvexHull hull;
@@ -111,7 +117,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
     // Tolerance relative to the coordinates' magnitude (as qhull does), floored for tiny inputs.
     const double eps = std::max(1e-10 * maxAbs.sum(), 1e-15);
 
-    auto finish = [&](const std::vector<int>& keep, std::vector<std::array<std::uint32_t, 3>> tris, int dim) {
+    auto finish = [&](const std::vector<int>& keep, std::vector<std::array<std::uint32_t, 3>> tris,
+                      int dim) {
         for (int i : keep) hull.mesh.vertices.push_back(pts[static_cast<std::size_t>(i)]);
         hull.mesh.triangles = std::move(tris);
         hull.dimension = dim;
@@ -134,7 +141,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
     double best = -1;
     for (int a : ext) {
         for (int b : ext) {
-            const double d = (pts[static_cast<std::size_t>(a)] - pts[static_cast<std::size_t>(b)]).squaredNorm();
+            const double d =
+                (pts[static_cast<std::size_t>(a)] - pts[static_cast<std::size_t>(b)]).squaredNorm();
             if (d > best) {
                 best = d;
                 i0 = a;
@@ -164,7 +172,9 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
         }
         return finish({lo, hi}, {}, 1);
     }
-    const Vec planeN = (pts[static_cast<std::size_t>(i1)] - p0).cross(pts[static_cast<std::size_t>(i2)] - p0).normalized();
+    const Vec planeN = (pts[static_cast<std::size_t>(i1)] - p0)
+                           .cross(pts[static_cast<std::size_t>(i2)] - p0)
+                           .normalized();
     int i3 = -1;
     best = eps;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -193,7 +203,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
         std::array<int, 4> s{i0, i1, i2, i3};
         // Orient so that (s0, s1, s2) faces away from s3.
         if (planeN.dot(pts[static_cast<std::size_t>(i3)] - p0) > 0) std::swap(s[1], s[2]);
-        const std::array<std::array<int, 3>, 4> tv{{{s[0], s[1], s[2]}, {s[0], s[3], s[1]}, {s[1], s[3], s[2]}, {s[2], s[3], s[0]}}};
+        const std::array<std::array<int, 3>, 4> tv{
+            {{s[0], s[1], s[2]}, {s[0], s[3], s[1]}, {s[1], s[3], s[2]}, {s[2], s[3], s[0]}}};
         for (const auto& t : tv) {
             Face f;
             f.v = t;
@@ -203,11 +214,13 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
         // Neighbours by matching reversed edges.
         for (std::size_t a = 0; a < 4; ++a) {
             for (int e = 0; e < 3; ++e) {
-                const int u = faces[a].v[static_cast<std::size_t>(e)], w = faces[a].v[static_cast<std::size_t>((e + 1) % 3)];
+                const int u = faces[a].v[static_cast<std::size_t>(e)],
+                          w = faces[a].v[static_cast<std::size_t>((e + 1) % 3)];
                 for (std::size_t b = 0; b < 4; ++b) {
                     if (b == a) continue;
                     for (int g = 0; g < 3; ++g) {
-                        if (faces[b].v[static_cast<std::size_t>(g)] == w && faces[b].v[static_cast<std::size_t>((g + 1) % 3)] == u) {
+                        if (faces[b].v[static_cast<std::size_t>(g)] == w &&
+                            faces[b].v[static_cast<std::size_t>((g + 1) % 3)] == u) {
                             faces[a].neighbor[static_cast<std::size_t>(e)] = static_cast<int>(b);
                         }
                     }
@@ -233,13 +246,16 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
     std::vector<int> work{0, 1, 2, 3};
     std::vector<int> visible, stack;
     std::vector<std::pair<int, int>> cycle;
-    std::vector<std::pair<int, int>> horizon;  // (visible face, edge index) whose neighbour is hidden
+    std::vector<std::pair<int, int>>
+        horizon;  // (visible face, edge index) whose neighbour is hidden
     std::vector<int> newFaces, freeFaces;
     int pass = 0;
     while (!work.empty()) {
         const int fi = work.back();
         work.pop_back();
-        if (!faces[static_cast<std::size_t>(fi)].alive || faces[static_cast<std::size_t>(fi)].outside.empty()) continue;
+        if (!faces[static_cast<std::size_t>(fi)].alive ||
+            faces[static_cast<std::size_t>(fi)].outside.empty())
+            continue;
         const Face& seed = faces[static_cast<std::size_t>(fi)];
         int eye = seed.outside.front();
         double eyeDist = -1;
@@ -267,7 +283,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
                 stack.pop_back();
                 visible.push_back(f);
                 for (int k = 0; k < 3; ++k) {
-                    const int nb = faces[static_cast<std::size_t>(f)].neighbor[static_cast<std::size_t>(k)];
+                    const int nb =
+                        faces[static_cast<std::size_t>(f)].neighbor[static_cast<std::size_t>(k)];
                     Face& n = faces[static_cast<std::size_t>(nb)];
                     if (n.visited == pass) continue;
                     if (distance(n, e) > threshold) {
@@ -279,18 +296,20 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
                 }
             }
             // A face first seen from one side may have become visible from another.
-            horizon.erase(std::remove_if(horizon.begin(), horizon.end(),
-                                         [&](const auto& h) {
-                                             const int nb = faces[static_cast<std::size_t>(h.first)]
-                                                                .neighbor[static_cast<std::size_t>(h.second)];
-                                             return faces[static_cast<std::size_t>(nb)].visited == pass;
-                                         }),
-                          horizon.end());
+            horizon.erase(
+                std::remove_if(horizon.begin(), horizon.end(),
+                               [&](const auto& h) {
+                                   const int nb = faces[static_cast<std::size_t>(h.first)]
+                                                      .neighbor[static_cast<std::size_t>(h.second)];
+                                   return faces[static_cast<std::size_t>(nb)].visited == pass;
+                               }),
+                horizon.end());
             if (horizon.size() < 3) return false;
             cycle.clear();
             for (const auto& [f, k] : horizon) {
                 const Face& vf = faces[static_cast<std::size_t>(f)];
-                cycle.emplace_back(vf.v[static_cast<std::size_t>(k)], vf.v[static_cast<std::size_t>((k + 1) % 3)]);
+                cycle.emplace_back(vf.v[static_cast<std::size_t>(k)],
+                                   vf.v[static_cast<std::size_t>((k + 1) % 3)]);
             }
             std::vector<std::pair<int, int>> sorted = cycle;
             std::sort(sorted.begin(), sorted.end());
@@ -301,7 +320,9 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
             std::size_t steps = 0;
             int at = sorted.front().second;
             while (at != sorted.front().first && steps <= sorted.size()) {
-                const auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(at, std::numeric_limits<int>::min()));
+                const auto it =
+                    std::lower_bound(sorted.begin(), sorted.end(),
+                                     std::make_pair(at, std::numeric_limits<int>::min()));
                 if (it == sorted.end() || it->first != at) return false;
                 at = it->second;
                 ++steps;
@@ -322,7 +343,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
         newFaces.clear();
         for (const auto& [f, k] : horizon) {
             const Face& vf = faces[static_cast<std::size_t>(f)];
-            const int a = vf.v[static_cast<std::size_t>(k)], b = vf.v[static_cast<std::size_t>((k + 1) % 3)];
+            const int a = vf.v[static_cast<std::size_t>(k)],
+                      b = vf.v[static_cast<std::size_t>((k + 1) % 3)];
             const int hidden = vf.neighbor[static_cast<std::size_t>(k)];
             Face nf;
             nf.v = {a, b, eye};
@@ -337,7 +359,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
             }
             Face& hf = faces[static_cast<std::size_t>(hidden)];
             for (int g = 0; g < 3; ++g) {
-                if (hf.v[static_cast<std::size_t>(g)] == b && hf.v[static_cast<std::size_t>((g + 1) % 3)] == a) {
+                if (hf.v[static_cast<std::size_t>(g)] == b &&
+                    hf.v[static_cast<std::size_t>((g + 1) % 3)] == a) {
                     hf.neighbor[static_cast<std::size_t>(g)] = idx;
                 }
             }
@@ -351,7 +374,8 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& input) {
             }
             newFaces.push_back(idx);
         }
-        // Stitch the cone: face (a, b, eye) meets (b, c, eye) across b -> eye, (x, a, eye) across eye -> a.
+        // Stitch the cone: face (a, b, eye) meets (b, c, eye) across b -> eye, (x, a, eye) across
+        // eye -> a.
         for (int nfi : newFaces) {
             Face& nf = faces[static_cast<std::size_t>(nfi)];
             for (int other : newFaces) {

@@ -1,9 +1,9 @@
 #include "geometry/MeshLoader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <array>
@@ -20,14 +20,15 @@ namespace {
 
 std::string lowerExtension(const std::filesystem::path& file) {
     std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
 // Counts a header declares, checked before assimp allocates anything for them. Binary STL: an
 // 80-byte header then a uint32 triangle count; PLY: "element vertex N" in the ASCII header.
-void precheckDeclaredCounts(const std::filesystem::path& file, const std::string& ext, std::uintmax_t bytes,
-                            const MeshLoadOptions& options) {
+void precheckDeclaredCounts(const std::filesystem::path& file, const std::string& ext,
+                            std::uintmax_t bytes, const MeshLoadOptions& options) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw MeshError(file, "cannot open the file");
     if (ext == ".stl" && bytes >= 84) {
@@ -38,7 +39,8 @@ void precheckDeclaredCounts(const std::filesystem::path& file, const std::string
         const bool binary = bytes == 84 + 50ull * triangles;
         if (binary && 3ull * triangles > options.maxVertices) {
             throw MeshError(file, "declares " + std::to_string(triangles) + " triangles (" +
-                                      std::to_string(3ull * triangles) + " vertices), more than the limit of " +
+                                      std::to_string(3ull * triangles) +
+                                      " vertices), more than the limit of " +
                                       std::to_string(options.maxVertices) + " vertices");
         }
     } else if (ext == ".ply") {
@@ -50,7 +52,8 @@ void precheckDeclaredCounts(const std::filesystem::path& file, const std::string
             unsigned long long count = 0;
             if (ls >> element >> name >> count && element == "element" && name == "vertex" &&
                 count > options.maxVertices) {
-                throw MeshError(file, "declares " + std::to_string(count) + " vertices, more than the limit of " +
+                throw MeshError(file, "declares " + std::to_string(count) +
+                                          " vertices, more than the limit of " +
                                           std::to_string(options.maxVertices));
             }
         }
@@ -59,7 +62,8 @@ void precheckDeclaredCounts(const std::filesystem::path& file, const std::string
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
     Eigen::Matrix4d out;
-    out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+    out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+        m.d4;
     return out;
 }
 
@@ -74,10 +78,12 @@ bool MeshLoader::isSupportedExtension(const std::filesystem::path& file) {
     return std::any_of(exts.begin(), exts.end(), [&](const char* e) { return ext == e; });
 }
 
-const char* MeshLoader::supportedExtensionsText() { return "obj, stl, ply, dae, gltf, glb"; }
+const char* MeshLoader::supportedExtensionsText() {
+    return "obj, stl, ply, dae, gltf, glb";
+}
 
 std::shared_ptr<const TriangleMesh> MeshLoader::loadShared(const std::filesystem::path& file,
-                                                            const MeshLoadOptions& options) {
+                                                           const MeshLoadOptions& options) {
     return std::make_shared<const TriangleMesh>(load(file, options));
 }
 
@@ -85,7 +91,8 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
     namespace fs = std::filesystem;
     if (!isSupportedExtension(file)) {
         const std::string ext = file.extension().string();
-        throw MeshError(file, "unsupported format '" + (ext.empty() ? std::string("(no extension)") : ext) +
+        throw MeshError(file, "unsupported format '" +
+                                  (ext.empty() ? std::string("(no extension)") : ext) +
                                   "' (supported: " + supportedExtensionsText() + ")");
     }
     if (!options.scale.allFinite() || (options.scale.array() == 0.0).any()) {
@@ -97,7 +104,8 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
     const std::uintmax_t bytes = fs::file_size(file, ec);
     if (ec) throw MeshError(file, "cannot read the file size: " + ec.message());
     if (bytes > options.maxFileBytes) {
-        throw MeshError(file, "file is " + std::to_string(bytes) + " bytes, more than the limit of " +
+        throw MeshError(file, "file is " + std::to_string(bytes) +
+                                  " bytes, more than the limit of " +
                                   std::to_string(options.maxFileBytes));
     }
     if (bytes == 0) throw MeshError(file, "file is empty");
@@ -106,19 +114,23 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
 
     Assimp::Importer importer;
     // Points and lines are dropped: only triangles collide.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     // Keep the authored frame (ROS convention): assimp would otherwise rotate Z-up COLLADA to Y-up.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                           aiProcess_FindDegenerates | aiProcess_ValidateDataStructure;
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                           aiProcess_SortByPType | aiProcess_FindDegenerates |
+                           aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(file.string(), flags);
-    if (scene == nullptr) throw MeshError(file, std::string("cannot parse: ") + importer.GetErrorString());
+    if (scene == nullptr)
+        throw MeshError(file, std::string("cannot parse: ") + importer.GetErrorString());
     if (scene->mRootNode == nullptr) throw MeshError(file, "the file has no scene graph");
 
     std::size_t total = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
     if (total > options.maxVertices) {
-        throw MeshError(file, "has " + std::to_string(total) + " vertices, more than the limit of " +
+        throw MeshError(file, "has " + std::to_string(total) +
+                                  " vertices, more than the limit of " +
                                   std::to_string(options.maxVertices));
     }
 
@@ -136,7 +148,8 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
         const aiNode* node;
         Eigen::Matrix4d transform;
     };
-    std::vector<Item> stack{{scene->mRootNode, rootFix * toEigen(scene->mRootNode->mTransformation)}};
+    std::vector<Item> stack{
+        {scene->mRootNode, rootFix * toEigen(scene->mRootNode->mTransformation)}};
     int depth = 0;
     while (!stack.empty()) {
         if (++depth > 1'000'000) throw MeshError(file, "scene graph too large");
@@ -149,19 +162,21 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
             const aiMesh* mesh = scene->mMeshes[mi];
             if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
             if (out.vertices.size() + mesh->mNumVertices > options.maxVertices) {
-                throw MeshError(file, "instanced meshes exceed the limit of " + std::to_string(options.maxVertices) +
-                                          " vertices");
+                throw MeshError(file, "instanced meshes exceed the limit of " +
+                                          std::to_string(options.maxVertices) + " vertices");
             }
             const auto base = static_cast<std::uint32_t>(out.vertices.size());
             for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
                 const aiVector3D& a = mesh->mVertices[v];
                 if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
-                    throw MeshError(file, "vertex " + std::to_string(v) + " of mesh " + std::to_string(mi) +
-                                              " has a non-finite coordinate");
+                    throw MeshError(file, "vertex " + std::to_string(v) + " of mesh " +
+                                              std::to_string(mi) + " has a non-finite coordinate");
                 }
                 const Eigen::Vector4d p = item.transform * Eigen::Vector4d(a.x, a.y, a.z, 1.0);
                 Eigen::Vector3d s = p.head<3>().cwiseProduct(options.scale);
-                if (!s.allFinite()) throw MeshError(file, "vertex " + std::to_string(v) + " overflows after scaling");
+                if (!s.allFinite())
+                    throw MeshError(file,
+                                    "vertex " + std::to_string(v) + " overflows after scaling");
                 out.vertices.push_back(s);
             }
             for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -169,14 +184,16 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
                 if (face.mNumIndices != 3) continue;
                 std::array<std::uint32_t, 3> tri{};
                 for (int c = 0; c < 3; ++c) {
-                    if (face.mIndices[c] >= mesh->mNumVertices) throw MeshError(file, "face index out of range");
+                    if (face.mIndices[c] >= mesh->mNumVertices)
+                        throw MeshError(file, "face index out of range");
                     tri[static_cast<std::size_t>(c)] = base + face.mIndices[c];
                 }
                 out.triangles.push_back(tri);
             }
         }
         for (unsigned c = 0; c < node->mNumChildren; ++c) {
-            stack.push_back({node->mChildren[c], item.transform * toEigen(node->mChildren[c]->mTransformation)});
+            stack.push_back({node->mChildren[c],
+                             item.transform * toEigen(node->mChildren[c]->mTransformation)});
         }
     }
     // A negative scale determinant mirrors the mesh: flip windings so normals stay outward.

@@ -14,11 +14,11 @@ namespace hbf::geometry {
 
 // Any failure to load or validate a mesh. The message names the file and what is wrong with it.
 class MeshError : public std::runtime_error {
-public:
+  public:
     MeshError(const std::filesystem::path& file, const std::string& what);
     const std::filesystem::path& file() const { return file_; }
 
-private:
+  private:
     std::filesystem::path file_;
 };
 
@@ -39,8 +39,9 @@ struct MeshLoadOptions {
 // a missing or oversized file, a parse failure, non-finite coordinates, too many vertices, or no
 // triangle.
 class MeshLoader {
-public:
-    static TriangleMesh load(const std::filesystem::path& file, const MeshLoadOptions& options = {});
+  public:
+    static TriangleMesh load(const std::filesystem::path& file,
+                             const MeshLoadOptions& options = {});
     static std::shared_ptr<const TriangleMesh> loadShared(const std::filesystem::path& file,
                                                           const MeshLoadOptions& options = {});
     // True for the extensions load() accepts (".obj", ".STL", ...).

@@ -58,15 +58,19 @@ IkTarget IkTarget::position(const Eigen::Vector3d& position) {
 }
 
 Eigen::Matrix3d IkTarget::topDownRotation(double yaw) {
-    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()))
+    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()))
         .toRotationMatrix();
 }
 
 const char* toString(IkResult::Status status) {
     switch (status) {
-        case IkResult::Status::Solved: return "solved";
-        case IkResult::Status::NotConverged: return "not converged";
-        case IkResult::Status::Cancelled: return "cancelled";
+        case IkResult::Status::Solved:
+            return "solved";
+        case IkResult::Status::NotConverged:
+            return "not converged";
+        case IkResult::Status::Cancelled:
+            return "cancelled";
     }
     return "?";
 }
@@ -81,22 +85,25 @@ InverseKinematics::InverseKinematics(const RobotModel& robot, IkOptions options)
     }
 }
 
-IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& base, const Eigen::VectorXd& seed,
-                                  Rng& rng) const {
+IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& base,
+                                  const Eigen::VectorXd& seed, Rng& rng) const {
     const int n = robot_.dof();
     if (seed.size() != n) {
         throw std::invalid_argument("InverseKinematics: seed has " + std::to_string(seed.size()) +
-                                    " entries, robot '" + robot_.name() + "' has " + std::to_string(n) + " joints");
+                                    " entries, robot '" + robot_.name() + "' has " +
+                                    std::to_string(n) + " joints");
     }
     Goal goal;
     goal.position = target.pose.translation();
     if (target.kind != IkTarget::Kind::Position) {
-        const Eigen::Matrix3d r = target.kind == IkTarget::Kind::TopDown ? IkTarget::topDownRotation(target.yaw)
-                                                                         : Eigen::Matrix3d(target.pose.linear());
+        const Eigen::Matrix3d r = target.kind == IkTarget::Kind::TopDown
+                                      ? IkTarget::topDownRotation(target.yaw)
+                                      : Eigen::Matrix3d(target.pose.linear());
         goal.rotation[0] = r;
         goal.rotations = 1;
         if (target.allowHalfTurn) {
-            goal.rotation[1] = r * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            goal.rotation[1] =
+                r * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
             goal.rotations = 2;
         }
     }
@@ -116,7 +123,8 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
     double bestCost = std::numeric_limits<double>::infinity();
 
     // Residual of a tool pose against the goal rotation `which`; returns the weighted cost.
-    auto residual = [&](const geometry::Pose& tool, int which, Eigen::VectorXd& out, double& posErr, double& rotErr) {
+    auto residual = [&](const geometry::Pose& tool, int which, Eigen::VectorXd& out, double& posErr,
+                        double& rotErr) {
         out.head<3>() = goal.position - tool.translation();
         posErr = out.head<3>().norm();
         rotErr = 0.0;
@@ -142,8 +150,10 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
         int which = 0;
         geometry::Pose tool = robot_.toolPose(q, base);
         if (goal.rotations == 2) {
-            const double a0 = Eigen::AngleAxisd(goal.rotation[0] * tool.linear().transpose()).angle();
-            const double a1 = Eigen::AngleAxisd(goal.rotation[1] * tool.linear().transpose()).angle();
+            const double a0 =
+                Eigen::AngleAxisd(goal.rotation[0] * tool.linear().transpose()).angle();
+            const double a1 =
+                Eigen::AngleAxisd(goal.rotation[1] * tool.linear().transpose()).angle();
             which = a1 < a0 ? 1 : 0;
         }
         double posErr = 0, rotErr = 0;
@@ -172,7 +182,8 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
             robot_.toolJacobian(q, base, J, poses);
             Jw.topRows<3>() = J.topRows<3>();
             if (rows == 6) Jw.bottomRows<3>() = w * J.bottomRows<3>();
-            // Inner loop: raise the damping until a step lowers the cost (or give up on this start).
+            // Inner loop: raise the damping until a step lowers the cost (or give up on this
+            // start).
             bool improved = false;
             while (lambda <= options_.maxDamping) {
                 A.noalias() = Jw * Jw.transpose();

@@ -22,14 +22,16 @@ struct IkTarget {
         Position,  // position only (e.g. the disk pusher, whose orientation is fixed)
     };
     Kind kind = Kind::Pose;
-    geometry::Pose pose = geometry::Pose::Identity();  // for TopDown, the rotation is derived from yaw
+    geometry::Pose pose =
+        geometry::Pose::Identity();  // for TopDown, the rotation is derived from yaw
     double yaw = 0.0;
     // A parallel-jaw grasp is symmetric under a half turn about the approach axis: also accept
     // yaw + pi (TopDown) or the pose turned by pi about its own z (Pose).
     bool allowHalfTurn = false;
 
     static IkTarget fullPose(const geometry::Pose& pose, bool allowHalfTurn = false);
-    static IkTarget topDown(const Eigen::Vector3d& position, double yaw, bool allowHalfTurn = false);
+    static IkTarget topDown(const Eigen::Vector3d& position, double yaw,
+                            bool allowHalfTurn = false);
     static IkTarget position(const Eigen::Vector3d& position);
 
     // The orientation a TopDown target asks for: Rz(yaw) * Rx(pi).
@@ -57,11 +59,11 @@ struct IkOptions {
 struct IkResult {
     enum class Status { Solved, NotConverged, Cancelled };
     Status status = Status::NotConverged;
-    Eigen::VectorXd q;                       // the solution, or the best configuration found
-    double positionError = 0.0;              // of q
-    double orientationError = 0.0;           // of q (0 for Position targets)
+    Eigen::VectorXd q;              // the solution, or the best configuration found
+    double positionError = 0.0;     // of q
+    double orientationError = 0.0;  // of q (0 for Position targets)
     int attempts = 0;
-    int iterations = 0;                      // summed over attempts
+    int iterations = 0;  // summed over attempts
 
     bool solved() const { return status == Status::Solved; }
 };
@@ -69,11 +71,11 @@ struct IkResult {
 const char* toString(IkResult::Status status);
 
 // Numerical inverse kinematics by damped least squares with joint limits (steps are projected on
-// the limit box) and seeded random restarts. Deterministic: the same seed, target and Rng state give
-// the same answer. For the floating gripper (prismatic x, y, z + yaw) and the pusher the same
+// the limit box) and seeded random restarts. Deterministic: the same seed, target and Rng state
+// give the same answer. For the floating gripper (prismatic x, y, z + yaw) and the pusher the same
 // solver converges in 3-4 iterations because their kinematics are nearly linear.
 class InverseKinematics {
-public:
+  public:
     // Keeps a reference: `robot` must outlive the solver. solve() is const and may run on several
     // threads at once (each with its own Rng).
     explicit InverseKinematics(const RobotModel& robot, IkOptions options = {});
@@ -86,7 +88,7 @@ public:
     const IkOptions& options() const { return options_; }
     const RobotModel& robot() const { return robot_; }
 
-private:
+  private:
     const RobotModel& robot_;
     IkOptions options_;
 };

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #ifndef HBF_RESOURCES_DIR
 #define HBF_RESOURCES_DIR ""
@@ -47,7 +47,7 @@ geometry::Pose toPose(const urdf::Pose& p) {
 // messages for the exception instead of letting them reach stderr. The handler is global, hence the
 // mutex (robots may be loaded from several threads).
 class CapturingHandler : public console_bridge::OutputHandler {
-public:
+  public:
     void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
         if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
         if (!messages.empty()) messages += "; ";
@@ -66,11 +66,14 @@ urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string
     } restore;
     urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     messages = handler.messages;
-    while (!messages.empty() && (messages.back() == '\n' || messages.back() == ' ')) messages.pop_back();
+    while (!messages.empty() && (messages.back() == '\n' || messages.back() == ' '))
+        messages.pop_back();
     return model;
 }
 
-bool finite(const geometry::Pose& p) { return p.matrix().allFinite(); }
+bool finite(const geometry::Pose& p) {
+    return p.matrix().allFinite();
+}
 
 // package://<package>/<rest>: URDFs here are not installed in a ROS workspace, so the package is
 // looked up next to the URDF (its folder, its parent) and then in the resources folder.
@@ -87,19 +90,20 @@ std::filesystem::path resolveMeshPath(const std::string& uri, const std::filesys
         }
         const std::string package = rest.substr(0, slash);
         const fs::path relative = rest.substr(slash + 1);
-        std::vector<fs::path> candidates{baseDir / relative, baseDir / package / relative,
-                                         baseDir.parent_path() / relative,
-                                         baseDir.parent_path() / package / relative,
-                                         resourcesDirectory() / relative};
+        std::vector<fs::path> candidates{
+            baseDir / relative, baseDir / package / relative, baseDir.parent_path() / relative,
+            baseDir.parent_path() / package / relative, resourcesDirectory() / relative};
         for (const auto& c : candidates) {
             std::error_code ec;
             if (fs::is_regular_file(c, ec)) return c;
         }
-        throw loadError(source, "mesh '" + uri + "' not found (looked in " + candidates.front().string() +
-                                    ", " + candidates[1].string() + ", " + candidates[2].string() +
-                                    ", " + candidates[4].string() + ")");
+        throw loadError(source, "mesh '" + uri + "' not found (looked in " +
+                                    candidates.front().string() + ", " + candidates[1].string() +
+                                    ", " + candidates[2].string() + ", " + candidates[4].string() +
+                                    ")");
     }
-    fs::path p = uri.rfind(filePrefix, 0) == 0 ? fs::path(uri.substr(filePrefix.size())) : fs::path(uri);
+    fs::path p =
+        uri.rfind(filePrefix, 0) == 0 ? fs::path(uri.substr(filePrefix.size())) : fs::path(uri);
     if (p.is_relative()) p = baseDir / p;
     return p;
 }
@@ -120,7 +124,8 @@ void mergeCapsules(std::vector<CollisionShape>& shapes) {
         int found[2] = {-1, -1};
         for (int e = 0; e < 2; ++e) {
             for (std::size_t k = 0; k < shapes.size(); ++k) {
-                if (k == i || used[k] || shapes[k].shape.kind != geometry::ShapeKind::Sphere) continue;
+                if (k == i || used[k] || shapes[k].shape.kind != geometry::ShapeKind::Sphere)
+                    continue;
                 if (static_cast<int>(k) == found[0]) continue;
                 if (std::abs(shapes[k].shape.radius - r) > tol) continue;
                 if ((shapes[k].origin.translation() - ends[e]).norm() > tol) continue;
@@ -129,7 +134,8 @@ void mergeCapsules(std::vector<CollisionShape>& shapes) {
             }
         }
         if (found[0] < 0 || found[1] < 0) continue;
-        used[i] = used[static_cast<std::size_t>(found[0])] = used[static_cast<std::size_t>(found[1])] = true;
+        used[i] = used[static_cast<std::size_t>(found[0])] =
+            used[static_cast<std::size_t>(found[1])] = true;
         CollisionShape capsule;
         capsule.shape = geometry::Shape::capsule(r, cyl.shape.length);
         capsule.origin = cyl.origin;
@@ -162,9 +168,11 @@ std::vector<std::pair<std::string, std::string>> disabledCollisionPairs(const st
         return std::regex_search(attrs, m, re) ? m[1].str() : std::string();
     };
     const std::string tag = "<disable_collisions";
-    for (std::size_t pos = text.find(tag); pos != std::string::npos; pos = text.find(tag, pos + 1)) {
+    for (std::size_t pos = text.find(tag); pos != std::string::npos;
+         pos = text.find(tag, pos + 1)) {
         const std::size_t close = text.find('>', pos);
-        const std::string attrs = text.substr(pos + tag.size(), close == std::string::npos ? 0 : close - pos - tag.size());
+        const std::string attrs = text.substr(
+            pos + tag.size(), close == std::string::npos ? 0 : close - pos - tag.size());
         out.emplace_back(attribute(attrs, "link1"), attribute(attrs, "link2"));
     }
     return out;
@@ -178,12 +186,16 @@ struct MeshCacheKey {
     }
 };
 
-// Moves frame t (the joint frame) by the joint value. Axis-aligned revolute axes (all of the Panda's
-// are z) take a fast path: two columns mixed by cos/sin instead of a rotation matrix product.
+// Moves frame t (the joint frame) by the joint value. Axis-aligned revolute axes (all of the
+// Panda's are z) take a fast path: two columns mixed by cos/sin instead of a rotation matrix
+// product.
 inline void applyJoint(geometry::Pose& t, const Joint& j, double value) {
     switch (j.type) {
-        case JointType::Fixed: return;
-        case JointType::Prismatic: t.translation() += t.linear() * (j.axis * value); return;
+        case JointType::Fixed:
+            return;
+        case JointType::Prismatic:
+            t.translation() += t.linear() * (j.axis * value);
+            return;
         case JointType::Revolute:
         case JointType::Continuous: {
             const double c = std::cos(value), s = std::sin(value);
@@ -212,10 +224,14 @@ inline void applyJoint(geometry::Pose& t, const Joint& j, double value) {
 
 const char* toString(JointType type) {
     switch (type) {
-        case JointType::Revolute: return "revolute";
-        case JointType::Continuous: return "continuous";
-        case JointType::Prismatic: return "prismatic";
-        case JointType::Fixed: return "fixed";
+        case JointType::Revolute:
+            return "revolute";
+        case JointType::Continuous:
+            return "continuous";
+        case JointType::Prismatic:
+            return "prismatic";
+        case JointType::Fixed:
+            return "fixed";
     }
     return "?";
 }
@@ -227,7 +243,8 @@ std::filesystem::path resourcesDirectory() {
     return std::filesystem::path(HBF_RESOURCES_DIR);
 }
 
-RobotModel RobotModel::fromUrdfFile(const std::filesystem::path& path, const RobotLoadOptions& options) {
+RobotModel RobotModel::fromUrdfFile(const std::filesystem::path& path,
+                                    const RobotLoadOptions& options) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw loadError(path.string(), "cannot open the file");
     std::ostringstream text;
@@ -240,15 +257,20 @@ RobotModel RobotModel::fromUrdfFile(const std::filesystem::path& path, const Rob
 RobotModel RobotModel::builtin(const std::string& name) {
     const auto names = builtinNames();
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-        throw std::runtime_error("unknown built-in robot '" + name + "' (known: pusher, gripper, panda)");
+        throw std::runtime_error("unknown built-in robot '" + name +
+                                 "' (known: pusher, gripper, panda)");
     }
     return fromUrdfFile(resourcesDirectory() / "robots" / (name + ".urdf"));
 }
 
-std::vector<std::string> RobotModel::builtinNames() { return {"pusher", "gripper", "panda"}; }
+std::vector<std::string> RobotModel::builtinNames() {
+    return {"pusher", "gripper", "panda"};
+}
 
-RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesystem::path& baseDirectory,
-                                      const RobotLoadOptions& options, const std::string& sourceName) {
+RobotModel RobotModel::fromUrdfString(const std::string& xml,
+                                      const std::filesystem::path& baseDirectory,
+                                      const RobotLoadOptions& options,
+                                      const std::string& sourceName) {
     if (xml.empty()) throw loadError(sourceName, "the description is empty");
     urdf::ModelInterfaceSharedPtr urdfModel;
     std::string parserMessages;
@@ -258,8 +280,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
         throw loadError(sourceName, std::string("parse failed: ") + e.what());
     }
     if (!urdfModel) {
-        throw loadError(sourceName, "not a valid URDF: " +
-                                        (parserMessages.empty() ? std::string("urdfdom rejected it") : parserMessages));
+        throw loadError(sourceName, "not a valid URDF: " + (parserMessages.empty()
+                                                                ? std::string("urdfdom rejected it")
+                                                                : parserMessages));
     }
     urdf::LinkConstSharedPtr root = urdfModel->getRoot();
     if (!root) throw loadError(sourceName, "no root link");
@@ -277,7 +300,8 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
             if (!col || !col->geometry) continue;
             CollisionShape cs;
             cs.origin = toPose(col->origin);
-            if (!finite(cs.origin)) throw loadError(sourceName, "link '" + ul.name + "': non-finite collision origin");
+            if (!finite(cs.origin))
+                throw loadError(sourceName, "link '" + ul.name + "': non-finite collision origin");
             const urdf::Geometry& g = *col->geometry;
             switch (g.type) {
                 case urdf::Geometry::SPHERE: {
@@ -312,22 +336,28 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
                         // Robot links move, so they collide as their convex hull (docs/robots.md).
                         geometry::ConvexHull hull = geometry::computeConvexHull(raw);
                         if (hull.dimension < 3) {
-                            throw loadError(sourceName, "link '" + ul.name + "': mesh '" + m.filename +
-                                                            "' is flat or degenerate");
+                            throw loadError(sourceName, "link '" + ul.name + "': mesh '" +
+                                                            m.filename + "' is flat or degenerate");
                         }
                         it = meshCache
-                                 .emplace(key, std::make_shared<const geometry::TriangleMesh>(std::move(hull.mesh)))
+                                 .emplace(key, std::make_shared<const geometry::TriangleMesh>(
+                                                   std::move(hull.mesh)))
                                  .first;
                     }
                     cs.shape = geometry::Shape::fromMesh(it->second, m.filename);
                     break;
                 }
-                default: throw loadError(sourceName, "link '" + ul.name + "': unknown collision geometry type");
+                default:
+                    throw loadError(sourceName,
+                                    "link '" + ul.name + "': unknown collision geometry type");
             }
             const auto& s = cs.shape;
-            const bool bad = !s.size.allFinite() || !std::isfinite(s.radius) || !std::isfinite(s.length) ||
-                             s.size.minCoeff() < 0 || s.radius < 0 || s.length < 0;
-            if (bad) throw loadError(sourceName, "link '" + ul.name + "': negative or non-finite collision size");
+            const bool bad = !s.size.allFinite() || !std::isfinite(s.radius) ||
+                             !std::isfinite(s.length) || s.size.minCoeff() < 0 || s.radius < 0 ||
+                             s.length < 0;
+            if (bad)
+                throw loadError(sourceName,
+                                "link '" + ul.name + "': negative or non-finite collision size");
             link.collision.push_back(std::move(cs));
         }
         mergeCapsules(link.collision);
@@ -341,25 +371,38 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
             if (!uj) continue;
             const std::string& jn = uj->name;
             urdf::LinkConstSharedPtr child = urdfModel->getLink(uj->child_link_name);
-            if (!child) throw loadError(sourceName, "joint '" + jn + "' names a missing child link");
+            if (!child)
+                throw loadError(sourceName, "joint '" + jn + "' names a missing child link");
             Joint joint;
             joint.name = jn;
             switch (uj->type) {
-                case urdf::Joint::REVOLUTE: joint.type = JointType::Revolute; break;
-                case urdf::Joint::CONTINUOUS: joint.type = JointType::Continuous; break;
-                case urdf::Joint::PRISMATIC: joint.type = JointType::Prismatic; break;
-                case urdf::Joint::FIXED: joint.type = JointType::Fixed; break;
+                case urdf::Joint::REVOLUTE:
+                    joint.type = JointType::Revolute;
+                    break;
+                case urdf::Joint::CONTINUOUS:
+                    joint.type = JointType::Continuous;
+                    break;
+                case urdf::Joint::PRISMATIC:
+                    joint.type = JointType::Prismatic;
+                    break;
+                case urdf::Joint::FIXED:
+                    joint.type = JointType::Fixed;
+                    break;
                 case urdf::Joint::FLOATING:
                 case urdf::Joint::PLANAR:
-                    throw loadError(sourceName, "joint '" + jn + "': floating and planar joints are not "
-                                                "supported (model them as prismatic + revolute joints)");
-                default: throw loadError(sourceName, "joint '" + jn + "': unknown joint type");
+                    throw loadError(sourceName,
+                                    "joint '" + jn +
+                                        "': floating and planar joints are not "
+                                        "supported (model them as prismatic + revolute joints)");
+                default:
+                    throw loadError(sourceName, "joint '" + jn + "': unknown joint type");
             }
             if (uj->mimic && joint.type != JointType::Fixed) {
                 throw loadError(sourceName, "joint '" + jn + "': mimic joints are not supported");
             }
             joint.origin = toPose(uj->parent_to_joint_origin_transform);
-            if (!finite(joint.origin)) throw loadError(sourceName, "joint '" + jn + "': non-finite origin");
+            if (!finite(joint.origin))
+                throw loadError(sourceName, "joint '" + jn + "': non-finite origin");
             if (joint.type != JointType::Fixed) {
                 Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
                 if (!axis.allFinite() || axis.norm() < 1e-9) {
@@ -371,8 +414,10 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
                 if (!uj->limits) throw loadError(sourceName, "joint '" + jn + "': missing <limit>");
                 joint.lower = uj->limits->lower;
                 joint.upper = uj->limits->upper;
-                if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) || joint.lower > joint.upper) {
-                    throw loadError(sourceName, "joint '" + jn + "': limits must be finite with lower <= upper");
+                if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
+                    joint.lower > joint.upper) {
+                    throw loadError(sourceName, "joint '" + jn +
+                                                    "': limits must be finite with lower <= upper");
                 }
             } else if (joint.type == JointType::Continuous) {
                 joint.lower = -kPi;
@@ -403,7 +448,8 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::filesys
         model.adjacent_.emplace_back(std::min(ia, ib), std::max(ia, ib));
     }
     std::sort(model.adjacent_.begin(), model.adjacent_.end());
-    model.adjacent_.erase(std::unique(model.adjacent_.begin(), model.adjacent_.end()), model.adjacent_.end());
+    model.adjacent_.erase(std::unique(model.adjacent_.begin(), model.adjacent_.end()),
+                          model.adjacent_.end());
     return model;
 }
 
@@ -421,8 +467,10 @@ void RobotModel::finalise(const RobotLoadOptions& options, const std::string& so
     lower_.resize(n);
     upper_.resize(n);
     for (int i = 0; i < n; ++i) {
-        lower_[i] = joints_[static_cast<std::size_t>(movableJoints_[static_cast<std::size_t>(i)])].lower;
-        upper_[i] = joints_[static_cast<std::size_t>(movableJoints_[static_cast<std::size_t>(i)])].upper;
+        lower_[i] =
+            joints_[static_cast<std::size_t>(movableJoints_[static_cast<std::size_t>(i)])].lower;
+        upper_[i] =
+            joints_[static_cast<std::size_t>(movableJoints_[static_cast<std::size_t>(i)])].upper;
     }
 
     toolLink_ = -1;
@@ -436,8 +484,10 @@ void RobotModel::finalise(const RobotLoadOptions& options, const std::string& so
         throw loadError(sourceName, "no tool frame: none of the links [" + tried + "] exists");
     }
     for (int l = toolLink_; l > 0; l = links_[static_cast<std::size_t>(l)].parent) {
-        const Joint& j = joints_[static_cast<std::size_t>(links_[static_cast<std::size_t>(l)].parentJoint)];
-        if (j.type != JointType::Fixed) toolChainJoints_.push_back(links_[static_cast<std::size_t>(l)].parentJoint);
+        const Joint& j =
+            joints_[static_cast<std::size_t>(links_[static_cast<std::size_t>(l)].parentJoint)];
+        if (j.type != JointType::Fixed)
+            toolChainJoints_.push_back(links_[static_cast<std::size_t>(l)].parentJoint);
     }
     std::reverse(toolChainJoints_.begin(), toolChainJoints_.end());
 
@@ -446,7 +496,9 @@ void RobotModel::finalise(const RobotLoadOptions& options, const std::string& so
     rigidGroup_.assign(nl, 0);
     for (std::size_t l = 0; l < nl; ++l) {
         const int p = links_[l].parent;
-        const bool welded = p >= 0 && joints_[static_cast<std::size_t>(links_[l].parentJoint)].type == JointType::Fixed;
+        const bool welded =
+            p >= 0 &&
+            joints_[static_cast<std::size_t>(links_[l].parentJoint)].type == JointType::Fixed;
         rigidGroup_[l] = welded ? rigidGroup_[static_cast<std::size_t>(p)] : static_cast<int>(l);
     }
     for (std::size_t a = 0; a < nl; ++a) {
@@ -487,8 +539,9 @@ int RobotModel::jointIndex(const std::string& jointName) const {
 void RobotModel::linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base,
                            std::vector<geometry::Pose>& out) const {
     if (q.size() != dof()) {
-        throw std::invalid_argument("RobotModel '" + name_ + "': configuration has " + std::to_string(q.size()) +
-                                    " entries, the robot has " + std::to_string(dof()) + " joints");
+        throw std::invalid_argument("RobotModel '" + name_ + "': configuration has " +
+                                    std::to_string(q.size()) + " entries, the robot has " +
+                                    std::to_string(dof()) + " joints");
     }
     out.resize(links_.size());
     out[0] = base;
@@ -501,7 +554,8 @@ void RobotModel::linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base,
     }
 }
 
-std::vector<geometry::Pose> RobotModel::linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base) const {
+std::vector<geometry::Pose> RobotModel::linkPoses(const Eigen::VectorXd& q,
+                                                  const geometry::Pose& base) const {
     std::vector<geometry::Pose> out;
     linkPoses(q, base, out);
     return out;
@@ -510,12 +564,14 @@ std::vector<geometry::Pose> RobotModel::linkPoses(const Eigen::VectorXd& q, cons
 geometry::Pose RobotModel::toolPose(const Eigen::VectorXd& q, const geometry::Pose& base) const {
     // Only the chain to the tool is walked, so this is cheaper than linkPoses() on a tree.
     if (q.size() != dof()) {
-        throw std::invalid_argument("RobotModel '" + name_ + "': configuration has " + std::to_string(q.size()) +
-                                    " entries, the robot has " + std::to_string(dof()) + " joints");
+        throw std::invalid_argument("RobotModel '" + name_ + "': configuration has " +
+                                    std::to_string(q.size()) + " entries, the robot has " +
+                                    std::to_string(dof()) + " joints");
     }
     std::array<int, 64> chain{};
     int len = 0;
-    for (int l = toolLink_; l > 0 && len < 64; l = links_[static_cast<std::size_t>(l)].parent) chain[static_cast<std::size_t>(len++)] = l;
+    for (int l = toolLink_; l > 0 && len < 64; l = links_[static_cast<std::size_t>(l)].parent)
+        chain[static_cast<std::size_t>(len++)] = l;
     if (len == 64) return linkPoses(q, base)[static_cast<std::size_t>(toolLink_)];
     geometry::Pose t = base;
     for (int k = len - 1; k >= 0; --k) {
@@ -546,7 +602,8 @@ void RobotModel::toolJacobian(const Eigen::VectorXd& q, const geometry::Pose& ba
     }
 }
 
-RobotModel::Jacobian RobotModel::toolJacobian(const Eigen::VectorXd& q, const geometry::Pose& base) const {
+RobotModel::Jacobian RobotModel::toolJacobian(const Eigen::VectorXd& q,
+                                              const geometry::Pose& base) const {
     Jacobian J;
     std::vector<geometry::Pose> poses;
     toolJacobian(q, base, J, poses);
@@ -555,14 +612,16 @@ RobotModel::Jacobian RobotModel::toolJacobian(const Eigen::VectorXd& q, const ge
 
 bool RobotModel::isSelfCollisionFiltered(int linkA, int linkB) const {
     if (linkA == linkB) return true;
-    const std::pair<int, int> key = linkA < linkB ? std::make_pair(linkA, linkB) : std::make_pair(linkB, linkA);
+    const std::pair<int, int> key =
+        linkA < linkB ? std::make_pair(linkA, linkB) : std::make_pair(linkB, linkA);
     return std::binary_search(adjacent_.begin(), adjacent_.end(), key);
 }
 
 Eigen::VectorXd RobotModel::randomConfiguration(Rng& rng) const {
     Eigen::VectorXd q(dof());
     for (int i = 0; i < dof(); ++i) {
-        q[i] = continuous_[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi) : rng.uniform(lower_[i], upper_[i]);
+        q[i] = continuous_[static_cast<std::size_t>(i)] ? rng.uniform(-kPi, kPi)
+                                                        : rng.uniform(lower_[i], upper_[i]);
     }
     return q;
 }
@@ -579,7 +638,8 @@ void RobotModel::clampToLimitsInPlace(Eigen::VectorXd& q) const {
 }
 
 Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
-    if (q.size() != dof()) throw std::invalid_argument("RobotModel '" + name_ + "': configuration size mismatch");
+    if (q.size() != dof())
+        throw std::invalid_argument("RobotModel '" + name_ + "': configuration size mismatch");
     Eigen::VectorXd out = q;
     clampToLimitsInPlace(out);
     return out;
@@ -597,7 +657,8 @@ bool RobotModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const 
 
 Eigen::VectorXd RobotModel::middleConfiguration() const {
     Eigen::VectorXd q(dof());
-    for (int i = 0; i < dof(); ++i) q[i] = continuous_[static_cast<std::size_t>(i)] ? 0.0 : 0.5 * (lower_[i] + upper_[i]);
+    for (int i = 0; i < dof(); ++i)
+        q[i] = continuous_[static_cast<std::size_t>(i)] ? 0.0 : 0.5 * (lower_[i] + upper_[i]);
     return q;
 }
 

@@ -58,14 +58,17 @@ struct RobotLoadOptions {
 // limits and collision geometry. Immutable after loading, so it is shared freely between threads;
 // every query is const and allocation-free when the caller's buffers are sized.
 class RobotModel {
-public:
+  public:
     using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
     // Throws std::runtime_error (naming the file and the problem) on a missing file, malformed
     // XML, an unsupported joint type, a loop-free-tree violation or a mesh that fails to load.
-    static RobotModel fromUrdfFile(const std::filesystem::path& path, const RobotLoadOptions& options = {});
-    // `baseDirectory` resolves relative and package:// mesh paths; `sourceName` names the text in errors.
-    static RobotModel fromUrdfString(const std::string& xml, const std::filesystem::path& baseDirectory,
+    static RobotModel fromUrdfFile(const std::filesystem::path& path,
+                                   const RobotLoadOptions& options = {});
+    // `baseDirectory` resolves relative and package:// mesh paths; `sourceName` names the text in
+    // errors.
+    static RobotModel fromUrdfString(const std::string& xml,
+                                     const std::filesystem::path& baseDirectory,
                                      const RobotLoadOptions& options = {},
                                      const std::string& sourceName = "<string>");
     // A shipped robot by name ("pusher", "gripper", "panda"): resources/robots/<name>.urdf.
@@ -89,13 +92,16 @@ public:
     int movableJoint(int qIndex) const { return movableJoints_[static_cast<std::size_t>(qIndex)]; }
 
     int toolLink() const { return toolLink_; }
-    const std::string& toolLinkName() const { return links_[static_cast<std::size_t>(toolLink_)].name; }
+    const std::string& toolLinkName() const {
+        return links_[static_cast<std::size_t>(toolLink_)].name;
+    }
 
-    // World pose of every link (indexed like links()). No allocation when out.size() == links().size().
+    // World pose of every link (indexed like links()). No allocation when out.size() ==
+    // links().size().
     void linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base,
                    std::vector<geometry::Pose>& out) const;
-    std::vector<geometry::Pose> linkPoses(const Eigen::VectorXd& q,
-                                          const geometry::Pose& base = geometry::Pose::Identity()) const;
+    std::vector<geometry::Pose> linkPoses(
+        const Eigen::VectorXd& q, const geometry::Pose& base = geometry::Pose::Identity()) const;
     geometry::Pose toolPose(const Eigen::VectorXd& q,
                             const geometry::Pose& base = geometry::Pose::Identity()) const;
 
@@ -125,7 +131,7 @@ public:
     // Where the URDF came from ("" for strings).
     const std::filesystem::path& sourcePath() const { return sourcePath_; }
 
-private:
+  private:
     void finalise(const RobotLoadOptions& options, const std::string& sourceName);
 
     std::string name_;

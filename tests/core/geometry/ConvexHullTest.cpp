@@ -22,7 +22,8 @@ void expectValidHull(const ConvexHull& h, double tol = 1e-9) {
     std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
     for (const auto& t : h.mesh.triangles) {
         for (int k = 0; k < 3; ++k) {
-            const auto e = std::make_pair(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
+            const auto e = std::make_pair(t[static_cast<std::size_t>(k)],
+                                          t[static_cast<std::size_t>((k + 1) % 3)]);
             EXPECT_TRUE(edges.insert(e).second) << "edge used twice in one direction";
         }
     }
@@ -91,8 +92,10 @@ TEST(ConvexHullTest, DegenerateInputs) {
     EXPECT_TRUE(line.mesh.triangles.empty());
 
     // A square with its centre and an edge midpoint, tilted out of any axis plane.
-    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-    std::vector<Eigen::Vector3d> flat{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}, {0.5, 0, 0}};
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> flat{{0, 0, 0}, {1, 0, 0},     {1, 1, 0},
+                                      {0, 1, 0}, {0.5, 0.5, 0}, {0.5, 0, 0}};
     for (auto& p : flat) p = r * p;
     const ConvexHull plane = computeConvexHull(flat);
     EXPECT_EQ(plane.dimension, 2);
@@ -108,7 +111,8 @@ TEST(ConvexHullTest, DegenerateInputs) {
 TEST(ConvexHullTest, NearlyFlatBoxIsStillSolid) {
     const auto pts = cubeCorners();
     std::vector<Eigen::Vector3d> thin;
-    for (auto p : pts) thin.emplace_back(p.x(), p.y(), p.z() * 1e-6);  // a 1 micrometre sheet of 1 m
+    for (auto p : pts)
+        thin.emplace_back(p.x(), p.y(), p.z() * 1e-6);  // a 1 micrometre sheet of 1 m
     const ConvexHull h = computeConvexHull(thin);
     expectValidHull(h, 1e-9);
     EXPECT_EQ(h.mesh.vertices.size(), 8u);
@@ -126,7 +130,8 @@ TEST(ConvexHullTest, ThinSlabsKeepEveryExtremePoint) {
         const ConvexHull h = computeConvexHull(pts);
         ASSERT_EQ(h.dimension, 3);
         for (int k = 0; k < 500; ++k) {
-            const Eigen::Vector3d d = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+            const Eigen::Vector3d d =
+                Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
             double in = -1e300, hull = -1e300;
             for (const auto& p : pts) in = std::max(in, d.dot(p));
             for (const auto& v : h.mesh.vertices) hull = std::max(hull, d.dot(v));

@@ -14,10 +14,11 @@ namespace {
 namespace fs = std::filesystem;
 
 class MeshLoaderTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("hbf_mesh_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("hbf_mesh_test_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -66,17 +67,19 @@ TEST_F(MeshLoaderTest, LoadsObjWithScale) {
 }
 
 TEST_F(MeshLoaderTest, LoadsAsciiStlAndPlyWithUpperCaseExtensions) {
-    const fs::path stl = write("tri.STL",
-                               "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 3 0\n"
-                               "endloop\nendfacet\nendsolid t\n");
+    const fs::path stl =
+        write("tri.STL",
+              "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 3 0\n"
+              "endloop\nendfacet\nendsolid t\n");
     const TriangleMesh a = MeshLoader::load(stl);
     ASSERT_EQ(a.triangles.size(), 1u);
     EXPECT_TRUE(a.bounds().max().isApprox(Eigen::Vector3d(2, 3, 0)));
 
-    const fs::path ply = write("quad.Ply",
-                               "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+    const fs::path ply = write(
+        "quad.Ply",
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
     const TriangleMesh b = MeshLoader::load(ply);
     EXPECT_EQ(b.triangles.size(), 2u);  // the quad is triangulated
 }
@@ -112,7 +115,8 @@ TEST_F(MeshLoaderTest, LoadsGltfWithEmbeddedBuffer) {
     const TriangleMesh m = MeshLoader::load(write("tri.gltf", gltf));
     ASSERT_EQ(m.triangles.size(), 1u);
     // The node's translation is applied.
-    EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(0.5, 0.25, 1.0), 1e-6)) << m.bounds().max().transpose();
+    EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(0.5, 0.25, 1.0), 1e-6))
+        << m.bounds().max().transpose();
 }
 
 TEST_F(MeshLoaderTest, LoadsBinaryGlb) {
@@ -120,7 +124,8 @@ TEST_F(MeshLoaderTest, LoadsBinaryGlb) {
     const std::uint16_t indices[4] = {0, 1, 2, 0};
     std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
     bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
-    std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+    std::string json =
+        R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":44}],
 "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[0.5,0.25,0]},
@@ -128,8 +133,9 @@ TEST_F(MeshLoaderTest, LoadsBinaryGlb) {
     while (json.size() % 4 != 0) json += ' ';
     auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
     const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
-    const std::string glb = u32(0x46546C67) + u32(2) + u32(total) + u32(static_cast<std::uint32_t>(json.size())) +
-                            u32(0x4E4F534A) + json + u32(static_cast<std::uint32_t>(bin.size())) + u32(0x004E4942) + bin;
+    const std::string glb = u32(0x46546C67) + u32(2) + u32(total) +
+                            u32(static_cast<std::uint32_t>(json.size())) + u32(0x4E4F534A) + json +
+                            u32(static_cast<std::uint32_t>(bin.size())) + u32(0x004E4942) + bin;
     const TriangleMesh m = MeshLoader::load(write("tri.GLB", glb));
     ASSERT_EQ(m.triangles.size(), 1u);
     EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(0.5, 0.25, 0.0), 1e-6));
@@ -160,11 +166,13 @@ TEST_F(MeshLoaderTest, ColladaUnitIsHonoured) {
     const TriangleMesh m = MeshLoader::load(p);
     ASSERT_EQ(m.triangles.size(), 1u);
     // Z_UP is kept as authored (ROS convention), the unit applied: 100 cm = 1 m.
-    EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(1.0, 1.0, 0.5), 1e-6)) << m.bounds().max().transpose();
+    EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(1.0, 1.0, 0.5), 1e-6))
+        << m.bounds().max().transpose();
 
     MeshLoadOptions raw;
     raw.honourFileUnits = false;
-    EXPECT_TRUE(MeshLoader::load(p, raw).bounds().max().isApprox(Eigen::Vector3d(100, 100, 50), 1e-6));
+    EXPECT_TRUE(
+        MeshLoader::load(p, raw).bounds().max().isApprox(Eigen::Vector3d(100, 100, 50), 1e-6));
 }
 
 TEST_F(MeshLoaderTest, RejectsUnsupportedExtension) {
@@ -193,7 +201,8 @@ TEST_F(MeshLoaderTest, RejectsInvalidAndEmptyFiles) {
     EXPECT_NE(garbage.find("cannot parse"), std::string::npos) << garbage;
     // Vertices but no face.
     const std::string noFace = expectError(write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"));
-    EXPECT_TRUE(noFace.find("no triangle") != std::string::npos || noFace.find("cannot parse") != std::string::npos)
+    EXPECT_TRUE(noFace.find("no triangle") != std::string::npos ||
+                noFace.find("cannot parse") != std::string::npos)
         << noFace;
 }
 
@@ -214,9 +223,10 @@ TEST_F(MeshLoaderTest, EnforcesSizeAndVertexLimits) {
     const std::string stlMsg = expectError(write("two.stl", bin), few);
     EXPECT_NE(stlMsg.find("declares 2 triangles"), std::string::npos) << stlMsg;
     // PLY: the vertex element count of the header.
-    const fs::path ply = write("huge.ply",
-                               "ply\nformat ascii 1.0\nelement vertex 5000000\nproperty float x\nproperty float y\n"
-                               "property float z\nend_header\n0 0 0\n");
+    const fs::path ply =
+        write("huge.ply",
+              "ply\nformat ascii 1.0\nelement vertex 5000000\nproperty float x\nproperty float y\n"
+              "property float z\nend_header\n0 0 0\n");
     const std::string msg = expectError(ply);
     EXPECT_NE(msg.find("declares 5000000 vertices"), std::string::npos) << msg;
 }

@@ -29,7 +29,8 @@ TEST(InverseKinematicsTest, PandaRoundTripsSucceedOnReachableTargets) {
         const Eigen::VectorXd qTrue = panda.randomConfiguration(rng);
         const Pose target = panda.toolPose(qTrue, base);
         // Start from the middle of the joint ranges, not from the answer.
-        const IkResult r = ik.solve(IkTarget::fullPose(target), base, panda.middleConfiguration(), rng);
+        const IkResult r =
+            ik.solve(IkTarget::fullPose(target), base, panda.middleConfiguration(), rng);
         if (!r.solved()) continue;
         ++solved;
         EXPECT_TRUE(panda.withinLimits(r.q));
@@ -50,9 +51,11 @@ TEST(InverseKinematicsTest, PandaTopDownTargetsOverTheTable) {
     const int trials = 100;
     for (int i = 0; i < trials; ++i) {
         // Grasp heights above a table at z = 0, in front of the robot.
-        const Eigen::Vector3d p(rng.uniform(0.3, 0.7), rng.uniform(-0.4, 0.4), rng.uniform(0.05, 0.4));
+        const Eigen::Vector3d p(rng.uniform(0.3, 0.7), rng.uniform(-0.4, 0.4),
+                                rng.uniform(0.05, 0.4));
         const double yaw = rng.uniform(-kPi, kPi);
-        const IkResult r = ik.solve(IkTarget::topDown(p, yaw, true), base, panda.middleConfiguration(), rng);
+        const IkResult r =
+            ik.solve(IkTarget::topDown(p, yaw, true), base, panda.middleConfiguration(), rng);
         if (!r.solved()) continue;
         ++solved;
         const Pose tcp = panda.toolPose(r.q, base);
@@ -94,13 +97,15 @@ TEST(InverseKinematicsTest, UnreachableTargetsFailCleanly) {
     options.maxAttempts = 5;
     const InverseKinematics ik(panda, options);
     Rng rng(1);
-    const IkResult r = ik.solve(IkTarget::position({3.0, 0, 0.5}), Pose::Identity(), panda.middleConfiguration(), rng);
+    const IkResult r = ik.solve(IkTarget::position({3.0, 0, 0.5}), Pose::Identity(),
+                                panda.middleConfiguration(), rng);
     EXPECT_EQ(r.status, IkResult::Status::NotConverged);
     EXPECT_EQ(r.attempts, 5);
     EXPECT_TRUE(panda.withinLimits(r.q));
     EXPECT_GT(r.positionError, 1.5);  // best effort: the arm reaches about 0.9 m
-    EXPECT_THROW(ik.solve(IkTarget::position({0, 0, 0}), Pose::Identity(), Eigen::VectorXd::Zero(3), rng),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        ik.solve(IkTarget::position({0, 0, 0}), Pose::Identity(), Eigen::VectorXd::Zero(3), rng),
+        std::invalid_argument);
 }
 
 TEST(InverseKinematicsTest, CancelStopsALongSolveQuickly) {
@@ -112,8 +117,10 @@ TEST(InverseKinematicsTest, CancelStopsALongSolveQuickly) {
     const InverseKinematics ik(panda, options);
     Rng rng(1);
     const auto start = std::chrono::steady_clock::now();
-    const IkResult r = ik.solve(IkTarget::position({3.0, 0, 0.5}), Pose::Identity(), panda.middleConfiguration(), rng);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const IkResult r = ik.solve(IkTarget::position({3.0, 0, 0.5}), Pose::Identity(),
+                                panda.middleConfiguration(), rng);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.status, IkResult::Status::Cancelled);
     EXPECT_LT(seconds, 0.1);
 }

@@ -31,7 +31,7 @@ Eigen::Matrix4d pandaTcpFromDh(const Eigen::VectorXd& q) {
     const double al[7] = {0, -kPi / 2, kPi / 2, kPi / 2, -kPi / 2, kPi / 2, kPi / 2};
     Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
     for (int i = 0; i < 7; ++i) t = t * craig(a[i], d[i], al[i], q[i]);
-    t = t * craig(0, 0.107, 0, 0);                         // flange
+    t = t * craig(0, 0.107, 0, 0);                              // flange
     t = t * craig(0, 0, 0, -kPi / 4) * craig(0, 0.1034, 0, 0);  // hand, fingertip centre
     return t;
 }
@@ -63,9 +63,12 @@ TEST(RobotModelTest, PandaLinksCarryCapsulesAndBoxes) {
     int capsules = 0, boxes = 0, others = 0;
     for (const Link& link : panda.links()) {
         for (const CollisionShape& c : link.collision) {
-            if (c.shape.kind == geometry::ShapeKind::Capsule) ++capsules;
-            else if (c.shape.kind == geometry::ShapeKind::Box) ++boxes;
-            else ++others;
+            if (c.shape.kind == geometry::ShapeKind::Capsule)
+                ++capsules;
+            else if (c.shape.kind == geometry::ShapeKind::Box)
+                ++boxes;
+            else
+                ++others;
         }
     }
     EXPECT_EQ(capsules, 14);  // every cylinder+two-spheres group became one capsule
@@ -77,7 +80,8 @@ TEST(RobotModelTest, PandaZeroConfigurationTcpMatchesTheDhTable) {
     const RobotModel panda = RobotModel::builtin("panda");
     const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
     const Pose tcp = panda.toolPose(q);
-    // Hand-computed: x = 0.0825 - 0.0825 + 0.088, z = 0.333 + 0.316 + 0.384 - 0.107 - 0.1034, pointing down.
+    // Hand-computed: x = 0.0825 - 0.0825 + 0.088, z = 0.333 + 0.316 + 0.384 - 0.107 - 0.1034,
+    // pointing down.
     EXPECT_NEAR(tcp.translation().x(), 0.088, 1e-9);
     EXPECT_NEAR(tcp.translation().y(), 0.0, 1e-9);
     EXPECT_NEAR(tcp.translation().z(), 0.8226, 1e-9);
@@ -121,8 +125,9 @@ TEST(RobotModelTest, JacobianMatchesFiniteDifferences) {
         Rng rng(3);
         const Pose base = geometry::makePose(0.1, 0.2, 0.3, 0.5);
         for (int trial = 0; trial < 20; ++trial) {
-            const Eigen::VectorXd q = robot.middleConfiguration() +
-                                      0.5 * (robot.randomConfiguration(rng) - robot.middleConfiguration());
+            const Eigen::VectorXd q =
+                robot.middleConfiguration() +
+                0.5 * (robot.randomConfiguration(rng) - robot.middleConfiguration());
             const RobotModel::Jacobian J = robot.toolJacobian(q, base);
             const double h = 1e-6;
             for (int i = 0; i < robot.dof(); ++i) {

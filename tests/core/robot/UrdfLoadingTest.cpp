@@ -13,10 +13,11 @@ namespace {
 namespace fs = std::filesystem;
 
 class UrdfLoadingTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("hbf_urdf_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("hbf_urdf_test_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "meshes");
     }
@@ -29,16 +30,19 @@ protected:
 };
 
 // A tetrahedron 0.1 m on a side, as OBJ.
-const char* kTetraObj = "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+const char* kTetraObj =
+    "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
 std::string oneLinkRobot(const std::string& collision, const std::string& extra = "") {
     return R"(<?xml version="1.0"?><robot name="r">
   <link name="base"/>
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
     <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
-  <link name="arm">)" + collision + R"(</link>
+  <link name="arm">)" +
+           collision + R"(</link>
   <joint name="t" type="fixed"><parent link="arm"/><child link="tcp"/><origin xyz="0.5 0 0"/></joint>
-  <link name="tcp"/>)" + extra + "</robot>";
+  <link name="tcp"/>)" +
+           extra + "</robot>";
 }
 
 std::string loadError(const std::string& xml, const fs::path& dir) {
@@ -53,18 +57,28 @@ std::string loadError(const std::string& xml, const fs::path& dir) {
 
 TEST_F(UrdfLoadingTest, MalformedDescriptionsAreErrorsNotCrashes) {
     EXPECT_NE(loadError("", dir_).find("empty"), std::string::npos);
-    EXPECT_NE(loadError("<robot name='r'><link name='a'>", dir_).find("test.urdf"), std::string::npos);
+    EXPECT_NE(loadError("<robot name='r'><link name='a'>", dir_).find("test.urdf"),
+              std::string::npos);
     EXPECT_NE(loadError("not xml at all", dir_).find("not a valid URDF"), std::string::npos);
     // A joint naming a missing link.
-    EXPECT_NE(loadError(R"(<robot name="r"><link name="a"/><joint name="j" type="fixed"><parent link="a"/>
-        <child link="ghost"/></joint></robot>)", dir_).find("test.urdf"), std::string::npos);
+    EXPECT_NE(
+        loadError(R"(<robot name="r"><link name="a"/><joint name="j" type="fixed"><parent link="a"/>
+        <child link="ghost"/></joint></robot>)",
+                  dir_)
+            .find("test.urdf"),
+        std::string::npos);
     // Revolute without limits: urdfdom's own reason reaches the message.
-    const std::string noLimits = loadError(R"(<robot name="r"><link name="a"/><link name="tcp"/><joint name="j" type="revolute">
-        <parent link="a"/><child link="tcp"/></joint></robot>)", dir_);
+    const std::string noLimits = loadError(
+        R"(<robot name="r"><link name="a"/><link name="tcp"/><joint name="j" type="revolute">
+        <parent link="a"/><child link="tcp"/></joint></robot>)",
+        dir_);
     EXPECT_NE(noLimits.find("does not specify limits"), std::string::npos) << noLimits;
     const std::string floating = loadError(R"(<robot name="r"><link name="a"/><link name="tcp"/>
-        <joint name="free" type="floating"><parent link="a"/><child link="tcp"/></joint></robot>)", dir_);
-    EXPECT_NE(floating.find("joint 'free': floating and planar joints are not supported"), std::string::npos) << floating;
+        <joint name="free" type="floating"><parent link="a"/><child link="tcp"/></joint></robot>)",
+                                           dir_);
+    EXPECT_NE(floating.find("joint 'free': floating and planar joints are not supported"),
+              std::string::npos)
+        << floating;
     EXPECT_THROW(RobotModel::fromUrdfFile(dir_ / "missing.urdf"), std::runtime_error);
     EXPECT_THROW(RobotModel::builtin("r2d2"), std::runtime_error);
 }
@@ -74,7 +88,10 @@ TEST_F(UrdfLoadingTest, MissingToolFrameIsNamed) {
     EXPECT_NE(msg.find("no tool frame"), std::string::npos) << msg;
     RobotLoadOptions options;
     options.toolLinkNames = {"a"};
-    EXPECT_EQ(RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/></robot>)", dir_, options).dof(), 0);
+    EXPECT_EQ(
+        RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/></robot>)", dir_, options)
+            .dof(),
+        0);
 }
 
 TEST_F(UrdfLoadingTest, CylinderWithEndSpheresBecomesACapsule) {
@@ -83,7 +100,8 @@ TEST_F(UrdfLoadingTest, CylinderWithEndSpheresBecomesACapsule) {
       <collision><origin xyz="0.05 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
       <collision><origin xyz="0.35 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
       <collision><origin xyz="0 0 0.1"/><geometry><sphere radius="0.02"/></geometry></collision>
-      <collision><geometry><box size="0.1 0.2 0.3"/></geometry></collision>)"), dir_);
+      <collision><geometry><box size="0.1 0.2 0.3"/></geometry></collision>)"),
+                                                    dir_);
     const Link& arm = r.links()[static_cast<std::size_t>(r.linkIndex("arm"))];
     ASSERT_EQ(arm.collision.size(), 3u);
     EXPECT_EQ(arm.collision[0].shape.kind, geometry::ShapeKind::Capsule);
@@ -105,13 +123,17 @@ TEST_F(UrdfLoadingTest, MeshesResolveRelativeAndPackagePaths) {
     const Link& arm = r.links()[static_cast<std::size_t>(r.linkIndex("arm"))];
     ASSERT_EQ(arm.collision.size(), 2u);
     ASSERT_EQ(arm.collision[0].shape.kind, geometry::ShapeKind::Mesh);
-    EXPECT_TRUE(arm.collision[0].shape.mesh->bounds().max().isApprox(Eigen::Vector3d(0.2, 0.2, 0.2), 1e-6));  // assimp reads floats
-    EXPECT_TRUE(arm.collision[1].shape.mesh->bounds().max().isApprox(Eigen::Vector3d(0.1, 0.1, 0.1), 1e-6));
+    EXPECT_TRUE(arm.collision[0].shape.mesh->bounds().max().isApprox(Eigen::Vector3d(0.2, 0.2, 0.2),
+                                                                     1e-6));  // assimp reads floats
+    EXPECT_TRUE(
+        arm.collision[1].shape.mesh->bounds().max().isApprox(Eigen::Vector3d(0.1, 0.1, 0.1), 1e-6));
     EXPECT_EQ(arm.collision[0].shape.mesh->vertices.size(), 4u);  // the hull of the tetrahedron
     EXPECT_EQ(arm.collision[1].shape.meshPath, "package://my_robot/meshes/tetra.obj");
 
-    const std::string missing = loadError(oneLinkRobot(
-        R"(<collision><geometry><mesh filename="meshes/nope.stl"/></geometry></collision>)"), dir_);
+    const std::string missing = loadError(
+        oneLinkRobot(
+            R"(<collision><geometry><mesh filename="meshes/nope.stl"/></geometry></collision>)"),
+        dir_);
     EXPECT_NE(missing.find("link 'arm'"), std::string::npos) << missing;
     EXPECT_NE(missing.find("nope.stl"), std::string::npos) << missing;
     EXPECT_NE(missing.find("file not found"), std::string::npos) << missing;
@@ -124,15 +146,21 @@ TEST_F(UrdfLoadingTest, DisableCollisionsElementsAddFilteredPairs) {
     const RobotModel plain = RobotModel::fromUrdfString(base + "</robot>", dir_);
     EXPECT_FALSE(plain.isSelfCollisionFiltered(plain.linkIndex("a"), plain.linkIndex("tcp")));
     const RobotModel filtered = RobotModel::fromUrdfString(
-        base + R"(<!-- <disable_collisions link1="a" link2="ghost"/> --><disable_collisions link1="tcp" link2="a"/></robot>)", dir_);
-    EXPECT_TRUE(filtered.isSelfCollisionFiltered(filtered.linkIndex("a"), filtered.linkIndex("tcp")));
-    const std::string msg = loadError(base + R"(<disable_collisions link1="a" link2="ghost"/></robot>)", dir_);
+        base +
+            R"(<!-- <disable_collisions link1="a" link2="ghost"/> --><disable_collisions link1="tcp" link2="a"/></robot>)",
+        dir_);
+    EXPECT_TRUE(
+        filtered.isSelfCollisionFiltered(filtered.linkIndex("a"), filtered.linkIndex("tcp")));
+    const std::string msg =
+        loadError(base + R"(<disable_collisions link1="a" link2="ghost"/></robot>)", dir_);
     EXPECT_NE(msg.find("ghost"), std::string::npos) << msg;
 }
 
 TEST_F(UrdfLoadingTest, ContinuousJointsWrapInsteadOfClamping) {
-    const RobotModel r = RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/><link name="tcp"/>
-        <joint name="spin" type="continuous"><parent link="a"/><child link="tcp"/><axis xyz="0 0 1"/></joint></robot>)", dir_);
+    const RobotModel r =
+        RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/><link name="tcp"/>
+        <joint name="spin" type="continuous"><parent link="a"/><child link="tcp"/><axis xyz="0 0 1"/></joint></robot>)",
+                                   dir_);
     ASSERT_EQ(r.dof(), 1);
     EXPECT_TRUE(r.isContinuous(0));
     Eigen::VectorXd q(1);
