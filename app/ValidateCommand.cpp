@@ -1,5 +1,6 @@
 // `hbf validate FILE...`: loads each problem file with every check the planner relies on and
-// prints one line per file; see docs/cli.md. Plan re-validation (--plan) comes with the plan format.
+// prints one line per file; see docs/cli.md. Plan re-validation (--plan) comes with the plan
+// format.
 #include "Cli.h"
 #include "Commands.h"
 
@@ -33,30 +34,39 @@ QString validateFile(const std::string& path) {
         std::size_t blocks = 0;
         for (const auto& stack : spec.initial) blocks += stack.size();
         return QStringLiteral("blocksworld problem%1: %2, %3")
-            .arg(quoted(spec.name), count(blocks, "block", "blocks"), count(spec.goal.size(), "goal stack", "goal stacks"));
+            .arg(quoted(spec.name), count(blocks, "block", "blocks"),
+                 count(spec.goal.size(), "goal stack", "goal stacks"));
     }
     scene::SceneLoadOptions options;
     options.robotJointCount = &scene::robotJointCount;
-    options.meshImporter = [](const std::filesystem::path& file) { return geometry::MeshLoader::loadShared(file); };
+    options.meshImporter = [](const std::filesystem::path& file) {
+        return geometry::MeshLoader::loadShared(file);
+    };
     const scene::Scene s = scene::loadScene(path, options);
     const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
     return QStringLiteral("tabletop scene%1: robot %2 (%3), %4, %5, %6, %7")
-        .arg(quoted(s.name), QString::fromStdString(robot), count(s.robot.initial.size(), "joint", "joints"),
-             count(s.fixtures.size(), "fixture", "fixtures"), count(s.regions.size(), "region", "regions"),
-             count(s.objects.size(), "object", "objects"), count(s.goal.size(), "goal constraint", "goal constraints"));
+        .arg(quoted(s.name), QString::fromStdString(robot),
+             count(s.robot.initial.size(), "joint", "joints"),
+             count(s.fixtures.size(), "fixture", "fixtures"),
+             count(s.regions.size(), "region", "regions"),
+             count(s.objects.size(), "object", "objects"),
+             count(s.goal.size(), "goal constraint", "goal constraints"));
 }
 
 }  // namespace
 
 int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Check scene or problem files (tabletop scenes and blocksworld problems) the way `hbf plan` and the "
-        "window load them. Prints one line per valid file on stdout and the first error of each invalid "
-        "file on stderr, as FILE:LINE:COLUMN: FIELD: MESSAGE.\n"
-        "Exit code 0 when every file is valid, 2 when any is not."));
+    parser.setApplicationDescription(
+        QStringLiteral("Check scene or problem files (tabletop scenes and blocksworld problems) "
+                       "the way `hbf plan` and the "
+                       "window load them. Prints one line per valid file on stdout and the first "
+                       "error of each invalid "
+                       "file on stderr, as FILE:LINE:COLUMN: FIELD: MESSAGE.\n"
+                       "Exit code 0 when every file is valid, 2 when any is not."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Scene or problem file(s)."),
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("Scene or problem file(s)."),
                                  QStringLiteral("FILE..."));
     if (!parser.parse(args)) {
         printError(QStringLiteral("validate"), parser.errorText());
@@ -68,7 +78,8 @@ int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     }
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty()) {
-        printError(QStringLiteral("validate"), QStringLiteral("expected a FILE (see hbf validate --help)"));
+        printError(QStringLiteral("validate"),
+                   QStringLiteral("expected a FILE (see hbf validate --help)"));
         return kExitBadInput;
     }
     bool allValid = true;

@@ -15,11 +15,13 @@ namespace hbf::io {
 
 namespace {
 
-std::string reason(int err) { return std::strerror(err); }
+std::string reason(int err) {
+    return std::strerror(err);
+}
 
 // Closes a descriptor on every exit path.
 class Fd {
-public:
+  public:
     explicit Fd(int fd) : fd_(fd) {}
     ~Fd() {
         if (fd_ >= 0) ::close(fd_);
@@ -33,7 +35,7 @@ public:
         return fd;
     }
 
-private:
+  private:
     int fd_;
 };
 
@@ -44,7 +46,8 @@ std::string readFileLimited(const std::filesystem::path& path, std::uintmax_t ma
     Fd fd(::open(name.c_str(), O_RDONLY | O_CLOEXEC));
     if (fd.get() < 0) {
         const int err = errno;
-        throw FileError(name + ": cannot open: " + (err == ENOENT ? std::string("no such file") : reason(err)));
+        throw FileError(
+            name + ": cannot open: " + (err == ENOENT ? std::string("no such file") : reason(err)));
     }
     struct stat st {};
     if (::fstat(fd.get(), &st) != 0) throw FileError(name + ": cannot read: " + reason(errno));
@@ -52,8 +55,8 @@ std::string readFileLimited(const std::filesystem::path& path, std::uintmax_t ma
     if (!S_ISREG(st.st_mode)) throw FileError(name + ": not a regular file");
     const auto size = static_cast<std::uintmax_t>(st.st_size);
     if (size > maxBytes) {
-        throw FileError(name + ": file too large (" + std::to_string(size) + " bytes; the limit is " +
-                        std::to_string(maxBytes) + ")");
+        throw FileError(name + ": file too large (" + std::to_string(size) +
+                        " bytes; the limit is " + std::to_string(maxBytes) + ")");
     }
     std::string bytes(static_cast<std::size_t>(size), '\0');
     std::size_t done = 0;
@@ -81,9 +84,12 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::error_code ec;
     const fs::file_status folderStatus = fs::status(folder, ec);
-    if (!fs::exists(folderStatus)) throw FileError(name + ": cannot save: folder " + folder.string() + " does not exist");
-    if (!fs::is_directory(folderStatus)) throw FileError(name + ": cannot save: " + folder.string() + " is not a folder");
-    if (fs::is_directory(fs::status(path, ec))) throw FileError(name + ": cannot save: a folder has that name");
+    if (!fs::exists(folderStatus))
+        throw FileError(name + ": cannot save: folder " + folder.string() + " does not exist");
+    if (!fs::is_directory(folderStatus))
+        throw FileError(name + ": cannot save: " + folder.string() + " is not a folder");
+    if (fs::is_directory(fs::status(path, ec)))
+        throw FileError(name + ": cannot save: a folder has that name");
 
     // Same folder, so that rename() is atomic (same file system); the name is unique per process
     // and call, and starts with '.' so a crash leaves a hidden leftover at worst.
@@ -97,12 +103,15 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     const fs::path temp = folder / tempLeaf;
     const std::string tempName = temp.string();
     Fd fd(::open(tempName.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-    if (fd.get() < 0) throw FileError(name + ": cannot save: cannot create a file in " + folder.string() + ": " + reason(errno));
+    if (fd.get() < 0)
+        throw FileError(name + ": cannot save: cannot create a file in " + folder.string() + ": " +
+                        reason(errno));
 
     auto failAndClean = [&](const std::string& what, int err) {
         ::close(fd.release());
         ::unlink(tempName.c_str());
-        throw FileError(name + ": cannot save: " + what + ": " + reason(err) + " (the original is unchanged)");
+        throw FileError(name + ": cannot save: " + what + ": " + reason(err) +
+                        " (the original is unchanged)");
     };
     // Keep the permissions of the file being replaced.
     struct stat old {};
@@ -121,12 +130,14 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     if (::close(fd.release()) != 0) {
         const int err = errno;
         ::unlink(tempName.c_str());
-        throw FileError(name + ": cannot save: close failed: " + reason(err) + " (the original is unchanged)");
+        throw FileError(name + ": cannot save: close failed: " + reason(err) +
+                        " (the original is unchanged)");
     }
     if (::rename(tempName.c_str(), name.c_str()) != 0) {
         const int err = errno;
         ::unlink(tempName.c_str());
-        throw FileError(name + ": cannot save: rename failed: " + reason(err) + " (the original is unchanged)");
+        throw FileError(name + ": cannot save: rename failed: " + reason(err) +
+                        " (the original is unchanged)");
     }
     // Make the rename itself durable.
     Fd dir(::open(folder.string().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));

@@ -10,7 +10,7 @@ namespace hbf::io {
 
 // A file that could not be read or written; the message names the path and the reason.
 class FileError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

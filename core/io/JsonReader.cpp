@@ -34,12 +34,13 @@ std::string printable(char c) {
 }
 
 class Parser {
-public:
+  public:
     Parser(std::string_view text, const JsonLimits& limits) : text_(text), limits_(limits) {}
 
     JsonValue parseDocument() {
         if (text_.size() >= 3 && static_cast<unsigned char>(text_[0]) == 0xEF &&
-            static_cast<unsigned char>(text_[1]) == 0xBB && static_cast<unsigned char>(text_[2]) == 0xBF) {
+            static_cast<unsigned char>(text_[1]) == 0xBB &&
+            static_cast<unsigned char>(text_[2]) == 0xBF) {
             i_ = 3;  // a byte-order mark is not part of the document; column stays 1
         }
         skipWhitespace();
@@ -50,7 +51,7 @@ public:
         return root;
     }
 
-private:
+  private:
     [[noreturn]] void fail(const std::string& message) { failAt(here(), message); }
     [[noreturn]] void failAt(SourcePos pos, const std::string& message) {
         throw JsonSyntaxError(pos, pathString(), message);
@@ -89,7 +90,8 @@ private:
             const char c = peek();
             if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
                 advance();
-            } else if (c == '/' && i_ + 1 < text_.size() && (text_[i_ + 1] == '/' || text_[i_ + 1] == '*')) {
+            } else if (c == '/' && i_ + 1 < text_.size() &&
+                       (text_[i_ + 1] == '/' || text_[i_ + 1] == '*')) {
                 fail("comments are not allowed in JSON");
             } else {
                 return;
@@ -108,13 +110,23 @@ private:
         const SourcePos start = here();
         const char c = peek();
         switch (c) {
-            case '{': return parseObject(depth + 1);
-            case '[': return parseArray(depth + 1);
-            case '"': return JsonValue::string(parseString(), start);
-            case 't': expectWord("true"); return JsonValue::boolean(true, start);
-            case 'f': expectWord("false"); return JsonValue::boolean(false, start);
-            case 'n': expectWord("null"); return JsonValue::null(start);
-            default: break;
+            case '{':
+                return parseObject(depth + 1);
+            case '[':
+                return parseArray(depth + 1);
+            case '"':
+                return JsonValue::string(parseString(), start);
+            case 't':
+                expectWord("true");
+                return JsonValue::boolean(true, start);
+            case 'f':
+                expectWord("false");
+                return JsonValue::boolean(false, start);
+            case 'n':
+                expectWord("null");
+                return JsonValue::null(start);
+            default:
+                break;
         }
         if (c == '-' || (c >= '0' && c <= '9')) return parseNumber();
         if (c == 'N' || c == 'I' || c == '+' || c == 'i') {
@@ -122,18 +134,20 @@ private:
         }
         if (c == '.') fail("a number must start with a digit (write 0.5, not .5)");
         if (c == '\'') fail("strings must use double quotes");
-        if (c == ']' || c == '}') fail("expected a value before " + printable(c) + " (trailing comma?)");
+        if (c == ']' || c == '}')
+            fail("expected a value before " + printable(c) + " (trailing comma?)");
         fail("unexpected " + printable(c) + ": expected a JSON value");
     }
 
     [[noreturn]] void rejectNonFinite() {
         std::size_t j = i_;
-        while (j < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '+' ||
-                                    text_[j] == '-')) {
+        while (j < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[j])) ||
+                                    text_[j] == '+' || text_[j] == '-')) {
             ++j;
         }
         const std::string word(text_.substr(i_, std::min<std::size_t>(j - i_, 20)));
-        fail("'" + word + "' is not a JSON number: JSON has no NaN or Infinity; every number must be finite");
+        fail("'" + word +
+             "' is not a JSON number: JSON has no NaN or Infinity; every number must be finite");
     }
 
     void expectWord(std::string_view word) {
@@ -193,8 +207,9 @@ private:
             const bool tiny = token.find_first_of("eE") != std::string::npos &&
                               token.find("e-") != std::string::npos;
             std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
-            failAt(start, "number " + shown + (tiny ? " is too small for a double (underflows to zero)"
-                                                    : " is too large for a double (overflows to infinity)"));
+            failAt(start, "number " + shown +
+                              (tiny ? " is too small for a double (underflows to zero)"
+                                    : " is too large for a double (overflows to infinity)"));
         }
         if (result.ec != std::errc() || result.ptr != token.data() + token.size()) {
             failAt(start, "malformed number '" + token + "'");
@@ -226,10 +241,14 @@ private:
             if (atEnd()) fail("unterminated \\u escape");
             const char c = peek();
             v <<= 4;
-            if (c >= '0' && c <= '9') v |= static_cast<std::uint32_t>(c - '0');
-            else if (c >= 'a' && c <= 'f') v |= static_cast<std::uint32_t>(c - 'a' + 10);
-            else if (c >= 'A' && c <= 'F') v |= static_cast<std::uint32_t>(c - 'A' + 10);
-            else fail("expected four hex digits after \\u");
+            if (c >= '0' && c <= '9')
+                v |= static_cast<std::uint32_t>(c - '0');
+            else if (c >= 'a' && c <= 'f')
+                v |= static_cast<std::uint32_t>(c - 'a' + 10);
+            else if (c >= 'A' && c <= 'F')
+                v |= static_cast<std::uint32_t>(c - 'A' + 10);
+            else
+                fail("expected four hex digits after \\u");
             advance();
         }
         return v;
@@ -240,10 +259,17 @@ private:
         const auto b0 = static_cast<unsigned char>(peek());
         int extra = 0;
         std::uint32_t cp = 0;
-        if (b0 >= 0xC2 && b0 <= 0xDF) { extra = 1; cp = b0 & 0x1F; }
-        else if (b0 >= 0xE0 && b0 <= 0xEF) { extra = 2; cp = b0 & 0x0F; }
-        else if (b0 >= 0xF0 && b0 <= 0xF4) { extra = 3; cp = b0 & 0x07; }
-        else fail("invalid UTF-8 in string");
+        if (b0 >= 0xC2 && b0 <= 0xDF) {
+            extra = 1;
+            cp = b0 & 0x1F;
+        } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+            extra = 2;
+            cp = b0 & 0x0F;
+        } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+            extra = 3;
+            cp = b0 & 0x07;
+        } else
+            fail("invalid UTF-8 in string");
         if (i_ + static_cast<std::size_t>(extra) >= text_.size()) {
             fail("invalid UTF-8 in string (truncated sequence)");
         }
@@ -253,7 +279,8 @@ private:
             cp = (cp << 6) | (b & 0x3F);
         }
         const bool overlong = (extra == 2 && cp < 0x800) || (extra == 3 && cp < 0x10000);
-        if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) fail("invalid UTF-8 in string");
+        if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+            fail("invalid UTF-8 in string");
         for (int k = 0; k <= extra; ++k) {
             out += peek();
             advance();
@@ -267,7 +294,8 @@ private:
         while (true) {
             if (atEnd()) failAt(start, "unterminated string");
             if (out.size() > limits_.maxStringBytes) {
-                failAt(start, "string longer than " + std::to_string(limits_.maxStringBytes) + " bytes");
+                failAt(start,
+                       "string longer than " + std::to_string(limits_.maxStringBytes) + " bytes");
             }
             const char c = peek();
             const auto u = static_cast<unsigned char>(c);
@@ -276,7 +304,8 @@ private:
                 return out;
             }
             if (u < 0x20) {
-                if (c == '\n') failAt(start, "unterminated string (a string cannot span lines; write \\n)");
+                if (c == '\n')
+                    failAt(start, "unterminated string (a string cannot span lines; write \\n)");
                 fail("control character " + printable(c) + " in a string must be escaped");
             }
             if (c == '\\') {
@@ -285,22 +314,40 @@ private:
                 const char e = peek();
                 advance();
                 switch (e) {
-                    case '"': out += '"'; break;
-                    case '\\': out += '\\'; break;
-                    case '/': out += '/'; break;
-                    case 'b': out += '\b'; break;
-                    case 'f': out += '\f'; break;
-                    case 'n': out += '\n'; break;
-                    case 'r': out += '\r'; break;
-                    case 't': out += '\t'; break;
+                    case '"':
+                        out += '"';
+                        break;
+                    case '\\':
+                        out += '\\';
+                        break;
+                    case '/':
+                        out += '/';
+                        break;
+                    case 'b':
+                        out += '\b';
+                        break;
+                    case 'f':
+                        out += '\f';
+                        break;
+                    case 'n':
+                        out += '\n';
+                        break;
+                    case 'r':
+                        out += '\r';
+                        break;
+                    case 't':
+                        out += '\t';
+                        break;
                     case 'u': {
                         std::uint32_t cp = parseHex4();
                         if (cp >= 0xD800 && cp <= 0xDBFF) {
-                            if (text_.substr(i_, 2) != "\\u") fail("unpaired UTF-16 surrogate in \\u escape");
+                            if (text_.substr(i_, 2) != "\\u")
+                                fail("unpaired UTF-16 surrogate in \\u escape");
                             advance();
                             advance();
                             const std::uint32_t lo = parseHex4();
-                            if (lo < 0xDC00 || lo > 0xDFFF) fail("unpaired UTF-16 surrogate in \\u escape");
+                            if (lo < 0xDC00 || lo > 0xDFFF)
+                                fail("unpaired UTF-16 surrogate in \\u escape");
                             cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
                         } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
                             fail("unpaired UTF-16 surrogate in \\u escape");
@@ -308,7 +355,8 @@ private:
                         appendUtf8(out, cp);
                         break;
                     }
-                    default: fail("invalid escape '\\" + std::string(1, e) + "' in a string");
+                    default:
+                        fail("invalid escape '\\" + std::string(1, e) + "' in a string");
                 }
                 continue;
             }
@@ -406,8 +454,9 @@ private:
         const auto& members = object.children();
         std::vector<std::size_t> order(members.size());
         std::iota(order.begin(), order.end(), std::size_t{0});
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return members[a].key() < members[b].key(); });
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return members[a].key() < members[b].key();
+        });
         std::size_t worst = members.size();
         std::size_t first = 0;
         for (std::size_t k = 1; k < order.size(); ++k) {

@@ -12,21 +12,21 @@ namespace hbf::io {
 // Bounds that keep a hostile file from exhausting the stack or the memory (docs/scene-format.md).
 // Depth bounds the parser's recursion and the recursive destruction of the tree alike.
 struct JsonLimits {
-    std::size_t maxDepth = 64;         // nested arrays/objects; a scene needs about 6
-    std::size_t maxValues = 250'000;   // values in the whole document (~100 bytes each in memory)
+    std::size_t maxDepth = 64;        // nested arrays/objects; a scene needs about 6
+    std::size_t maxValues = 250'000;  // values in the whole document (~100 bytes each in memory)
     std::size_t maxStringBytes = 1u << 20;
 };
 
 // A document that is not JSON (or breaks a limit), with the position and the field path of the
 // place where parsing stopped. what() is "line:column: path: message".
 class JsonSyntaxError : public std::runtime_error {
-public:
+  public:
     JsonSyntaxError(SourcePos pos, std::string path, std::string message);
     SourcePos pos() const { return pos_; }
     const std::string& path() const { return path_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     SourcePos pos_;
     std::string path_;
     std::string message_;

@@ -29,7 +29,9 @@ JsonValue JsonValue::number(double value, std::string token, SourcePos pos) {
     return v;
 }
 
-JsonValue JsonValue::number(double value) { return number(value, formatDouble(value)); }
+JsonValue JsonValue::number(double value) {
+    return number(value, formatDouble(value));
+}
 
 JsonValue JsonValue::integer(std::int64_t value) {
     return number(static_cast<double>(value), std::to_string(value));
@@ -88,24 +90,36 @@ JsonValue& JsonValue::set(std::string key, JsonValue value, SourcePos keyPos) {
 
 const char* JsonValue::typeName(Type type) {
     switch (type) {
-        case Type::Null: return "null";
-        case Type::Bool: return "boolean";
-        case Type::Number: return "number";
-        case Type::String: return "string";
-        case Type::Array: return "array";
-        case Type::Object: return "object";
+        case Type::Null:
+            return "null";
+        case Type::Bool:
+            return "boolean";
+        case Type::Number:
+            return "number";
+        case Type::String:
+            return "string";
+        case Type::Array:
+            return "array";
+        case Type::Object:
+            return "object";
     }
     return "?";
 }
 
 std::string describeType(JsonValue::Type type) {
     switch (type) {
-        case JsonValue::Type::Null: return "null";
-        case JsonValue::Type::Bool: return "a boolean";
-        case JsonValue::Type::Number: return "a number";
-        case JsonValue::Type::String: return "a string";
-        case JsonValue::Type::Array: return "an array";
-        case JsonValue::Type::Object: return "an object";
+        case JsonValue::Type::Null:
+            return "null";
+        case JsonValue::Type::Bool:
+            return "a boolean";
+        case JsonValue::Type::Number:
+            return "a number";
+        case JsonValue::Type::String:
+            return "a string";
+        case JsonValue::Type::Array:
+            return "an array";
+        case JsonValue::Type::Object:
+            return "an object";
     }
     return "?";
 }

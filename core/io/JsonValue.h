@@ -20,7 +20,7 @@ struct SourcePos {
 // (docs/scene-format.md), hence this small tree. Objects keep their members in file order and
 // each member carries its key and the key's position.
 class JsonValue {
-public:
+  public:
     enum class Type { Null, Bool, Number, String, Array, Object };
 
     JsonValue() = default;
@@ -70,7 +70,7 @@ public:
 
     static const char* typeName(Type type);
 
-private:
+  private:
     Type type_ = Type::Null;
     SourcePos pos_;
     bool bool_ = false;

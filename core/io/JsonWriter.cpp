@@ -21,12 +21,16 @@ int nestingDepth(const JsonValue& v) {
 
 std::string scalarText(const JsonValue& v) {
     switch (v.type()) {
-        case JsonValue::Type::Null: return "null";
-        case JsonValue::Type::Bool: return v.boolValue() ? "true" : "false";
+        case JsonValue::Type::Null:
+            return "null";
+        case JsonValue::Type::Bool:
+            return v.boolValue() ? "true" : "false";
         case JsonValue::Type::Number:
             return v.numberToken().empty() ? formatDouble(v.numberValue()) : v.numberToken();
-        case JsonValue::Type::String: return quoteJsonString(v.stringValue());
-        default: return {};
+        case JsonValue::Type::String:
+            return quoteJsonString(v.stringValue());
+        default:
+            return {};
     }
 }
 
@@ -93,13 +97,27 @@ std::string quoteJsonString(const std::string& text) {
     for (const char c : text) {
         const auto u = static_cast<unsigned char>(c);
         switch (c) {
-            case '"': s += "\\\""; break;
-            case '\\': s += "\\\\"; break;
-            case '\b': s += "\\b"; break;
-            case '\f': s += "\\f"; break;
-            case '\n': s += "\\n"; break;
-            case '\r': s += "\\r"; break;
-            case '\t': s += "\\t"; break;
+            case '"':
+                s += "\\\"";
+                break;
+            case '\\':
+                s += "\\\\";
+                break;
+            case '\b':
+                s += "\\b";
+                break;
+            case '\f':
+                s += "\\f";
+                break;
+            case '\n':
+                s += "\\n";
+                break;
+            case '\r':
+                s += "\\r";
+                break;
+            case '\t':
+                s += "\\t";
+                break;
             default:
                 if (u < 0x20) {
                     s += "\\u00";

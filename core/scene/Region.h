@@ -24,7 +24,7 @@ struct Region {
     std::string id;
     RegionRole role = RegionRole::Plain;
     Kind kind = Kind::Area;
-    std::string fixture;            // required for an area, may be empty for a volume
+    std::string fixture;  // required for an area, may be empty for a volume
     Eigen::Vector3d min = Eigen::Vector3d::Zero();  // area: x, y only (z is 0, unused)
     Eigen::Vector3d max = Eigen::Vector3d::Zero();  // area: x, y only (z is 0, unused)
     Color color{0.2, 0.7, 0.2, 0.4};

@@ -5,8 +5,9 @@
 namespace hbf::scene {
 
 std::optional<std::size_t> robotJointCount(const RobotSpec& robot) {
-    const robot::RobotModel model =
-        robot.model.empty() ? robot::RobotModel::fromUrdfFile(robot.urdfFile) : robot::RobotModel::builtin(robot.model);
+    const robot::RobotModel model = robot.model.empty()
+                                        ? robot::RobotModel::fromUrdfFile(robot.urdfFile)
+                                        : robot::RobotModel::builtin(robot.model);
     return static_cast<std::size_t>(model.dof());
 }
 

@@ -13,10 +13,10 @@ namespace hbf::scene {
 // "pusher", "gripper", "panda") and `urdf` (a path relative to the scene's folder) is set.
 struct RobotSpec {
     std::string model;
-    std::string urdf;                   // as written
-    std::filesystem::path urdfFile;     // resolved
+    std::string urdf;                // as written
+    std::filesystem::path urdfFile;  // resolved
     ScenePose base;
-    std::vector<double> initial;        // joint values, metres or radians per joint
+    std::vector<double> initial;  // joint values, metres or radians per joint
     std::optional<std::vector<double>> home;
 
     bool operator==(const RobotSpec& other) const;

@@ -10,7 +10,8 @@ namespace {
 
 template <typename T>
 const T* findById(const std::vector<T>& items, const std::string& id) {
-    const auto it = std::find_if(items.begin(), items.end(), [&](const T& x) { return x.id == id; });
+    const auto it =
+        std::find_if(items.begin(), items.end(), [&](const T& x) { return x.id == id; });
     return it == items.end() ? nullptr : &*it;
 }
 
@@ -24,8 +25,8 @@ bool ShapeSpec::operator==(const ShapeSpec& other) const {
 }
 
 bool RobotSpec::operator==(const RobotSpec& other) const {
-    return model == other.model && urdf == other.urdf && base == other.base && initial == other.initial &&
-           home == other.home;
+    return model == other.model && urdf == other.urdf && base == other.base &&
+           initial == other.initial && home == other.home;
 }
 
 const std::vector<std::string>& builtInRobotModels() {
@@ -35,19 +36,26 @@ const std::vector<std::string>& builtInRobotModels() {
 
 const char* toString(FixtureRole role) {
     switch (role) {
-        case FixtureRole::Table: return "table";
-        case FixtureRole::Wall: return "wall";
-        case FixtureRole::Shelf: return "shelf";
-        case FixtureRole::Obstacle: return "obstacle";
+        case FixtureRole::Table:
+            return "table";
+        case FixtureRole::Wall:
+            return "wall";
+        case FixtureRole::Shelf:
+            return "shelf";
+        case FixtureRole::Obstacle:
+            return "obstacle";
     }
     return "?";
 }
 
 const char* toString(RegionRole role) {
     switch (role) {
-        case RegionRole::Plain: return "plain";
-        case RegionRole::Sink: return "sink";
-        case RegionRole::Stove: return "stove";
+        case RegionRole::Plain:
+            return "plain";
+        case RegionRole::Sink:
+            return "sink";
+        case RegionRole::Stove:
+            return "stove";
     }
     return "?";
 }
@@ -104,30 +112,41 @@ GoalConstraint GoalConstraint::cooked(std::string object) {
 const char* toString(GoalConstraint::Type type) {
     using T = GoalConstraint::Type;
     switch (type) {
-        case T::InRegion: return "in_region";
-        case T::On: return "on";
-        case T::Holding: return "holding";
-        case T::HandEmpty: return "hand_empty";
-        case T::RobotAtHome: return "robot_at_home";
-        case T::Cleaned: return "cleaned";
-        case T::Cooked: return "cooked";
+        case T::InRegion:
+            return "in_region";
+        case T::On:
+            return "on";
+        case T::Holding:
+            return "holding";
+        case T::HandEmpty:
+            return "hand_empty";
+        case T::RobotAtHome:
+            return "robot_at_home";
+        case T::Cleaned:
+            return "cleaned";
+        case T::Cooked:
+            return "cooked";
     }
     return "?";
 }
 
 std::optional<GoalConstraint::Type> goalTypeFromString(const std::string& name) {
     using T = GoalConstraint::Type;
-    for (T t : {T::InRegion, T::On, T::Holding, T::HandEmpty, T::RobotAtHome, T::Cleaned, T::Cooked}) {
+    for (T t :
+         {T::InRegion, T::On, T::Holding, T::HandEmpty, T::RobotAtHome, T::Cleaned, T::Cooked}) {
         if (name == toString(t)) return t;
     }
     return std::nullopt;
 }
 
 bool PlannerSettings::empty() const {
-    return !search && !heuristic && !seed && !timeoutS && !maxIterations && !samplesPerBatch && !motionResolution;
+    return !search && !heuristic && !seed && !timeoutS && !maxIterations && !samplesPerBatch &&
+           !motionResolution;
 }
 
-const char* toString(SceneKind kind) { return kind == SceneKind::Blocksworld ? "blocksworld" : "tabletop"; }
+const char* toString(SceneKind kind) {
+    return kind == SceneKind::Blocksworld ? "blocksworld" : "tabletop";
+}
 
 std::optional<SceneKind> sceneKindFromString(const std::string& name) {
     if (name == "tabletop") return SceneKind::Tabletop;
@@ -135,9 +154,15 @@ std::optional<SceneKind> sceneKindFromString(const std::string& name) {
     return std::nullopt;
 }
 
-const Fixture* Scene::findFixture(const std::string& id) const { return findById(fixtures, id); }
-const Region* Scene::findRegion(const std::string& id) const { return findById(regions, id); }
-const MovableObject* Scene::findObject(const std::string& id) const { return findById(objects, id); }
+const Fixture* Scene::findFixture(const std::string& id) const {
+    return findById(fixtures, id);
+}
+const Region* Scene::findRegion(const std::string& id) const {
+    return findById(regions, id);
+}
+const MovableObject* Scene::findObject(const std::string& id) const {
+    return findById(objects, id);
+}
 
 double Scene::fixtureTop(const Fixture& fixture) const {
     return fixture.shape.shape.worldBounds(fixture.pose.isometry()).max().z();
@@ -153,8 +178,8 @@ Eigen::AlignedBox3d Scene::regionBox(const Region& region) const {
 
 bool Scene::operator==(const Scene& other) const {
     return name == other.name && description == other.description && robot == other.robot &&
-           fixtures == other.fixtures && regions == other.regions && objects == other.objects && goal == other.goal &&
-           planner == other.planner;
+           fixtures == other.fixtures && regions == other.regions && objects == other.objects &&
+           goal == other.goal && planner == other.planner;
 }
 
 }  // namespace hbf::scene

@@ -6,8 +6,8 @@ namespace hbf::scene {
 
 namespace {
 
-std::string format(const std::string& file, std::uint32_t line, std::uint32_t column, const std::string& field,
-                   const std::string& message) {
+std::string format(const std::string& file, std::uint32_t line, std::uint32_t column,
+                   const std::string& field, const std::string& message) {
     std::string s = file;
     if (line > 0) {
         s += ':';
@@ -22,8 +22,8 @@ std::string format(const std::string& file, std::uint32_t line, std::uint32_t co
 
 }  // namespace
 
-SceneError::SceneError(std::string file, std::uint32_t line, std::uint32_t column, std::string field,
-                       std::string message)
+SceneError::SceneError(std::string file, std::uint32_t line, std::uint32_t column,
+                       std::string field, std::string message)
     : std::runtime_error(format(file, line, column, field, message)),
       file_(std::move(file)),
       line_(line),

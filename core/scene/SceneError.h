@@ -9,7 +9,7 @@ namespace hbf::scene {
 // Why a scene file was refused. what() is "file:line:column: field.path: message" (line and
 // column left out when the error is about the file as a whole, e.g. it is too large).
 class SceneError : public std::runtime_error {
-public:
+  public:
     SceneError(std::string file, std::uint32_t line, std::uint32_t column, std::string field,
                std::string message);
 
@@ -19,7 +19,7 @@ public:
     const std::string& field() const { return field_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     std::string file_;
     std::uint32_t line_;
     std::uint32_t column_;

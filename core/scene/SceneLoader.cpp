@@ -21,9 +21,15 @@ namespace {
 using io::JsonValue;
 namespace fs = std::filesystem;
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-std::string num(double v) { return io::formatDouble(v); }
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+}
+std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+}
+std::string num(double v) {
+    return io::formatDouble(v);
+}
 
 std::string quotedList(const std::vector<std::string>& names) {
     std::string s;
@@ -36,26 +42,31 @@ std::string quotedList(const std::vector<std::string>& names) {
 
 // Walks the JSON tree of one file; every check that fails throws a SceneError at a value.
 class Loader {
-public:
+  public:
     Loader(std::string file, fs::path baseDir, const SceneLoadOptions& options)
         : file_(std::move(file)), baseDir_(std::move(baseDir)), options_(options) {}
 
-    [[noreturn]] void fail(io::SourcePos pos, const std::string& path, const std::string& message) const {
+    [[noreturn]] void fail(io::SourcePos pos, const std::string& path,
+                           const std::string& message) const {
         throw SceneError(file_, pos.line, pos.column, path, message);
     }
-    [[noreturn]] void fail(const JsonValue& at, const std::string& path, const std::string& message) const {
+    [[noreturn]] void fail(const JsonValue& at, const std::string& path,
+                           const std::string& message) const {
         fail(at.pos(), path, message);
     }
 
     // An object with a fixed set of keys: the constructor refuses a non-object and unknown keys.
     class Obj {
-    public:
+      public:
         Obj(const Loader& l, const JsonValue& v, std::string path, std::vector<std::string> allowed,
             const std::string& what)
             : l_(l), v_(v), path_(std::move(path)), allowed_(std::move(allowed)) {
-            if (!v.isObject()) l.fail(v, path_, "must be " + what + " (an object), got " + io::describeType(v.type()));
+            if (!v.isObject())
+                l.fail(v, path_,
+                       "must be " + what + " (an object), got " + io::describeType(v.type()));
             for (const JsonValue& member : v.children()) {
-                if (std::find(allowed_.begin(), allowed_.end(), member.key()) != allowed_.end()) continue;
+                if (std::find(allowed_.begin(), allowed_.end(), member.key()) != allowed_.end())
+                    continue;
                 std::string message = "unknown key '" + member.key() + "'";
                 const std::string guess = closestName(member.key(), allowed_);
                 if (!guess.empty()) {
@@ -76,7 +87,7 @@ public:
         const JsonValue& value() const { return v_; }
         const std::string& path() const { return path_; }
 
-    private:
+      private:
         const Loader& l_;
         const JsonValue& v_;
         std::string path_;
@@ -101,14 +112,19 @@ public:
     double size(const JsonValue& v, const std::string& path) const {
         const double x = number(v, path);
         if (x <= 0) fail(v, path, "must be positive, got " + num(x));
-        if (x < SceneLimits::kMinSize) fail(v, path, "must be at least " + num(SceneLimits::kMinSize) + " m, got " + num(x));
-        if (x > SceneLimits::kMaxExtent) fail(v, path, "must be at most " + num(SceneLimits::kMaxExtent) + " m, got " + num(x));
+        if (x < SceneLimits::kMinSize)
+            fail(v, path, "must be at least " + num(SceneLimits::kMinSize) + " m, got " + num(x));
+        if (x > SceneLimits::kMaxExtent)
+            fail(v, path, "must be at most " + num(SceneLimits::kMaxExtent) + " m, got " + num(x));
         return x;
     }
 
-    std::uint64_t unsignedInteger(const JsonValue& v, const std::string& path, std::uint64_t min) const {
+    std::uint64_t unsignedInteger(const JsonValue& v, const std::string& path,
+                                  std::uint64_t min) const {
         if (!v.isNumber() || !v.isIntegerToken()) {
-            fail(v, path, "must be a whole number, got " + (v.isNumber() ? v.numberToken() : io::describeType(v.type())));
+            fail(v, path,
+                 "must be a whole number, got " +
+                     (v.isNumber() ? v.numberToken() : io::describeType(v.type())));
         }
         const std::string& t = v.numberToken();
         if (!t.empty() && t[0] == '-' && t != "-0") fail(v, path, "must not be negative, got " + t);
@@ -132,12 +148,14 @@ public:
         return v.stringValue();
     }
 
-    std::string choice(const JsonValue& v, const std::string& path, const std::vector<std::string>& names) const {
+    std::string choice(const JsonValue& v, const std::string& path,
+                       const std::vector<std::string>& names) const {
         const std::string& s = string(v, path);
         if (std::find(names.begin(), names.end(), s) != names.end()) return s;
         std::string message = "unknown value '" + s + "'";
         const std::string guess = closestName(s, names);
-        message += guess.empty() ? " (expected " + quotedList(names) + ")" : " (did you mean '" + guess + "'?)";
+        message += guess.empty() ? " (expected " + quotedList(names) + ")"
+                                 : " (did you mean '" + guess + "'?)";
         fail(v, path, message);
     }
 
@@ -150,20 +168,25 @@ public:
         bool valid = !s.empty() && s.size() <= SceneLimits::kMaxIdLength;
         for (std::size_t i = 0; valid && i < s.size(); ++i) valid = ok(s[i], i == 0);
         if (!valid) {
-            fail(v, path, "'" + s + "' is not a valid id (a letter or '_' first, then letters, digits, '_', '-', '.'; at most " +
-                              std::to_string(SceneLimits::kMaxIdLength) + " characters)");
+            fail(v, path,
+                 "'" + s +
+                     "' is not a valid id (a letter or '_' first, then letters, digits, '_', '-', "
+                     "'.'; at most " +
+                     std::to_string(SceneLimits::kMaxIdLength) + " characters)");
         }
         return s;
     }
 
-    const JsonValue& array(const JsonValue& v, const std::string& path, const std::string& what) const {
+    const JsonValue& array(const JsonValue& v, const std::string& path,
+                           const std::string& what) const {
         if (!v.isArray()) fail(v, path, "must be " + what + ", got " + io::describeType(v.type()));
         return v;
     }
 
     // An array of exactly n numbers, each checked by `check`.
     template <typename Check>
-    std::vector<double> numbers(const JsonValue& v, const std::string& path, std::size_t n, Check check) const {
+    std::vector<double> numbers(const JsonValue& v, const std::string& path, std::size_t n,
+                                Check check) const {
         const std::string what = "an array of " + std::to_string(n) + " numbers";
         array(v, path, what);
         if (v.size() != n) fail(v, path, "must be " + what + ", got " + std::to_string(v.size()));
@@ -173,7 +196,8 @@ public:
     }
 
     Eigen::Vector3d point3(const JsonValue& v, const std::string& path) const {
-        const auto x = numbers(v, path, 3, [&](const JsonValue& e, const std::string& p) { return coordinate(e, p); });
+        const auto x = numbers(
+            v, path, 3, [&](const JsonValue& e, const std::string& p) { return coordinate(e, p); });
         return {x[0], x[1], x[2]};
     }
 
@@ -184,27 +208,34 @@ public:
         const Eigen::Vector3d xyz = point3(o.req("xyz"), o.at("xyz"));
         const JsonValue* rpy = o.opt("rpy");
         const JsonValue* quat = o.opt("quat");
-        if (rpy && quat) fail(quat->keyPos(), o.at("quat"), "give either 'rpy' or 'quat', not both");
+        if (rpy && quat)
+            fail(quat->keyPos(), o.at("quat"), "give either 'rpy' or 'quat', not both");
         if (quat) {
-            const auto q = numbers(*quat, o.at("quat"), 4, [&](const JsonValue& e, const std::string& p) {
-                const double x = number(e, p);
-                if (std::abs(x) > 1e3) fail(e, p, "quaternion components must be within ±1000, got " + num(x));
-                return x;
-            });
+            const auto q =
+                numbers(*quat, o.at("quat"), 4, [&](const JsonValue& e, const std::string& p) {
+                    const double x = number(e, p);
+                    if (std::abs(x) > 1e3)
+                        fail(e, p, "quaternion components must be within ±1000, got " + num(x));
+                    return x;
+                });
             const Eigen::Vector4d wxyz(q[0], q[1], q[2], q[3]);
             if (wxyz.norm() < SceneLimits::kMinQuaternionNorm) {
-                fail(*quat, o.at("quat"), "zero quaternion: a rotation needs a non-zero [w, x, y, z] (identity is [1, 0, 0, 0])");
+                fail(*quat, o.at("quat"),
+                     "zero quaternion: a rotation needs a non-zero [w, x, y, z] (identity is [1, "
+                     "0, 0, 0])");
             }
             return ScenePose::fromQuaternion(xyz, wxyz);
         }
         if (rpy) {
-            const auto a = numbers(*rpy, o.at("rpy"), 3, [&](const JsonValue& e, const std::string& p) {
-                const double x = number(e, p);
-                if (std::abs(x) > SceneLimits::kMaxAngle) {
-                    fail(e, p, "must be within ±2π (angles are radians, not degrees), got " + num(x));
-                }
-                return x;
-            });
+            const auto a =
+                numbers(*rpy, o.at("rpy"), 3, [&](const JsonValue& e, const std::string& p) {
+                    const double x = number(e, p);
+                    if (std::abs(x) > SceneLimits::kMaxAngle) {
+                        fail(e, p,
+                             "must be within ±2π (angles are radians, not degrees), got " + num(x));
+                    }
+                    return x;
+                });
             return ScenePose::fromRpy(xyz, {a[0], a[1], a[2]});
         }
         return ScenePose::fromRpy(xyz);
@@ -213,22 +244,26 @@ public:
     Color color(const JsonValue& v, const std::string& path) const {
         array(v, path, "an array of 3 or 4 numbers in [0, 1] (RGB or RGBA)");
         if (v.size() != 3 && v.size() != 4) {
-            fail(v, path, "must be an array of 3 or 4 numbers in [0, 1] (RGB or RGBA), got " + std::to_string(v.size()));
+            fail(v, path,
+                 "must be an array of 3 or 4 numbers in [0, 1] (RGB or RGBA), got " +
+                     std::to_string(v.size()));
         }
         double c[4] = {0, 0, 0, 1};
         for (std::size_t i = 0; i < v.size(); ++i) {
             c[i] = number(v[i], index(path, i));
-            if (c[i] < 0 || c[i] > 1) fail(v[i], index(path, i), "must be within [0, 1], got " + num(c[i]));
+            if (c[i] < 0 || c[i] > 1)
+                fail(v[i], index(path, i), "must be within [0, 1], got " + num(c[i]));
         }
         return {c[0], c[1], c[2], c[3]};
     }
 
     // A path relative to the scene's folder that must stay inside it and name an existing file.
-    fs::path file(const JsonValue& v, const std::string& path, const std::vector<std::string>& extensions,
-                  std::uintmax_t maxBytes) const {
+    fs::path file(const JsonValue& v, const std::string& path,
+                  const std::vector<std::string>& extensions, std::uintmax_t maxBytes) const {
         const std::string& s = string(v, path);
         if (s.empty()) fail(v, path, "must not be empty");
-        if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+        if (std::any_of(s.begin(), s.end(),
+                        [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
             fail(v, path, "a file path must not contain control characters");
         }
         const fs::path rel(s);
@@ -237,21 +272,28 @@ public:
         }
         const fs::path normal = rel.lexically_normal();
         if (!normal.empty() && *normal.begin() == "..") {
-            fail(v, path, "'" + s + "' leads outside the scene's folder; keep referenced files in it or below it");
+            fail(v, path,
+                 "'" + s +
+                     "' leads outside the scene's folder; keep referenced files in it or below it");
         }
         std::string ext = rel.extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         if (!ext.empty()) ext.erase(0, 1);
         if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
-            fail(v, path, "'" + s + "' has an unsupported file type (accepted: " + quotedList(extensions) + ")");
+            fail(v, path,
+                 "'" + s + "' has an unsupported file type (accepted: " + quotedList(extensions) +
+                     ")");
         }
         const fs::path full = (baseDir_ / normal).lexically_normal();
         std::error_code ec;
         const fs::file_status st = fs::status(full, ec);
-        if (!fs::exists(st)) fail(v, path, "'" + s + "' not found (looked for " + full.string() + ")");
+        if (!fs::exists(st))
+            fail(v, path, "'" + s + "' not found (looked for " + full.string() + ")");
         if (!fs::is_regular_file(st)) fail(v, path, "'" + s + "' is not a regular file");
         // A symbolic link may still lead out of the folder.
-        const fs::path realBase = fs::weakly_canonical(baseDir_.empty() ? fs::path(".") : baseDir_, ec);
+        const fs::path realBase =
+            fs::weakly_canonical(baseDir_.empty() ? fs::path(".") : baseDir_, ec);
         const fs::path realFile = fs::weakly_canonical(full, ec);
         const fs::path inside = realFile.lexically_relative(realBase);
         if (ec || inside.empty() || *inside.begin() == "..") {
@@ -259,29 +301,34 @@ public:
         }
         const std::uintmax_t bytes = fs::file_size(full, ec);
         if (!ec && bytes > maxBytes) {
-            fail(v, path, "'" + s + "' is too large (" + std::to_string(bytes) + " bytes; the limit is " +
-                              std::to_string(maxBytes) + ")");
+            fail(v, path,
+                 "'" + s + "' is too large (" + std::to_string(bytes) + " bytes; the limit is " +
+                     std::to_string(maxBytes) + ")");
         }
         return full;
     }
 
     ShapeSpec shape(const JsonValue& v, const std::string& path) const {
-        if (!v.isObject()) fail(v, path, "must be a shape (an object), got " + io::describeType(v.type()));
+        if (!v.isObject())
+            fail(v, path, "must be a shape (an object), got " + io::describeType(v.type()));
         const JsonValue* typeValue = v.find("type");
-        if (!typeValue) fail(v, path, "missing required field 'type' (box, cylinder, sphere, capsule or mesh)");
-        const std::string type =
-            choice(*typeValue, join(path, "type"), {"box", "cylinder", "sphere", "capsule", "mesh"});
+        if (!typeValue)
+            fail(v, path, "missing required field 'type' (box, cylinder, sphere, capsule or mesh)");
+        const std::string type = choice(*typeValue, join(path, "type"),
+                                        {"box", "cylinder", "sphere", "capsule", "mesh"});
         ShapeSpec spec;
         if (type == "box") {
             Obj o(*this, v, path, {"type", "size"}, "a box shape");
-            const auto s = numbers(o.req("size"), o.at("size"), 3,
-                                   [&](const JsonValue& e, const std::string& p) { return size(e, p); });
+            const auto s =
+                numbers(o.req("size"), o.at("size"), 3,
+                        [&](const JsonValue& e, const std::string& p) { return size(e, p); });
             spec.shape = geometry::Shape::box(s[0], s[1], s[2]);
         } else if (type == "cylinder" || type == "capsule") {
             Obj o(*this, v, path, {"type", "radius", "length"}, "a " + type + " shape");
             const double r = size(o.req("radius"), o.at("radius"));
             const double len = size(o.req("length"), o.at("length"));
-            spec.shape = type == "cylinder" ? geometry::Shape::cylinder(r, len) : geometry::Shape::capsule(r, len);
+            spec.shape = type == "cylinder" ? geometry::Shape::cylinder(r, len)
+                                            : geometry::Shape::capsule(r, len);
         } else if (type == "sphere") {
             Obj o(*this, v, path, {"type", "radius"}, "a sphere shape");
             spec.shape = geometry::Shape::sphere(size(o.req("radius"), o.at("radius")));
@@ -304,7 +351,9 @@ public:
                     spec.meshScale = {s[0], s[1], s[2]};
                 }
             }
-            spec.meshFile = file(pathValue, o.at("path"), {"stl", "obj", "ply", "dae", "gltf", "glb"}, SceneLimits::kMaxMeshBytes);
+            spec.meshFile =
+                file(pathValue, o.at("path"), {"stl", "obj", "ply", "dae", "gltf", "glb"},
+                     SceneLimits::kMaxMeshBytes);
             std::shared_ptr<const geometry::TriangleMesh> mesh;
             if (options_.meshImporter) {
                 std::shared_ptr<const geometry::TriangleMesh> raw;
@@ -313,7 +362,8 @@ public:
                 } catch (const std::exception& e) {
                     fail(pathValue, o.at("path"), "cannot read mesh: " + std::string(e.what()));
                 }
-                if (!raw || raw->triangles.empty()) fail(pathValue, o.at("path"), "the mesh has no triangles");
+                if (!raw || raw->triangles.empty())
+                    fail(pathValue, o.at("path"), "the mesh has no triangles");
                 auto scaled = std::make_shared<geometry::TriangleMesh>(*raw);
                 for (auto& p : scaled->vertices) p = p.cwiseProduct(spec.meshScale);
                 mesh = std::move(scaled);
@@ -327,13 +377,16 @@ public:
         array(v, path, "an array of joint values");
         if (v.size() == 0) fail(v, path, "must have at least one joint value");
         if (v.size() > SceneLimits::kMaxJoints) {
-            fail(v, path, "has " + std::to_string(v.size()) + " values; the limit is " + std::to_string(SceneLimits::kMaxJoints));
+            fail(v, path,
+                 "has " + std::to_string(v.size()) + " values; the limit is " +
+                     std::to_string(SceneLimits::kMaxJoints));
         }
         std::vector<double> out;
         for (std::size_t i = 0; i < v.size(); ++i) {
             const double x = number(v[i], index(path, i));
             if (std::abs(x) > SceneLimits::kMaxJointValue) {
-                fail(v[i], index(path, i), "must be within ±" + num(SceneLimits::kMaxJointValue) + ", got " + num(x));
+                fail(v[i], index(path, i),
+                     "must be within ±" + num(SceneLimits::kMaxJointValue) + ", got " + num(x));
             }
             out.push_back(x);
         }
@@ -345,8 +398,10 @@ public:
         RobotSpec r;
         const JsonValue* model = o.opt("model");
         const JsonValue* urdf = o.opt("urdf");
-        if (model && urdf) fail(urdf->keyPos(), o.at("urdf"), "give either 'model' or 'urdf', not both");
-        if (!model && !urdf) fail(v, path, "missing required field 'model' (a built-in robot) or 'urdf' (a file)");
+        if (model && urdf)
+            fail(urdf->keyPos(), o.at("urdf"), "give either 'model' or 'urdf', not both");
+        if (!model && !urdf)
+            fail(v, path, "missing required field 'model' (a built-in robot) or 'urdf' (a file)");
         if (model) r.model = choice(*model, o.at("model"), builtInRobotModels());
         if (urdf) {
             r.urdfFile = file(*urdf, o.at("urdf"), {"urdf"}, SceneLimits::kMaxFileBytes);
@@ -359,8 +414,9 @@ public:
         if (home) {
             r.home = joints(*home, o.at("home"));
             if (r.home->size() != r.initial.size()) {
-                fail(*home, o.at("home"), "must have as many values as 'initial' (" + std::to_string(r.initial.size()) +
-                                              "), got " + std::to_string(r.home->size()));
+                fail(*home, o.at("home"),
+                     "must have as many values as 'initial' (" + std::to_string(r.initial.size()) +
+                         "), got " + std::to_string(r.home->size()));
             }
         }
         if (options_.robotJointCount) {
@@ -369,12 +425,15 @@ public:
             try {
                 n = options_.robotJointCount(r);
             } catch (const std::exception& e) {
-                fail(source, o.at(model ? "model" : "urdf"), "cannot load the robot: " + std::string(e.what()));
+                fail(source, o.at(model ? "model" : "urdf"),
+                     "cannot load the robot: " + std::string(e.what()));
             }
             if (n && *n != r.initial.size()) {
-                const std::string who = r.model.empty() ? "'" + r.urdf + "'" : "the " + r.model + " robot";
-                fail(initial, o.at("initial"), who + " has " + std::to_string(*n) + " joints, got " +
-                                                   std::to_string(r.initial.size()) + " values");
+                const std::string who =
+                    r.model.empty() ? "'" + r.urdf + "'" : "the " + r.model + " robot";
+                fail(initial, o.at("initial"),
+                     who + " has " + std::to_string(*n) + " joints, got " +
+                         std::to_string(r.initial.size()) + " values");
             }
         }
         return r;
@@ -384,32 +443,43 @@ public:
     void claimId(const std::string& id, const JsonValue& at, const std::string& path) {
         const auto [it, inserted] = ids_.emplace(id, std::make_pair(path, at.pos()));
         if (!inserted) {
-            fail(at, path, "duplicate id '" + id + "' (already used by " + it->second.first.substr(0, it->second.first.rfind('.')) +
-                               " at line " + std::to_string(it->second.second.line) + ")");
+            fail(at, path,
+                 "duplicate id '" + id + "' (already used by " +
+                     it->second.first.substr(0, it->second.first.rfind('.')) + " at line " +
+                     std::to_string(it->second.second.line) + ")");
         }
     }
 
     Scene load(const JsonValue& root) {
-        if (!root.isObject()) fail(root, "", "a scene must be a JSON object, got " + io::describeType(root.type()));
+        if (!root.isObject())
+            fail(root, "", "a scene must be a JSON object, got " + io::describeType(root.type()));
         if (sceneKindOf(root, file_) == SceneKind::Blocksworld) {
-            fail(*root.find("kind"), "kind", "this is a blocksworld problem, not a tabletop scene (load it with the blocksworld loader)");
+            fail(*root.find("kind"), "kind",
+                 "this is a blocksworld problem, not a tabletop scene (load it with the "
+                 "blocksworld loader)");
         }
         const JsonValue* version = root.find("version");
-        if (!version) fail(root, "", "missing required field 'version' (this build reads version " +
-                                         std::to_string(Scene::kFormatVersion) + ")");
-        if (!version->isNumber() || !version->isIntegerToken() || version->numberValue() != Scene::kFormatVersion) {
-            fail(*version, "version", "unsupported format version " +
-                                          (version->isNumber() ? version->numberToken() : io::describeType(version->type())) +
-                                          " (this build reads version " + std::to_string(Scene::kFormatVersion) + ")");
+        if (!version)
+            fail(root, "",
+                 "missing required field 'version' (this build reads version " +
+                     std::to_string(Scene::kFormatVersion) + ")");
+        if (!version->isNumber() || !version->isIntegerToken() ||
+            version->numberValue() != Scene::kFormatVersion) {
+            fail(*version, "version",
+                 "unsupported format version " +
+                     (version->isNumber() ? version->numberToken()
+                                          : io::describeType(version->type())) +
+                     " (this build reads version " + std::to_string(Scene::kFormatVersion) + ")");
         }
         Obj top(*this, root, "",
-                {"version", "kind", "name", "description", "units", "robot", "fixtures", "regions", "objects", "goal",
-                 "planner"},
+                {"version", "kind", "name", "description", "units", "robot", "fixtures", "regions",
+                 "objects", "goal", "planner"},
                 "a scene");
         Scene scene;
         scene.baseDir = baseDir_;
         if (const JsonValue* name = top.opt("name")) scene.name = string(*name, "name");
-        if (const JsonValue* d = top.opt("description")) scene.description = string(*d, "description");
+        if (const JsonValue* d = top.opt("description"))
+            scene.description = string(*d, "description");
         if (const JsonValue* units = top.opt("units")) {
             Obj u(*this, *units, "units", {"length", "angle"}, "units");
             choice(u.req("length"), "units.length", {"m"});
@@ -421,15 +491,17 @@ public:
             array(*fixtures, "fixtures", "an array of fixtures");
             for (std::size_t i = 0; i < fixtures->size(); ++i) {
                 const std::string p = index("fixtures", i);
-                Obj o(*this, (*fixtures)[i], p, {"id", "role", "shape", "pose", "color"}, "a fixture");
+                Obj o(*this, (*fixtures)[i], p, {"id", "role", "shape", "pose", "color"},
+                      "a fixture");
                 Fixture f;
                 const JsonValue& id = o.req("id");
                 f.id = identifier(id, o.at("id"));
                 claimId(f.id, id, o.at("id"));
                 if (const JsonValue* role = o.opt("role")) {
-                    const std::string r = choice(*role, o.at("role"), {"table", "wall", "shelf", "obstacle"});
-                    f.role = r == "table" ? FixtureRole::Table
-                             : r == "wall" ? FixtureRole::Wall
+                    const std::string r =
+                        choice(*role, o.at("role"), {"table", "wall", "shelf", "obstacle"});
+                    f.role = r == "table"   ? FixtureRole::Table
+                             : r == "wall"  ? FixtureRole::Wall
                              : r == "shelf" ? FixtureRole::Shelf
                                             : FixtureRole::Obstacle;
                 }
@@ -451,7 +523,8 @@ public:
             array(*objects, "objects", "an array of objects");
             for (std::size_t i = 0; i < objects->size(); ++i) {
                 const std::string p = index("objects", i);
-                Obj o(*this, (*objects)[i], p, {"id", "shape", "pose", "color", "attributes"}, "an object");
+                Obj o(*this, (*objects)[i], p, {"id", "shape", "pose", "color", "attributes"},
+                      "an object");
                 MovableObject m;
                 const JsonValue& id = o.req("id");
                 m.id = identifier(id, o.at("id"));
@@ -461,8 +534,10 @@ public:
                 if (const JsonValue* c = o.opt("color")) m.color = color(*c, o.at("color"));
                 if (const JsonValue* a = o.opt("attributes")) {
                     Obj attrs(*this, *a, o.at("attributes"), {"cleaned", "cooked"}, "attributes");
-                    if (const JsonValue* c = attrs.opt("cleaned")) m.cleaned = boolean(*c, attrs.at("cleaned"));
-                    if (const JsonValue* c = attrs.opt("cooked")) m.cooked = boolean(*c, attrs.at("cooked"));
+                    if (const JsonValue* c = attrs.opt("cleaned"))
+                        m.cleaned = boolean(*c, attrs.at("cleaned"));
+                    if (const JsonValue* c = attrs.opt("cooked"))
+                        m.cooked = boolean(*c, attrs.at("cooked"));
                 }
                 scene.objects.push_back(std::move(m));
             }
@@ -481,63 +556,84 @@ public:
         claimId(r.id, id, o.at("id"));
         if (const JsonValue* role = o.opt("role")) {
             const std::string s = choice(*role, o.at("role"), {"plain", "sink", "stove"});
-            r.role = s == "sink" ? RegionRole::Sink : s == "stove" ? RegionRole::Stove : RegionRole::Plain;
+            r.role = s == "sink"    ? RegionRole::Sink
+                     : s == "stove" ? RegionRole::Stove
+                                    : RegionRole::Plain;
         }
         const JsonValue* area = o.opt("area");
         const JsonValue* volume = o.opt("volume");
-        if (area && volume) fail(volume->keyPos(), o.at("volume"), "give either 'area' or 'volume', not both");
-        if (!area && !volume) fail(v, path, "missing required field 'area' (a rectangle on a fixture) or 'volume' (a box)");
+        if (area && volume)
+            fail(volume->keyPos(), o.at("volume"), "give either 'area' or 'volume', not both");
+        if (!area && !volume)
+            fail(v, path,
+                 "missing required field 'area' (a rectangle on a fixture) or 'volume' (a box)");
         const Fixture* fixture = nullptr;
         const JsonValue* fixtureValue = o.opt("fixture");
         if (fixtureValue) {
             r.fixture = identifier(*fixtureValue, o.at("fixture"));
             fixture = scene.findFixture(r.fixture);
-            if (!fixture) fail(*fixtureValue, o.at("fixture"), unknownReference(r.fixture, "fixture", scene));
+            if (!fixture)
+                fail(*fixtureValue, o.at("fixture"), unknownReference(r.fixture, "fixture", scene));
         } else if (area) {
-            fail(v, path, "missing required field 'fixture' (the fixture whose top the area lies on)");
+            fail(v, path,
+                 "missing required field 'fixture' (the fixture whose top the area lies on)");
         }
         const std::size_t dims = area ? 2 : 3;
         const std::string boxPath = o.at(area ? "area" : "volume");
-        Obj box(*this, area ? *area : *volume, boxPath, {"min", "max"}, area ? "an area" : "a volume");
-        const auto check = [&](const JsonValue& e, const std::string& p) { return coordinate(e, p); };
+        Obj box(*this, area ? *area : *volume, boxPath, {"min", "max"},
+                area ? "an area" : "a volume");
+        const auto check = [&](const JsonValue& e, const std::string& p) {
+            return coordinate(e, p);
+        };
         const auto lo = numbers(box.req("min"), box.at("min"), dims, check);
         const auto hi = numbers(box.req("max"), box.at("max"), dims, check);
         for (std::size_t k = 0; k < dims; ++k) {
             if (!(hi[k] > lo[k])) {
                 fail(box.req("max")[k], index(box.at("max"), k),
-                     "must be greater than min[" + std::to_string(k) + "] (" + num(lo[k]) + "), got " + num(hi[k]));
+                     "must be greater than min[" + std::to_string(k) + "] (" + num(lo[k]) +
+                         "), got " + num(hi[k]));
             }
             r.min[static_cast<Eigen::Index>(k)] = lo[k];
             r.max[static_cast<Eigen::Index>(k)] = hi[k];
         }
         r.kind = area ? Region::Kind::Area : Region::Kind::Volume;
         // An area must lie on its fixture's top, or no placement could ever satisfy it.
-        if (area && (fixture->shape.shape.kind != geometry::ShapeKind::Mesh || fixture->shape.shape.mesh)) {
-            const Eigen::AlignedBox3d b = fixture->shape.shape.worldBounds(fixture->pose.isometry());
+        if (area &&
+            (fixture->shape.shape.kind != geometry::ShapeKind::Mesh || fixture->shape.shape.mesh)) {
+            const Eigen::AlignedBox3d b =
+                fixture->shape.shape.worldBounds(fixture->pose.isometry());
             constexpr double tol = 1e-9;
-            if (lo[0] < b.min().x() - tol || lo[1] < b.min().y() - tol || hi[0] > b.max().x() + tol ||
-                hi[1] > b.max().y() + tol) {
-                fail(*area, boxPath, "the rectangle [" + num(lo[0]) + ", " + num(lo[1]) + "]–[" + num(hi[0]) + ", " +
-                                         num(hi[1]) + "] extends beyond the top of fixture '" + r.fixture + "' ([" +
-                                         num(b.min().x()) + ", " + num(b.min().y()) + "]–[" + num(b.max().x()) + ", " +
-                                         num(b.max().y()) + "])");
+            if (lo[0] < b.min().x() - tol || lo[1] < b.min().y() - tol ||
+                hi[0] > b.max().x() + tol || hi[1] > b.max().y() + tol) {
+                fail(*area, boxPath,
+                     "the rectangle [" + num(lo[0]) + ", " + num(lo[1]) + "]–[" + num(hi[0]) +
+                         ", " + num(hi[1]) + "] extends beyond the top of fixture '" + r.fixture +
+                         "' ([" + num(b.min().x()) + ", " + num(b.min().y()) + "]–[" +
+                         num(b.max().x()) + ", " + num(b.max().y()) + "])");
             }
         }
         if (const JsonValue* c = o.opt("color")) r.color = color(*c, o.at("color"));
         return r;
     }
 
-    std::string unknownReference(const std::string& id, const std::string& wanted, const Scene& scene) const {
+    std::string unknownReference(const std::string& id, const std::string& wanted,
+                                 const Scene& scene) const {
         const auto it = ids_.find(id);
         if (it != ids_.end()) {
             const std::string& p = it->second.first;
-            const std::string what = p.rfind("fixtures", 0) == 0 ? "a fixture" : p.rfind("regions", 0) == 0 ? "a region" : "an object";
-            return "'" + id + "' is " + what + ", not " + (wanted == "object" ? "a movable object" : "a " + wanted);
+            const std::string what = p.rfind("fixtures", 0) == 0  ? "a fixture"
+                                     : p.rfind("regions", 0) == 0 ? "a region"
+                                                                  : "an object";
+            return "'" + id + "' is " + what + ", not " +
+                   (wanted == "object" ? "a movable object" : "a " + wanted);
         }
         std::vector<std::string> candidates;
-        if (wanted == "fixture" || wanted == "object or fixture") for (const auto& f : scene.fixtures) candidates.push_back(f.id);
-        if (wanted == "region") for (const auto& r : scene.regions) candidates.push_back(r.id);
-        if (wanted == "object" || wanted == "object or fixture") for (const auto& m : scene.objects) candidates.push_back(m.id);
+        if (wanted == "fixture" || wanted == "object or fixture")
+            for (const auto& f : scene.fixtures) candidates.push_back(f.id);
+        if (wanted == "region")
+            for (const auto& r : scene.regions) candidates.push_back(r.id);
+        if (wanted == "object" || wanted == "object or fixture")
+            for (const auto& m : scene.objects) candidates.push_back(m.id);
         std::string message = "unknown " + wanted + " '" + id + "'";
         const std::string guess = closestName(id, candidates);
         if (!guess.empty()) message += " (did you mean '" + guess + "'?)";
@@ -547,12 +643,14 @@ public:
     void goal(const JsonValue& v, Scene& scene) {
         array(v, "goal", "an array of goal constraints");
         if (v.size() == 0) fail(v, "goal", "must have at least one constraint");
-        static const std::vector<std::string> types = {"in_region", "on", "holding", "hand_empty",
-                                                       "robot_at_home", "cleaned", "cooked"};
+        static const std::vector<std::string> types = {
+            "in_region", "on", "holding", "hand_empty", "robot_at_home", "cleaned", "cooked"};
         for (std::size_t i = 0; i < v.size(); ++i) {
             const std::string p = index("goal", i);
             const JsonValue& c = v[i];
-            if (!c.isObject()) fail(c, p, "must be a goal constraint (an object), got " + io::describeType(c.type()));
+            if (!c.isObject())
+                fail(c, p,
+                     "must be a goal constraint (an object), got " + io::describeType(c.type()));
             const JsonValue* typeValue = c.find("type");
             if (!typeValue) fail(c, p, "missing required field 'type' (" + quotedList(types) + ")");
             const std::string type = choice(*typeValue, join(p, "type"), types);
@@ -566,14 +664,16 @@ public:
             auto movable = [&](const std::string& key) {
                 const JsonValue& ref = o.req(key);
                 const std::string id = identifier(ref, o.at(key));
-                if (!scene.findObject(id)) fail(ref, o.at(key), unknownReference(id, "object", scene));
+                if (!scene.findObject(id))
+                    fail(ref, o.at(key), unknownReference(id, "object", scene));
                 return id;
             };
             if (type != "hand_empty" && type != "robot_at_home") g.object = movable("object");
             if (type == "in_region") {
                 const JsonValue& ref = o.req("region");
                 g.region = identifier(ref, o.at("region"));
-                if (!scene.findRegion(g.region)) fail(ref, o.at("region"), unknownReference(g.region, "region", scene));
+                if (!scene.findRegion(g.region))
+                    fail(ref, o.at("region"), unknownReference(g.region, "region", scene));
             }
             if (type == "on") {
                 const JsonValue& ref = o.req("base");
@@ -584,16 +684,21 @@ public:
                 if (g.base == g.object) fail(ref, o.at("base"), "an object cannot rest on itself");
             }
             const auto hasRole = [&](RegionRole role) {
-                return std::any_of(scene.regions.begin(), scene.regions.end(), [&](const Region& r) { return r.role == role; });
+                return std::any_of(scene.regions.begin(), scene.regions.end(),
+                                   [&](const Region& r) { return r.role == role; });
             };
             if (g.type == GoalConstraint::Type::Cleaned && !hasRole(RegionRole::Sink)) {
-                fail(c, p, "'cleaned' needs a region with role 'sink' to clean in; the scene has none");
+                fail(c, p,
+                     "'cleaned' needs a region with role 'sink' to clean in; the scene has none");
             }
             if (g.type == GoalConstraint::Type::Cooked && !hasRole(RegionRole::Stove)) {
-                fail(c, p, "'cooked' needs a region with role 'stove' to cook on; the scene has none");
+                fail(c, p,
+                     "'cooked' needs a region with role 'stove' to cook on; the scene has none");
             }
             if (g.type == GoalConstraint::Type::RobotAtHome && !scene.robot.home) {
-                fail(c, p, "'robot_at_home' needs the robot's 'home' configuration; robot.home is not given");
+                fail(c, p,
+                     "'robot_at_home' needs the robot's 'home' configuration; robot.home is not "
+                     "given");
             }
             if (g.type == GoalConstraint::Type::Holding && scene.robot.model == "pusher") {
                 fail(c, p, "the pusher robot cannot hold objects");
@@ -605,44 +710,56 @@ public:
                 const bool handClash = (h.type == T::HandEmpty && g.type == T::Holding) ||
                                        (h.type == T::Holding && g.type == T::HandEmpty) ||
                                        (h.type == T::Holding && g.type == T::Holding);
-                if (handClash) fail(c, p, "contradicts goal[" + std::to_string(j) + "]: the robot has one hand");
+                if (handClash)
+                    fail(c, p,
+                         "contradicts goal[" + std::to_string(j) + "]: the robot has one hand");
             }
             scene.goal.push_back(std::move(g));
         }
     }
 
     PlannerSettings planner(const JsonValue& v) const {
-        Obj o(*this, v, "planner", {"search", "heuristic", "seed", "timeout_s", "max_iterations", "sampler"},
+        Obj o(*this, v, "planner",
+              {"search", "heuristic", "seed", "timeout_s", "max_iterations", "sampler"},
               "planner settings");
         PlannerSettings s;
-        if (const JsonValue* x = o.opt("search")) s.search = choice(*x, o.at("search"), {"hill", "gbfs"});
-        if (const JsonValue* x = o.opt("heuristic")) s.heuristic = choice(*x, o.at("heuristic"), {"ff", "zero", "add", "max"});
+        if (const JsonValue* x = o.opt("search"))
+            s.search = choice(*x, o.at("search"), {"hill", "gbfs"});
+        if (const JsonValue* x = o.opt("heuristic"))
+            s.heuristic = choice(*x, o.at("heuristic"), {"ff", "zero", "add", "max"});
         if (const JsonValue* x = o.opt("seed")) s.seed = unsignedInteger(*x, o.at("seed"), 0);
         if (const JsonValue* x = o.opt("timeout_s")) {
             const double t = number(*x, o.at("timeout_s"));
             if (t <= 0 || t > SceneLimits::kMaxTimeoutS) {
-                fail(*x, o.at("timeout_s"), "must be within (0, " + num(SceneLimits::kMaxTimeoutS) + "] seconds, got " + num(t));
+                fail(*x, o.at("timeout_s"),
+                     "must be within (0, " + num(SceneLimits::kMaxTimeoutS) + "] seconds, got " +
+                         num(t));
             }
             s.timeoutS = t;
         }
-        if (const JsonValue* x = o.opt("max_iterations")) s.maxIterations = unsignedInteger(*x, o.at("max_iterations"), 1);
+        if (const JsonValue* x = o.opt("max_iterations"))
+            s.maxIterations = unsignedInteger(*x, o.at("max_iterations"), 1);
         if (const JsonValue* x = o.opt("sampler")) {
-            Obj so(*this, *x, o.at("sampler"), {"samples_per_batch", "motion_resolution"}, "sampler settings");
+            Obj so(*this, *x, o.at("sampler"), {"samples_per_batch", "motion_resolution"},
+                   "sampler settings");
             if (const JsonValue* y = so.opt("samples_per_batch")) {
                 s.samplesPerBatch = unsignedInteger(*y, so.at("samples_per_batch"), 1);
-                if (*s.samplesPerBatch > 1'000'000) fail(*y, so.at("samples_per_batch"), "must be at most 1000000");
+                if (*s.samplesPerBatch > 1'000'000)
+                    fail(*y, so.at("samples_per_batch"), "must be at most 1000000");
             }
             if (const JsonValue* y = so.opt("motion_resolution")) {
                 const double r = number(*y, so.at("motion_resolution"));
                 if (r <= 0) fail(*y, so.at("motion_resolution"), "must be positive, got " + num(r));
-                if (r < 1e-5 || r > 1) fail(*y, so.at("motion_resolution"), "must be within [1e-05, 1], got " + num(r));
+                if (r < 1e-5 || r > 1)
+                    fail(*y, so.at("motion_resolution"),
+                         "must be within [1e-05, 1], got " + num(r));
                 s.motionResolution = r;
             }
         }
         return s;
     }
 
-private:
+  private:
     std::string file_;
     fs::path baseDir_;
     const SceneLoadOptions& options_;
@@ -655,11 +772,14 @@ io::JsonValue parseDocument(std::string_view text, const std::string& fileName) 
     try {
         return io::parseJson(text, limits);
     } catch (const io::JsonSyntaxError& e) {
-        throw SceneError(fileName, e.pos().line, e.pos().column, e.path(), "malformed JSON: " + e.message());
+        throw SceneError(fileName, e.pos().line, e.pos().column, e.path(),
+                         "malformed JSON: " + e.message());
     }
 }
 
-std::string displayName(const fs::path& file) { return file.string(); }
+std::string displayName(const fs::path& file) {
+    return file.string();
+}
 
 std::string readText(const fs::path& file) {
     try {
@@ -668,7 +788,8 @@ std::string readText(const fs::path& file) {
         // The FileError message starts with the path already.
         const std::string what = e.what();
         const std::string prefix = file.string() + ": ";
-        throw SceneError(displayName(file), 0, 0, "", what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+        throw SceneError(displayName(file), 0, 0, "",
+                         what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
     }
 }
 
@@ -687,7 +808,9 @@ Scene loadScene(const fs::path& file, const SceneLoadOptions& options) {
     return parseScene(text, displayName(file), base, options);
 }
 
-io::JsonValue readProblemDocument(const fs::path& file) { return parseDocument(readText(file), displayName(file)); }
+io::JsonValue readProblemDocument(const fs::path& file) {
+    return parseDocument(readText(file), displayName(file));
+}
 
 SceneKind sceneKindOf(const io::JsonValue& document, const std::string& fileName) {
     if (!document.isObject()) return SceneKind::Tabletop;  // the loader reports the real problem
@@ -695,15 +818,19 @@ SceneKind sceneKindOf(const io::JsonValue& document, const std::string& fileName
     if (!kind) return SceneKind::Tabletop;
     if (!kind->isString()) {
         throw SceneError(fileName, kind->pos().line, kind->pos().column, "kind",
-                         "must be a string ('tabletop' or 'blocksworld'), got " + io::describeType(kind->type()));
+                         "must be a string ('tabletop' or 'blocksworld'), got " +
+                             io::describeType(kind->type()));
     }
     if (const auto k = sceneKindFromString(kind->stringValue())) return *k;
     std::string message = "unknown kind '" + kind->stringValue() + "'";
     const std::string guess = closestName(kind->stringValue(), {"tabletop", "blocksworld"});
-    message += guess.empty() ? " (expected 'tabletop' or 'blocksworld')" : " (did you mean '" + guess + "'?)";
+    message += guess.empty() ? " (expected 'tabletop' or 'blocksworld')"
+                             : " (did you mean '" + guess + "'?)";
     throw SceneError(fileName, kind->pos().line, kind->pos().column, "kind", message);
 }
 
-SceneKind detectSceneKind(const fs::path& file) { return sceneKindOf(readProblemDocument(file), displayName(file)); }
+SceneKind detectSceneKind(const fs::path& file) {
+    return sceneKindOf(readProblemDocument(file), displayName(file));
+}
 
 }  // namespace hbf::scene

@@ -19,7 +19,8 @@ struct SceneLoadOptions {
     // Reads a mesh file into triangles (scaled by the loader afterwards); when unset, meshes are
     // checked to exist but not read, and ShapeSpec::shape.mesh stays empty. An exception it
     // throws becomes a SceneError at the mesh's "path" field.
-    std::function<std::shared_ptr<const geometry::TriangleMesh>(const std::filesystem::path&)> meshImporter;
+    std::function<std::shared_ptr<const geometry::TriangleMesh>(const std::filesystem::path&)>
+        meshImporter;
     // The number of joints of a robot (nullopt: unknown); when set, "initial" and "home" must
     // have that many values.
     std::function<std::optional<std::size_t>(const RobotSpec&)> robotJointCount;
@@ -31,8 +32,8 @@ struct SceneLoadOptions {
 Scene loadScene(const std::filesystem::path& file, const SceneLoadOptions& options = {});
 
 // The same from text; `fileName` is used in messages, `baseDir` to resolve relative paths.
-Scene parseScene(std::string_view text, const std::string& fileName, const std::filesystem::path& baseDir,
-                 const SceneLoadOptions& options = {});
+Scene parseScene(std::string_view text, const std::string& fileName,
+                 const std::filesystem::path& baseDir, const SceneLoadOptions& options = {});
 
 // Reads a problem file (size limit, strict JSON with positions) into a tree, for loaders of any
 // kind. Throws SceneError.

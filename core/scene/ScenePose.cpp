@@ -41,7 +41,9 @@ geometry::Pose ScenePose::isometry() const {
                          Eigen::AngleAxisd(rpy_.x(), Eigen::Vector3d::UnitX()))
                             .toRotationMatrix();
     } else {
-        pose.linear() = Eigen::Quaterniond(wxyz_(0), wxyz_(1), wxyz_(2), wxyz_(3)).normalized().toRotationMatrix();
+        pose.linear() = Eigen::Quaterniond(wxyz_(0), wxyz_(1), wxyz_(2), wxyz_(3))
+                            .normalized()
+                            .toRotationMatrix();
     }
     return pose;
 }

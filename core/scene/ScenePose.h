@@ -11,11 +11,12 @@ namespace hbf::scene {
 // quaternion [w, x, y, z]. The written form and numbers are kept as they are, so saving writes
 // back what was read, bit for bit; isometry() is the rigid transform they denote.
 class ScenePose {
-public:
+  public:
     enum class Form { Rpy, Quaternion };
 
     ScenePose() = default;
-    static ScenePose fromRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy = Eigen::Vector3d::Zero());
+    static ScenePose fromRpy(const Eigen::Vector3d& xyz,
+                             const Eigen::Vector3d& rpy = Eigen::Vector3d::Zero());
     // `wxyz` must be non-zero; it is normalised by isometry().
     static ScenePose fromQuaternion(const Eigen::Vector3d& xyz, const Eigen::Vector4d& wxyz);
     // From a transform (an edit in the GUI): quaternion form, w >= 0.
@@ -31,7 +32,7 @@ public:
 
     bool operator==(const ScenePose& other) const;
 
-private:
+  private:
     Form form_ = Form::Rpy;
     Eigen::Vector3d xyz_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d rpy_ = Eigen::Vector3d::Zero();

@@ -26,7 +26,9 @@ JsonValue numbers(const std::vector<double>& values) {
     return a;
 }
 
-JsonValue str(const std::string& s) { return JsonValue::string(s); }
+JsonValue str(const std::string& s) {
+    return JsonValue::string(s);
+}
 
 JsonValue pose(const ScenePose& p) {
     JsonValue o = JsonValue::object();
@@ -41,24 +43,31 @@ JsonValue pose(const ScenePose& p) {
     return o;
 }
 
-JsonValue color(const Color& c) { return numbers({c.r, c.g, c.b, c.a}); }
+JsonValue color(const Color& c) {
+    return numbers({c.r, c.g, c.b, c.a});
+}
 
 JsonValue shape(const ShapeSpec& spec) {
     const geometry::Shape& s = spec.shape;
     JsonValue o = JsonValue::object();
     o.set("type", str(geometry::toString(s.kind)));
     switch (s.kind) {
-        case geometry::ShapeKind::Box: o.set("size", numbers({s.size.x(), s.size.y(), s.size.z()})); break;
+        case geometry::ShapeKind::Box:
+            o.set("size", numbers({s.size.x(), s.size.y(), s.size.z()}));
+            break;
         case geometry::ShapeKind::Cylinder:
         case geometry::ShapeKind::Capsule:
             o.set("radius", JsonValue::number(s.radius));
             o.set("length", JsonValue::number(s.length));
             break;
-        case geometry::ShapeKind::Sphere: o.set("radius", JsonValue::number(s.radius)); break;
+        case geometry::ShapeKind::Sphere:
+            o.set("radius", JsonValue::number(s.radius));
+            break;
         case geometry::ShapeKind::Mesh:
             o.set("path", str(s.meshPath));
             if (spec.meshScale != Eigen::Vector3d::Ones()) {
-                o.set("scale", numbers({spec.meshScale.x(), spec.meshScale.y(), spec.meshScale.z()}));
+                o.set("scale",
+                      numbers({spec.meshScale.x(), spec.meshScale.y(), spec.meshScale.z()}));
             }
             break;
     }
@@ -155,8 +164,10 @@ JsonValue toJson(const Scene& scene) {
         if (p.maxIterations) o.set("max_iterations", JsonValue::unsignedInteger(*p.maxIterations));
         if (p.samplesPerBatch || p.motionResolution) {
             JsonValue s = JsonValue::object();
-            if (p.samplesPerBatch) s.set("samples_per_batch", JsonValue::unsignedInteger(*p.samplesPerBatch));
-            if (p.motionResolution) s.set("motion_resolution", JsonValue::number(*p.motionResolution));
+            if (p.samplesPerBatch)
+                s.set("samples_per_batch", JsonValue::unsignedInteger(*p.samplesPerBatch));
+            if (p.motionResolution)
+                s.set("motion_resolution", JsonValue::number(*p.motionResolution));
             o.set("sampler", std::move(s));
         }
         root.set("planner", std::move(o));
@@ -180,7 +191,9 @@ std::string rebase(const std::string& written, const fs::path& from, const fs::p
 
 }  // namespace
 
-std::string serializeScene(const Scene& scene) { return io::writeJson(toJson(scene)); }
+std::string serializeScene(const Scene& scene) {
+    return io::writeJson(toJson(scene));
+}
 
 void saveScene(const Scene& scene, const fs::path& file) {
     const std::string name = file.string();
@@ -188,7 +201,8 @@ void saveScene(const Scene& scene, const fs::path& file) {
     Scene moved;
     if (!scene.baseDir.empty()) {
         const fs::path from = absoluteNormal(scene.baseDir);
-        const fs::path to = absoluteNormal(file.has_parent_path() ? file.parent_path() : fs::path("."));
+        const fs::path to =
+            absoluteNormal(file.has_parent_path() ? file.parent_path() : fs::path("."));
         if (from != to) {
             moved = scene;
             moved.baseDir = to;
@@ -196,20 +210,24 @@ void saveScene(const Scene& scene, const fs::path& file) {
                 if (path.empty()) return;
                 const std::string rebased = rebase(path, from, to);
                 if (rebased.empty()) {
-                    throw SceneError(name, 0, 0, field, "'" + path + "' would be outside the folder the scene is saved to (" +
-                                                             to.string() + "); copy it there first");
+                    throw SceneError(name, 0, 0, field,
+                                     "'" + path +
+                                         "' would be outside the folder the scene is saved to (" +
+                                         to.string() + "); copy it there first");
                 }
                 path = rebased;
             };
             fix(moved.robot.urdf, "robot.urdf");
             for (std::size_t i = 0; i < moved.fixtures.size(); ++i) {
                 if (moved.fixtures[i].shape.shape.kind == geometry::ShapeKind::Mesh) {
-                    fix(moved.fixtures[i].shape.shape.meshPath, "fixtures[" + std::to_string(i) + "].shape.path");
+                    fix(moved.fixtures[i].shape.shape.meshPath,
+                        "fixtures[" + std::to_string(i) + "].shape.path");
                 }
             }
             for (std::size_t i = 0; i < moved.objects.size(); ++i) {
                 if (moved.objects[i].shape.shape.kind == geometry::ShapeKind::Mesh) {
-                    fix(moved.objects[i].shape.shape.meshPath, "objects[" + std::to_string(i) + "].shape.path");
+                    fix(moved.objects[i].shape.shape.meshPath,
+                        "objects[" + std::to_string(i) + "].shape.path");
                 }
             }
             toWrite = &moved;
@@ -221,7 +239,8 @@ void saveScene(const Scene& scene, const fs::path& file) {
     } catch (const io::FileError& e) {
         const std::string what = e.what();
         const std::string prefix = name + ": ";
-        throw SceneError(name, 0, 0, "", what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+        throw SceneError(name, 0, 0, "",
+                         what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
     }
 }
 

@@ -50,26 +50,33 @@ TEST(JsonReader, DecodesEscapesAndSurrogatePairs) {
     const JsonValue v = parseJson(R"(["a\"b\\\/\n\t", "\u00e9\ud83d\ude00"])");
     EXPECT_EQ(v[0].stringValue(), "a\"b\\/\n\t");
     EXPECT_EQ(v[1].stringValue(), "\xc3\xa9\xf0\x9f\x98\x80");
-    EXPECT_NE(std::string(errorOf(R"(["\ud83d"])").what()).find("unpaired UTF-16 surrogate"), std::string::npos);
+    EXPECT_NE(std::string(errorOf(R"(["\ud83d"])").what()).find("unpaired UTF-16 surrogate"),
+              std::string::npos);
 }
 
 TEST(JsonReader, RejectsNanAndInfinityTokensWithAClearMessage) {
     for (const char* text : {"[NaN]", "[nan]", "[Infinity]", "[-Infinity]", "[+1]", "[inf]"}) {
         const std::string what = errorOf(text).what();
-        EXPECT_NE(what.find("JSON has no NaN or Infinity"), std::string::npos) << text << ": " << what;
+        EXPECT_NE(what.find("JSON has no NaN or Infinity"), std::string::npos)
+            << text << ": " << what;
         EXPECT_NE(what.find("[0]"), std::string::npos) << what;
     }
 }
 
 TEST(JsonReader, RejectsNumbersThatOverflowOrUnderflowADouble) {
-    EXPECT_NE(std::string(errorOf("[1e999]").what()).find("overflows to infinity"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[-1e999]").what()).find("overflows to infinity"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[1e-999]").what()).find("underflows to zero"), std::string::npos);
-    EXPECT_DOUBLE_EQ(parseJson("[1.7976931348623157e308]")[0].numberValue(), std::numeric_limits<double>::max());
+    EXPECT_NE(std::string(errorOf("[1e999]").what()).find("overflows to infinity"),
+              std::string::npos);
+    EXPECT_NE(std::string(errorOf("[-1e999]").what()).find("overflows to infinity"),
+              std::string::npos);
+    EXPECT_NE(std::string(errorOf("[1e-999]").what()).find("underflows to zero"),
+              std::string::npos);
+    EXPECT_DOUBLE_EQ(parseJson("[1.7976931348623157e308]")[0].numberValue(),
+                     std::numeric_limits<double>::max());
 }
 
 TEST(JsonReader, NumbersReadBackExactlyFromTheirShortestForm) {
-    for (const double x : {0.1, 1.0 / 3.0, -0.0, 1e-300, 5e-324, 123456789.123456789, 0.74, -2.356194490192345}) {
+    for (const double x :
+         {0.1, 1.0 / 3.0, -0.0, 1e-300, 5e-324, 123456789.123456789, 0.74, -2.356194490192345}) {
         std::string text = "[";
         text += hbf::io::formatDouble(x);
         text += ']';
@@ -81,16 +88,22 @@ TEST(JsonReader, NumbersReadBackExactlyFromTheirShortestForm) {
 TEST(JsonReader, RejectsStrictJsonViolations) {
     EXPECT_NE(std::string(errorOf("[1,]").what()).find("trailing comma"), std::string::npos);
     EXPECT_NE(std::string(errorOf("{\"a\":1,}").what()).find("trailing comma"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("// x\n{}").what()).find("comments are not allowed"), std::string::npos);
+    EXPECT_NE(std::string(errorOf("// x\n{}").what()).find("comments are not allowed"),
+              std::string::npos);
     EXPECT_NE(std::string(errorOf("[01]").what()).find("leading zeros"), std::string::npos);
     EXPECT_NE(std::string(errorOf("['a']").what()).find("double quotes"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[.5]").what()).find("must start with a digit"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("{} x").what()).find("after the end of the JSON value"), std::string::npos);
+    EXPECT_NE(std::string(errorOf("[.5]").what()).find("must start with a digit"),
+              std::string::npos);
+    EXPECT_NE(std::string(errorOf("{} x").what()).find("after the end of the JSON value"),
+              std::string::npos);
     EXPECT_NE(std::string(errorOf("").what()).find("empty document"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[\"a\nb\"]").what()).find("unterminated string"), std::string::npos);
+    EXPECT_NE(std::string(errorOf("[\"a\nb\"]").what()).find("unterminated string"),
+              std::string::npos);
     EXPECT_NE(std::string(errorOf("[\"\xff\"]").what()).find("invalid UTF-8"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[\"\xc0\xaf\"]").what()).find("invalid UTF-8"), std::string::npos);
-    EXPECT_NE(std::string(errorOf("[tru]").what()).find("expected a JSON value"), std::string::npos);
+    EXPECT_NE(std::string(errorOf("[\"\xc0\xaf\"]").what()).find("invalid UTF-8"),
+              std::string::npos);
+    EXPECT_NE(std::string(errorOf("[tru]").what()).find("expected a JSON value"),
+              std::string::npos);
 }
 
 TEST(JsonReader, RejectsDuplicateKeysAtTheSecondOccurrence) {
@@ -128,7 +141,9 @@ TEST(JsonReader, TenThousandLevelsOfNestingFailCleanlyAtTheLimit) {
 TEST(JsonReader, BoundsTheNumberOfValues) {
     hbf::io::JsonLimits limits;
     limits.maxValues = 10;
-    EXPECT_NE(std::string(errorOf("[0,0,0,0,0,0,0,0,0,0,0]", limits).what()).find("too many values"), std::string::npos);
+    EXPECT_NE(
+        std::string(errorOf("[0,0,0,0,0,0,0,0,0,0,0]", limits).what()).find("too many values"),
+        std::string::npos);
 }
 
 TEST(JsonReader, SkipsAByteOrderMark) {

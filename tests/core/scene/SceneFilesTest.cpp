@@ -1,10 +1,10 @@
 #include "robot/InverseKinematics.h"
 #include "robot/RobotModel.h"
 #include "scene/RobotJointCount.h"
-#include "util/Random.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "util/Random.h"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +25,8 @@ const fs::path kScenes = fs::path(HBF_SOURCE_DIR) / "scenes";
 std::vector<fs::path> tabletopScenes() {
     std::vector<fs::path> files;
     for (const auto& entry : fs::recursive_directory_iterator(kScenes)) {
-        if (entry.path().extension() == ".json" && detectSceneKind(entry.path()) == SceneKind::Tabletop) {
+        if (entry.path().extension() == ".json" &&
+            detectSceneKind(entry.path()) == SceneKind::Tabletop) {
             files.push_back(entry.path());
         }
     }
@@ -55,8 +56,9 @@ TEST(SceneFiles, EveryShippedSceneLoadsAndIsInCanonicalForm) {
     }
 }
 
-Scene load(const std::string& relative) { return loadScene(kScenes / relative); }
-
+Scene load(const std::string& relative) {
+    return loadScene(kScenes / relative);
+}
 
 TEST(SceneFiles, TheDefaultSceneIsTheSlidesCabinetProblem) {
     const Scene s = load("examples/push_cabinet.json");
@@ -79,7 +81,8 @@ TEST(SceneFiles, TheDefaultSceneIsTheSlidesCabinetProblem) {
 }
 
 TEST(SceneFiles, PaperProblemsMatchTheirDescriptions) {
-    for (const char* name : {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
+    for (const char* name :
+         {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
         const Scene s = load(std::string("paper/") + name + ".json");
         EXPECT_EQ(s.robot.model, "panda") << name;
     }
@@ -107,9 +110,11 @@ TEST(SceneFiles, PaperObjectsAreWithinThePandasReach) {
         }
         for (const Region& r : s.regions) {
             const Eigen::AlignedBox3d box = s.regionBox(r);
-            for (const auto corner : {Eigen::AlignedBox3d::BottomLeftFloor, Eigen::AlignedBox3d::BottomRightFloor,
-                                      Eigen::AlignedBox3d::TopLeftFloor, Eigen::AlignedBox3d::TopRightFloor}) {
-                EXPECT_LT((box.corner(corner) - shoulder).norm(), 0.85) << entry.path() << " " << r.id;
+            for (const auto corner :
+                 {Eigen::AlignedBox3d::BottomLeftFloor, Eigen::AlignedBox3d::BottomRightFloor,
+                  Eigen::AlignedBox3d::TopLeftFloor, Eigen::AlignedBox3d::TopRightFloor}) {
+                EXPECT_LT((box.corner(corner) - shoulder).norm(), 0.85)
+                    << entry.path() << " " << r.id;
             }
         }
     }
@@ -128,7 +133,8 @@ TEST(SceneFiles, PaperObjectsAndRegionsHaveTopDownHandPoses) {
         hbf::Rng rng(7);
         auto reachable = [&](const Eigen::Vector3d& p) {
             for (const double yaw : {0.0, 1.5707963267948966}) {
-                if (ik.solve(hbf::robot::IkTarget::topDown(p, yaw, true), base, seed, rng).solved()) return true;
+                if (ik.solve(hbf::robot::IkTarget::topDown(p, yaw, true), base, seed, rng).solved())
+                    return true;
             }
             return false;
         };
@@ -139,7 +145,8 @@ TEST(SceneFiles, PaperObjectsAndRegionsHaveTopDownHandPoses) {
         }
         for (const Region& r : s.regions) {
             const Eigen::AlignedBox3d b = s.regionBox(r);
-            EXPECT_TRUE(reachable({b.center().x(), b.center().y(), b.min().z() + 0.05})) << entry.path() << " " << r.id;
+            EXPECT_TRUE(reachable({b.center().x(), b.center().y(), b.min().z() + 0.05}))
+                << entry.path() << " " << r.id;
         }
     }
 }
@@ -151,19 +158,23 @@ TEST(SceneFiles, TheRobotStartsClearOfEverything) {
     for (const fs::path& file : tabletopScenes()) {
         const Scene s = loadScene(file);
         const hbf::robot::RobotModel robot = hbf::robot::RobotModel::builtin(s.robot.model);
-        const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.robot.initial.data(),
-                                                                    static_cast<Eigen::Index>(s.robot.initial.size()));
+        const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(
+            s.robot.initial.data(), static_cast<Eigen::Index>(s.robot.initial.size()));
         const std::vector<hbf::geometry::Pose> links = robot.linkPoses(q, s.robot.base.isometry());
         std::vector<std::pair<std::string, Eigen::AlignedBox3d>> bodies;
-        for (const Fixture& f : s.fixtures) bodies.emplace_back(f.id, f.shape.shape.worldBounds(f.pose.isometry()));
-        for (const MovableObject& m : s.objects) bodies.emplace_back(m.id, m.shape.shape.worldBounds(m.pose.isometry()));
+        for (const Fixture& f : s.fixtures)
+            bodies.emplace_back(f.id, f.shape.shape.worldBounds(f.pose.isometry()));
+        for (const MovableObject& m : s.objects)
+            bodies.emplace_back(m.id, m.shape.shape.worldBounds(m.pose.isometry()));
         for (std::size_t i = 0; i < robot.links().size(); ++i) {
             for (const auto& c : robot.links()[i].collision) {
                 const Eigen::AlignedBox3d box = c.shape.worldBounds(links[i] * c.origin);
                 for (const auto& [id, body] : bodies) {
                     const Eigen::AlignedBox3d overlap = box.intersection(body);
-                    const bool penetrates = !overlap.isEmpty() && (overlap.sizes().array() > 5e-4).all();
-                    EXPECT_FALSE(penetrates) << file << ": link " << robot.links()[i].name << " and " << id;
+                    const bool penetrates =
+                        !overlap.isEmpty() && (overlap.sizes().array() > 5e-4).all();
+                    EXPECT_FALSE(penetrates)
+                        << file << ": link " << robot.links()[i].name << " and " << id;
                 }
             }
         }
@@ -176,13 +187,17 @@ TEST(SceneFiles, NoTwoBodiesOverlapInitially) {
     for (const fs::path& file : tabletopScenes()) {
         const Scene s = loadScene(file);
         std::vector<std::pair<std::string, Eigen::AlignedBox3d>> boxes;
-        for (const Fixture& f : s.fixtures) boxes.emplace_back(f.id, f.shape.shape.worldBounds(f.pose.isometry()));
-        for (const MovableObject& m : s.objects) boxes.emplace_back(m.id, m.shape.shape.worldBounds(m.pose.isometry()));
+        for (const Fixture& f : s.fixtures)
+            boxes.emplace_back(f.id, f.shape.shape.worldBounds(f.pose.isometry()));
+        for (const MovableObject& m : s.objects)
+            boxes.emplace_back(m.id, m.shape.shape.worldBounds(m.pose.isometry()));
         for (std::size_t i = 0; i < boxes.size(); ++i) {
             for (std::size_t j = i + 1; j < boxes.size(); ++j) {
                 const Eigen::AlignedBox3d overlap = boxes[i].second.intersection(boxes[j].second);
-                const bool penetrates = !overlap.isEmpty() && (overlap.sizes().array() > 5e-4).all();
-                EXPECT_FALSE(penetrates) << file << ": " << boxes[i].first << " and " << boxes[j].first;
+                const bool penetrates =
+                    !overlap.isEmpty() && (overlap.sizes().array() > 5e-4).all();
+                EXPECT_FALSE(penetrates)
+                    << file << ": " << boxes[i].first << " and " << boxes[j].first;
             }
         }
     }

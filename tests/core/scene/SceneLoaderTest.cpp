@@ -45,35 +45,47 @@ const InvalidCase kCases[] = {
     {"unknown_key", 14, 105, "objects[1].colr", "unknown key 'colr' (did you mean 'color'?)"},
     {"missing_field", 14, 5, "objects[1]", "missing required field 'pose'"},
     {"wrong_type", 4, 44, "robot.initial", "must be an array of joint values, got a string"},
-    {"nan", 14, 88, "objects[1].pose.xyz[0]", "'NaN' is not a JSON number: JSON has no NaN or Infinity"},
+    {"nan", 14, 88, "objects[1].pose.xyz[0]",
+     "'NaN' is not a JSON number: JSON has no NaN or Infinity"},
     {"infinity", 14, 93, "objects[1].pose.xyz[1]", "'-Infinity' is not a JSON number"},
-    {"overflow", 14, 96, "objects[1].pose.xyz[2]", "number 1e999 is too large for a double (overflows to infinity)"},
+    {"overflow", 14, 96, "objects[1].pose.xyz[2]",
+     "number 1e999 is too large for a double (overflows to infinity)"},
     {"negative_size", 15, 57, "objects[2].shape.size[1]", "must be positive, got -0.1"},
     {"zero_size", 6, 75, "fixtures[0].shape.size[1]", "must be positive, got 0"},
     {"nan_size", 6, 75, "fixtures[0].shape.size[1]", "'nan' is not a JSON number"},
     {"huge_extent", 14, 88, "objects[1].pose.xyz[0]", "must be within ±1000 m, got 5000"},
     {"huge_size", 6, 75, "fixtures[0].shape.size[1]", "must be at most 1000 m, got 2000"},
     {"zero_quaternion", 14, 112, "objects[1].pose.quat", "zero quaternion"},
-    {"duplicate_id", 15, 12, "objects[2].id", "duplicate id 'A' (already used by objects[0] at line 13)"},
-    {"duplicate_id_across_kinds", 15, 12, "objects[2].id", "duplicate id 'table' (already used by fixtures[0] at line 6)"},
+    {"duplicate_id", 15, 12, "objects[2].id",
+     "duplicate id 'A' (already used by objects[0] at line 13)"},
+    {"duplicate_id_across_kinds", 15, 12, "objects[2].id",
+     "duplicate id 'table' (already used by fixtures[0] at line 6)"},
     {"unknown_object", 17, 44, "goal[0].object", "unknown object 'D'"},
-    {"unknown_region", 17, 59, "goal[0].region", "unknown region 'goal_aera' (did you mean 'goal_area'?)"},
-    {"unknown_fixture", 10, 36, "regions[0].fixture", "unknown fixture 'tabel' (did you mean 'table'?)"},
+    {"unknown_region", 17, 59, "goal[0].region",
+     "unknown region 'goal_aera' (did you mean 'goal_area'?)"},
+    {"unknown_fixture", 10, 36, "regions[0].fixture",
+     "unknown fixture 'tabel' (did you mean 'table'?)"},
     {"reference_wrong_kind", 17, 59, "goal[0].region", "'table' is a fixture, not a region"},
     {"missing_mesh", 15, 51, "objects[2].shape.path", "'meshes/missing.stl' not found"},
     {"mesh_escapes_folder", 15, 51, "objects[2].shape.path", "leads outside the scene's folder"},
-    {"mesh_absolute_path", 15, 51, "objects[2].shape.path", "must be relative to the scene's folder, not absolute"},
+    {"mesh_absolute_path", 15, 51, "objects[2].shape.path",
+     "must be relative to the scene's folder, not absolute"},
     {"mesh_unsupported_type", 15, 51, "objects[2].shape.path", "unsupported file type"},
-    {"wrong_version", 2, 14, "version", "unsupported format version 2 (this build reads version 1)"},
+    {"wrong_version", 2, 14, "version",
+     "unsupported format version 2 (this build reads version 1)"},
     {"missing_version", 1, 1, "", "missing required field 'version'"},
     {"duplicate_key", 4, 60, "robot.model", "duplicate key 'model' (first at line 4)"},
     {"unknown_kind", 3, 11, "kind", "unknown kind 'tabletpo' (did you mean 'tabletop'?)"},
     {"color_out_of_range", 14, 115, "objects[1].color[0]", "must be within [0, 1], got 1.5"},
-    {"angle_in_degrees", 14, 118, "objects[1].pose.rpy[2]", "must be within ±2π (angles are radians, not degrees), got 90"},
+    {"angle_in_degrees", 14, 118, "objects[1].pose.rpy[2]",
+     "must be within ±2π (angles are radians, not degrees), got 90"},
     {"region_off_fixture", 10, 53, "regions[0].area", "extends beyond the top of fixture 'table'"},
-    {"region_empty", 10, 86, "regions[0].area.max[1]", "must be greater than min[1] (0.2), got 0.2"},
-    {"home_length_mismatch", 4, 68, "robot.home", "must have as many values as 'initial' (4), got 3"},
-    {"robot_at_home_without_home", 17, 12, "goal[0]", "'robot_at_home' needs the robot's 'home' configuration"},
+    {"region_empty", 10, 86, "regions[0].area.max[1]",
+     "must be greater than min[1] (0.2), got 0.2"},
+    {"home_length_mismatch", 4, 68, "robot.home",
+     "must have as many values as 'initial' (4), got 3"},
+    {"robot_at_home_without_home", 17, 12, "goal[0]",
+     "'robot_at_home' needs the robot's 'home' configuration"},
     {"pusher_holding", 17, 12, "goal[0]", "the pusher robot cannot hold objects"},
     {"cleaned_without_sink", 17, 12, "goal[0]", "'cleaned' needs a region with role 'sink'"},
     {"contradictory_goal", 17, 48, "goal[1]", "contradicts goal[0]: the robot has one hand"},
@@ -96,7 +108,11 @@ const InvalidCase kCases[] = {
     {"missing_robot", 1, 1, "", "missing required field 'robot'"},
     {"leading_zero", 14, 93, "objects[1].pose.xyz[1]", "numbers must not have leading zeros"},
     {"invalid_utf8", 3, 21, "name", "invalid UTF-8 in string"},
-    {"deep_nesting", 3, 74, "name[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]", "malformed JSON: nesting deeper than 64 levels"},
+    {"deep_nesting", 3, 74,
+     "name[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]["
+     "0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]["
+     "0][0][0]",
+     "malformed JSON: nesting deeper than 64 levels"},
 };
 
 class InvalidScene : public testing::TestWithParam<InvalidCase> {};
@@ -122,7 +138,9 @@ TEST_P(InvalidScene, GivesItsOneSpecificErrorWithFileLineColumnAndField) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, InvalidScene, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<InvalidCase>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<InvalidCase>& info) {
+                             return std::string(info.param.name);
+                         });
 
 TEST(SceneLoader, EveryInvalidFileIsCoveredByATest) {
     std::size_t files = 0;
@@ -139,15 +157,16 @@ TEST(SceneLoader, EveryInvalidFileIsCoveredByATest) {
 
 TEST(SceneLoader, ExampleFromTheFormatDocumentation) {
     const SceneError e = loadError(kInvalid / "negative_size.json");
-    EXPECT_EQ(std::string(e.what()), (kInvalid / "negative_size.json").string() +
-                                         ":15:57: objects[2].shape.size[1]: must be positive, got -0.1");
+    EXPECT_EQ(std::string(e.what()),
+              (kInvalid / "negative_size.json").string() +
+                  ":15:57: objects[2].shape.size[1]: must be positive, got -0.1");
 }
 
 class TempDir {
-public:
+  public:
     TempDir() {
-        path_ = fs::temp_directory_path() / ("hbf-scene-test-" + std::to_string(::getpid()) + "-" +
-                                             std::to_string(counter_++));
+        path_ = fs::temp_directory_path() /
+                ("hbf-scene-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
@@ -157,7 +176,7 @@ public:
     }
     const fs::path& path() const { return path_; }
 
-private:
+  private:
     static inline int counter_ = 0;
     fs::path path_;
 };
@@ -179,7 +198,9 @@ TEST(SceneLoader, RefusesA100MegabyteFileWithoutReadingIt) {
     fs::resize_file(big, 100u << 20);  // sparse: costs no disk
     const SceneError e = loadError(big);
     EXPECT_EQ(e.line(), 0u);
-    EXPECT_NE(e.message().find("file too large (104857600 bytes; the limit is 16777216)"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("file too large (104857600 bytes; the limit is 16777216)"),
+              std::string::npos)
+        << e.what();
 }
 
 TEST(SceneLoader, MissingFileAndFolderAreClearErrors) {
@@ -195,11 +216,14 @@ TEST(SceneLoader, RefusesAMeshLinkThatLeadsOutOfTheScenesFolder) {
     fs::create_symlink(dir.path() / "outside.stl", dir.path() / "scene" / "meshes" / "link.stl");
     std::string text = readText(kValid / "minimal.json");
     const std::string box = "{\"type\": \"box\", \"size\": [0.05, 0.05, 0.05]}";
-    text.replace(text.rfind(box), box.size(), "{\"type\": \"mesh\", \"path\": \"meshes/link.stl\"}");
+    text.replace(text.rfind(box), box.size(),
+                 "{\"type\": \"mesh\", \"path\": \"meshes/link.stl\"}");
     writeText(dir.path() / "scene" / "s.json", text);
     const SceneError e = loadError(dir.path() / "scene" / "s.json");
     EXPECT_EQ(e.field(), "objects[0].shape.path");
-    EXPECT_NE(e.message().find("resolves (through a link) outside the scene's folder"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("resolves (through a link) outside the scene's folder"),
+              std::string::npos)
+        << e.what();
 }
 
 TEST(SceneLoader, LoadsTheMinimalScene) {
@@ -272,7 +296,8 @@ TEST(SceneLoader, MeshImporterIsCalledAndItsMeshScaled) {
 
 TEST(SceneLoader, MeshImporterFailureIsAnErrorAtThePath) {
     hbf::scene::SceneLoadOptions options;
-    options.meshImporter = [](const fs::path&) -> std::shared_ptr<const hbf::geometry::TriangleMesh> {
+    options.meshImporter =
+        [](const fs::path&) -> std::shared_ptr<const hbf::geometry::TriangleMesh> {
         throw std::runtime_error("binary STL truncated");
     };
     const SceneError e = loadError(kValid / "all_features.json", options);
@@ -295,7 +320,8 @@ TEST(SceneLoader, JointCountIsCheckedWhenTheRobotModelIsKnown) {
 TEST(SceneLoader, RefusesControlCharactersInFilePaths) {
     std::string text = readText(kValid / "minimal.json");
     const std::string box = "{\"type\": \"box\", \"size\": [0.05, 0.05, 0.05]}";
-    text.replace(text.rfind(box), box.size(), "{\"type\": \"mesh\", \"path\": \"\\u0000../../x.stl\"}");
+    text.replace(text.rfind(box), box.size(),
+                 "{\"type\": \"mesh\", \"path\": \"\\u0000../../x.stl\"}");
     try {
         hbf::scene::parseScene(text, "nul.json", kValid);
         FAIL() << "accepted a NUL in a path";
@@ -304,8 +330,9 @@ TEST(SceneLoader, RefusesControlCharactersInFilePaths) {
     }
 }
 
-// Damaged files (truncated anywhere, bytes flipped, tokens duplicated) give a SceneError and nothing
-// else: no crash, no other exception type. A cheap, deterministic cousin of the fuzz target.
+// Damaged files (truncated anywhere, bytes flipped, tokens duplicated) give a SceneError and
+// nothing else: no crash, no other exception type. A cheap, deterministic cousin of the fuzz
+// target.
 TEST(SceneLoader, DamagedFilesOnlyEverGiveASceneError) {
     const std::string original = readText(kValid / "all_features.json");
     hbf::Rng rng(2015);
@@ -313,9 +340,12 @@ TEST(SceneLoader, DamagedFilesOnlyEverGiveASceneError) {
     for (int trial = 0; trial < 3000; ++trial) {
         std::string text = original;
         switch (trial % 3) {
-            case 0: text.resize(rng.below(text.size())); break;
+            case 0:
+                text.resize(rng.below(text.size()));
+                break;
             case 1:
-                for (int k = 0; k < 3; ++k) text[rng.below(text.size())] = static_cast<char>(rng.below(256));
+                for (int k = 0; k < 3; ++k)
+                    text[rng.below(text.size())] = static_cast<char>(rng.below(256));
                 break;
             default: {
                 const std::size_t at = rng.below(text.size());
@@ -338,7 +368,8 @@ TEST(SceneLoader, DetectsTheKindOfAProblemFile) {
     using hbf::scene::SceneKind;
     EXPECT_EQ(hbf::scene::detectSceneKind(kValid / "minimal.json"), SceneKind::Tabletop);
     EXPECT_EQ(hbf::scene::detectSceneKind(kValid / "all_features.json"), SceneKind::Tabletop);
-    EXPECT_EQ(hbf::scene::detectSceneKind(kInvalid / "blocksworld_kind.json"), SceneKind::Blocksworld);
+    EXPECT_EQ(hbf::scene::detectSceneKind(kInvalid / "blocksworld_kind.json"),
+              SceneKind::Blocksworld);
     EXPECT_THROW(hbf::scene::detectSceneKind(kInvalid / "unknown_kind.json"), SceneError);
     EXPECT_THROW(hbf::scene::detectSceneKind(kInvalid / "malformed_json.json"), SceneError);
 }

@@ -30,7 +30,7 @@ void writeText(const fs::path& file, const std::string& text) {
 }
 
 class TempDir {
-public:
+  public:
     TempDir() {
         path_ = fs::temp_directory_path() / ("hbf-writer-test-" + std::to_string(::getpid()) + "-" +
                                              std::to_string(counter_++));
@@ -44,10 +44,11 @@ public:
     const fs::path& path() const { return path_; }
     // Files other than `keep` (leftover temporaries).
     std::size_t countFiles() const {
-        return static_cast<std::size_t>(std::distance(fs::directory_iterator(path_), fs::directory_iterator()));
+        return static_cast<std::size_t>(
+            std::distance(fs::directory_iterator(path_), fs::directory_iterator()));
     }
 
-private:
+  private:
     static inline int counter_ = 0;
     fs::path path_;
 };
@@ -58,7 +59,13 @@ Scene awkwardScene() {
     s.name = "awkward \"numbers\"\n";
     s.robot.model = "panda";
     s.robot.base = ScenePose::fromRpy({-0.0, 1.0 / 3.0, 0.74}, {0, 0, 3.141592653589793});
-    s.robot.initial = {0.1, -0.7853981633974483, 1e-17, -2.356194490192345, 0, 1.5707963267948966, 0.7853981633974483};
+    s.robot.initial = {0.1,
+                       -0.7853981633974483,
+                       1e-17,
+                       -2.356194490192345,
+                       0,
+                       1.5707963267948966,
+                       0.7853981633974483};
     s.robot.home = s.robot.initial;
     Fixture table;
     table.id = "table";
@@ -76,7 +83,8 @@ Scene awkwardScene() {
     MovableObject a;
     a.id = "A";
     a.shape.shape = hbf::geometry::Shape::cylinder(0.025, 0.1);
-    a.pose = ScenePose::fromQuaternion({0.5, 0.1, 0.79}, {0.9238795325112867, 0, 0, 0.3826834323650898});
+    a.pose =
+        ScenePose::fromQuaternion({0.5, 0.1, 0.79}, {0.9238795325112867, 0, 0, 0.3826834323650898});
     a.cleaned = true;
     s.objects.push_back(a);
     s.goal.push_back(GoalConstraint::inRegion("A", "r1"));
@@ -221,7 +229,8 @@ TEST(SceneWriter, SaveAsToAnotherFolderRewritesRelativeMeshPaths) {
     const Scene s = loadScene(kValid / "all_features.json");
     fs::create_directories(dir.path() / "sub");
     // Saved next to the original's parent: "meshes/cube.stl" becomes "valid/meshes/cube.stl".
-    const fs::path outside = kValid.parent_path() / ("hbf-saveas-" + std::to_string(::getpid()) + ".json");
+    const fs::path outside =
+        kValid.parent_path() / ("hbf-saveas-" + std::to_string(::getpid()) + ".json");
     saveScene(s, outside);
     const std::string text = readText(outside);
     fs::remove(outside);
