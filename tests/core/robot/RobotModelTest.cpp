@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -160,6 +161,69 @@ TEST(RobotModelTest, SelfCollisionFilterCoversAdjacentAndWeldedLinks) {
     const auto& pairs = panda.adjacentLinkPairs();
     EXPECT_TRUE(std::is_sorted(pairs.begin(), pairs.end()));
     for (const auto& [a, b] : pairs) EXPECT_LT(a, b);
+}
+
+// Closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9).
+double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                       const Eigen::Vector3d& p2, const Eigen::Vector3d& q2) {
+    const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    double s = 0, t = 0;
+    if (a < 1e-12 && e < 1e-12) return r.norm();
+    if (a < 1e-12) {
+        t = std::clamp(f / e, 0.0, 1.0);
+    } else {
+        const double c = d1.dot(r);
+        if (e < 1e-12) {
+            s = std::clamp(-c / a, 0.0, 1.0);
+        } else {
+            const double b = d1.dot(d2), denom = a * e - b * b;
+            s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0) {
+                t = 0;
+                s = std::clamp(-c / a, 0.0, 1.0);
+            } else if (t > 1) {
+                t = 1;
+                s = std::clamp((b - c) / a, 0.0, 1.0);
+            }
+        }
+    }
+    return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+}
+
+TEST(RobotModelTest, PandaReadyConfigurationKeepsCapsulesApart) {
+    // The usual "ready" pose must not self-collide: every capsule pair that the filter does not
+    // exempt is at least 1 cm apart.
+    const RobotModel panda = RobotModel::builtin("panda");
+    Eigen::VectorXd ready(7);
+    ready << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+    const auto poses = panda.linkPoses(ready);
+    struct Segment {
+        Eigen::Vector3d a, b;
+        double r;
+        int link;
+    };
+    std::vector<Segment> caps;
+    for (std::size_t l = 0; l < panda.links().size(); ++l) {
+        for (const CollisionShape& c : panda.links()[l].collision) {
+            if (c.shape.kind != geometry::ShapeKind::Capsule) continue;
+            const Pose t = poses[l] * c.origin;
+            const Eigen::Vector3d h(0, 0, c.shape.length / 2);
+            caps.push_back({t * -h, t * h, c.shape.radius, static_cast<int>(l)});
+        }
+    }
+    int pairs = 0;
+    for (const auto& x : caps) {
+        for (const auto& y : caps) {
+            if (x.link >= y.link || panda.isSelfCollisionFiltered(x.link, y.link)) continue;
+            ++pairs;
+            EXPECT_GT(segmentDistance(x.a, x.b, y.a, y.b) - x.r - y.r, 0.01)
+                << panda.links()[static_cast<std::size_t>(x.link)].name << " vs "
+                << panda.links()[static_cast<std::size_t>(y.link)].name;
+        }
+    }
+    EXPECT_GT(pairs, 20);
 }
 
 TEST(RobotModelTest, RandomConfigurationsAreWithinLimitsAndDeterministic) {
