@@ -25,8 +25,41 @@ std::string lowerExtension(const std::filesystem::path& file) {
     return ext;
 }
 
-// Counts a header declares, checked before assimp allocates anything for them. Binary STL: an
-// 80-byte header then a uint32 triangle count; PLY: "element vertex N" in the ASCII header.
+// Vertex counts checked before assimp allocates anything for them. Binary STL: an 80-byte header
+// then a uint32 triangle count (three stored vertices each); PLY: "element vertex N" in the ASCII
+// header; OBJ and ASCII STL: a streaming count of "v" lines / "vertex" keywords, since a 64 MB text
+// file can hold several million vertices.
+std::uintmax_t countTextVertices(std::ifstream& in, bool obj) {
+    std::uintmax_t count = 0;
+    std::array<char, 1 << 16> buffer{};
+    // State carried across buffer boundaries: obj needs "line start, 'v', blank"; STL the keyword.
+    const std::string keyword = "vertex";
+    std::size_t matched = 0;
+    int objState = 1;  // 1: at a line start, 2: saw 'v' at a line start, 0: elsewhere
+    while (in) {
+        in.read(buffer.data(), buffer.size());
+        const std::streamsize got = in.gcount();
+        for (std::streamsize i = 0; i < got; ++i) {
+            const char c = buffer[static_cast<std::size_t>(i)];
+            if (obj) {
+                if (objState == 2 && (c == ' ' || c == '\t')) ++count;
+                objState = c == '\n'                                    ? 1
+                           : (objState == 1 && c == 'v')                ? 2
+                           : (objState == 1 && (c == ' ' || c == '\t')) ? 1
+                                                                        : 0;
+            } else {
+                const char lc = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                matched = lc == keyword[matched] ? matched + 1 : (lc == keyword[0] ? 1 : 0);
+                if (matched == keyword.size()) {
+                    ++count;
+                    matched = 0;
+                }
+            }
+        }
+    }
+    return count;
+}
+
 void precheckDeclaredCounts(const std::filesystem::path& file, const std::string& ext,
                             std::uintmax_t bytes, const MeshLoadOptions& options) {
     std::ifstream in(file, std::ios::binary);
@@ -42,6 +75,22 @@ void precheckDeclaredCounts(const std::filesystem::path& file, const std::string
                                       std::to_string(3ull * triangles) +
                                       " vertices), more than the limit of " +
                                       std::to_string(options.maxVertices) + " vertices");
+        }
+        if (!binary) {
+            in.seekg(0);
+            const std::uintmax_t n = countTextVertices(in, false);
+            if (n > options.maxVertices) {
+                throw MeshError(file, "has " + std::to_string(n) +
+                                          " vertices, more than the limit of " +
+                                          std::to_string(options.maxVertices));
+            }
+        }
+    } else if (ext == ".obj") {
+        const std::uintmax_t n = countTextVertices(in, true);
+        if (n > options.maxVertices) {
+            throw MeshError(file, "has " + std::to_string(n) +
+                                      " vertices, more than the limit of " +
+                                      std::to_string(options.maxVertices));
         }
     } else if (ext == ".ply") {
         std::string line;

@@ -222,6 +222,22 @@ TEST_F(MeshLoaderTest, EnforcesSizeAndVertexLimits) {
     bin.append(2 * 50, '\0');
     const std::string stlMsg = expectError(write("two.stl", bin), few);
     EXPECT_NE(stlMsg.find("declares 2 triangles"), std::string::npos) << stlMsg;
+    // OBJ and ASCII STL are counted while streaming, before assimp parses them.
+    std::string manyV;
+    for (int i = 0; i < 10; ++i) manyV += "v 0 0 " + std::to_string(i) + "\n";
+    manyV += "vt 0 0\nvn 0 0 1\n  v 1 1 1\nf 1 2 3\n";
+    MeshLoadOptions ten;
+    ten.maxVertices = 10;
+    const std::string objMsg = expectError(write("many.obj", manyV), ten);
+    EXPECT_NE(objMsg.find("has 11 vertices"), std::string::npos) << objMsg;  // vt/vn not counted
+    MeshLoadOptions two;
+    two.maxVertices = 2;
+    EXPECT_NE(expectError(write("tri3.stl",
+                                "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                "vertex 2 0 0\nvertex 0 3 0\nendloop\nendfacet\nendsolid t\n"),
+                          two)
+                  .find("has 3 vertices"),
+              std::string::npos);
     // PLY: the vertex element count of the header.
     const fs::path ply =
         write("huge.ply",
