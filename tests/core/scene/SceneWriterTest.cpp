@@ -225,25 +225,30 @@ TEST(SceneWriter, AFailedWriteLeavesTheOriginalIntact) {
 }
 
 TEST(SceneWriter, SaveAsToAnotherFolderRewritesRelativeMeshPaths) {
+    // dir/project/scene/all_features.json with its meshes/ beside it.
     TempDir dir;
-    const Scene s = loadScene(kValid / "all_features.json");
-    fs::create_directories(dir.path() / "sub");
-    // Saved next to the original's parent: "meshes/cube.stl" becomes "valid/meshes/cube.stl".
-    const fs::path outside =
-        kValid.parent_path() / ("hbf-saveas-" + std::to_string(::getpid()) + ".json");
-    saveScene(s, outside);
-    const std::string text = readText(outside);
-    fs::remove(outside);
-    EXPECT_NE(text.find("\"path\": \"valid/meshes/cube.stl\""), std::string::npos);
+    const fs::path project = dir.path() / "project";
+    fs::create_directories(project / "scene" / "meshes");
+    fs::create_directories(dir.path() / "elsewhere");
+    fs::copy_file(kValid / "all_features.json", project / "scene" / "all_features.json");
+    fs::copy_file(kValid / "meshes" / "cube.stl", project / "scene" / "meshes" / "cube.stl");
+    const Scene s = loadScene(project / "scene" / "all_features.json");
+    // Saved one folder up: "meshes/cube.stl" becomes "scene/meshes/cube.stl", and loads again.
+    saveScene(s, project / "moved.json");
+    EXPECT_NE(readText(project / "moved.json").find("\"path\": \"scene/meshes/cube.stl\""),
+              std::string::npos);
+    const Scene moved = loadScene(project / "moved.json");
+    EXPECT_EQ(moved.fixtures[2].shape.meshFile, s.fixtures[2].shape.meshFile);
+    EXPECT_EQ(moved.objects[5].shape.meshFile, s.objects[5].shape.meshFile);
     // Into a folder from which the mesh would lie outside: refused, nothing written.
     try {
-        saveScene(s, dir.path() / "sub" / "s.json");
+        saveScene(s, dir.path() / "elsewhere" / "s.json");
         FAIL() << "saved a scene whose mesh lies outside its folder";
     } catch (const SceneError& e) {
         EXPECT_EQ(e.field(), "fixtures[2].shape.path");
         EXPECT_NE(e.message().find("copy it there first"), std::string::npos) << e.what();
     }
-    EXPECT_FALSE(fs::exists(dir.path() / "sub" / "s.json"));
+    EXPECT_FALSE(fs::exists(dir.path() / "elsewhere" / "s.json"));
 }
 
 }  // namespace
