@@ -53,6 +53,8 @@ void BackwardSearch::drainActivation() {
     const auto na = static_cast<size_t>(problem_.actions().size());
     if (activeC_.size() < nc) activeC_.resize(nc * 2 + 16, -1);
     if (activeA_.size() < na) activeA_.resize(na * 2 + 16, -1);
+    // The walk does not change the graph, so the compiled arrays stay valid during it.
+    const bool compiled = graph_.compiledIsCurrent();
     while (workHead_ < work_.size()) {
         const std::int32_t item = work_[workHead_++];
         if (item < 0) {
@@ -60,8 +62,14 @@ void BackwardSearch::drainActivation() {
             if (activeA_[static_cast<size_t>(a)] == stamp_) continue;
             activeA_[static_cast<size_t>(a)] = stamp_;
             if (greedy && graph_.actionReached(a)) continue;
-            for (ConstraintId p : graph_.preconditions(a)) {
-                if (activeC_[static_cast<size_t>(p)] != stamp_) work_.push_back(p);
+            if (compiled) {
+                for (auto [it, end] = graph_.compiledPreconditions(a); it != end; ++it) {
+                    if (activeC_[static_cast<size_t>(*it)] != stamp_) work_.push_back(*it);
+                }
+            } else {
+                for (ConstraintId p : graph_.preconditions(a)) {
+                    if (activeC_[static_cast<size_t>(p)] != stamp_) work_.push_back(p);
+                }
             }
         } else {
             const ConstraintId c = item;
@@ -78,8 +86,14 @@ void BackwardSearch::drainActivation() {
                     queue_.push_back(i);
                 }
             }
-            for (ActionId a : graph_.achievers(c)) {
-                if (activeA_[static_cast<size_t>(a)] != stamp_) work_.push_back(~a);
+            if (compiled) {
+                for (auto [it, end] = graph_.compiledAchievers(c); it != end; ++it) {
+                    if (activeA_[static_cast<size_t>(*it)] != stamp_) work_.push_back(~*it);
+                }
+            } else {
+                for (ActionId a : graph_.achievers(c)) {
+                    if (activeA_[static_cast<size_t>(a)] != stamp_) work_.push_back(~a);
+                }
             }
         }
     }

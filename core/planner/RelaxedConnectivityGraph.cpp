@@ -243,6 +243,14 @@ void RelaxedConnectivityGraph::compile() {
         const auto& v = consumers_[static_cast<size_t>(c)];
         std::copy(v.begin(), v.end(), consIdx_.begin() + consOff_[static_cast<size_t>(c)]);
     }
+    achvOff_.assign(nc + 1, 0);
+    for (ConstraintId c : constraintNodes_) achvOff_[static_cast<size_t>(c) + 1] = static_cast<std::int32_t>(achievers_[static_cast<size_t>(c)].size());
+    for (size_t i = 0; i < nc; ++i) achvOff_[i + 1] += achvOff_[i];
+    achvIdx_.resize(static_cast<size_t>(achvOff_[nc]));
+    for (ConstraintId c : constraintNodes_) {
+        const auto& v = achievers_[static_cast<size_t>(c)];
+        std::copy(v.begin(), v.end(), achvIdx_.begin() + achvOff_[static_cast<size_t>(c)]);
+    }
     achOff_.assign(na + 1, 0);
     preCount_.assign(na, 0);
     for (ActionId a : actionNodes_) {
@@ -250,6 +258,13 @@ void RelaxedConnectivityGraph::compile() {
         preCount_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
     }
     for (size_t i = 0; i < na; ++i) achOff_[i + 1] += achOff_[i];
+    preOff_.assign(na + 1, 0);
+    for (size_t i = 0; i < na; ++i) preOff_[i + 1] = preOff_[i] + preCount_[i];
+    preIdx_.resize(static_cast<size_t>(preOff_[na]));
+    for (ActionId a : actionNodes_) {
+        const auto& v = pre_[static_cast<size_t>(a)];
+        std::copy(v.begin(), v.end(), preIdx_.begin() + preOff_[static_cast<size_t>(a)]);
+    }
     achIdx_.resize(static_cast<size_t>(achOff_[na]));
     for (ActionId a : actionNodes_) {
         const auto& v = achieved_[static_cast<size_t>(a)];

@@ -51,6 +51,18 @@ public:
     std::int64_t version() const { return version_; }
     std::int64_t numEdges() const { return edges_; }
 
+    // Contiguous views of achievers(c) and preconditions(a), valid while compiledIsCurrent() (no
+    // structural change since the last whole-graph pass): for the backward search's activation walk.
+    bool compiledIsCurrent() const { return compiledVersion_ == version_; }
+    std::pair<const ActionId*, const ActionId*> compiledAchievers(ConstraintId c) const {
+        const auto i = static_cast<size_t>(c);
+        return {achvIdx_.data() + achvOff_[i], achvIdx_.data() + achvOff_[i + 1]};
+    }
+    std::pair<const ConstraintId*, const ConstraintId*> compiledPreconditions(ActionId a) const {
+        const auto i = static_cast<size_t>(a);
+        return {preIdx_.data() + preOff_[i], preIdx_.data() + preOff_[i + 1]};
+    }
+
     // --- the current forward state ---
     void setState(const State& s);
     const State& state() const { return state_; }
@@ -97,6 +109,7 @@ private:
 
     std::int64_t compiledVersion_ = -1;
     std::vector<std::int32_t> consOff_, consIdx_, achOff_, achIdx_, preCount_;
+    std::vector<std::int32_t> achvOff_, achvIdx_, preOff_, preIdx_;
 
     State state_;
     std::vector<std::uint8_t> satC_, reachedC_;
