@@ -93,6 +93,12 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
                                     " entries, robot '" + robot_.name() + "' has " +
                                     std::to_string(n) + " joints");
     }
+    if (!seed.allFinite()) {
+        throw std::invalid_argument("InverseKinematics: seed has a non-finite entry");
+    }
+    if (!target.pose.matrix().allFinite() || !std::isfinite(target.yaw)) {
+        throw std::invalid_argument("InverseKinematics: target has a non-finite entry");
+    }
     Goal goal;
     goal.position = target.pose.translation();
     if (target.kind != IkTarget::Kind::Position) {

@@ -81,7 +81,8 @@ class InverseKinematics {
     explicit InverseKinematics(const RobotModel& robot, IkOptions options = {});
 
     // `seed` is tried first (use the current configuration to get a nearby solution); restarts
-    // draw from `rng`. Throws std::invalid_argument when seed has the wrong size.
+    // draw from `rng`. Throws std::invalid_argument on a seed of the wrong size or a non-finite
+    // seed or target (misuse); every outcome of the search itself is a status.
     IkResult solve(const IkTarget& target, const geometry::Pose& base, const Eigen::VectorXd& seed,
                    Rng& rng) const;
 
