@@ -107,6 +107,9 @@ TEST(InverseKinematicsTest, UnreachableTargetsFailCleanly) {
     EXPECT_THROW(
         ik.solve(IkTarget::position({0, 0, 0}), Pose::Identity(), Eigen::VectorXd::Zero(3), rng),
         std::invalid_argument);
+    EXPECT_THROW(ik.solve(IkTarget::position({std::nan(""), 0, 0}), Pose::Identity(),
+                          panda.middleConfiguration(), rng),
+                 std::invalid_argument);
 }
 
 TEST(InverseKinematicsTest, CancelStopsALongSolveQuickly) {
