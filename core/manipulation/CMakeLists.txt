@@ -1,0 +1,11 @@
+# The tabletop manipulation domain (DESIGN.md §3, docs/manipulation.md): world, constraints,
+# action templates, samplers and the independent plan validator.
+target_sources(hbf_core PRIVATE
+  ManipulationConstraints.cpp
+  ManipulationDomain.cpp
+  ManipulationPayload.cpp
+  ManipulationPlanValidator.cpp
+  ManipulationSamplers.cpp
+  ManipulationWorld.cpp
+  TabletopProblem.cpp
+)

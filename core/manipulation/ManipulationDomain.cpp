@@ -1,0 +1,246 @@
+#include "manipulation/ManipulationDomain.h"
+
+#include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/InRegionConstraint.h"
+#include "manipulation/OnConstraint.h"
+#include "planner/Control.h"
+#include "util/Random.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace hbf::manipulation {
+
+using planner::ConstraintId;
+using planner::kNoId;
+using planner::ValueId;
+using planner::VarId;
+
+namespace {
+
+const std::vector<ConfigTag> kNoTags;
+const std::vector<int> kNoMotions;
+
+std::vector<double> toData(const Eigen::VectorXd& q) { return {q.data(), q.data() + q.size()}; }
+
+// "name(object)". Built with append (GCC 12 warns falsely on chains of operator+).
+std::string call(const char* f, const std::string& a) { return std::string(f).append("(").append(a).append(")"); }
+
+}  // namespace
+
+std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int object) {
+    std::vector<geometry::Pose> out;
+    if (world.isPusher()) return out;
+    const Eigen::AlignedBox3d b = world.objectShape(object).localBounds();
+    const double top = b.max().z();
+    const double height = b.max().z() - b.min().z();
+    // Fingertips reach at most 2.5 cm (or half the height) below the top: clear of the support.
+    const double depth = std::min(0.5 * height, 0.025);
+    const geometry::ShapeKind kind = world.objectShape(object).kind;
+    const int yaws = kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere ? 4 : 2;
+    for (int k = 0; k < yaws; ++k) {
+        const double yaw = k * std::numbers::pi / yaws;
+        geometry::Pose g = geometry::Pose::Identity();
+        g.linear() = robot::IkTarget::topDownRotation(yaw);
+        g.translation() = Eigen::Vector3d(0, 0, top - depth);
+        out.push_back(g);
+    }
+    if (world.topGraspsOnly()) return out;
+    // Side grasps: the tool's z axis horizontal, pointing into the object from each of its four
+    // sides, fingers closing horizontally, at the height of the centre.
+    const double zc = 0.5 * (b.min().z() + b.max().z());
+    for (int k = 0; k < 4; ++k) {
+        const double a = k * std::numbers::pi / 2;
+        const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);  // approach direction
+        const double half = std::abs(dir.x()) > 0.5 ? b.max().x() : b.max().y();
+        Eigen::Matrix3d r;
+        const Eigen::Vector3d zAxis = dir;
+        const Eigen::Vector3d xAxis = Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d yAxis = zAxis.cross(xAxis);
+        r.col(0) = xAxis;
+        r.col(1) = yAxis;
+        r.col(2) = zAxis;
+        geometry::Pose g = geometry::Pose::Identity();
+        g.linear() = r;
+        g.translation() = -dir * (half - std::min(half, 0.025)) + Eigen::Vector3d(0, 0, zc);
+        out.push_back(g);
+    }
+    return out;
+}
+
+ManipulationDomain::ManipulationDomain(std::shared_ptr<const ManipulationWorld> world, planner::Problem& problem)
+    : world_(std::move(world)), problem_(problem) {
+    declare();
+}
+
+void ManipulationDomain::declare() {
+    planner::Problem& p = problem_;
+    const ManipulationWorld& w = *world_;
+    const int n = w.objectCount();
+    ManipulationLayout& l = layout_;
+    l.config = p.addVariable("q", planner::VariableKind::Continuous);
+    l.holding = p.addVariable("holding");
+    l.grasp = p.addVariable("grasp", planner::VariableKind::Continuous);
+    for (int o = 0; o < n; ++o) l.pose.push_back(p.addVariable(call("pose", w.object(o).id), planner::VariableKind::Continuous));
+    for (int o = 0; o < n; ++o) l.cleaned.push_back(p.addVariable(call("cleaned", w.object(o).id)));
+    for (int o = 0; o < n; ++o) l.cooked.push_back(p.addVariable(call("cooked", w.object(o).id)));
+
+    l.holdingNone = p.values(l.holding).addDiscrete("none");
+    for (int o = 0; o < n; ++o) l.holdingObject.push_back(p.values(l.holding).addDiscrete(w.object(o).id));
+    l.graspNone = p.values(l.grasp).addDiscrete("none");
+    graspsOf_.resize(static_cast<size_t>(n));
+    for (int o = 0; o < n; ++o) {
+        int k = 0;
+        for (const geometry::Pose& g : candidateGrasps(w, o)) {
+            std::vector<double> data = poseData(g);
+            data.push_back(o);  // grasps of different objects never share a value
+            const ValueId id = p.values(l.grasp).addSample(std::move(data), w.object(o).id + "/g" + std::to_string(k++));
+            grasps_[id] = GraspInfo{o, g};
+            graspsOf_[static_cast<size_t>(o)].push_back(id);
+        }
+    }
+    for (int o = 0; o < n; ++o) {
+        l.poseHeld.push_back(p.values(l.pose[static_cast<size_t>(o)]).addDiscrete("held"));
+    }
+    for (int o = 0; o < n; ++o) {
+        for (auto* vars : {&l.cleaned, &l.cooked}) {
+            l.no = p.values((*vars)[static_cast<size_t>(o)]).addDiscrete("no");
+            l.yes = p.values((*vars)[static_cast<size_t>(o)]).addDiscrete("yes");
+        }
+    }
+
+    l.move = p.addTemplate({"Move", {"q1", "q2"}, "move the empty hand from q1 to q2 (a motion against the fixtures)"});
+    l.moveHolding = p.addTemplate({"MoveHolding", {"q1", "q2", "o", "g"}, "carry o in grasp g from q1 to q2"});
+    l.pick = p.addTemplate({"Pick", {"q", "o", "g"}, "grasp o with g at configuration q"});
+    l.place = p.addTemplate({"Place", {"q", "o", "g"}, "release o, held with g, at configuration q"});
+    l.push = p.addTemplate({"Push", {"q1", "q2", "o", "p1", "p2"}, "push o in a straight line from p1 to p2"});
+    l.stack = p.addTemplate({"Stack", {"q", "o", "g", "base"}, "release o on top of the object base"});
+    l.clean = p.addTemplate({"Clean", {"o", "sink"}, "clean o while it stands in a sink region"});
+    l.cook = p.addTemplate({"Cook", {"o", "stove"}, "cook the clean o while it stands in a stove region"});
+
+    std::vector<ValueId> init(static_cast<size_t>(p.numVariables()), kNoId);
+    init[static_cast<size_t>(l.config)] = addConfig(w.initialConfiguration(), ConfigTag{});
+    l.homeConfig = addConfig(w.homeConfiguration(), ConfigTag{});
+    init[static_cast<size_t>(l.holding)] = l.holdingNone;
+    init[static_cast<size_t>(l.grasp)] = l.graspNone;
+    for (int o = 0; o < n; ++o) {
+        init[static_cast<size_t>(l.pose[static_cast<size_t>(o)])] = addPose(o, w.initialPose(o));
+        init[static_cast<size_t>(l.cleaned[static_cast<size_t>(o)])] = w.object(o).cleaned.value_or(false) ? l.yes : l.no;
+        init[static_cast<size_t>(l.cooked[static_cast<size_t>(o)])] = w.object(o).cooked.value_or(false) ? l.yes : l.no;
+    }
+    p.setInitialState(planner::State(std::move(init)));
+}
+
+std::vector<double> ManipulationDomain::poseData(const geometry::Pose& pose) {
+    Eigen::Quaterniond q(pose.linear());
+    q.normalize();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    const Eigen::Vector3d t = pose.translation();
+    return {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+geometry::Pose ManipulationDomain::poseFromData(const std::vector<double>& d) {
+    return geometry::makePose(Eigen::Vector3d(d[0], d[1], d[2]), Eigen::Quaterniond(d[3], d[4], d[5], d[6]));
+}
+
+ValueId ManipulationDomain::addConfig(const Eigen::VectorXd& q, const ConfigTag& tag) {
+    planner::ValueTable& t = problem_.values(layout_.config);
+    const int before = t.size();
+    std::ostringstream label;
+    label << "q" << before;
+    const ValueId id = t.addSample(toData(q), label.str());
+    auto& tags = tags_[id];
+    if (std::find(tags.begin(), tags.end(), tag) == tags.end()) tags.push_back(tag);
+    return id;
+}
+
+Eigen::VectorXd ManipulationDomain::config(ValueId q) const {
+    const auto& d = problem_.variable(layout_.config).values.data(q);
+    return Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+}
+
+const std::vector<ConfigTag>& ManipulationDomain::tagsOf(ValueId q) const {
+    auto it = tags_.find(q);
+    return it == tags_.end() ? kNoTags : it->second;
+}
+
+ValueId ManipulationDomain::addPose(int object, const geometry::Pose& pose) {
+    planner::ValueTable& t = problem_.values(layout_.pose.at(static_cast<size_t>(object)));
+    std::ostringstream label;
+    label << "p" << t.size();
+    return t.addSample(poseData(pose), label.str());
+}
+
+std::optional<geometry::Pose> ManipulationDomain::pose(int object, ValueId value) const {
+    const auto& d = problem_.variable(layout_.pose.at(static_cast<size_t>(object))).values.data(value);
+    if (d.empty()) return std::nullopt;
+    return poseFromData(d);
+}
+
+int ManipulationDomain::heldObject(const planner::State& s) const {
+    const ValueId h = s[layout_.holding];
+    for (size_t o = 0; o < layout_.holdingObject.size(); ++o) {
+        if (layout_.holdingObject[o] == h) return static_cast<int>(o);
+    }
+    return -1;
+}
+
+ConstraintId ManipulationDomain::holding(int object) {
+    return problem_.constraints().equality(layout_.holding, layout_.holdingObject.at(static_cast<size_t>(object)));
+}
+
+ConstraintId ManipulationDomain::poseIs(int object, ValueId p) {
+    return problem_.constraints().equality(layout_.pose.at(static_cast<size_t>(object)), p);
+}
+
+ConstraintId ManipulationDomain::inRegion(int object, int region) {
+    return problem_.constraints().intern(std::make_unique<InRegionConstraint>(shared_from_this(), object, region));
+}
+
+ConstraintId ManipulationDomain::onFixture(int object, int fixture) {
+    return problem_.constraints().intern(std::make_unique<OnConstraint>(shared_from_this(), object, fixture, -1));
+}
+
+ConstraintId ManipulationDomain::onObject(int object, int base) {
+    return problem_.constraints().intern(std::make_unique<OnConstraint>(shared_from_this(), object, -1, base));
+}
+
+ConstraintId ManipulationDomain::collisionFree(int object, int motion) {
+    return problem_.constraints().intern(std::make_unique<CollisionFreeConstraint>(shared_from_this(), object, motion));
+}
+
+int ManipulationDomain::addMotion(MotionRecord record) {
+    motions_.push_back(std::move(record));
+    return static_cast<int>(motions_.size()) - 1;
+}
+
+const std::vector<int>& ManipulationDomain::motionsBetween(ValueId from, ValueId to, const ConfigTag& tag) const {
+    auto it = motionIndex_.find({from, to, tag.held, tag.grasp});
+    return it == motionIndex_.end() ? kNoMotions : it->second;
+}
+
+void ManipulationDomain::rememberMotion(ValueId from, ValueId to, const ConfigTag& tag, int motion) {
+    motionIndex_[{from, to, tag.held, tag.grasp}].push_back(motion);
+}
+
+std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose& tool, Rng& rng,
+                                                           const planner::Control& control) {
+    const ManipulationWorld& w = *world_;
+    std::vector<double> key = poseData(tool);
+    if (auto it = ik_.find(key); it != ik_.end()) return it->second;
+    const robot::IkTarget target = w.isPusher() ? robot::IkTarget::position(tool.translation())
+                                                : robot::IkTarget::fullPose(tool, true);
+    robot::IkOptions options = w.ik().options();
+    options.cancel = [&control] { return control.shouldStop(); };
+    const robot::InverseKinematics solver(w.robot(), options);
+    // Seeded from home: solutions near one configuration keep motions between them short.
+    const robot::IkResult r = solver.solve(target, w.base(), w.homeConfiguration(), rng);
+    if (r.status == robot::IkResult::Status::Cancelled) return std::nullopt;  // not cached
+    std::optional<Eigen::VectorXd> out;
+    if (r.solved()) out = r.q;
+    ik_.emplace(std::move(key), out);
+    return out;
+}
+
+}  // namespace hbf::manipulation

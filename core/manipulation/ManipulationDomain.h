@@ -1,0 +1,118 @@
+#pragma once
+
+#include "collision/SweptVolume.h"
+#include "manipulation/ManipulationLayout.h"
+#include "manipulation/ManipulationWorld.h"
+#include "planner/Problem.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace hbf {
+class Rng;
+}
+namespace hbf::planner {
+class Control;
+}
+
+namespace hbf::manipulation {
+
+// A grasp of one object: where the tool frame sits in the object's frame. The held object's pose
+// is then tool pose * attachment().grasp (Pose(q, o, g) of DESIGN.md §3).
+struct GraspInfo {
+    int object = -1;
+    geometry::Pose toolInObject = geometry::Pose::Identity();
+    collision::Attachment attachment() const { return {object, toolInObject.inverse()}; }
+};
+
+// The hand context a configuration value was sampled for: a Pick or a push start (hand empty,
+// held = -1) or a Place (holding `held` with `grasp`). The motion sampler for `q = v` plans Move or
+// MoveHolding accordingly.
+struct ConfigTag {
+    int held = -1;
+    planner::ValueId grasp = planner::kNoId;
+    bool operator==(const ConfigTag&) const = default;
+};
+
+// A motion found for an action, with the volumes it sweeps (one per phase: a push first closes the
+// gap with the hand empty, then carries the object). CollisionFree(o, τ) constraints refer to it.
+struct MotionRecord {
+    std::vector<Eigen::VectorXd> path;
+    std::optional<collision::Attachment> held;
+    std::vector<std::shared_ptr<const collision::SweptVolume>> sweeps;
+};
+
+// The tabletop domain of one problem: it declares the variables and templates into a Problem,
+// interns the domain's values and constraints, and holds what the samplers share (grasps, the
+// hand context of sampled configurations, motions, an IK cache). One per Problem; the Problem's
+// samplers and constraints keep it alive.
+class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomain> {
+public:
+    ManipulationDomain(std::shared_ptr<const ManipulationWorld> world, planner::Problem& problem);
+
+    const ManipulationWorld& world() const { return *world_; }
+    std::shared_ptr<const ManipulationWorld> worldPtr() const { return world_; }
+    const ManipulationLayout& layout() const { return layout_; }
+    planner::Problem& problem() { return problem_; }
+    const planner::Problem& problem() const { return problem_; }
+
+    // --- values ---
+    static std::vector<double> poseData(const geometry::Pose& pose);
+    static geometry::Pose poseFromData(const std::vector<double>& data);
+    planner::ValueId addConfig(const Eigen::VectorXd& q, const ConfigTag& tag);
+    Eigen::VectorXd config(planner::ValueId q) const;
+    const std::vector<ConfigTag>& tagsOf(planner::ValueId q) const;
+    planner::ValueId addPose(int object, const geometry::Pose& pose);
+    // nullopt for the "held" value.
+    std::optional<geometry::Pose> pose(int object, planner::ValueId value) const;
+    const GraspInfo& grasp(planner::ValueId g) const { return grasps_.at(g); }
+    const std::vector<planner::ValueId>& graspsOf(int object) const { return graspsOf_.at(static_cast<size_t>(object)); }
+    // The object held in a state (-1 when none).
+    int heldObject(const planner::State& s) const;
+
+    // --- constraints ---
+    planner::ConstraintId atConfig(planner::ValueId q) { return problem_.constraints().equality(layout_.config, q); }
+    planner::ConstraintId handEmpty() { return problem_.constraints().equality(layout_.holding, layout_.holdingNone); }
+    planner::ConstraintId holding(int object);
+    planner::ConstraintId graspIs(planner::ValueId g) { return problem_.constraints().equality(layout_.grasp, g); }
+    planner::ConstraintId poseIs(int object, planner::ValueId p);
+    planner::ConstraintId inRegion(int object, int region);
+    planner::ConstraintId onFixture(int object, int fixture);
+    planner::ConstraintId onObject(int object, int base);
+    planner::ConstraintId collisionFree(int object, int motion);
+    planner::ConstraintId attribute(const std::vector<planner::VarId>& vars, int object) {
+        return problem_.constraints().equality(vars.at(static_cast<size_t>(object)), layout_.yes);
+    }
+
+    // --- caches ---
+    int addMotion(MotionRecord record);
+    const MotionRecord& motion(int id) const { return motions_.at(static_cast<size_t>(id)); }
+    int motionCount() const { return static_cast<int>(motions_.size()); }
+    // Motions already found between two configuration values in a hand context (reuse, §3).
+    const std::vector<int>& motionsBetween(planner::ValueId from, planner::ValueId to, const ConfigTag& tag) const;
+    void rememberMotion(planner::ValueId from, planner::ValueId to, const ConfigTag& tag, int motion);
+    // IK for a tool pose, cached by the pose's exact coordinates: a configuration, or nullopt when
+    // none was found (also cached: the same target is not retried).
+    std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng, const planner::Control& control);
+
+private:
+    void declare();
+
+    std::shared_ptr<const ManipulationWorld> world_;
+    planner::Problem& problem_;
+    ManipulationLayout layout_;
+    std::map<planner::ValueId, std::vector<ConfigTag>> tags_;
+    std::map<planner::ValueId, GraspInfo> grasps_;
+    std::vector<std::vector<planner::ValueId>> graspsOf_;
+    std::vector<MotionRecord> motions_;
+    std::map<std::tuple<planner::ValueId, planner::ValueId, int, planner::ValueId>, std::vector<int>> motionIndex_;
+    std::map<std::vector<double>, std::optional<Eigen::VectorXd>> ik_;
+};
+
+// The grasps the domain offers for an object (tool frame in the object frame): top grasps for
+// every robot, side grasps too for arms (docs/manipulation.md).
+std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int object);
+
+}  // namespace hbf::manipulation

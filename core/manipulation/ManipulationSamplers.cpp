@@ -1,0 +1,849 @@
+#include "manipulation/ManipulationSamplers.h"
+
+#include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/InRegionConstraint.h"
+#include "manipulation/ManipulationDomain.h"
+#include "manipulation/ManipulationPayload.h"
+#include "manipulation/OnConstraint.h"
+#include "planner/Control.h"
+#include "planner/Sampler.h"
+#include "util/Random.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+namespace hbf::manipulation {
+
+using planner::Action;
+using planner::ConstraintId;
+using planner::kNoId;
+using planner::SampleBatch;
+using planner::SamplerContext;
+using planner::StateId;
+using planner::ValueId;
+
+namespace {
+
+// Gap kept between the pusher and the object it pushes: contact without interpenetration (the
+// collision world lets bodies touch up to 0.1 mm, CollisionOptions::tolerance).
+constexpr double kPushContactGap = 0.001;
+// Motions between two values are recomputed at most this often (different states may need
+// different detours around the movable objects).
+constexpr int kMaxMotionsPerPair = 3;
+
+std::string callName(const char* f, std::initializer_list<std::string> args) {
+    std::string out(f);
+    out.append("(");
+    bool first = true;
+    for (const std::string& a : args) {
+        if (!first) out.append(", ");
+        out.append(a);
+        first = false;
+    }
+    out.append(")");
+    return out;
+}
+
+// The movable objects at their poses in a state (the held one left out), for collision queries.
+std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d, const planner::State& s, int exclude = -1) {
+    std::vector<collision::ObjectPlacement> out;
+    for (int o = 0; o < d.world().objectCount(); ++o) {
+        if (o == exclude) continue;
+        const auto p = d.pose(o, s[d.layout().pose[static_cast<size_t>(o)]]);
+        if (p) out.push_back({o, *p});
+    }
+    return out;
+}
+
+// The name of what the robot hits at q ("table", "B"), or "itself".
+std::string blockerAt(const ManipulationWorld& w, const Eigen::VectorXd& q, const std::optional<collision::Attachment>& held,
+                      std::span<const collision::ObjectPlacement> objects) {
+    const auto contacts = w.collision().robotContacts(q, held, objects);
+    for (const auto& c : contacts) {
+        if (c.b.kind == collision::BodyKind::Fixture || c.b.kind == collision::BodyKind::Object) {
+            return w.collision().bodyName(c.b);
+        }
+    }
+    return "itself";
+}
+
+// Whether the straight segment a-b is free of fixtures, self-collision and the given objects, at
+// the certified (validator's) resolution.
+bool segmentFree(const ManipulationWorld& w, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                 const std::optional<collision::Attachment>& held, std::span<const collision::ObjectPlacement> objects,
+                 std::string* blocker = nullptr) {
+    const motion::Trajectory t({a, b});
+    for (const Eigen::VectorXd& q : t.densify(w.motionPlanner().certifiedResolution())) {
+        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollides(q, held, objects)) {
+            if (blocker) *blocker = blockerAt(w, q, held, objects);
+            return false;
+        }
+    }
+    return true;
+}
+
+bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
+              const std::optional<collision::Attachment>& held, std::span<const collision::ObjectPlacement> objects) {
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+        if (!segmentFree(w, path[i], path[i + 1], held, objects)) return false;
+    }
+    return true;
+}
+
+std::shared_ptr<const collision::SweptVolume> sweepOf(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
+                                                      const std::optional<collision::Attachment>& held) {
+    const auto samples = motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution());
+    return std::make_shared<const collision::SweptVolume>(w.collision(), samples, held);
+}
+
+// Samplers share this: the domain, and the back-off schedule that decides which calls draw new
+// samples (docs/manipulation.md): the backward search calls every unexhausted sampler round-robin
+// until its per-expansion budget is spent, so a sampler draws fresh values on its 1st, 4th, 16th,
+// ... call for one forward state and answers the others from what it already has (nothing new).
+class DomainSampler : public planner::Sampler {
+protected:
+    explicit DomainSampler(std::shared_ptr<ManipulationDomain> domain) : domain_(std::move(domain)) {}
+
+    bool freshCall(StateId s) {
+        int& n = calls_[s];
+        ++n;
+        // n is a power of 4.
+        return (n & (n - 1)) == 0 && (n & 0x55555555) != 0;
+    }
+    ManipulationDomain& d() { return *domain_; }
+    const ManipulationWorld& w() const { return domain_->world(); }
+
+    std::shared_ptr<ManipulationDomain> domain_;
+
+private:
+    std::map<StateId, int> calls_;
+};
+
+// --- motions -------------------------------------------------------------------------------------
+
+// Finds a motion from `from` to `to` in a hand context and records it (with its swept volumes).
+// Prefers paths that also avoid the movable objects where they stand in the state (so the motion's
+// CollisionFree preconditions hold there), cheapest first: the straight segment, a lift over the
+// table for robots with a vertical joint, random via points; then, planned against the fixtures only
+// as the paper does, the straight segment and RRT-Connect. Returns -1 when none was found.
+int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+               const std::optional<collision::Attachment>& held, std::string& why) {
+    const ManipulationWorld& w = d.world();
+    const auto objects = objectsIn(d, ctx.state, held ? held->object : -1);
+    std::vector<Eigen::VectorXd> path;
+    std::string blocker;
+    if (segmentFree(w, from, to, held, objects, &blocker)) {
+        path = {from, to};
+    }
+    if (path.empty()) {
+        // Lift: raise every prismatic vertical joint to its limit-clamped height above both ends.
+        Eigen::VectorXd up1 = from, up2 = to;
+        bool lifted = false;
+        for (int i = 0; i < w.robot().dof(); ++i) {
+            const robot::Joint& j = w.robot().joints()[static_cast<size_t>(w.robot().movableJoint(i))];
+            if (j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) > 0.99) {
+                const double z = std::min(w.robot().upperLimits()[i], std::max(from[i], to[i]) + 0.2);
+                up1[i] = z;
+                up2[i] = z;
+                lifted = true;
+            }
+        }
+        if (lifted) {
+            std::vector<Eigen::VectorXd> cand{from, up1, up2, to};
+            if (pathFree(w, cand, held, objects)) path = cand;
+        }
+    }
+    for (int k = 0; path.empty() && k < 6 && !ctx.control.shouldStop(); ++k) {
+        const Eigen::VectorXd mid = 0.5 * (from + to);
+        Eigen::VectorXd via = mid;
+        const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
+        for (int i = 0; i < via.size(); ++i) via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
+        via = w.robot().clampToLimits(via);
+        std::vector<Eigen::VectorXd> cand{from, via, to};
+        if (pathFree(w, cand, held, objects)) path = cand;
+    }
+    if (path.empty() && w.motionPlanner().isSegmentValid(from, to, held)) path = {from, to};
+    if (path.empty() && !ctx.control.shouldStop()) {
+        motion::MotionRequest req{from, to, held};
+        const motion::MotionResult r =
+            w.motionPlanner().plan(req, ctx.rng, [&ctx] { return ctx.control.shouldStop(); });
+        if (r.solved()) {
+            path = r.trajectory.waypoints();
+        } else {
+            why = r.status == motion::MotionStatus::InvalidGoal || r.status == motion::MotionStatus::InvalidStart
+                      ? "no motion found (" + r.message + ")"
+                      : "no motion found";
+            return -1;
+        }
+    }
+    if (path.empty()) {
+        why = "no motion found";
+        return -1;
+    }
+    MotionRecord rec;
+    rec.path = path;
+    rec.held = held;
+    rec.sweeps.push_back(sweepOf(w, path, held));
+    return d.addMotion(std::move(rec));
+}
+
+bool motionFreeIn(ManipulationDomain& d, int motion, int exclude, const planner::State& s) {
+    for (int o = 0; o < d.world().objectCount(); ++o) {
+        if (o == exclude) continue;
+        const ConstraintId c = d.collisionFree(o, motion);
+        if (!d.problem().constraints().holds(c, s)) return false;
+    }
+    return true;
+}
+
+Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const ConfigTag& tag, int motion) {
+    const ManipulationLayout& l = d.layout();
+    const ManipulationWorld& w = d.world();
+    const MotionRecord& m = d.motion(motion);
+    Action a;
+    auto payload = std::make_shared<ManipulationPayload>();
+    payload->path = m.path;
+    payload->held = m.held;
+    const auto& qt = d.problem().variable(l.config).values;
+    if (tag.held < 0) {
+        a.actionTemplate = l.move;
+        a.name = callName("Move", {qt.label(from), qt.label(to)});
+        a.args = {from, to, motion};
+        a.preconditions = {d.atConfig(from), d.handEmpty()};
+        payload->kind = ManipulationActionKind::Move;
+    } else {
+        a.actionTemplate = l.moveHolding;
+        a.name = callName("MoveHolding", {qt.label(from), qt.label(to), w.object(tag.held).id,
+                                          d.problem().variable(l.grasp).values.label(tag.grasp)});
+        a.args = {from, to, tag.held, tag.grasp, motion};
+        a.preconditions = {d.atConfig(from), d.holding(tag.held), d.graspIs(tag.grasp)};
+        payload->kind = ManipulationActionKind::MoveHolding;
+        payload->object = tag.held;
+    }
+    for (int o = 0; o < w.objectCount(); ++o) {
+        if (o != tag.held) a.preconditions.push_back(d.collisionFree(o, motion));
+    }
+    a.effects = {{l.config, to}};
+    a.payload = std::move(payload);
+    return a;
+}
+
+// q = v: Move (hand empty) or MoveHolding from the state's configuration to v, in every hand
+// context v was sampled for (the home configuration: the state's own context).
+class MotionSampler final : public DomainSampler {
+public:
+    MotionSampler(std::shared_ptr<ManipulationDomain> domain, ValueId target)
+        : DomainSampler(std::move(domain)), target_(target) {}
+    std::string name() const override { return "motion"; }
+
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch batch;
+        if (!freshCall(ctx.stateId)) return batch;
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const ValueId from = ctx.state[l.config];
+        if (from == target_) return batch;
+        std::vector<ConfigTag> tags = dom.tagsOf(target_);
+        if (tags.empty() || (tags.size() == 1 && tags[0] == ConfigTag{})) {
+            const int held = dom.heldObject(ctx.state);
+            tags = {ConfigTag{held, held >= 0 ? ctx.state[l.grasp] : kNoId}};
+        }
+        for (const ConfigTag& tag : tags) {
+            if (ctx.control.shouldStop()) break;
+            // Reuse a motion already found when it is clear of the objects in this state.
+            const auto& known = dom.motionsBetween(from, target_, tag);
+            int chosen = -1;
+            for (int m : known) {
+                if (motionFreeIn(dom, m, tag.held, ctx.state)) {
+                    chosen = m;
+                    break;
+                }
+            }
+            if (chosen < 0 && static_cast<int>(known.size()) < kMaxMotionsPerPair) {
+                std::optional<collision::Attachment> held;
+                if (tag.held >= 0) held = dom.grasp(tag.grasp).attachment();
+                std::string why;
+                chosen = findMotion(dom, ctx, dom.config(from), dom.config(target_), held, why);
+                if (chosen < 0) {
+                    batch.stats.reject(why);
+                    continue;
+                }
+                dom.rememberMotion(from, target_, tag, chosen);
+            } else if (chosen < 0) {
+                chosen = known.back();
+            }
+            batch.stats.accept();
+            batch.actions.push_back(makeMotionAction(dom, from, target_, tag, chosen));
+        }
+        return batch;
+    }
+
+private:
+    ValueId target_;
+};
+
+// --- pick ---------------------------------------------------------------------------------------
+
+// holding = o, grasp = g, or p_o = held: Pick(q, o, g) at the object's pose in the state, for every
+// grasp of o (or just g) that has an IK solution clear of the fixtures and of the object itself.
+class PickSampler final : public DomainSampler {
+public:
+    PickSampler(std::shared_ptr<ManipulationDomain> domain, int object, ValueId grasp)
+        : DomainSampler(std::move(domain)), object_(object), grasp_(grasp) {}
+    std::string name() const override { return "pick"; }
+
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch batch;
+        if (!freshCall(ctx.stateId)) return batch;
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const ValueId pv = ctx.state[l.pose[static_cast<size_t>(object_)]];
+        const auto p = dom.pose(object_, pv);
+        if (!p) return batch;  // already in the hand
+        std::vector<ValueId> grasps = grasp_ != kNoId ? std::vector<ValueId>{grasp_} : dom.graspsOf(object_);
+        for (ValueId g : grasps) {
+            if (ctx.control.shouldStop()) break;
+            const auto key = std::make_pair(pv, g);
+            if (auto it = done_.find(key); it != done_.end()) {
+                if (it->second) batch.actions.push_back(*it->second);
+                continue;
+            }
+            std::optional<Action> made = makePick(ctx, *p, pv, g, batch.stats);
+            done_[key] = made;
+            if (made) batch.actions.push_back(*made);
+        }
+        return batch;
+    }
+
+private:
+    std::optional<Action> makePick(SamplerContext& ctx, const geometry::Pose& p, ValueId pv, ValueId g,
+                                   planner::SamplerStats& stats) {
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const GraspInfo& gi = dom.grasp(g);
+        const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control);
+        if (!q) {
+            stats.reject("no IK solution");
+            return std::nullopt;
+        }
+        if (w().collision().robotCollidesWithFixtures(*q)) {
+            stats.reject("in collision with " + blockerAt(w(), *q, std::nullopt, {}));
+            return std::nullopt;
+        }
+        const collision::ObjectPlacement self{object_, p};
+        if (w().collision().robotCollidesWithObjects(*q, std::nullopt, std::span(&self, 1))) {
+            stats.reject("hand in collision with " + w().object(object_).id);
+            return std::nullopt;
+        }
+        stats.accept();
+        const ValueId qv = dom.addConfig(*q, ConfigTag{});
+        Action a;
+        a.actionTemplate = l.pick;
+        a.name = callName("Pick", {dom.problem().variable(l.config).values.label(qv), w().object(object_).id,
+                                   dom.problem().variable(l.grasp).values.label(g)});
+        a.args = {qv, object_, g, pv};
+        a.preconditions = {dom.atConfig(qv), dom.handEmpty(), dom.poseIs(object_, pv)};
+        a.effects = {{l.holding, l.holdingObject[static_cast<size_t>(object_)]},
+                     {l.grasp, g},
+                     {l.pose[static_cast<size_t>(object_)], l.poseHeld[static_cast<size_t>(object_)]}};
+        auto payload = std::make_shared<ManipulationPayload>();
+        payload->kind = ManipulationActionKind::Pick;
+        payload->path = {*q};
+        payload->held = gi.attachment();
+        payload->object = object_;
+        payload->objectBefore = p;
+        a.payload = std::move(payload);
+        return a;
+    }
+
+    int object_;
+    ValueId grasp_;
+    std::map<std::pair<ValueId, ValueId>, std::optional<Action>> done_;
+};
+
+// --- relocation: Place, Push, Stack --------------------------------------------------------------
+
+// Where a relocation must put its object.
+struct Target {
+    enum class Kind { Region, FixtureTop, ExactPose, OutOfSweep, PutDown, OnObject };
+    Kind kind = Kind::Region;
+    int region = -1;
+    int fixture = -1;
+    ValueId pose = kNoId;
+    ConstraintId collisionFree = kNoId;
+    int base = -1;
+};
+
+// Places (prehensile robots) or pushes (the pusher) one object to poses that satisfy a target:
+// InRegion / On a fixture (uniform in the area), p_o = v (exactly v), CollisionFree (near the object,
+// outside the sweep), hand empty (near the hand), On another object (Stack on its current pose).
+// Existing pose values that satisfy the target are offered before new ones are drawn.
+class RelocateSampler final : public DomainSampler {
+public:
+    RelocateSampler(std::shared_ptr<ManipulationDomain> domain, int object, Target target)
+        : DomainSampler(std::move(domain)), object_(object), target_(target) {}
+    std::string name() const override {
+        if (target_.kind == Target::Kind::OnObject) return "stack";
+        return w().isPusher() ? "push" : "place";
+    }
+
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch batch;
+        if (!freshCall(ctx.stateId)) return batch;
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const planner::State& s = ctx.state;
+        const ValueId current = s[l.pose[static_cast<size_t>(object_)]];
+        const auto currentPose = dom.pose(object_, current);
+        if (w().isPusher() && !currentPose) return batch;
+        if (!w().isPusher() && target_.kind == Target::Kind::PutDown && dom.heldObject(s) != object_) return batch;
+        std::optional<geometry::Pose> basePose;
+        ValueId baseValue = kNoId;
+        if (target_.kind == Target::Kind::OnObject) {
+            baseValue = s[l.pose[static_cast<size_t>(target_.base)]];
+            basePose = dom.pose(target_.base, baseValue);
+            if (!basePose) return batch;
+        }
+        // Existing values first (reuse, §3): the target pose itself, or known poses of the object.
+        std::vector<ValueId> candidates;
+        if (target_.kind == Target::Kind::ExactPose) {
+            candidates.push_back(target_.pose);
+        } else if (target_.kind != Target::Kind::OnObject && target_.kind != Target::Kind::PutDown) {
+            const planner::ValueTable& t = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
+            for (ValueId v = 0; v < t.size() && static_cast<int>(candidates.size()) < 3; ++v) {
+                if (v == current || t.data(v).empty() || offered_.count({current, v})) continue;
+                if (satisfies(v)) candidates.push_back(v);
+            }
+        }
+        int accepted = 0;
+        for (ValueId v : candidates) {
+            offered_.insert({current, v});
+            accepted += relocate(ctx, currentPose, current, *dom.pose(object_, v), v, baseValue, batch);
+        }
+        if (target_.kind == Target::Kind::ExactPose) return batch;
+        const int wanted = w().settings().samplesPerBatch;
+        const int tries = wanted * w().settings().triesPerSample;
+        for (int k = 0; k < tries && accepted < wanted && !ctx.control.shouldStop(); ++k) {
+            const auto p = propose(ctx, currentPose, basePose);
+            if (!p) {
+                batch.stats.reject("no support surface near the object");
+                break;
+            }
+            if (!checkPose(*p, basePose, batch.stats)) continue;
+            const ValueId v = dom.addPose(object_, *p);
+            offered_.insert({current, v});
+            accepted += relocate(ctx, currentPose, current, *p, v, baseValue, batch);
+        }
+        return batch;
+    }
+
+private:
+    bool satisfies(ValueId v) {
+        const auto p = d().pose(object_, v);
+        if (!p) return false;
+        switch (target_.kind) {
+        case Target::Kind::Region: return w().inRegion(object_, *p, target_.region);
+        case Target::Kind::FixtureTop: return w().supportUnder(object_, *p) == target_.fixture;
+        case Target::Kind::OutOfSweep:
+            return static_cast<const CollisionFreeConstraint&>(d().problem().constraints().get(target_.collisionFree)).poseIsFree(v);
+        default: return false;
+        }
+    }
+
+    // A stable pose drawn from the target's area, upright, at a random yaw (pushes keep the yaw).
+    std::optional<geometry::Pose> propose(SamplerContext& ctx, const std::optional<geometry::Pose>& current,
+                                          const std::optional<geometry::Pose>& basePose) {
+        const ManipulationWorld& wo = w();
+        double yaw = current && wo.isPusher() ? geometry::yawOf(*current) : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
+        if (wo.isPusher() && !current) yaw = 0.0;
+        const double margin = wo.isPusher() ? wo.footprintRadius(object_) : 0.0;
+        Eigen::Vector2d lo, hi;
+        double top = 0.0;
+        switch (target_.kind) {
+        case Target::Kind::Region: {
+            const Eigen::AlignedBox3d box = wo.scene().regionBox(wo.region(target_.region));
+            lo = box.min().head<2>();
+            hi = box.max().head<2>();
+            top = box.min().z();
+            break;
+        }
+        case Target::Kind::FixtureTop: {
+            const Eigen::AlignedBox3d box = wo.fixtureTopBox(target_.fixture);
+            lo = box.min().head<2>();
+            hi = box.max().head<2>();
+            top = box.max().z();
+            break;
+        }
+        case Target::Kind::OnObject: {
+            const Eigen::AlignedBox3d box = wo.objectShape(target_.base).worldBounds(*basePose);
+            const Eigen::Vector2d c = basePose->translation().head<2>();
+            const Eigen::Vector2d half = 0.25 * (box.max() - box.min()).head<2>();
+            lo = c - half;
+            hi = c + half;
+            top = box.max().z();
+            break;
+        }
+        default: {
+            // Near the object (or, while it is held, below the hand), on the surface it stands on.
+            Eigen::Vector2d centre;
+            int support = -1;
+            if (current) {
+                centre = current->translation().head<2>();
+                support = wo.supportUnder(object_, *current);
+            } else {
+                const Eigen::VectorXd q = d().config(ctx.state[d().layout().config]);
+                centre = wo.toolPose(q).translation().head<2>();
+            }
+            if (support < 0) {
+                for (int f : wo.supportFixtures()) {
+                    const Eigen::AlignedBox3d box = wo.fixtureTopBox(f);
+                    if (centre.x() >= box.min().x() && centre.x() <= box.max().x() && centre.y() >= box.min().y() &&
+                        centre.y() <= box.max().y()) {
+                        support = f;
+                        break;
+                    }
+                }
+            }
+            if (support < 0 && !wo.supportFixtures().empty()) support = wo.supportFixtures().front();
+            if (support < 0) return std::nullopt;
+            const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
+            const double r = wo.settings().relocationRadius;
+            lo = (centre.array() - r).max(box.min().head<2>().array());
+            hi = (centre.array() + r).min(box.max().head<2>().array());
+            top = box.max().z();
+            break;
+        }
+        }
+        lo.array() += margin;
+        hi.array() -= margin;
+        if ((hi.array() < lo.array()).any()) return std::nullopt;
+        const double x = ctx.rng.uniform(lo.x(), hi.x());
+        const double y = ctx.rng.uniform(lo.y(), hi.y());
+        geometry::Pose p = geometry::makePose(x, y, top + wo.restingOffset(object_), yaw);
+        if (current && wo.isPusher()) p.linear() = current->linear();
+        return p;
+    }
+
+    bool checkPose(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose, planner::SamplerStats& stats) {
+        const ManipulationWorld& wo = w();
+        std::vector<collision::ObjectPlacement> others;
+        if (basePose) others.push_back({target_.base, *basePose});
+        const auto hits = wo.collision().objectContacts(object_, p, others, true);
+        if (!hits.empty()) {
+            stats.reject("in collision with " + wo.collision().bodyName(hits.front()));
+            return false;
+        }
+        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, p, target_.region)) {
+            stats.reject("outside region");
+            return false;
+        }
+        if (target_.kind == Target::Kind::OutOfSweep) {
+            const auto& cf = static_cast<const CollisionFreeConstraint&>(d().problem().constraints().get(target_.collisionFree));
+            for (const auto& sw : d().motion(cf.motion()).sweeps) {
+                if (sw->collides(object_, p)) {
+                    stats.reject("inside the swept volume");
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    // Yields the actions that put the object at p (value v); returns 1 when at least one was made.
+    int relocate(SamplerContext& ctx, const std::optional<geometry::Pose>& from, ValueId fromValue,
+                 const geometry::Pose& p, ValueId v, ValueId baseValue, SampleBatch& batch) {
+        if (w().isPusher()) return push(ctx, *from, fromValue, p, batch) ? 1 : 0;
+        int made = 0;
+        for (ValueId g : d().graspsOf(object_)) {
+            if (ctx.control.shouldStop()) break;
+            if (place(ctx, p, v, g, baseValue, batch)) made = 1;
+        }
+        return made;
+    }
+
+    bool place(SamplerContext& ctx, const geometry::Pose& p, ValueId v, ValueId g, ValueId baseValue, SampleBatch& batch) {
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const GraspInfo& gi = dom.grasp(g);
+        const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control);
+        if (!q) {
+            batch.stats.reject("no IK solution");
+            return false;
+        }
+        const collision::Attachment att = gi.attachment();
+        if (w().collision().robotCollidesWithFixtures(*q, att)) {
+            batch.stats.reject("in collision with " + blockerAt(w(), *q, att, {}));
+            return false;
+        }
+        batch.stats.accept();
+        const ValueId qv = dom.addConfig(*q, ConfigTag{object_, g});
+        const bool stack = target_.kind == Target::Kind::OnObject;
+        Action a;
+        a.actionTemplate = stack ? l.stack : l.place;
+        const auto& qt = dom.problem().variable(l.config).values;
+        const auto& gt = dom.problem().variable(l.grasp).values;
+        a.name = stack ? callName("Stack", {qt.label(qv), w().object(object_).id, gt.label(g), w().object(target_.base).id})
+                       : callName("Place", {qt.label(qv), w().object(object_).id, gt.label(g)});
+        a.args = {qv, object_, g, v};
+        a.preconditions = {dom.atConfig(qv), dom.holding(object_), dom.graspIs(g)};
+        if (stack) {
+            a.args.push_back(target_.base);
+            a.preconditions.push_back(dom.poseIs(target_.base, baseValue));
+        }
+        a.effects = {{l.holding, l.holdingNone}, {l.grasp, l.graspNone}, {l.pose[static_cast<size_t>(object_)], v}};
+        auto payload = std::make_shared<ManipulationPayload>();
+        payload->kind = stack ? ManipulationActionKind::Stack : ManipulationActionKind::Place;
+        payload->path = {*q};
+        payload->held = att;
+        payload->object = object_;
+        payload->objectAfter = p;
+        payload->base = stack ? target_.base : -1;
+        a.payload = std::move(payload);
+        batch.actions.push_back(std::move(a));
+        return true;
+    }
+
+    // Push(q1, q2, o, p1, p2): the disk approaches from behind o, closes the gap, and pushes o in a
+    // straight line; o keeps its orientation. The path is checked against the fixtures with o
+    // carried rigidly (the contact offset is constant along a straight push).
+    bool push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v, const geometry::Pose& p2, SampleBatch& batch) {
+        ManipulationDomain& dom = d();
+        const ManipulationWorld& wo = w();
+        const ManipulationLayout& l = dom.layout();
+        Eigen::Vector3d delta = p2.translation() - p1.translation();
+        delta.z() = 0;
+        const double dist = delta.norm();
+        if (dist < 1e-4) return false;
+        const Eigen::Vector3d dir = delta / dist;
+        // How far the object reaches from its centre along -dir (its support in the local frame).
+        const Eigen::Vector3d local = p1.linear().transpose() * dir;
+        const Eigen::AlignedBox3d b = wo.objectShape(object_).localBounds();
+        const geometry::ShapeKind kind = wo.objectShape(object_).kind;
+        const double reach = kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere
+                                 ? wo.objectShape(object_).radius
+                                 : std::abs(local.x()) * b.max().x() + std::abs(local.y()) * b.max().y();
+        const double contact = pusherRadius() + reach + kPushContactGap;
+        const double toolZ = wo.toolPose(wo.homeConfiguration()).translation().z();
+        auto toolAt = [&](const Eigen::Vector3d& c) {
+            geometry::Pose t = geometry::Pose::Identity();
+            t.translation() = Eigen::Vector3d(c.x(), c.y(), toolZ);
+            return t;
+        };
+        const auto q1 = dom.solveIk(toolAt(p1.translation() - dir * (contact + wo.settings().pushStandoff)), ctx.rng, ctx.control);
+        const auto qc = dom.solveIk(toolAt(p1.translation() - dir * contact), ctx.rng, ctx.control);
+        const auto q2 = dom.solveIk(toolAt(p2.translation() - dir * contact), ctx.rng, ctx.control);
+        if (!q1 || !qc || !q2) {
+            batch.stats.reject("no IK solution");
+            return false;
+        }
+        // The object follows the disk exactly: its final pose is the start pose moved by the disk's
+        // displacement, so playback and validation see the same numbers.
+        const collision::Attachment att{object_, wo.toolPose(*qc).inverse() * p1};
+        const geometry::Pose end = wo.toolPose(*q2) * att.grasp;
+        std::string blocker;
+        if (!segmentFree(wo, *q1, *qc, std::nullopt, {}, &blocker) || !segmentFree(wo, *qc, *q2, att, {}, &blocker)) {
+            batch.stats.reject("in collision with " + blocker);
+            return false;
+        }
+        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, end, target_.region)) {
+            batch.stats.reject("outside region");
+            return false;
+        }
+        batch.stats.accept();
+        const ValueId endValue = target_.kind == Target::Kind::ExactPose &&
+                                         geometry::approxEqual(end, p2, 1e-9, 1e-9) ? target_.pose : dom.addPose(object_, end);
+        if (target_.kind == Target::Kind::ExactPose && endValue != target_.pose) {
+            // The realised pose missed the requested one by IK round-off: it does not achieve p_o = v.
+            batch.stats.reject("push misses the pose");
+            return false;
+        }
+        const ValueId q1v = dom.addConfig(*q1, ConfigTag{});
+        const ValueId q2v = dom.addConfig(*q2, ConfigTag{});
+        MotionRecord rec;
+        rec.path = {*q1, *qc, *q2};
+        rec.sweeps.push_back(sweepOf(wo, {*q1, *qc}, std::nullopt));
+        rec.sweeps.push_back(sweepOf(wo, {*qc, *q2}, att));
+        const int motion = dom.addMotion(rec);
+        Action a;
+        a.actionTemplate = l.push;
+        const auto& qt = dom.problem().variable(l.config).values;
+        const auto& pt = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
+        a.name = callName("Push", {qt.label(q1v), qt.label(q2v), wo.object(object_).id, pt.label(p1v), pt.label(endValue)});
+        a.args = {q1v, q2v, object_, p1v, endValue};
+        a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
+        for (int o = 0; o < wo.objectCount(); ++o) {
+            if (o != object_) a.preconditions.push_back(dom.collisionFree(o, motion));
+        }
+        a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
+        auto payload = std::make_shared<ManipulationPayload>();
+        payload->kind = ManipulationActionKind::Push;
+        payload->path = rec.path;
+        payload->object = object_;
+        payload->objectBefore = p1;
+        payload->objectAfter = end;
+        payload->objectPath = {p1, p1, end};
+        a.payload = std::move(payload);
+        batch.actions.push_back(std::move(a));
+        return true;
+    }
+
+    double pusherRadius() const {
+        double r = 0.0;
+        for (const robot::Link& link : w().robot().links()) {
+            for (const robot::CollisionShape& c : link.collision) {
+                const geometry::Shape& s = c.shape;
+                if (s.kind == geometry::ShapeKind::Cylinder || s.kind == geometry::ShapeKind::Sphere ||
+                    s.kind == geometry::ShapeKind::Capsule) {
+                    r = std::max(r, s.radius);
+                } else {
+                    r = std::max(r, 0.5 * s.localBounds().sizes().head<2>().norm());
+                }
+            }
+        }
+        return r;
+    }
+
+    int object_;
+    Target target_;
+    std::set<std::pair<ValueId, ValueId>> offered_;
+};
+
+// holding = none: put down whatever the state holds, near the hand.
+class PutDownSampler final : public DomainSampler {
+public:
+    explicit PutDownSampler(std::shared_ptr<ManipulationDomain> domain) : DomainSampler(domain) {
+        for (int o = 0; o < w().objectCount(); ++o) {
+            Target t;
+            t.kind = Target::Kind::PutDown;
+            perObject_.push_back(std::make_unique<RelocateSampler>(domain, o, t));
+        }
+    }
+    std::string name() const override { return "put-down"; }
+    SampleBatch next(SamplerContext& ctx) override {
+        const int held = d().heldObject(ctx.state);
+        if (held < 0) return {};
+        return perObject_[static_cast<size_t>(held)]->next(ctx);
+    }
+
+private:
+    std::vector<std::unique_ptr<RelocateSampler>> perObject_;
+};
+
+// cleaned(o) = yes / cooked(o) = yes: Clean(o) in a sink region, Cook(o) in a stove region (of a clean
+// object). Discrete: one batch with every such action, then exhausted.
+class AttributeSampler final : public DomainSampler {
+public:
+    AttributeSampler(std::shared_ptr<ManipulationDomain> domain, int object, bool cook)
+        : DomainSampler(std::move(domain)), object_(object), cook_(cook) {}
+    std::string name() const override { return cook_ ? "cook" : "clean"; }
+    SampleBatch next(SamplerContext&) override {
+        SampleBatch batch;
+        batch.exhausted = true;
+        ManipulationDomain& dom = d();
+        const ManipulationLayout& l = dom.layout();
+        const auto role = cook_ ? scene::RegionRole::Stove : scene::RegionRole::Sink;
+        for (size_t r = 0; r < w().scene().regions.size(); ++r) {
+            if (w().scene().regions[r].role != role) continue;
+            Action a;
+            a.actionTemplate = cook_ ? l.cook : l.clean;
+            a.name = callName(cook_ ? "Cook" : "Clean", {w().object(object_).id, w().scene().regions[r].id});
+            a.args = {object_, static_cast<std::int64_t>(r)};
+            a.preconditions = {dom.inRegion(object_, static_cast<int>(r))};
+            if (cook_) a.preconditions.push_back(dom.attribute(l.cleaned, object_));
+            a.effects = {{(cook_ ? l.cooked : l.cleaned)[static_cast<size_t>(object_)], l.yes}};
+            auto payload = std::make_shared<ManipulationPayload>();
+            payload->kind = cook_ ? ManipulationActionKind::Cook : ManipulationActionKind::Clean;
+            payload->object = object_;
+            payload->region = static_cast<int>(r);
+            a.payload = std::move(payload);
+            batch.actions.push_back(std::move(a));
+        }
+        batch.stats.accept(static_cast<std::int64_t>(batch.actions.size()));
+        return batch;
+    }
+
+private:
+    int object_;
+    bool cook_;
+};
+
+int indexOf(const std::vector<planner::VarId>& vars, planner::VarId v) {
+    auto it = std::find(vars.begin(), vars.end(), v);
+    return it == vars.end() ? -1 : static_cast<int>(it - vars.begin());
+}
+
+}  // namespace
+
+void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
+    // The factories own the domain: it lives as long as the problem (it only refers back to it).
+    std::shared_ptr<ManipulationDomain> owner = domain;
+    planner::Problem& problem = domain->problem();
+    problem.samplers().add("equality", [owner](ConstraintId, const planner::Constraint& c,
+                                              const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+        const std::shared_ptr<ManipulationDomain>& dom = owner;
+        const auto& eq = static_cast<const planner::EqualityConstraint&>(c);
+        const ManipulationLayout& l = dom->layout();
+        const ManipulationWorld& w = dom->world();
+        if (eq.var() == l.config) return std::make_unique<MotionSampler>(dom, eq.value());
+        if (eq.var() == l.holding) {
+            if (eq.value() == l.holdingNone) return w.isPusher() ? nullptr : std::make_unique<PutDownSampler>(dom);
+            const int o = indexOf(l.holdingObject, eq.value());
+            return w.isPusher() ? nullptr : std::make_unique<PickSampler>(dom, o, kNoId);
+        }
+        if (eq.var() == l.grasp) {
+            if (eq.value() == l.graspNone || w.isPusher()) return nullptr;
+            return std::make_unique<PickSampler>(dom, dom->grasp(eq.value()).object, eq.value());
+        }
+        if (const int o = indexOf(l.pose, eq.var()); o >= 0) {
+            if (eq.value() == l.poseHeld[static_cast<size_t>(o)]) {
+                return w.isPusher() ? nullptr : std::make_unique<PickSampler>(dom, o, kNoId);
+            }
+            Target t;
+            t.kind = Target::Kind::ExactPose;
+            t.pose = eq.value();
+            return std::make_unique<RelocateSampler>(dom, o, t);
+        }
+        if (eq.value() != l.yes) return nullptr;
+        if (const int o = indexOf(l.cleaned, eq.var()); o >= 0) return std::make_unique<AttributeSampler>(dom, o, false);
+        if (const int o = indexOf(l.cooked, eq.var()); o >= 0) return std::make_unique<AttributeSampler>(dom, o, true);
+        return nullptr;
+    });
+    problem.samplers().add("InRegion", [owner](ConstraintId, const planner::Constraint& c,
+                                              const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+        const std::shared_ptr<ManipulationDomain>& dom = owner;
+        const auto& k = static_cast<const InRegionConstraint&>(c);
+        Target t;
+        t.kind = Target::Kind::Region;
+        t.region = k.region();
+        return std::make_unique<RelocateSampler>(dom, k.object(), t);
+    });
+    problem.samplers().add("On", [owner](ConstraintId, const planner::Constraint& c,
+                                        const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+        const std::shared_ptr<ManipulationDomain>& dom = owner;
+        const auto& k = static_cast<const OnConstraint&>(c);
+        Target t;
+        if (k.baseObject() >= 0) {
+            if (dom->world().isPusher()) return nullptr;
+            t.kind = Target::Kind::OnObject;
+            t.base = k.baseObject();
+        } else {
+            t.kind = Target::Kind::FixtureTop;
+            t.fixture = k.fixture();
+        }
+        return std::make_unique<RelocateSampler>(dom, k.object(), t);
+    });
+    problem.samplers().add("CollisionFree", [owner](ConstraintId id, const planner::Constraint& c,
+                                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+        const std::shared_ptr<ManipulationDomain>& dom = owner;
+        const auto& k = static_cast<const CollisionFreeConstraint&>(c);
+        Target t;
+        t.kind = Target::Kind::OutOfSweep;
+        t.collisionFree = id;
+        return std::make_unique<RelocateSampler>(dom, k.object(), t);
+    });
+}
+
+}  // namespace hbf::manipulation

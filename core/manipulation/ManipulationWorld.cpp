@@ -1,0 +1,151 @@
+#include "manipulation/ManipulationWorld.h"
+
+#include "collision/RobotGeometry.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hbf::manipulation {
+namespace {
+
+// How far an object's bottom may sit from its support's top and still rest on it: the collision
+// world's penetration tolerance (touching is free, CollisionOptions::tolerance).
+constexpr double kRestTolerance = 1e-4;
+
+Eigen::VectorXd toVector(const std::vector<double>& v) {
+    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+    for (size_t i = 0; i < v.size(); ++i) out[static_cast<Eigen::Index>(i)] = v[i];
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::Scene& scene,
+                                                                   ManipulationSettings settings) {
+    std::shared_ptr<ManipulationWorld> w(new ManipulationWorld());
+    w->scene_ = scene;
+    w->settings_ = settings;
+    if (scene.planner.motionResolution) w->settings_.motionResolution = *scene.planner.motionResolution;
+    if (scene.planner.samplesPerBatch) {
+        w->settings_.samplesPerBatch = static_cast<int>(std::max<std::uint64_t>(1, *scene.planner.samplesPerBatch));
+    }
+    const scene::RobotSpec& spec = scene.robot;
+    if (!spec.model.empty()) {
+        w->robot_ = std::make_shared<const robot::RobotModel>(robot::RobotModel::builtin(spec.model));
+    } else {
+        w->robot_ = std::make_shared<const robot::RobotModel>(robot::RobotModel::fromUrdfFile(spec.urdfFile));
+    }
+    const robot::RobotModel& model = *w->robot_;
+    w->base_ = spec.base.isometry();
+    if (static_cast<int>(spec.initial.size()) != model.dof()) {
+        throw std::invalid_argument("scene '" + scene.name + "': robot.initial has " + std::to_string(spec.initial.size()) +
+                                    " values, robot '" + model.name() + "' has " + std::to_string(model.dof()) + " joints");
+    }
+    w->initial_ = toVector(spec.initial);
+    w->home_ = spec.home ? toVector(*spec.home) : w->initial_;
+    if (w->home_.size() != w->initial_.size()) {
+        throw std::invalid_argument("scene '" + scene.name + "': robot.home has the wrong number of values");
+    }
+    // A robot whose joints are all prismatic and horizontal moves a tool of fixed orientation in
+    // the plane: the disk pusher.
+    bool planar = true;
+    for (int i = 0; i < model.dof(); ++i) {
+        const robot::Joint& j = model.joints()[static_cast<size_t>(model.movableJoint(i))];
+        planar = planar && j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) < 1e-9;
+    }
+    w->pusher_ = planar;
+    w->topOnly_ = !planar && model.dof() <= 4;
+
+    for (const scene::Fixture& f : scene.fixtures) w->collision_.addFixture(f.id, f.shape.shape, f.pose.isometry());
+    for (const scene::MovableObject& o : scene.objects) {
+        if (o.shape.shape.kind == geometry::ShapeKind::Mesh && !o.shape.shape.mesh) {
+            throw std::invalid_argument("object '" + o.id + "': its mesh was not loaded (load the scene with a mesh importer)");
+        }
+        w->shapes_.push_back(o.shape.shape);
+        w->collision_.addObject(o.id, o.shape.shape);
+    }
+    w->collision_.setRobot(collision::RobotGeometry::fromModel(w->robot_, w->base_));
+    motion::MotionOptions mo;
+    mo.resolution = w->settings_.motionResolution;
+    mo.timeBudget = w->settings_.motionTimeBudget;
+    w->motion_ = std::make_unique<motion::MotionPlanner>(w->collision_, mo);
+    // Tight tolerances: an object placed at Pose(q, o, g) must land on the sampled stable pose to
+    // well under the collision tolerance (0.1 mm), or it would sink into its support.
+    robot::IkOptions io;
+    io.positionTolerance = 1e-6;
+    io.orientationTolerance = 1e-6;
+    io.maxIterations = 40;
+    io.maxAttempts = w->pusher_ ? 3 : 12;
+    w->ik_ = std::make_unique<robot::InverseKinematics>(*w->robot_, io);
+    for (size_t i = 0; i < scene.fixtures.size(); ++i) {
+        const auto role = scene.fixtures[i].role;
+        if (role == scene::FixtureRole::Table || role == scene::FixtureRole::Shelf) w->supports_.push_back(static_cast<int>(i));
+    }
+    return w;
+}
+
+int ManipulationWorld::objectIndex(const std::string& id) const {
+    for (size_t i = 0; i < scene_.objects.size(); ++i) {
+        if (scene_.objects[i].id == id) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+int ManipulationWorld::regionIndex(const std::string& id) const {
+    for (size_t i = 0; i < scene_.regions.size(); ++i) {
+        if (scene_.regions[i].id == id) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+int ManipulationWorld::fixtureIndex(const std::string& id) const {
+    for (size_t i = 0; i < scene_.fixtures.size(); ++i) {
+        if (scene_.fixtures[i].id == id) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+double ManipulationWorld::footprintRadius(int i) const {
+    const Eigen::AlignedBox3d b = objectShape(i).localBounds();
+    const double hx = std::max(std::abs(b.min().x()), std::abs(b.max().x()));
+    const double hy = std::max(std::abs(b.min().y()), std::abs(b.max().y()));
+    return std::sqrt(hx * hx + hy * hy);
+}
+
+double ManipulationWorld::topOf(int i, const geometry::Pose& pose) const {
+    return objectShape(i).worldBounds(pose).max().z();
+}
+
+bool ManipulationWorld::inRegion(int object, const geometry::Pose& pose, int region) const {
+    const Eigen::AlignedBox3d box = scene_.regionBox(this->region(region));
+    const Eigen::AlignedBox3d b = objectShape(object).worldBounds(pose);
+    const Eigen::Vector3d slack(1e-9, 1e-9, kRestTolerance);
+    return (b.min().array() >= (box.min() - slack).array()).all() && (b.max().array() <= (box.max() + slack).array()).all();
+}
+
+Eigen::AlignedBox3d ManipulationWorld::fixtureTopBox(int fixture) const {
+    const scene::Fixture& f = scene_.fixtures.at(static_cast<size_t>(fixture));
+    const Eigen::AlignedBox3d b = f.shape.shape.worldBounds(f.pose.isometry());
+    return {Eigen::Vector3d(b.min().x(), b.min().y(), b.max().z()), b.max()};
+}
+
+int ManipulationWorld::supportUnder(int object, const geometry::Pose& pose) const {
+    const double bottom = objectShape(object).worldBounds(pose).min().z();
+    for (int f : supports_) {
+        const Eigen::AlignedBox3d top = fixtureTopBox(f);
+        if (std::abs(bottom - top.max().z()) > kRestTolerance) continue;
+        const Eigen::Vector3d c = pose.translation();
+        if (c.x() >= top.min().x() && c.x() <= top.max().x() && c.y() >= top.min().y() && c.y() <= top.max().y()) return f;
+    }
+    return -1;
+}
+
+bool ManipulationWorld::restsOnObject(int a, const geometry::Pose& pa, int b, const geometry::Pose& pb) const {
+    const Eigen::AlignedBox3d ba = objectShape(a).worldBounds(pa);
+    const Eigen::AlignedBox3d bb = objectShape(b).worldBounds(pb);
+    if (std::abs(ba.min().z() - bb.max().z()) > kRestTolerance) return false;
+    const Eigen::Vector3d c = pa.translation();
+    return c.x() >= bb.min().x() && c.x() <= bb.max().x() && c.y() >= bb.min().y() && c.y() <= bb.max().y();
+}
+
+}  // namespace hbf::manipulation

@@ -1,0 +1,105 @@
+#pragma once
+
+#include "collision/CollisionWorld.h"
+#include "geometry/Pose.h"
+#include "motion/MotionPlanner.h"
+#include "robot/InverseKinematics.h"
+#include "robot/RobotModel.h"
+#include "scene/Scene.h"
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hbf::manipulation {
+
+// Knobs of the tabletop domain; the defaults are what the tests and `hbf plan` use
+// (docs/manipulation.md gives the reasons).
+struct ManipulationSettings {
+    double motionResolution = 0.02;   // joint-space distance between motion checks (m or rad)
+    double motionTimeBudget = 1.0;    // seconds per RRT-Connect query
+    int samplesPerBatch = 1;          // new values accepted per fresh sampler call
+    int triesPerSample = 12;          // rejection-sampling candidates per accepted value
+    double pushStandoff = 0.01;       // gap between the pusher and the object before a push, m
+    double relocationRadius = 0.35;   // how far a cleared-away object is sampled from its pose, m
+};
+
+// Everything the manipulation samplers, constraints and the plan validator share about one scene,
+// built once and never changed afterwards (the planner gets an immutable snapshot, DESIGN.md §5):
+// the robot, a collision world over the fixtures and movable objects, the motion planner and the
+// inverse kinematics. Object indices are the scene's object order; fixture indices its fixture order.
+class ManipulationWorld {
+public:
+    // Throws std::invalid_argument naming what cannot be modelled (an unknown robot, a movable
+    // mesh without triangles, an initial configuration of the wrong size).
+    static std::shared_ptr<const ManipulationWorld> create(const scene::Scene& scene,
+                                                           ManipulationSettings settings = {});
+
+    ManipulationWorld(const ManipulationWorld&) = delete;
+    ManipulationWorld& operator=(const ManipulationWorld&) = delete;
+
+    const scene::Scene& scene() const { return scene_; }
+    const ManipulationSettings& settings() const { return settings_; }
+    const robot::RobotModel& robot() const { return *robot_; }
+    const collision::CollisionWorld& collision() const { return collision_; }
+    const motion::MotionPlanner& motionPlanner() const { return *motion_; }
+    const robot::InverseKinematics& ik() const { return *ik_; }
+    const geometry::Pose& base() const { return base_; }
+    const Eigen::VectorXd& initialConfiguration() const { return initial_; }
+    const Eigen::VectorXd& homeConfiguration() const { return home_; }
+
+    // The disk pusher (its tool has a fixed orientation and position-only IK) pushes; every other
+    // robot picks and places.
+    bool isPusher() const { return pusher_; }
+    // Robots that can only hold the tool pointing down (the floating x-y-z-yaw gripper).
+    bool topGraspsOnly() const { return topOnly_; }
+
+    int objectCount() const { return static_cast<int>(scene_.objects.size()); }
+    const scene::MovableObject& object(int i) const { return scene_.objects.at(static_cast<size_t>(i)); }
+    int objectIndex(const std::string& id) const;  // -1 when absent
+    const geometry::Shape& objectShape(int i) const { return shapes_.at(static_cast<size_t>(i)); }
+    geometry::Pose initialPose(int i) const { return object(i).pose.isometry(); }
+    // Height of the shape's frame above its lowest point when standing upright.
+    double restingOffset(int i) const { return -objectShape(i).localBounds().min().z(); }
+    // Half the diagonal of the footprint: how far the object reaches from its centre in x-y.
+    double footprintRadius(int i) const;
+    // World z of the object's top face at a pose (upright).
+    double topOf(int i, const geometry::Pose& pose) const;
+
+    int regionIndex(const std::string& id) const;  // -1 when absent
+    const scene::Region& region(int r) const { return scene_.regions.at(static_cast<size_t>(r)); }
+    // The region test of docs/scene-format.md: the object's world bounds inside the region's box.
+    bool inRegion(int object, const geometry::Pose& pose, int region) const;
+    int fixtureIndex(const std::string& id) const;  // -1 when absent
+    // Fixtures whose top faces objects may be put on (role table or shelf), as world boxes of the
+    // top face (z = the top).
+    const std::vector<int>& supportFixtures() const { return supports_; }
+    Eigen::AlignedBox3d fixtureTopBox(int fixture) const;
+    // The support fixture under an object resting at `pose` (its bottom on the top face, centre
+    // above it), or -1.
+    int supportUnder(int object, const geometry::Pose& pose) const;
+    // Whether `a` at `pa` rests on `b` at `pb` (its bottom on b's top, its centre over b's top).
+    bool restsOnObject(int a, const geometry::Pose& pa, int b, const geometry::Pose& pb) const;
+
+    geometry::Pose toolPose(const Eigen::VectorXd& q) const { return robot_->toolPose(q, base_); }
+
+private:
+    ManipulationWorld() = default;
+
+    scene::Scene scene_;
+    ManipulationSettings settings_;
+    std::shared_ptr<const robot::RobotModel> robot_;
+    collision::CollisionWorld collision_;
+    std::unique_ptr<motion::MotionPlanner> motion_;
+    std::unique_ptr<robot::InverseKinematics> ik_;
+    geometry::Pose base_ = geometry::Pose::Identity();
+    Eigen::VectorXd initial_, home_;
+    bool pusher_ = false;
+    bool topOnly_ = false;
+    std::vector<geometry::Shape> shapes_;
+    std::vector<int> supports_;
+};
+
+}  // namespace hbf::manipulation

@@ -1,0 +1,50 @@
+#pragma once
+
+#include "manipulation/ManipulationPlanValidator.h"
+#include "manipulation/TabletopProblem.h"
+#include "planner/PlanValidator.h"
+#include "planner/Planner.h"
+#include "scene/SceneLoader.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+namespace hbf::manipulation::test {
+
+inline scene::Scene loadExample(const std::string& relative) {
+    return scene::loadScene(std::string(HBF_SOURCE_DIR) + "/" + relative);
+}
+
+struct PlanRun {
+    TabletopProblem problem;
+    planner::Result result;
+    planner::ValidationReport model, geometric;
+    double seconds = 0.0;
+};
+
+inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0) {
+    PlanRun run;
+    run.problem = buildTabletopProblem(scene);
+    planner::PlannerOptions options;
+    options.seed = seed;
+    planner::Control control;
+    control.setTimeLimit(timeLimit);
+    const auto t0 = std::chrono::steady_clock::now();
+    run.result = planner::Planner(options).solve(*run.problem.problem, control);
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (run.result.solved()) {
+        run.model = planner::PlanValidator(*run.problem.problem).validate(run.result.plan);
+        run.geometric = ManipulationPlanValidator(run.problem.domain->world()).validate(run.result.plan);
+    }
+    return run;
+}
+
+inline std::string planText(const planner::Result& r) {
+    std::string out;
+    for (const planner::Action& a : r.plan) out += a.name + "\n";
+    return out;
+}
+
+}  // namespace hbf::manipulation::test
