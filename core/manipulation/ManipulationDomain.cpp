@@ -230,7 +230,7 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     std::vector<double> key = poseData(tool);
     if (auto it = ik_.find(key); it != ik_.end()) return it->second;
     const robot::IkTarget target = w.isPusher() ? robot::IkTarget::position(tool.translation())
-                                                : robot::IkTarget::fullPose(tool, true);
+                                                : robot::IkTarget::fullPose(tool, false);
     robot::IkOptions options = w.ik().options();
     options.cancel = [&control] { return control.shouldStop(); };
     const robot::InverseKinematics solver(w.robot(), options);

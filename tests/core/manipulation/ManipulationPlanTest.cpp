@@ -25,3 +25,27 @@ TEST(ManipulationPlan, PusherMovesBFirstThenPushesAIntoTheCabinet) {
     EXPECT_TRUE(run.model.valid) << run.model.message;
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
 }
+
+TEST(ManipulationPlan, GripperPicksAndPlacesAPastThePost) {
+    const PlanRun run = planScene(loadExample("scenes/examples/pick_place_gripper.json"));
+    report("pick_place_gripper", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+}
+
+TEST(ManipulationPlan, KitchenCleansCooksAndServes) {
+    const PlanRun run = planScene(loadExample("scenes/examples/kitchen.json"));
+    report("kitchen", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+}
+
+TEST(ManipulationPlan, PandaPicksAndPlaces) {
+    const PlanRun run = planScene(loadExample("scenes/examples/pick_place_panda.json"));
+    report("pick_place_panda", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+}
