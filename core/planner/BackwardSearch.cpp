@@ -112,6 +112,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         options_.samplerCallsPerExpansion > 0 ? options_.samplerCallsPerExpansion * std::max(1, generation) : -1;
     GrowthResult result;
     bool budgetHit = false;
+    bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
     while (!queue_.empty()) {
         if (control_.shouldStop()) {
             result.stopped = true;
@@ -127,7 +128,10 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         ++queuePops_;
         SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
         rec.queuedStamp = -1;
-        if (options_.greedyGrowth && graph_.reached(rec.constraint)) continue;
+        if (options_.greedyGrowth && graph_.reached(rec.constraint)) {
+            skippedLive = true;
+            continue;
+        }
         if (!control_.awaitSamplerCall()) {
             result.stopped = true;
             break;
@@ -167,7 +171,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         }
     }
     result.goalReachable = graph_.goalReached();
-    result.exhausted = queue_.empty() && !budgetHit && !result.stopped;
+    result.exhausted = queue_.empty() && !budgetHit && !result.stopped && !skippedLive;
     return result;
 }
 
