@@ -161,6 +161,14 @@ hbf_add_cli_test(validate_invalid_invalid_utf8 EXIT 2 STDERR "invalid_utf8\\.jso
   ARGS validate tests/data/scenes/invalid/invalid_utf8.json)
 hbf_add_cli_test(validate_invalid_deep_nesting EXIT 2 STDERR "deep_nesting\\.json:3:74: name\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]\\[0\\]: .*malformed JSON: nesting deeper than 64 levels"
   ARGS validate tests/data/scenes/invalid/deep_nesting.json)
+hbf_add_cli_test(validate_invalid_missing_urdf EXIT 2 STDERR "missing_urdf\\.json:4:21: robot\\.urdf: .*'robots/arm\\.urdf' not found"
+  ARGS validate tests/data/scenes/invalid/missing_urdf.json)
+hbf_add_cli_test(validate_invalid_model_and_urdf EXIT 2 STDERR "model_and_urdf\\.json:4:33: robot\\.urdf: .*give either 'model' or 'urdf', not both"
+  ARGS validate tests/data/scenes/invalid/model_and_urdf.json)
+hbf_add_cli_test(validate_invalid_no_robot_model EXIT 2 STDERR "no_robot_model\\.json:4:12: robot: .*missing required field 'model'"
+  ARGS validate tests/data/scenes/invalid/no_robot_model.json)
+hbf_add_cli_test(validate_urdf_robot EXIT 0 STDOUT "urdf_robot\\.json: OK: tabletop scene: robot robots/disk\\.urdf \\(2 joints\\)"
+  ARGS validate tests/data/scenes/valid/urdf_robot.json)
 # A 100 MB file is refused from its size alone (a sparse file: no disk used).
 add_test(NAME cli_make_huge_scene COMMAND truncate -s 100M ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
 add_test(NAME cli_remove_huge_scene COMMAND ${CMAKE_COMMAND} -E rm -f ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)

@@ -1,3 +1,4 @@
+#include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 #include "util/Random.h"
@@ -108,6 +109,9 @@ const InvalidCase kCases[] = {
     {"missing_robot", 1, 1, "", "missing required field 'robot'"},
     {"leading_zero", 14, 93, "objects[1].pose.xyz[1]", "numbers must not have leading zeros"},
     {"invalid_utf8", 3, 21, "name", "invalid UTF-8 in string"},
+    {"missing_urdf", 4, 21, "robot.urdf", "'robots/arm.urdf' not found"},
+    {"model_and_urdf", 4, 33, "robot.urdf", "give either 'model' or 'urdf', not both"},
+    {"no_robot_model", 4, 12, "robot", "missing required field 'model' (a built-in robot) or 'urdf' (a file)"},
     {"deep_nesting", 3, 74,
      "name[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]["
      "0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]["
@@ -315,6 +319,26 @@ TEST(SceneLoader, JointCountIsCheckedWhenTheRobotModelIsKnown) {
     EXPECT_EQ(e.field(), "robot.initial");
     EXPECT_EQ(e.message(), "the gripper robot has 3 joints, got 4 values");
     EXPECT_EQ(e.line(), 3u);
+}
+
+TEST(SceneLoader, LoadsARobotFromTheScenesOwnUrdf) {
+    hbf::scene::SceneLoadOptions options;
+    options.robotJointCount = &hbf::scene::robotJointCount;
+    const hbf::scene::Scene s = loadScene(kValid / "urdf_robot.json", options);
+    EXPECT_TRUE(s.robot.model.empty());
+    EXPECT_EQ(s.robot.urdf, "robots/disk.urdf");
+    EXPECT_EQ(s.robot.urdfFile, (kValid / "robots" / "disk.urdf").lexically_normal());
+    // The joint count comes from that file: 2 joints, so a 3-value configuration is refused.
+    std::string text = readText(kValid / "urdf_robot.json");
+    const std::string initial = "\"initial\": [0.2, -0.2]";
+    text.replace(text.find(initial), initial.size(), "\"initial\": [0.2, -0.2, 0]");
+    try {
+        hbf::scene::parseScene(text, "three.json", kValid, options);
+        FAIL() << "accepted 3 values for a 2-joint robot";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.field(), "robot.initial");
+        EXPECT_EQ(e.message(), "'robots/disk.urdf' has 2 joints, got 3 values");
+    }
 }
 
 TEST(SceneLoader, RefusesControlCharactersInFilePaths) {
