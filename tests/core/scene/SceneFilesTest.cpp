@@ -157,7 +157,9 @@ TEST(SceneFiles, PaperObjectsAndRegionsHaveTopDownHandPoses) {
 TEST(SceneFiles, TheRobotStartsClearOfEverything) {
     for (const fs::path& file : tabletopScenes()) {
         const Scene s = loadScene(file);
-        const hbf::robot::RobotModel robot = hbf::robot::RobotModel::builtin(s.robot.model);
+        const hbf::robot::RobotModel robot =
+            s.robot.model.empty() ? hbf::robot::RobotModel::fromUrdfFile(s.robot.urdfFile)
+                                  : hbf::robot::RobotModel::builtin(s.robot.model);
         const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(
             s.robot.initial.data(), static_cast<Eigen::Index>(s.robot.initial.size()));
         const std::vector<hbf::geometry::Pose> links = robot.linkPoses(q, s.robot.base.isometry());
