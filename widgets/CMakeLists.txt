@@ -11,6 +11,10 @@ add_library(hbf_widgets STATIC
   LogPanel.h
   MainWindow.cpp
   MainWindow.h
+  PlannerPanel.cpp
+  PlannerPanel.h
+  PlannerRunner.cpp
+  PlannerRunner.h
   PropertiesPanel.cpp
   PropertiesPanel.h
   RecentFiles.cpp

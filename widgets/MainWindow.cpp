@@ -3,6 +3,7 @@
 #include "Autosave.h"
 #include "EmptyState.h"
 #include "EntityId.h"
+#include "PlannerPanel.h"
 #include "PropertiesPanel.h"
 #include "RecentFiles.h"
 #include "SceneDocument.h"
@@ -11,7 +12,10 @@
 #include "SceneTreeModel.h"
 #include "SceneView.h"
 #include "Settings.h"
+#include "blocksworld/BlocksWorldDomain.h"
+#include "blocksworld/BlocksWorldLoader.h"
 #include "robot/RobotModel.h"
+#include "scene/SceneLoader.h"
 #include "scene/SceneError.h"
 #include "util/Version.h"
 
@@ -25,6 +29,7 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QStatusBar>
 #include <QToolBar>
@@ -37,6 +42,7 @@ namespace hbf::gui {
 // What a background load hands back to the GUI thread: the scene, or the loader's message.
 struct SceneLoadResult {
     std::shared_ptr<const scene::Scene> scene;
+    std::shared_ptr<const blocksworld::BlocksWorldSpec> blocks;  // a blocksworld problem instead
     QString error;
 };
 
@@ -225,7 +231,15 @@ void MainWindow::startLoading(const QString& path, bool asCopy) {
     loader_->setFuture(QtConcurrent::run([path] {
         SceneLoadResult result;
         try {
-            result.scene = std::make_shared<const scene::Scene>(SceneDocument::readFile(path));
+            const std::filesystem::path file(path.toStdString());
+            if (scene::detectSceneKind(file) == scene::SceneKind::Blocksworld) {
+                result.blocks = std::make_shared<const blocksworld::BlocksWorldSpec>(
+                    blocksworld::BlocksWorldLoader::loadFile(path.toStdString()));
+                // Checked here, off the GUI thread, so that a bad problem fails the open.
+                blocksworld::BlocksWorldDomain check(*result.blocks);
+            } else {
+                result.scene = std::make_shared<const scene::Scene>(SceneDocument::readFile(path));
+            }
         } catch (const std::exception& e) {
             result.error = QString::fromUtf8(e.what());
         }
@@ -236,6 +250,21 @@ void MainWindow::startLoading(const QString& path, bool asCopy) {
 void MainWindow::finishLoading() {
     const SceneLoadResult result = loader_->result();
     const QString path = loadingPath_;
+    if (result.blocks) {
+        // A discrete problem has no 3D scene: it goes to the Planner dock only.
+        const blocksworld::BlocksWorldSpec spec = *result.blocks;
+        std::size_t blocks = 0;
+        for (const auto& stack : spec.initial) blocks += stack.size();
+        planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
+                                 .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
+                             [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
+        dock(QStringLiteral("plannerDock"))->show();
+        dock(QStringLiteral("plannerDock"))->raise();
+        if (!loadingAsCopy_) recent_->add(path);
+        log(LogPanel::Level::Info, tr("opened blocksworld problem %1 in the Planner dock").arg(path));
+        emit documentOpened(path);
+        return;
+    }
     if (!result.scene) {
         showError(tr("Cannot open scene"), result.error);
         statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
@@ -369,12 +398,26 @@ void MainWindow::createDocks() {
               tr("The goal constraints of the open scene (object in region, on object, holding, "
                  "robot at home) will be listed here.")),
         Qt::LeftDockWidgetArea);
-    QDockWidget* planner = addDock(
-        tr("Planner"), QStringLiteral("plannerDock"),
-        empty(tr("Planner not available yet"),
-              tr("Planner settings, Run / Pause / Step / Cancel and live statistics appear here "
-                 "once this build includes the HBF planner.")),
-        Qt::RightDockWidgetArea);
+    planner_ = new PlannerPanel(this);
+    QDockWidget* plannerDock = addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_,
+                                   Qt::RightDockWidgetArea);
+    connect(planner_, &PlannerPanel::message, this,
+            [this](const QString& text) { log(LogPanel::Level::Info, text); });
+    connect(planner_->runner(), &PlannerRunner::stateChanged, this,
+            [this](PlannerRunner::RunState state) {
+                static const char* const names[] = {"idle", "running", "paused", "finished"};
+                plannerStatus_->setText(tr("Planner: %1").arg(tr(names[int(state)])));
+            });
+    connect(planner_->runner(), &PlannerRunner::statisticsChanged, this, [this] {
+        if (!planner_->runner()->isActive()) return;
+        const auto& s = planner_->runner()->statistics();
+        plannerStatus_->setText(tr("Planner: %1 · %2 s · %3 expansions")
+                                    .arg(planner_->runner()->state() == PlannerRunner::RunState::Paused
+                                             ? tr("paused")
+                                             : tr("running"))
+                                    .arg(planner_->runner()->elapsedSeconds(), 0, 'f', 1)
+                                    .arg(s.expansions));
+    });
     QDockWidget* backward = addDock(
         tr("Backward search"), QStringLiteral("backwardSearchDock"),
         empty(tr("No search yet"),
@@ -393,11 +436,21 @@ void MainWindow::createDocks() {
               tr("Expanded forward-search states with g, h, parent and creating action are "
                  "listed here during a run.")),
         Qt::RightDockWidgetArea);
-    QDockWidget* plan = addDock(
-        tr("Plan"), QStringLiteral("planDock"),
-        empty(tr("No plan yet"),
-              tr("When a run finds a plan, its actions and the animation timeline appear here.")),
-        Qt::BottomDockWidgetArea);
+    plan_ = new QListWidget(this);
+    plan_->setObjectName(QStringLiteral("planList"));
+    QDockWidget* plan = addDock(tr("Plan"), QStringLiteral("planDock"), plan_,
+                                Qt::BottomDockWidgetArea);
+    connect(planner_, &PlannerPanel::finished, this, [this](const planner::Result& r) {
+        plan_->clear();
+        if (!r.solved()) {
+            plan_->addItem(tr("No plan: %1").arg(QString::fromLatin1(planner::toString(r.status))));
+            return;
+        }
+        for (std::size_t i = 0; i < r.plan.size(); ++i) {
+            plan_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(QString::fromStdString(r.plan[i].name)));
+        }
+        dock(QStringLiteral("planDock"))->raise();
+    });
     QDockWidget* bench = addDock(
         tr("Benchmark"), QStringLiteral("benchmarkDock"),
         empty(tr("No benchmark yet"),
@@ -411,14 +464,14 @@ void MainWindow::createDocks() {
     splitDockWidget(scene, properties, Qt::Vertical);
     tabifyDockWidget(properties, goals);
     properties->raise();
-    splitDockWidget(planner, backward, Qt::Vertical);
+    splitDockWidget(plannerDock, backward, Qt::Vertical);
     tabifyDockWidget(backward, approximate);
     tabifyDockWidget(approximate, forward);
     backward->raise();
     tabifyDockWidget(logDock, plan);
     tabifyDockWidget(plan, bench);
     logDock->raise();
-    resizeDocks({scene, planner}, {260, 300}, Qt::Horizontal);
+    resizeDocks({scene, plannerDock}, {260, 300}, Qt::Horizontal);
     resizeDocks({logDock}, {150}, Qt::Vertical);
 }
 
@@ -538,6 +591,26 @@ void MainWindow::createActions() {
     });
     edit->addAction(remove);
 
+    QMenu* plannerMenu = menuBar()->addMenu(tr("&Planner"));
+    struct PlannerAction {
+        const char* text;
+        const char* name;
+        QKeySequence key;
+        void (PlannerPanel::*slot)();
+    };
+    const PlannerAction plannerActions[] = {
+        {"&Run", "plannerRunAction", QKeySequence(Qt::Key_F5), &PlannerPanel::run},
+        {"&Pause / Resume", "plannerPauseAction", QKeySequence(Qt::Key_F6), &PlannerPanel::pauseOrResume},
+        {"&Step Expansion", "plannerStepAction", QKeySequence(Qt::Key_F10), &PlannerPanel::step},
+        {"Step S&ampler Call", "plannerStepSamplerAction", QKeySequence(Qt::Key_F11), &PlannerPanel::stepSampler},
+        {"&Cancel", "plannerCancelAction", QKeySequence(Qt::SHIFT | Qt::Key_F5), &PlannerPanel::cancel},
+    };
+    for (const PlannerAction& p : plannerActions) {
+        QAction* a = make(tr(p.text), QString::fromLatin1(p.name), p.key);
+        connect(a, &QAction::triggered, planner_, p.slot);
+        plannerMenu->addAction(a);
+    }
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* fit = make(tr("&Fit to Scene"), QStringLiteral("viewFit"), Qt::Key_F);
     fit->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -636,6 +709,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     // Closed on purpose: the autosaved copy is not needed for recovery.
     autosave_->clear();
     if (loader_) loader_->waitForFinished();
+    planner_->runner()->cancel();
     saveLayout();
     event->accept();
 }

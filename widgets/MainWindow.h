@@ -14,6 +14,7 @@
 class QAction;
 class QDockWidget;
 class QLabel;
+class QListWidget;
 class QMenu;
 class QTreeView;
 class QUndoGroup;
@@ -25,6 +26,7 @@ struct Scene;
 namespace hbf::gui {
 
 class Autosave;
+class PlannerPanel;
 class PropertiesPanel;
 class RecentFiles;
 class SceneDocument;
@@ -57,6 +59,7 @@ public:
     QTreeView* sceneTree() const { return tree_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Autosave* autosave() const { return autosave_; }
+    PlannerPanel* plannerPanel() const { return planner_; }
 
     // Reads a scene file in the background and shows it when read (documentOpened), or shows its
     // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
@@ -143,6 +146,8 @@ private:
     QTreeView* tree_ = nullptr;
     PropertiesPanel* properties_ = nullptr;
     Autosave* autosave_ = nullptr;
+    PlannerPanel* planner_ = nullptr;
+    QListWidget* plan_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
     Prompts prompts_;
     QFutureWatcher<SceneLoadResult>* loader_ = nullptr;

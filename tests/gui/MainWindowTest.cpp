@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "PlannerPanel.h"
 #include "RecentFiles.h"
 #include "SceneView.h"
 #include "Settings.h"
@@ -6,7 +7,9 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QListWidget>
 #include <QMenu>
+#include <QPushButton>
 
 #include <QApplication>
 #include <QDir>
@@ -137,6 +140,23 @@ private slots:
         MainWindow window;
         QCOMPARE(window.action(QStringLiteral("fileQuit"))->shortcut(), QKeySequence(QKeySequence::Quit));
         QCOMPARE(window.action(QStringLiteral("viewFit"))->shortcut(), QKeySequence(Qt::Key_F));
+    }
+
+    void blocksworldProblemOpensInThePlannerAndRunsFromTheMenu() {
+        MainWindow window;
+        window.show();
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/blocksworld/sussman.json"));
+        QTRY_COMPARE(opened.count(), 1);
+        hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        QVERIFY(panel->hasProblem());
+        QSignalSpy finished(panel, &hbf::gui::PlannerPanel::finished);
+        window.action(QStringLiteral("plannerRunAction"))->trigger();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+        auto* plan = window.findChild<QListWidget*>(QStringLiteral("planList"));
+        QVERIFY(plan && plan->count() > 0);
+        QVERIFY2(plan->item(0)->text().startsWith(QStringLiteral("1. ")), qPrintable(plan->item(0)->text()));
+        QVERIFY2(window.logPanel()->text().contains(QStringLiteral("solved after")), qPrintable(window.logPanel()->text()));
     }
 
     void logKeepsMessages() {

@@ -1,0 +1,196 @@
+#include "PlannerPanel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace hbf::gui {
+
+PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
+    runner_ = new PlannerRunner(this);
+    auto* layout = new QVBoxLayout(this);
+    problem_ = new QLabel(this);
+    problem_->setWordWrap(true);
+    problem_->setObjectName(QStringLiteral("plannerProblem"));
+    layout->addWidget(problem_);
+
+    auto* settings = new QGroupBox(tr("Settings"), this);
+    auto* form = new QFormLayout(settings);
+    search_ = new QComboBox(settings);
+    search_->addItem(tr("Greedy best-first (deferred)"), int(planner::SearchKind::GreedyBestFirst));
+    search_->addItem(tr("Enforced hill climbing"), int(planner::SearchKind::HillClimbing));
+    form->addRow(tr("Search"), search_);
+    heuristic_ = new QComboBox(settings);
+    heuristic_->addItem(tr("H_FF (relaxed plan length)"), int(planner::HeuristicKind::Ff));
+    heuristic_->addItem(tr("H_add"), int(planner::HeuristicKind::Add));
+    heuristic_->addItem(tr("H_max"), int(planner::HeuristicKind::Max));
+    heuristic_->addItem(tr("H_0 (none)"), int(planner::HeuristicKind::Zero));
+    form->addRow(tr("Heuristic"), heuristic_);
+    seed_ = new QSpinBox(settings);
+    seed_->setRange(0, 1'000'000'000);
+    seed_->setValue(1);
+    form->addRow(tr("Seed"), seed_);
+    timeLimit_ = new QDoubleSpinBox(settings);
+    timeLimit_->setRange(0, 3600);
+    timeLimit_->setValue(60);
+    timeLimit_->setSuffix(tr(" s"));
+    timeLimit_->setSpecialValueText(tr("none"));
+    form->addRow(tr("Time limit"), timeLimit_);
+    iterations_ = new QSpinBox(settings);
+    iterations_->setRange(0, 100'000'000);
+    iterations_->setSpecialValueText(tr("none"));
+    form->addRow(tr("Expansion limit"), iterations_);
+    layout->addWidget(settings);
+
+    auto* buttons = new QGridLayout;
+    auto make = [this](const QString& text, const QString& name, const QString& tip) {
+        auto* b = new QPushButton(text, this);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        return b;
+    };
+    run_ = make(tr("Run"), QStringLiteral("plannerRun"), tr("Plan in the background (F5)"));
+    pause_ = make(tr("Pause"), QStringLiteral("plannerPause"), tr("Pause or resume the run (F6)"));
+    step_ = make(tr("Step"), QStringLiteral("plannerStep"), tr("One forward expansion while paused (F10)"));
+    stepSampler_ = make(tr("Step sampler"), QStringLiteral("plannerStepSampler"),
+                        tr("One backward sampler call while paused (F11)"));
+    cancel_ = make(tr("Cancel"), QStringLiteral("plannerCancel"), tr("Stop the run (Shift+F5)"));
+    buttons->addWidget(run_, 0, 0);
+    buttons->addWidget(pause_, 0, 1);
+    buttons->addWidget(cancel_, 0, 2);
+    buttons->addWidget(step_, 1, 0);
+    buttons->addWidget(stepSampler_, 1, 1, 1, 2);
+    layout->addLayout(buttons);
+    connect(run_, &QPushButton::clicked, this, &PlannerPanel::run);
+    connect(pause_, &QPushButton::clicked, this, &PlannerPanel::pauseOrResume);
+    connect(step_, &QPushButton::clicked, this, &PlannerPanel::step);
+    connect(stepSampler_, &QPushButton::clicked, this, &PlannerPanel::stepSampler);
+    connect(cancel_, &QPushButton::clicked, this, &PlannerPanel::cancel);
+
+    stats_ = new QLabel(this);
+    stats_->setObjectName(QStringLiteral("plannerStatistics"));
+    stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(stats_);
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+    status_->setObjectName(QStringLiteral("plannerStatus"));
+    layout->addWidget(status_);
+    layout->addStretch(1);
+
+    connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);
+    connect(runner_, &PlannerRunner::stateChanged, this, &PlannerPanel::updateButtons);
+    connect(runner_, &PlannerRunner::finished, this, [this](const planner::Result& r) {
+        QString text = tr("%1 after %2 s: %3 expansions")
+                           .arg(QString::fromLatin1(planner::toString(r.status)))
+                           .arg(r.stats.timeSeconds, 0, 'f', 2)
+                           .arg(r.stats.expansions);
+        if (r.solved()) text += tr(", plan of %n action(s)", nullptr, int(r.plan.size()));
+        if (!r.message.empty()) text += QStringLiteral(" — ") + QString::fromStdString(r.message);
+        status_->setText(text);
+        emit message(text);
+        emit finished(r);
+    });
+    setProblem(tr("Nothing to plan yet. Open a blocksworld problem (File > Open, e.g. "
+                  "scenes/blocksworld/sussman.json) to plan it here. Planning tabletop scenes "
+                  "needs core's manipulation domain, which this build does not have yet."),
+               {});
+}
+
+void PlannerPanel::setProblem(const QString& description, PlannerRunner::ProblemFactory factory) {
+    problem_->setText(description);
+    factory_ = std::move(factory);
+    updateButtons();
+    updateStatistics();
+}
+
+planner::PlannerOptions PlannerPanel::options() const {
+    planner::PlannerOptions o;
+    o.search = planner::SearchKind(search_->currentData().toInt());
+    o.heuristic = planner::HeuristicKind(heuristic_->currentData().toInt());
+    o.seed = static_cast<std::uint64_t>(seed_->value());
+    return o;
+}
+
+QPushButton* PlannerPanel::button(const QString& objectName) const {
+    return findChild<QPushButton*>(objectName);
+}
+
+void PlannerPanel::run() {
+    if (!factory_ || runner_->isActive()) return;
+    const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
+    const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
+    runner_->start(factory_, options(), limit, iterations);
+    status_->setText(tr("Running…"));
+    emit message(tr("planner started (seed %1)").arg(seed_->value()));
+}
+
+void PlannerPanel::pauseOrResume() {
+    if (runner_->state() == PlannerRunner::RunState::Running) runner_->pause();
+    else if (runner_->state() == PlannerRunner::RunState::Paused) runner_->resume();
+}
+
+void PlannerPanel::step() {
+    if (!runner_->isActive() && factory_) {
+        // Step on an idle panel starts a paused run and takes its first expansion.
+        const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
+        const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
+        runner_->start(factory_, options(), limit, iterations, true);
+    }
+    runner_->stepExpansion();
+}
+
+void PlannerPanel::stepSampler() {
+    if (!runner_->isActive() && factory_) {
+        const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
+        const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
+        runner_->start(factory_, options(), limit, iterations, true);
+    }
+    runner_->stepSamplerCall();
+}
+
+void PlannerPanel::cancel() { runner_->cancel(); }
+
+void PlannerPanel::updateButtons() {
+    const auto state = runner_->state();
+    const bool active = runner_->isActive();
+    run_->setEnabled(factory_ && !active);
+    pause_->setEnabled(active);
+    pause_->setText(state == PlannerRunner::RunState::Paused ? tr("Resume") : tr("Pause"));
+    step_->setEnabled(factory_ && (!active || state == PlannerRunner::RunState::Paused));
+    stepSampler_->setEnabled(step_->isEnabled());
+    cancel_->setEnabled(active);
+    for (QWidget* w : std::initializer_list<QWidget*>{search_, heuristic_, seed_, timeLimit_, iterations_}) {
+        w->setEnabled(!active);
+    }
+}
+
+QString PlannerPanel::statisticsText() const { return stats_->text(); }
+
+void PlannerPanel::updateStatistics() {
+    const planner::SearchStatistics& s = runner_->statistics();
+    const double h = runner_->bestH();
+    stats_->setText(tr("elapsed %1 s · expansions %2 · visited %3 · generated %4\n"
+                       "sampler calls %5 · samples %6/%7 · best h %8\n"
+                       "graph: %9 constraints, %10 actions, %11 edges")
+                        .arg(runner_->elapsedSeconds(), 0, 'f', 2)
+                        .arg(s.expansions)
+                        .arg(s.statesVisited)
+                        .arg(s.statesGenerated)
+                        .arg(s.samplerCalls)
+                        .arg(s.samplesAccepted)
+                        .arg(s.samplesTried)
+                        .arg(std::isinf(h) ? QStringLiteral("∞") : QString::number(h))
+                        .arg(s.graphConstraints)
+                        .arg(s.graphActions)
+                        .arg(s.graphEdges));
+}
+
+}  // namespace hbf::gui

@@ -1,0 +1,69 @@
+#pragma once
+
+#include "PlannerRunner.h"
+#include "planner/Result.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace hbf::gui {
+
+// The Planner dock: what will be planned, the planner's settings (search, heuristic, seed, time
+// and expansion budgets), Run / Pause / Resume / Step / Step sampler / Cancel, and live
+// statistics (elapsed, expansions, states visited, sampler calls, graph size, best h). The run
+// happens in a PlannerRunner; the panel only reads its batched statistics.
+class PlannerPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit PlannerPanel(QWidget* parent = nullptr);
+
+    PlannerRunner* runner() const { return runner_; }
+    // Something to plan: a description for the panel and a factory building the problem from an
+    // immutable copy (it runs on the planner thread). An empty factory means nothing to plan,
+    // with `description` saying why.
+    void setProblem(const QString& description, PlannerRunner::ProblemFactory factory);
+    bool hasProblem() const { return static_cast<bool>(factory_); }
+
+    planner::PlannerOptions options() const;
+    QPushButton* button(const QString& objectName) const;
+    QString statisticsText() const;
+
+public slots:
+    void run();
+    void pauseOrResume();
+    void step();
+    void stepSampler();
+    void cancel();
+
+signals:
+    // One line for the log / status bar.
+    void message(const QString& text);
+    void finished(const planner::Result& result);
+
+private:
+    void updateButtons();
+    void updateStatistics();
+
+    PlannerRunner* runner_ = nullptr;
+    PlannerRunner::ProblemFactory factory_;
+    QLabel* problem_ = nullptr;
+    QComboBox* search_ = nullptr;
+    QComboBox* heuristic_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QDoubleSpinBox* timeLimit_ = nullptr;
+    QSpinBox* iterations_ = nullptr;
+    QPushButton* run_ = nullptr;
+    QPushButton* pause_ = nullptr;
+    QPushButton* step_ = nullptr;
+    QPushButton* stepSampler_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    QLabel* stats_ = nullptr;
+    QLabel* status_ = nullptr;
+};
+
+}  // namespace hbf::gui

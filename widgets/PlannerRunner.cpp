@@ -1,0 +1,162 @@
+#include "PlannerRunner.h"
+
+#include "planner/Planner.h"
+#include "planner/SearchObserver.h"
+
+#include <QEventLoop>
+
+#include <algorithm>
+
+namespace hbf::gui {
+
+// Lives in the runner's QThread. Its observer callback runs on that thread, inside solve().
+class PlannerRunner::Worker : public QObject, public planner::SearchObserver {
+public:
+    explicit Worker(PlannerRunner* runner) : runner_(runner) {}
+
+    void run(const ProblemFactory& factory, const planner::PlannerOptions& options,
+             const std::shared_ptr<planner::Control>& control) {
+        planner::Result result;
+        try {
+            std::unique_ptr<planner::Problem> problem = factory();
+            planner::Planner planner(options);
+            planner.setObserver(this);
+            result = planner.solve(*problem, *control);
+        } catch (const std::exception& e) {
+            result.status = planner::PlanStatus::Error;
+            result.message = e.what();
+        }
+        auto shared = std::make_shared<const planner::Result>(std::move(result));
+        PlannerRunner* runner = runner_;
+        QMetaObject::invokeMethod(runner, [runner, shared] { runner->onFinished(shared); },
+                                  Qt::QueuedConnection);
+    }
+
+    void onEvent(const planner::SearchEvent& event) override {
+        const std::lock_guard lock(runner_->mutex_);
+        runner_->pending_.push_back(event);
+    }
+
+private:
+    PlannerRunner* runner_;
+};
+
+PlannerRunner::PlannerRunner(QObject* parent) : QObject(parent) {
+    thread_.setObjectName(QStringLiteral("hbf-planner"));
+    worker_ = new Worker(this);
+    worker_->moveToThread(&thread_);
+    connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    thread_.start();
+    flushTimer_.setInterval(kBatchIntervalMs);
+    connect(&flushTimer_, &QTimer::timeout, this, &PlannerRunner::flush);
+}
+
+PlannerRunner::~PlannerRunner() {
+    if (control_) control_->cancel();
+    thread_.requestInterruption();
+    thread_.quit();
+    thread_.wait();
+}
+
+bool PlannerRunner::start(ProblemFactory factory, const planner::PlannerOptions& options,
+                          double timeLimitSeconds, std::int64_t iterationLimit, bool startPaused) {
+    if (isActive()) return false;
+    control_ = std::make_shared<planner::Control>();
+    control_->setTimeLimit(timeLimitSeconds);
+    control_->setIterationLimit(iterationLimit);
+    if (startPaused) control_->pause();
+    {
+        const std::lock_guard lock(mutex_);
+        pending_.clear();
+    }
+    stats_ = {};
+    bestH_ = planner::kInfinity;
+    events_ = 0;
+    worstGapMs_ = 0;
+    sinceFlush_.start();
+    flushTimer_.start();
+    setState(startPaused ? RunState::Paused : RunState::Running);
+    Worker* worker = worker_;
+    auto control = control_;
+    QMetaObject::invokeMethod(
+        worker, [worker, factory = std::move(factory), options, control] {
+            worker->run(factory, options, control);
+        },
+        Qt::QueuedConnection);
+    return true;
+}
+
+void PlannerRunner::pause() {
+    if (state_ != RunState::Running) return;
+    control_->pause();
+    setState(RunState::Paused);
+}
+
+void PlannerRunner::resume() {
+    if (state_ != RunState::Paused) return;
+    control_->resume();
+    setState(RunState::Running);
+}
+
+void PlannerRunner::stepExpansion() {
+    if (state_ == RunState::Paused) control_->stepExpansion();
+}
+
+void PlannerRunner::stepSamplerCall() {
+    if (state_ == RunState::Paused) control_->stepSamplerCall();
+}
+
+void PlannerRunner::cancel() {
+    if (isActive()) control_->cancel();
+}
+
+bool PlannerRunner::waitForFinished(int milliseconds) {
+    if (!isActive()) return true;
+    QEventLoop loop;
+    connect(this, &PlannerRunner::finished, &loop, &QEventLoop::quit);
+    QTimer::singleShot(milliseconds, &loop, &QEventLoop::quit);
+    loop.exec();
+    return !isActive();
+}
+
+double PlannerRunner::elapsedSeconds() const {
+    return control_ ? control_->elapsedSeconds() : 0.0;
+}
+
+void PlannerRunner::flush() {
+    if (isActive()) worstGapMs_ = std::max(worstGapMs_, double(sinceFlush_.nsecsElapsed()) / 1e6);
+    sinceFlush_.restart();
+    std::vector<planner::SearchEvent> batch;
+    {
+        const std::lock_guard lock(mutex_);
+        batch.swap(pending_);
+    }
+    if (batch.empty()) {
+        if (isActive()) emit statisticsChanged();  // the clock moves even when nothing happens
+        return;
+    }
+    for (const planner::SearchEvent& e : batch) {
+        if (const auto* s = std::get_if<planner::StatisticsUpdate>(&e)) stats_ = s->stats;
+        if (const auto* x = std::get_if<planner::StateExpanded>(&e)) bestH_ = std::min(bestH_, x->h);
+    }
+    events_ += static_cast<std::int64_t>(batch.size());
+    emit eventsReady(batch);
+    emit statisticsChanged();
+}
+
+void PlannerRunner::onFinished(std::shared_ptr<const planner::Result> result) {
+    flushTimer_.stop();
+    flush();  // the tail of the event stream comes before the result
+    stats_ = result->stats;
+    setState(RunState::Finished);
+    emit statisticsChanged();
+    emit finished(*result);
+}
+
+void PlannerRunner::setState(RunState state) {
+    if (state == state_) return;
+    state_ = state;
+    emit stateChanged(state_);
+}
+
+}  // namespace hbf::gui
