@@ -114,6 +114,8 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
         }
     }
     const int rows = goal.rotations > 0 ? 6 : 3;
+    const Eigen::VectorXd& lower = robot_.lowerLimits();
+    const Eigen::VectorXd& upper = robot_.upperLimits();
     const double w = options_.orientationWeight;
 
     // Scratch, sized once per solve: the iterations allocate nothing.
@@ -192,11 +194,27 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
             // start).
             bool improved = false;
             while (lambda <= options_.maxDamping) {
-                A.noalias() = Jw * Jw.transpose();
-                A.diagonal().array() += lambda * lambda;
-                ldlt.compute(A);
-                y = ldlt.solve(e);
-                dq.noalias() = Jw.transpose() * y;
+                // A joint resting on a limit that the step would push further out is taken out
+                // of the Jacobian and the step recomputed: projecting such a step would waste
+                // most of it, and near a solution on the boundary stall convergence.
+                for (int pass = 0; pass <= n; ++pass) {
+                    A.noalias() = Jw * Jw.transpose();
+                    A.diagonal().array() += lambda * lambda;
+                    ldlt.compute(A);
+                    y = ldlt.solve(e);
+                    dq.noalias() = Jw.transpose() * y;
+                    bool locked = false;
+                    for (int i = 0; i < n; ++i) {
+                        if (robot_.isContinuous(i) || Jw.col(i).isZero(0.0)) continue;
+                        const bool atLower = q[i] <= lower[i] && dq[i] < 0;
+                        const bool atUpper = q[i] >= upper[i] && dq[i] > 0;
+                        if (atLower || atUpper) {
+                            Jw.col(i).setZero();
+                            locked = true;
+                        }
+                    }
+                    if (!locked) break;
+                }
                 const double largest = dq.cwiseAbs().maxCoeff();
                 if (largest > options_.maxStep) dq *= options_.maxStep / largest;
                 qTry = q + dq;
@@ -214,7 +232,7 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
                     lambda = std::max(lambda * 0.3, 1e-6);
                     improved = true;
                     // Progress this small for several iterations means a local minimum or a limit.
-                    stalls = gain < 1e-12 + 1e-6 * cost ? stalls + 1 : 0;
+                    stalls = gain < 1e-3 * cost ? stalls + 1 : 0;
                     break;
                 }
                 lambda *= 4.0;
