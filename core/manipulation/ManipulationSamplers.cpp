@@ -101,7 +101,7 @@ std::shared_ptr<const collision::SweptVolume> sweepOf(const ManipulationWorld& w
 
 // Samplers share this: the domain, and the back-off schedule that decides which calls draw new
 // samples (docs/manipulation.md): the backward search calls every unexhausted sampler round-robin
-// until its per-expansion budget is spent, so a sampler draws fresh values on its 1st, 4th, 16th,
+// until its per-expansion budget is spent, so a sampler draws fresh values on its 1st, 16th, 256th,
 // ... call for one forward state and answers the others from what it already has (nothing new).
 class DomainSampler : public planner::Sampler {
 protected:
@@ -110,8 +110,8 @@ protected:
     bool freshCall(StateId s) {
         int& n = calls_[s];
         ++n;
-        // n is a power of 4.
-        return (n & (n - 1)) == 0 && (n & 0x55555555) != 0;
+        // n is a power of 16.
+        return (n & (n - 1)) == 0 && (n & 0x11111111) != 0;
     }
     ManipulationDomain& d() { return *domain_; }
     const ManipulationWorld& w() const { return domain_->world(); }
@@ -556,12 +556,19 @@ private:
     int relocate(SamplerContext& ctx, const std::optional<geometry::Pose>& from, ValueId fromValue,
                  const geometry::Pose& p, ValueId v, ValueId baseValue, SampleBatch& batch) {
         if (w().isPusher()) return push(ctx, *from, fromValue, p, batch) ? 1 : 0;
-        int made = 0;
-        for (ValueId g : d().graspsOf(object_)) {
-            if (ctx.control.shouldStop()) break;
-            if (place(ctx, p, v, g, baseValue, batch)) made = 1;
+        // One grasp per pose, the first that works in an order rotated from pose to pose: every
+        // place configuration costs a motion, and different poses still offer different grasps
+        // (what a regrasp needs).
+        const auto& grasps = d().graspsOf(object_);
+        const size_t n = grasps.size();
+        for (size_t k = 0; k < n && !ctx.control.shouldStop(); ++k) {
+            if (place(ctx, p, v, grasps[(rotation_ + k) % n], baseValue, batch)) {
+                ++rotation_;
+                return 1;
+            }
         }
-        return made;
+        ++rotation_;
+        return 0;
     }
 
     bool place(SamplerContext& ctx, const geometry::Pose& p, ValueId v, ValueId g, ValueId baseValue, SampleBatch& batch) {
@@ -709,6 +716,7 @@ private:
     int object_;
     Target target_;
     std::set<std::pair<ValueId, ValueId>> offered_;
+    size_t rotation_ = 0;
 };
 
 // holding = none: put down whatever the state holds, near the hand.

@@ -1,5 +1,10 @@
 #include "PlanHelpers.h"
 
+#include "manipulation/ManipulationPayload.h"
+
+#include <thread>
+
+#include <cstdlib>
 #include <iostream>
 
 using namespace hbf;
@@ -24,6 +29,18 @@ TEST(ManipulationPlan, PusherMovesBFirstThenPushesAIntoTheCabinet) {
     ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
     EXPECT_TRUE(run.model.valid) << run.model.message;
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    // B stands between A and the cabinet: the plan pushes B aside before it pushes A in.
+    const ManipulationWorld& w = run.problem.domain->world();
+    int firstB = -1, lastA = -1;
+    for (size_t i = 0; i < run.result.plan.size(); ++i) {
+        const auto* p = dynamic_cast<const ManipulationPayload*>(run.result.plan[i].payload.get());
+        ASSERT_NE(p, nullptr);
+        if (p->kind != ManipulationActionKind::Push) continue;
+        if (p->object == w.objectIndex("B") && firstB < 0) firstB = static_cast<int>(i);
+        if (p->object == w.objectIndex("A")) lastA = static_cast<int>(i);
+    }
+    ASSERT_GE(firstB, 0) << planText(run.result);
+    EXPECT_LT(firstB, lastA) << planText(run.result);
 }
 
 TEST(ManipulationPlan, GripperPicksAndPlacesAPastThePost) {
@@ -48,4 +65,56 @@ TEST(ManipulationPlan, PandaPicksAndPlaces) {
     ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
     EXPECT_TRUE(run.model.valid) << run.model.message;
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+}
+
+// Not part of the suite (minutes on 2 cores): the paper's six problems, for measuring.
+TEST(ManipulationPlan, DISABLED_PaperProblems) {
+    for (const char* p : {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
+        const PlanRun run = planScene(loadExample(std::string("scenes/paper/") + p + ".json"), 1, 30.0);
+        report(p, run);
+        if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
+    }
+}
+
+TEST(ManipulationPlan, DISABLED_OneScene) {
+    const char* f = std::getenv("HBF_SCENE");
+    if (!f) GTEST_SKIP();
+    const PlanRun run = planScene(loadExample(f), 1, 30.0);
+    report(f, run);
+    if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
+}
+
+TEST(ManipulationPlan, SameSeedSamePlan) {
+    const scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    const PlanRun a = planScene(scene, 5), b = planScene(scene, 5);
+    ASSERT_TRUE(a.result.solved());
+    ASSERT_TRUE(b.result.solved());
+    ASSERT_EQ(planText(a.result), planText(b.result));
+    for (size_t i = 0; i < a.result.plan.size(); ++i) {
+        const auto& pa = dynamic_cast<const ManipulationPayload&>(*a.result.plan[i].payload);
+        const auto& pb = dynamic_cast<const ManipulationPayload&>(*b.result.plan[i].payload);
+        ASSERT_EQ(pa.path.size(), pb.path.size());
+        for (size_t k = 0; k < pa.path.size(); ++k) EXPECT_EQ(pa.path[k], pb.path[k]);
+        EXPECT_TRUE(pa.objectAfter.isApprox(pb.objectAfter, 0.0));
+    }
+}
+
+TEST(ManipulationPlan, CancelStopsWithin100Milliseconds) {
+    // An unsolvable variant (the goal region is inside the post) keeps the planner sampling.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene.regions[0].min = Eigen::Vector3d(-0.03, -0.03, 0);
+    scene.regions[0].max = Eigen::Vector3d(0.03, 0.03, 0);
+    TabletopProblem tp = buildTabletopProblem(scene);
+    planner::Control control;
+    std::chrono::steady_clock::time_point cancelledAt;
+    std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        cancelledAt = std::chrono::steady_clock::now();
+        control.cancel();
+    });
+    const planner::Result r = planner::Planner().solve(*tp.problem, control);
+    const auto returned = std::chrono::steady_clock::now();
+    canceller.join();
+    EXPECT_EQ(r.status, planner::PlanStatus::Cancelled) << planner::toString(r.status);
+    EXPECT_LT(std::chrono::duration<double>(returned - cancelledAt).count(), 0.1);
 }

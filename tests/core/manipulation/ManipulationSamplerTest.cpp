@@ -1,1 +1,194 @@
 #include "PlanHelpers.h"
+
+#include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/InRegionConstraint.h"
+#include "manipulation/ManipulationPayload.h"
+#include "motion/Trajectory.h"
+#include "planner/Control.h"
+#include "util/Random.h"
+
+#include <algorithm>
+
+using namespace hbf;
+using namespace hbf::manipulation;
+using namespace hbf::manipulation::test;
+
+namespace {
+
+// Calls every sampler registered for constraint c `calls` times from state s and returns the
+// actions they yielded, and their merged statistics.
+std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c, const planner::State& s, int calls,
+                                    planner::SamplerStats* stats = nullptr, std::uint64_t seed = 7) {
+    planner::Problem& p = *tp.problem;
+    auto samplers = p.samplers().create(c, p.constraints().get(c), p);
+    EXPECT_FALSE(samplers.empty()) << p.describe(c);
+    Rng rng(seed);
+    planner::Control control;
+    std::vector<planner::Action> out;
+    for (auto& sampler : samplers) {
+        for (int k = 0; k < calls; ++k) {
+            planner::SamplerContext ctx{p, s, 0, rng, control};
+            planner::SampleBatch b = sampler->next(ctx);
+            if (stats) stats->merge(b.stats);
+            for (auto& a : b.actions) out.push_back(std::move(a));
+            if (b.exhausted) break;
+        }
+    }
+    return out;
+}
+
+const ManipulationPayload& payloadOf(const planner::Action& a) {
+    const auto* p = dynamic_cast<const ManipulationPayload*>(a.payload.get());
+    if (!p) throw std::runtime_error("action without payload: " + a.name);
+    return *p;
+}
+
+bool achieves(const planner::Problem& p, const planner::Action& a, planner::ConstraintId c, const planner::State& s) {
+    return p.constraints().holds(c, s.apply(a.effects));
+}
+
+// Every configuration of the path is inside the limits and clear of the fixtures (and itself).
+bool pathClearOfFixtures(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
+                         const std::optional<collision::Attachment>& held) {
+    for (const auto& q : motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution() / 4)) {
+        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollidesWithFixtures(q, held)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST(ManipulationSampler, PlaceInRegionYieldsPlacesThatAchieveItClearOfFixtures) {
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
+    const ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    // A state where A is already held, so the Place actions apply once the robot is there.
+    planner::State s = tp.problem->initialState();
+    const planner::ConstraintId goal = tp.problem->goal().front();
+    const auto actions = sample(tp, goal, s, 20);
+    ASSERT_GE(actions.size(), 2u);
+    for (const planner::Action& a : actions) {
+        ASSERT_EQ(a.actionTemplate, d.layout().place) << a.name;
+        EXPECT_TRUE(achieves(*tp.problem, a, goal, s)) << a.name;
+        const ManipulationPayload& p = payloadOf(a);
+        ASSERT_TRUE(p.held.has_value());
+        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp, p.objectAfter, 1e-5, 1e-5)) << a.name;
+        EXPECT_TRUE(pathClearOfFixtures(w, p.path, p.held)) << a.name;
+        EXPECT_TRUE(w.collision().objectContacts(p.object, p.objectAfter, {}, true).empty()) << a.name;
+        EXPECT_GE(w.supportUnder(p.object, p.objectAfter), 0) << a.name << " does not rest on the table";
+    }
+}
+
+TEST(ManipulationSampler, PushIntoCabinetYieldsStraightPushesClearOfTheWalls) {
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/push_cabinet.json"));
+    const ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    const planner::State s = tp.problem->initialState();
+    const planner::ConstraintId goal = tp.problem->goal().front();
+    const auto actions = sample(tp, goal, s, 20);
+    ASSERT_GE(actions.size(), 1u);
+    for (const planner::Action& a : actions) {
+        ASSERT_EQ(a.actionTemplate, d.layout().push) << a.name;
+        EXPECT_TRUE(achieves(*tp.problem, a, goal, s)) << a.name;
+        const ManipulationPayload& p = payloadOf(a);
+        ASSERT_EQ(p.path.size(), 3u);
+        EXPECT_TRUE(pathClearOfFixtures(w, {p.path[0], p.path[1]}, std::nullopt)) << a.name;
+        const collision::Attachment att{p.object, w.toolPose(p.path[1]).inverse() * p.objectBefore};
+        EXPECT_TRUE(pathClearOfFixtures(w, {p.path[1], p.path[2]}, att)) << a.name;
+        // A straight push: the object moves along the line the disk moves along, keeping its yaw.
+        const Eigen::Vector3d disk = w.toolPose(p.path[2]).translation() - w.toolPose(p.path[1]).translation();
+        const Eigen::Vector3d obj = p.objectAfter.translation() - p.objectBefore.translation();
+        EXPECT_LT((disk - obj).norm(), 1e-9);
+        EXPECT_NEAR(geometry::yawOf(p.objectAfter), geometry::yawOf(p.objectBefore), 1e-9);
+        // B blocks the way into the cabinet: a push of A names B's CollisionFree precondition.
+        bool namesB = false;
+        for (planner::ConstraintId c : a.preconditions) {
+            const auto* cf = dynamic_cast<const CollisionFreeConstraint*>(&tp.problem->constraints().get(c));
+            namesB = namesB || (cf && cf->object() == w.objectIndex("B"));
+        }
+        EXPECT_TRUE(namesB) << a.name;
+    }
+}
+
+TEST(ManipulationSampler, PickAndMoveYieldGraspsAtTheObjectAndCollisionFreeMotions) {
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    const planner::State s = tp.problem->initialState();
+    const int a = w.objectIndex("A");
+    const planner::ConstraintId holdA = d.holding(a);
+    const auto picks = sample(tp, holdA, s, 4);
+    ASSERT_EQ(picks.size(), d.graspsOf(a).size());
+    for (const planner::Action& pick : picks) {
+        EXPECT_TRUE(achieves(*tp.problem, pick, holdA, s)) << pick.name;
+        const ManipulationPayload& p = payloadOf(pick);
+        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp, w.initialPose(a), 1e-5, 1e-5));
+        EXPECT_TRUE(pathClearOfFixtures(w, p.path, std::nullopt)) << pick.name;
+        // The Move to the pick configuration starts where the robot is and avoids the post.
+        const planner::ConstraintId at = pick.preconditions.front();
+        const auto moves = sample(tp, at, s, 1);
+        ASSERT_EQ(moves.size(), 1u);
+        const planner::Action& move = moves.front();
+        EXPECT_EQ(move.actionTemplate, d.layout().move);
+        EXPECT_TRUE(achieves(*tp.problem, move, at, s));
+        const ManipulationPayload& mp = payloadOf(move);
+        EXPECT_LT((mp.path.front() - w.initialConfiguration()).norm(), 1e-12);
+        EXPECT_LT((mp.path.back() - p.path.front()).norm(), 1e-12);
+        EXPECT_TRUE(pathClearOfFixtures(w, mp.path, std::nullopt)) << move.name;
+        for (planner::ConstraintId c : move.preconditions) EXPECT_TRUE(tp.problem->constraints().holds(c, s)) << tp.problem->describe(c);
+    }
+}
+
+TEST(ManipulationSampler, CollisionFreeSamplerMovesTheBlockerOutOfTheSweep) {
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/push_cabinet.json"));
+    const ManipulationWorld& w = tp.domain->world();
+    const planner::State s = tp.problem->initialState();
+    const auto pushes = sample(tp, tp.problem->goal().front(), s, 1);
+    ASSERT_FALSE(pushes.empty());
+    planner::ConstraintId blocked = planner::kNoId;
+    for (planner::ConstraintId c : pushes.front().preconditions) {
+        if (!tp.problem->constraints().holds(c, s)) blocked = c;
+    }
+    ASSERT_NE(blocked, planner::kNoId) << "B should block the push of A";
+    const auto& cf = dynamic_cast<const CollisionFreeConstraint&>(tp.problem->constraints().get(blocked));
+    EXPECT_EQ(cf.object(), w.objectIndex("B"));
+    planner::SamplerStats stats;
+    const auto clear = sample(tp, blocked, s, 20, &stats);
+    ASSERT_FALSE(clear.empty());
+    for (const planner::Action& a : clear) {
+        EXPECT_EQ(payloadOf(a).object, w.objectIndex("B"));
+        EXPECT_TRUE(achieves(*tp.problem, a, blocked, s)) << a.name;
+    }
+    EXPECT_EQ(stats.accepted, static_cast<std::int64_t>(clear.size()));
+}
+
+TEST(ManipulationSampler, CleanAndCookNeedTheirRegions) {
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/kitchen.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    const int cabbage = w.objectIndex("cabbage");
+    const planner::State s = tp.problem->initialState();
+    const auto cook = sample(tp, d.attribute(d.layout().cooked, cabbage), s, 3);
+    ASSERT_EQ(cook.size(), 1u);
+    EXPECT_EQ(cook[0].actionTemplate, d.layout().cook);
+    const auto& stove = dynamic_cast<const InRegionConstraint&>(tp.problem->constraints().get(cook[0].preconditions[0]));
+    EXPECT_EQ(w.region(stove.region()).role, scene::RegionRole::Stove);
+    EXPECT_EQ(cook[0].preconditions[1], d.attribute(d.layout().cleaned, cabbage));
+    const auto clean = sample(tp, d.attribute(d.layout().cleaned, cabbage), s, 3);
+    ASSERT_EQ(clean.size(), 1u);
+    const auto& sink = dynamic_cast<const InRegionConstraint&>(tp.problem->constraints().get(clean[0].preconditions[0]));
+    EXPECT_EQ(w.region(sink.region()).role, scene::RegionRole::Sink);
+}
+
+TEST(ManipulationSampler, RejectionsNameTheirReason) {
+    // A region out of the gripper's reach and one on the post: the stats say why nothing came out.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene.regions[0].min = Eigen::Vector3d(-0.03, -0.03, 0);
+    scene.regions[0].max = Eigen::Vector3d(0.03, 0.03, 0);
+    TabletopProblem tp = buildTabletopProblem(scene);
+    planner::SamplerStats stats;
+    const auto actions = sample(tp, tp.problem->goal().front(), tp.problem->initialState(), 20, &stats);
+    EXPECT_TRUE(actions.empty());
+    ASSERT_FALSE(stats.rejected.empty());
+    EXPECT_EQ(stats.rejected.front().first, "in collision with post");
+}

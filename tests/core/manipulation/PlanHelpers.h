@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <string>
 
 namespace hbf::manipulation::test {
@@ -29,6 +30,8 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
     options.seed = seed;
+    if (std::getenv("HBF_GREEDY")) options.greedyGrowth = true;
+    if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
     const auto t0 = std::chrono::steady_clock::now();
