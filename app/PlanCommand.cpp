@@ -27,13 +27,17 @@ std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::
     kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
     if (kind == "blocksworld") {
         try {
-            return blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::parse(text, path)).makeProblem();
+            return blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::parse(text, path))
+                .makeProblem();
         } catch (const std::invalid_argument& e) {
             throw ProblemFileError(path + ": " + e.what(), path);
         }
     }
-    if (kind.empty()) throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld)", path);
-    throw ProblemFileError(path + ": field 'kind': unknown problem kind '" + kind + "' (supported: blocksworld)", path);
+    if (kind.empty())
+        throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld)", path);
+    throw ProblemFileError(
+        path + ": field 'kind': unknown problem kind '" + kind + "' (supported: blocksworld)",
+        path);
 }
 
 QJsonObject statsJson(const planner::SearchStatistics& s) {
@@ -58,22 +62,31 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Plan with HBF on a problem file (headless)."));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Problem file (kind: blocksworld)."));
-    const QCommandLineOption heuristic(QStringLiteral("heuristic"), QStringLiteral("ff (default), zero, add or max."),
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("Problem file (kind: blocksworld)."));
+    const QCommandLineOption heuristic(QStringLiteral("heuristic"),
+                                       QStringLiteral("ff (default), zero, add or max."),
                                        QStringLiteral("name"), QStringLiteral("ff"));
-    const QCommandLineOption search(QStringLiteral("search"),
-                                    QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
-                                    QStringLiteral("name"), QStringLiteral("gbfs"));
-    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("N"),
+    const QCommandLineOption search(
+        QStringLiteral("search"),
+        QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
+        QStringLiteral("name"), QStringLiteral("gbfs"));
+    const QCommandLineOption seed(QStringLiteral("seed"),
+                                  QStringLiteral("Random seed (default 1)."), QStringLiteral("N"),
                                   QStringLiteral("1"));
-    const QCommandLineOption timeout(QStringLiteral("timeout"), QStringLiteral("Wall-time budget in seconds (default 60)."),
+    const QCommandLineOption timeout(QStringLiteral("timeout"),
+                                     QStringLiteral("Wall-time budget in seconds (default 60)."),
                                      QStringLiteral("S"), QStringLiteral("60"));
-    const QCommandLineOption maxIterations(QStringLiteral("max-iterations"),
-                                           QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N"));
-    const QCommandLineOption greedy(QStringLiteral("greedy-growth"),
-                                    QStringLiteral("Stop growing the backward graph once the goal is reachable."));
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object instead of a summary line."));
-    const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Write the plan as JSON to this file."),
+    const QCommandLineOption maxIterations(
+        QStringLiteral("max-iterations"),
+        QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N"));
+    const QCommandLineOption greedy(
+        QStringLiteral("greedy-growth"),
+        QStringLiteral("Stop growing the backward graph once the goal is reachable."));
+    const QCommandLineOption json(
+        QStringLiteral("json"), QStringLiteral("Print one JSON object instead of a summary line."));
+    const QCommandLineOption out(QStringLiteral("out"),
+                                 QStringLiteral("Write the plan as JSON to this file."),
                                  QStringLiteral("plan.json"));
     parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, json, out});
     if (!parser.parse(args)) {
@@ -86,39 +99,48 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     }
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
-        printError(cmd, QStringLiteral("expected one FILE, got %1 (see hbf plan --help)").arg(files.size()));
+        printError(
+            cmd,
+            QStringLiteral("expected one FILE, got %1 (see hbf plan --help)").arg(files.size()));
         return kExitBadInput;
     }
 
     planner::PlannerOptions options;
     const auto h = planner::parseHeuristic(parser.value(heuristic).toStdString());
     if (!h) {
-        printError(cmd, QStringLiteral("--heuristic: unknown heuristic '%1' (ff, zero, add, max)").arg(parser.value(heuristic)));
+        printError(cmd, QStringLiteral("--heuristic: unknown heuristic '%1' (ff, zero, add, max)")
+                            .arg(parser.value(heuristic)));
         return kExitBadInput;
     }
     options.heuristic = *h;
     const auto s = planner::parseSearch(parser.value(search).toStdString());
     if (!s) {
-        printError(cmd, QStringLiteral("--search: unknown search '%1' (gbfs, hill)").arg(parser.value(search)));
+        printError(
+            cmd,
+            QStringLiteral("--search: unknown search '%1' (gbfs, hill)").arg(parser.value(search)));
         return kExitBadInput;
     }
     options.search = *s;
     bool ok = false;
     options.seed = parser.value(seed).toULongLong(&ok);
     if (!ok) {
-        printError(cmd, QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)));
+        printError(
+            cmd,
+            QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)));
         return kExitBadInput;
     }
     const double seconds = parser.value(timeout).toDouble(&ok);
     if (!ok || !(seconds > 0)) {
-        printError(cmd, QStringLiteral("--timeout: '%1' is not a positive number of seconds").arg(parser.value(timeout)));
+        printError(cmd, QStringLiteral("--timeout: '%1' is not a positive number of seconds")
+                            .arg(parser.value(timeout)));
         return kExitBadInput;
     }
     qint64 iterations = -1;
     if (parser.isSet(maxIterations)) {
         iterations = parser.value(maxIterations).toLongLong(&ok);
         if (!ok || iterations < 0) {
-            printError(cmd, QStringLiteral("--max-iterations: '%1' is not a non-negative integer").arg(parser.value(maxIterations)));
+            printError(cmd, QStringLiteral("--max-iterations: '%1' is not a non-negative integer")
+                                .arg(parser.value(maxIterations)));
             return kExitBadInput;
         }
     }
@@ -139,7 +161,8 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     control.setIterationLimit(iterations);
     const planner::Result result = planner::Planner(options).solve(*problem, control);
     if (result.status == planner::PlanStatus::Error) {
-        printError(cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
+        printError(
+            cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
         return kExitInternalError;
     }
     planner::ValidationReport validation;
@@ -189,30 +212,35 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         fileJson[QStringLiteral("actions")] = actions;
         QFile file(parser.value(out));
         if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            printError(cmd, QStringLiteral("%1: cannot write: %2").arg(parser.value(out), file.errorString()));
+            printError(
+                cmd,
+                QStringLiteral("%1: cannot write: %2").arg(parser.value(out), file.errorString()));
             return kExitBadInput;
         }
         file.write(QJsonDocument(fileJson).toJson(QJsonDocument::Indented));
     }
     if (parser.isSet(json)) {
-        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
+        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) +
+                 QLatin1Char('\n'));
     } else {
-        QString line = QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
-                           .arg(QString::fromLatin1(planner::toString(result.status)))
-                           .arg(result.plan.size())
-                           .arg(result.stats.statesVisited)
-                           .arg(result.stats.statesExpanded)
-                           .arg(result.stats.timeSeconds, 0, 'f', 3)
-                           .arg(QString::fromLatin1(planner::toString(options.search)),
-                                QString::fromLatin1(planner::toString(options.heuristic)))
-                           .arg(options.seed);
+        QString line =
+            QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
+                .arg(QString::fromLatin1(planner::toString(result.status)))
+                .arg(result.plan.size())
+                .arg(result.stats.statesVisited)
+                .arg(result.stats.statesExpanded)
+                .arg(result.stats.timeSeconds, 0, 'f', 3)
+                .arg(QString::fromLatin1(planner::toString(options.search)),
+                     QString::fromLatin1(planner::toString(options.heuristic)))
+                .arg(options.seed);
         printOut(line + QLatin1Char('\n'));
         if (!result.solved() && !result.diagnosis.summary.empty()) {
             printOut(QString::fromStdString(result.diagnosis.summary));
         }
     }
     if (result.solved() && !validation.valid) {
-        printError(cmd, QStringLiteral("plan failed validation: %1").arg(QString::fromStdString(validation.message)));
+        printError(cmd, QStringLiteral("plan failed validation: %1")
+                            .arg(QString::fromStdString(validation.message)));
         return kExitNotSolved;
     }
     return result.solved() ? kExitOk : kExitNotSolved;

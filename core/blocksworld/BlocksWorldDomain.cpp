@@ -12,8 +12,8 @@ using namespace hbf::planner;
 
 BlocksWorldSpec restackSpec(int blocks, int height) {
     if (blocks < 1 || height < 1 || height > blocks) {
-        throw std::invalid_argument("restack: need 1 <= height <= blocks (got " + std::to_string(blocks) + "/" +
-                                    std::to_string(height) + ")");
+        throw std::invalid_argument("restack: need 1 <= height <= blocks (got " +
+                                    std::to_string(blocks) + "/" + std::to_string(height) + ")");
     }
     BlocksWorldSpec spec;
     spec.name = "restack-" + std::to_string(blocks) + "-" + std::to_string(height);
@@ -35,7 +35,8 @@ struct Layout {
     std::vector<VarId> on, clear;
     VarId holding = kNoId;
     std::vector<ValueId> onTable, onHeld;
-    std::vector<std::vector<ValueId>> onBlock;  // onBlock[b][c]: value "c" of on(b); kNoId for b == c
+    std::vector<std::vector<ValueId>>
+        onBlock;  // onBlock[b][c]: value "c" of on(b); kNoId for b == c
     ValueId clearNo = kNoId, clearYes = kNoId;
     ValueId holdingNone = kNoId;
     std::vector<ValueId> holdingBlock;
@@ -53,7 +54,9 @@ std::string callName(const char* f, const std::string& a, const std::string* b =
     return out;
 }
 
-std::string varName(const char* f, const std::string& a) { return callName(f, a); }
+std::string varName(const char* f, const std::string& a) {
+    return callName(f, a);
+}
 
 Action makePick(Problem& p, const Layout& l, int b) {
     ConstraintRegistry& r = p.constraints();
@@ -96,14 +99,15 @@ Action makeStack(Problem& p, const Layout& l, int b, int c) {
     a.actionTemplate = l.stack;
     a.name = callName("stack", l.names[b], &l.names[c]);
     a.args = {b, c};
-    a.preconditions = {r.equality(l.holding, l.holdingBlock[b]), r.equality(l.clear[c], l.clearYes)};
+    a.preconditions = {r.equality(l.holding, l.holdingBlock[b]),
+                       r.equality(l.clear[c], l.clearYes)};
     a.effects = {{l.on[b], l.onBlock[b][c]}, {l.holding, l.holdingNone}, {l.clear[c], l.clearNo}};
     return a;
 }
 
 // Every achiever of one fact, in one batch (a discrete sampler has nothing to sample).
 class AchieverSampler final : public Sampler {
-public:
+  public:
     AchieverSampler(std::shared_ptr<const Layout> layout, VarId var, ValueId value)
         : layout_(std::move(layout)), var_(var), value_(value) {}
 
@@ -132,7 +136,8 @@ public:
         } else if (role == 1) {
             for (int c = 0; c < l.n; ++c) {
                 if (c == b) continue;
-                out.push_back(value_ == l.clearYes ? makeUnstack(p, l, c, b) : makeStack(p, l, c, b));
+                out.push_back(value_ == l.clearYes ? makeUnstack(p, l, c, b)
+                                                   : makeStack(p, l, c, b));
             }
         } else {
             if (value_ == l.holdingNone) {
@@ -156,7 +161,7 @@ public:
         return batch;
     }
 
-private:
+  private:
     std::shared_ptr<const Layout> layout_;
     VarId var_;
     ValueId value_;
@@ -165,15 +170,19 @@ private:
 }  // namespace
 
 BlocksWorldDomain::BlocksWorldDomain(BlocksWorldSpec spec) : spec_(std::move(spec)) {
-    const std::string where = spec_.name.empty() ? std::string("blocks world") : "blocks world '" + spec_.name + "'";
+    const std::string where =
+        spec_.name.empty() ? std::string("blocks world") : "blocks world '" + spec_.name + "'";
     std::set<std::string> seen;
     for (const auto& stack : spec_.initial) {
         for (const auto& b : stack) {
             if (b.empty()) throw std::invalid_argument(where + ": a block has an empty name");
             if (b == "table" || b == "held" || b == "none") {
-                throw std::invalid_argument(where + ": '" + b + "' is reserved and cannot name a block");
+                throw std::invalid_argument(where + ": '" + b +
+                                            "' is reserved and cannot name a block");
             }
-            if (!seen.insert(b).second) throw std::invalid_argument(where + ": block '" + b + "' appears twice in the initial state");
+            if (!seen.insert(b).second)
+                throw std::invalid_argument(where + ": block '" + b +
+                                            "' appears twice in the initial state");
             blocks_.push_back(b);
         }
     }
@@ -182,8 +191,12 @@ BlocksWorldDomain::BlocksWorldDomain(BlocksWorldSpec spec) : spec_(std::move(spe
     for (const auto& stack : spec_.goal) {
         if (stack.empty()) throw std::invalid_argument(where + ": a goal stack is empty");
         for (const auto& b : stack) {
-            if (!seen.count(b)) throw std::invalid_argument(where + ": goal block '" + b + "' is not in the initial state");
-            if (!inGoal.insert(b).second) throw std::invalid_argument(where + ": block '" + b + "' appears twice in the goal");
+            if (!seen.count(b))
+                throw std::invalid_argument(where + ": goal block '" + b +
+                                            "' is not in the initial state");
+            if (!inGoal.insert(b).second)
+                throw std::invalid_argument(where + ": block '" + b +
+                                            "' appears twice in the goal");
         }
     }
 }
@@ -199,7 +212,8 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
     for (int i = 0; i < l->n; ++i) index[blocks_[static_cast<size_t>(i)]] = i;
     l->onTable.resize(static_cast<size_t>(l->n));
     l->onHeld.resize(static_cast<size_t>(l->n));
-    l->onBlock.assign(static_cast<size_t>(l->n), std::vector<ValueId>(static_cast<size_t>(l->n), kNoId));
+    l->onBlock.assign(static_cast<size_t>(l->n),
+                      std::vector<ValueId>(static_cast<size_t>(l->n), kNoId));
     for (int b = 0; b < l->n; ++b) {
         const VarId v = p.addVariable(varName("on", blocks_[static_cast<size_t>(b)]));
         l->on.push_back(v);
@@ -219,7 +233,9 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
     }
     l->holding = p.addVariable("holding");
     l->holdingNone = p.values(l->holding).addDiscrete("none");
-    for (int b = 0; b < l->n; ++b) l->holdingBlock.push_back(p.values(l->holding).addDiscrete(blocks_[static_cast<size_t>(b)]));
+    for (int b = 0; b < l->n; ++b)
+        l->holdingBlock.push_back(
+            p.values(l->holding).addDiscrete(blocks_[static_cast<size_t>(b)]));
     l->varRole.emplace_back(2, -1);
 
     l->pick = p.addTemplate({"pick", {"b"}, "pick block b up from the table"});
@@ -231,8 +247,10 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
     for (const auto& stack : spec_.initial) {
         for (size_t k = 0; k < stack.size(); ++k) {
             const int b = index.at(stack[k]);
-            init[static_cast<size_t>(l->on[b])] = k == 0 ? l->onTable[b] : l->onBlock[b][index.at(stack[k - 1])];
-            init[static_cast<size_t>(l->clear[b])] = k + 1 == stack.size() ? l->clearYes : l->clearNo;
+            init[static_cast<size_t>(l->on[b])] =
+                k == 0 ? l->onTable[b] : l->onBlock[b][index.at(stack[k - 1])];
+            init[static_cast<size_t>(l->clear[b])] =
+                k + 1 == stack.size() ? l->clearYes : l->clearNo;
         }
     }
     init[static_cast<size_t>(l->holding)] = l->holdingNone;
@@ -240,14 +258,17 @@ std::unique_ptr<Problem> BlocksWorldDomain::makeProblem() const {
     for (const auto& stack : spec_.goal) {
         for (size_t k = 0; k < stack.size(); ++k) {
             const int b = index.at(stack[k]);
-            p.addGoal(p.constraints().equality(l->on[b], k == 0 ? l->onTable[b] : l->onBlock[b][index.at(stack[k - 1])]));
+            p.addGoal(p.constraints().equality(
+                l->on[b], k == 0 ? l->onTable[b] : l->onBlock[b][index.at(stack[k - 1])]));
         }
     }
     std::shared_ptr<const Layout> layout = l;
-    p.samplers().add("equality", [layout](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
-        const auto& eq = static_cast<const EqualityConstraint&>(c);
-        return std::make_unique<AchieverSampler>(layout, eq.var(), eq.value());
-    });
+    p.samplers().add(
+        "equality",
+        [layout](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& eq = static_cast<const EqualityConstraint&>(c);
+            return std::make_unique<AchieverSampler>(layout, eq.var(), eq.value());
+        });
     return problem;
 }
 

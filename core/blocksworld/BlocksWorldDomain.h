@@ -15,7 +15,7 @@ namespace hbf::blocksworld {
 // place(b) (on the table), unstack(b, c) and stack(b, c). One sampler per equality constraint
 // yields, in one batch, every action whose effects achieve it, then reports itself exhausted.
 class BlocksWorldDomain {
-public:
+  public:
     // Throws std::invalid_argument naming the problem (a block twice, an unknown goal block, ...).
     explicit BlocksWorldDomain(BlocksWorldSpec spec);
 
@@ -23,7 +23,7 @@ public:
     const BlocksWorldSpec& spec() const { return spec_; }
     const std::vector<std::string>& blocks() const { return blocks_; }
 
-private:
+  private:
     BlocksWorldSpec spec_;
     std::vector<std::string> blocks_;
 };

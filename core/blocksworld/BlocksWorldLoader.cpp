@@ -37,11 +37,13 @@ json parseJson(const std::string& text, const std::string& source) {
     } catch (const json::parse_error& e) {
         const auto [line, column] = lineColumn(text, e.byte);
         std::string what = e.what();
-        // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line ..., column ...: ";
-        // keep only the reason.
+        // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line ...,
+        // column ...: "; keep only the reason.
         if (auto pos = what.find(": "); pos != std::string::npos) {
-            if (auto pos2 = what.find(": ", pos + 2); pos2 != std::string::npos) what = what.substr(pos2 + 2);
-            else what = what.substr(pos + 2);
+            if (auto pos2 = what.find(": ", pos + 2); pos2 != std::string::npos)
+                what = what.substr(pos2 + 2);
+            else
+                what = what.substr(pos + 2);
         }
         throw ProblemFileError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                                    ": JSON syntax error: " + what,
@@ -49,31 +51,39 @@ json parseJson(const std::string& text, const std::string& source) {
     }
 }
 
-[[noreturn]] void fieldError(const std::string& source, const std::string& field, const std::string& what) {
+[[noreturn]] void fieldError(const std::string& source, const std::string& field,
+                             const std::string& what) {
     throw ProblemFileError(source + ": field '" + field + "': " + what, source);
 }
 
-std::string typeName(const json& j) { return j.type_name(); }
+std::string typeName(const json& j) {
+    return j.type_name();
+}
 
-std::vector<std::vector<std::string>> readStacks(const json& root, const std::string& field, const std::string& source,
-                                                 bool required) {
+std::vector<std::vector<std::string>> readStacks(const json& root, const std::string& field,
+                                                 const std::string& source, bool required) {
     std::vector<std::vector<std::string>> out;
     auto it = root.find(field);
     if (it == root.end()) {
-        if (required) fieldError(source, field, "missing (a list of stacks, each a list of block names bottom to top)");
+        if (required)
+            fieldError(source, field,
+                       "missing (a list of stacks, each a list of block names bottom to top)");
         return out;
     }
-    if (!it->is_array()) fieldError(source, field, "must be a list of stacks, not " + typeName(*it));
+    if (!it->is_array())
+        fieldError(source, field, "must be a list of stacks, not " + typeName(*it));
     for (std::size_t i = 0; i < it->size(); ++i) {
         const json& stack = (*it)[i];
         const std::string sf = field + "[" + std::to_string(i) + "]";
-        if (!stack.is_array()) fieldError(source, sf, "must be a list of block names, not " + typeName(stack));
+        if (!stack.is_array())
+            fieldError(source, sf, "must be a list of block names, not " + typeName(stack));
         if (stack.empty()) fieldError(source, sf, "an empty stack");
         std::vector<std::string> names;
         for (std::size_t k = 0; k < stack.size(); ++k) {
             const json& b = stack[k];
             const std::string bf = sf + "[" + std::to_string(k) + "]";
-            if (!b.is_string()) fieldError(source, bf, "a block name must be a string, not " + typeName(b));
+            if (!b.is_string())
+                fieldError(source, bf, "a block name must be a string, not " + typeName(b));
             const std::string name = b.get<std::string>();
             if (name.empty()) fieldError(source, bf, "a block name must not be empty");
             if (name == "table" || name == "held" || name == "none") {
@@ -99,7 +109,9 @@ std::string BlocksWorldLoader::readFile(const std::string& path) {
 
 std::string BlocksWorldLoader::peekKind(const std::string& text, const std::string& source) {
     const json root = parseJson(text, source);
-    if (!root.is_object()) throw ProblemFileError(source + ": the top level must be a JSON object, not " + typeName(root), source);
+    if (!root.is_object())
+        throw ProblemFileError(
+            source + ": the top level must be a JSON object, not " + typeName(root), source);
     auto it = root.find("kind");
     if (it == root.end()) return {};
     if (!it->is_string()) fieldError(source, "kind", "must be a string, not " + typeName(*it));
@@ -108,10 +120,14 @@ std::string BlocksWorldLoader::peekKind(const std::string& text, const std::stri
 
 BlocksWorldSpec BlocksWorldLoader::parse(const std::string& text, const std::string& source) {
     const json root = parseJson(text, source);
-    if (!root.is_object()) throw ProblemFileError(source + ": the top level must be a JSON object, not " + typeName(root), source);
+    if (!root.is_object())
+        throw ProblemFileError(
+            source + ": the top level must be a JSON object, not " + typeName(root), source);
     static const std::set<std::string> known = {"kind", "name", "description", "initial", "goal"};
     for (auto it = root.begin(); it != root.end(); ++it) {
-        if (!known.count(it.key())) fieldError(source, it.key(), "unknown field (expected kind, name, description, initial, goal)");
+        if (!known.count(it.key()))
+            fieldError(source, it.key(),
+                       "unknown field (expected kind, name, description, initial, goal)");
     }
     auto kind = root.find("kind");
     if (kind == root.end()) fieldError(source, "kind", "missing (must be \"blocksworld\")");
@@ -120,11 +136,14 @@ BlocksWorldSpec BlocksWorldLoader::parse(const std::string& text, const std::str
     }
     BlocksWorldSpec spec;
     if (auto name = root.find("name"); name != root.end()) {
-        if (!name->is_string()) fieldError(source, "name", "must be a string, not " + typeName(*name));
+        if (!name->is_string())
+            fieldError(source, "name", "must be a string, not " + typeName(*name));
         spec.name = name->get<std::string>();
     } else {
         spec.name = baseName(source);
-        if (auto dot = spec.name.rfind(".json"); dot != std::string::npos && dot + 5 == spec.name.size()) spec.name.resize(dot);
+        if (auto dot = spec.name.rfind(".json");
+            dot != std::string::npos && dot + 5 == spec.name.size())
+            spec.name.resize(dot);
     }
     if (auto d = root.find("description"); d != root.end() && !d->is_string()) {
         fieldError(source, "description", "must be a string, not " + typeName(*d));
@@ -138,15 +157,18 @@ BlocksWorldSpec BlocksWorldLoader::parse(const std::string& text, const std::str
         for (std::size_t k = 0; k < spec.initial[i].size(); ++k) {
             const std::string& b = spec.initial[i][k];
             if (!blocks.insert(b).second) {
-                fieldError(source, "initial[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                           "block '" + b + "' appears twice (every block appears once in 'initial')");
+                fieldError(
+                    source, "initial[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                    "block '" + b + "' appears twice (every block appears once in 'initial')");
             }
             ++count;
         }
     }
     if (count == 0) fieldError(source, "initial", "has no blocks");
     if (count > static_cast<std::size_t>(kMaxBlocks)) {
-        fieldError(source, "initial", std::to_string(count) + " blocks; at most " + std::to_string(kMaxBlocks) + " are supported");
+        fieldError(source, "initial",
+                   std::to_string(count) + " blocks; at most " + std::to_string(kMaxBlocks) +
+                       " are supported");
     }
     std::set<std::string> inGoal;
     for (std::size_t i = 0; i < spec.goal.size(); ++i) {
@@ -154,12 +176,15 @@ BlocksWorldSpec BlocksWorldLoader::parse(const std::string& text, const std::str
             const std::string& b = spec.goal[i][k];
             const std::string f = "goal[" + std::to_string(i) + "][" + std::to_string(k) + "]";
             if (!blocks.count(b)) fieldError(source, f, "block '" + b + "' is not in 'initial'");
-            if (!inGoal.insert(b).second) fieldError(source, f, "block '" + b + "' appears twice in 'goal'");
+            if (!inGoal.insert(b).second)
+                fieldError(source, f, "block '" + b + "' appears twice in 'goal'");
         }
     }
     return spec;
 }
 
-BlocksWorldSpec BlocksWorldLoader::loadFile(const std::string& path) { return parse(readFile(path), path); }
+BlocksWorldSpec BlocksWorldLoader::loadFile(const std::string& path) {
+    return parse(readFile(path), path);
+}
 
 }  // namespace hbf::blocksworld

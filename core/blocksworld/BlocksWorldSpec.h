@@ -5,9 +5,9 @@
 
 namespace hbf::blocksworld {
 
-// A blocks-world problem as written in a file: stacks listed bottom to top. Every block appears once
-// in `initial`; `goal` stacks are partial (each listed block rests on the one before it, the first
-// on the table) and may leave blocks out.
+// A blocks-world problem as written in a file: stacks listed bottom to top. Every block appears
+// once in `initial`; `goal` stacks are partial (each listed block rests on the one before it, the
+// first on the table) and may leave blocks out.
 struct BlocksWorldSpec {
     std::string name;
     std::vector<std::vector<std::string>> initial;

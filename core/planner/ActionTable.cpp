@@ -15,7 +15,8 @@ std::uint64_t hashOf(const Action& a) {
     mix(h, 0xABCDu);
     for (auto c : a.preconditions) mix(h, static_cast<std::uint64_t>(c));
     mix(h, 0x1234u);
-    for (const auto& e : a.effects) mix(h, (static_cast<std::uint64_t>(e.var) << 32) ^ static_cast<std::uint32_t>(e.value));
+    for (const auto& e : a.effects)
+        mix(h, (static_cast<std::uint64_t>(e.var) << 32) ^ static_cast<std::uint32_t>(e.value));
     return h;
 }
 
@@ -36,7 +37,8 @@ std::pair<ActionId, bool> ActionTable::add(Action action) {
     const std::uint64_t h = hashOf(action);
     auto range = byHash_.equal_range(h);
     for (auto it = range.first; it != range.second; ++it) {
-        if (sameAction(actions_[static_cast<size_t>(it->second)], action)) return {it->second, false};
+        if (sameAction(actions_[static_cast<size_t>(it->second)], action))
+            return {it->second, false};
     }
     const auto id = static_cast<ActionId>(actions_.size());
     action.id = id;

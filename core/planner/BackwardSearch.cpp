@@ -44,8 +44,12 @@ void BackwardSearch::ensureSamplers(ConstraintId c) {
     }
 }
 
-void BackwardSearch::activateConstraint(ConstraintId c) { work_.push_back(c); }
-void BackwardSearch::activateAction(ActionId a) { work_.push_back(~a); }
+void BackwardSearch::activateConstraint(ConstraintId c) {
+    work_.push_back(c);
+}
+void BackwardSearch::activateAction(ActionId a) {
+    work_.push_back(~a);
+}
 
 void BackwardSearch::drainActivation() {
     const bool greedy = options_.greedyGrowth;
@@ -108,8 +112,9 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     for (ConstraintId g : graph_.goal()) activateConstraint(g);
     drainActivation();
 
-    const std::int64_t budget =
-        options_.samplerCallsPerExpansion > 0 ? options_.samplerCallsPerExpansion * std::max(1, generation) : -1;
+    const std::int64_t budget = options_.samplerCallsPerExpansion > 0
+                                    ? options_.samplerCallsPerExpansion * std::max(1, generation)
+                                    : -1;
     GrowthResult result;
     bool budgetHit = false;
     bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
@@ -154,7 +159,9 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
             graph_.clearNewLinks();
             if (graph_.addAction(a, served)) ++newActions;
             for (const auto& [la, lc] : graph_.newLinks()) {
-                if (static_cast<size_t>(lc) < activeC_.size() && activeC_[static_cast<size_t>(lc)] == stamp_) activateAction(la);
+                if (static_cast<size_t>(lc) < activeC_.size() &&
+                    activeC_[static_cast<size_t>(lc)] == stamp_)
+                    activateAction(la);
             }
             drainActivation();
         }
@@ -162,8 +169,8 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         // Adding actions may have created samplers (and moved the records): look it up again.
         SamplerRecord& after = samplers_[static_cast<size_t>(index)];
         if (observer_) {
-            observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats, yielded,
-                                             newActions, after.exhausted});
+            observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats,
+                                             yielded, newActions, after.exhausted});
         }
         if (!after.exhausted && after.queuedStamp != stamp_) {
             after.queuedStamp = stamp_;

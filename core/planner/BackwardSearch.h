@@ -15,8 +15,8 @@
 
 namespace hbf::planner {
 
-// One cached sampler: created the first time its constraint is activated, kept for the whole run and
-// shared by every forward state (DESIGN.md §3).
+// One cached sampler: created the first time its constraint is activated, kept for the whole run
+// and shared by every forward state (DESIGN.md §3).
 struct SamplerRecord {
     std::unique_ptr<Sampler> sampler;
     std::string name;
@@ -42,8 +42,9 @@ struct GrowthResult {
 // call; each batch's actions join the graph (reused when already known) and, when they achieve an
 // active constraint, are activated too. Reachability from s is kept up to date as the graph grows.
 class BackwardSearch {
-public:
-    BackwardSearch(Problem& problem, const PlannerOptions& options, Control& control, SearchObserver* observer);
+  public:
+    BackwardSearch(Problem& problem, const PlannerOptions& options, Control& control,
+                   SearchObserver* observer);
 
     // `generation` is 1 for the first expansion of a state, k for its k-th: the sampler-call budget
     // is generation * options.samplerCallsPerExpansion (the resampling schedule).
@@ -58,7 +59,7 @@ public:
     std::int64_t samplesTried() const { return samplesTried_; }
     std::int64_t samplesAccepted() const { return samplesAccepted_; }
 
-private:
+  private:
     void activateConstraint(ConstraintId c);
     void activateAction(ActionId a);
     void drainActivation();

@@ -16,7 +16,7 @@ enum class ConstraintKind { Equality, Test };
 // `p_A ∈ Region(cabinet)` or `p_B ∉ Swept(τ)`. Constraints are interned by (type, key) in the
 // ConstraintRegistry, so two samplers asking for the same condition share one graph node.
 class Constraint {
-public:
+  public:
     virtual ~Constraint() = default;
 
     virtual ConstraintKind kind() const = 0;
@@ -27,7 +27,8 @@ public:
     // "equality" or the name of the test family ("InRegion", "CollisionFree", ...): samplers are
     // registered per type.
     virtual std::string type() const = 0;
-    // Identity within the type: two constraints of one type with equal keys are the same constraint.
+    // Identity within the type: two constraints of one type with equal keys are the same
+    // constraint.
     virtual std::string key() const = 0;
     virtual std::string describe(const Problem& problem) const = 0;
 };

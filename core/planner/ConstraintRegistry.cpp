@@ -20,7 +20,8 @@ std::string EqualityConstraint::describe(const Problem& problem) const {
 }
 
 ConstraintId ConstraintRegistry::equality(VarId var, ValueId value) {
-    if (var < 0 || value < 0) throw std::invalid_argument("ConstraintRegistry::equality: negative id");
+    if (var < 0 || value < 0)
+        throw std::invalid_argument("ConstraintRegistry::equality: negative id");
     const auto key = eqKey(var, value);
     if (auto it = equalities_.find(key); it != equalities_.end()) return it->second;
     const auto id = static_cast<ConstraintId>(all_.size());

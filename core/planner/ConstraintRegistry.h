@@ -12,10 +12,10 @@
 
 namespace hbf::planner {
 
-// Interns constraints and hands out dense ConstraintIds. Append-only. Equality constraints also keep
-// their var/value in flat arrays so that `holds` is two loads and a compare for them.
+// Interns constraints and hands out dense ConstraintIds. Append-only. Equality constraints also
+// keep their var/value in flat arrays so that `holds` is two loads and a compare for them.
 class ConstraintRegistry {
-public:
+  public:
     ConstraintId equality(VarId var, ValueId value);
     ConstraintId findEquality(VarId var, ValueId value) const;  // kNoId when absent
     // Interns a test constraint; returns the id of an existing one with the same type and key.
@@ -34,7 +34,7 @@ public:
         return all_[static_cast<size_t>(id)]->holds(state);
     }
 
-private:
+  private:
     std::vector<std::unique_ptr<Constraint>> all_;
     std::vector<VarId> eqVar_;
     std::vector<ValueId> eqValue_;

@@ -50,11 +50,14 @@ double Control::elapsedSeconds() const {
         std::lock_guard lock(mutex_);
         s = start_;
     }
-    const auto total = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - s).count();
+    const auto total =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - s).count();
     return static_cast<double>(total - blockedNanos_.load()) * 1e-9;
 }
 
-bool Control::timeExpired() const { return timeLimit_ > 0 && elapsedSeconds() >= timeLimit_; }
+bool Control::timeExpired() const {
+    return timeLimit_ > 0 && elapsedSeconds() >= timeLimit_;
+}
 
 bool Control::passExpansion() {
     // The previous stepped expansion (if any) ends at this gate.
@@ -93,7 +96,8 @@ bool Control::waitLocked(std::unique_lock<std::mutex>& lock, bool (Control::*may
     if ((this->*mayPass)()) return true;
     const auto t0 = Clock::now();
     changed_.wait(lock, [&] { return isCancelled() || (this->*mayPass)(); });
-    blockedNanos_ += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    blockedNanos_ +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
     return !isCancelled();
 }
 

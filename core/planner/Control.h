@@ -8,18 +8,19 @@
 
 namespace hbf::planner {
 
-// The one object a caller (GUI worker, CLI, test) shares with a running planner (DESIGN.md §5): time
-// and iteration budgets, cancel, pause/resume and single-stepping. Every method is thread-safe.
+// The one object a caller (GUI worker, CLI, test) shares with a running planner (DESIGN.md §5):
+// time and iteration budgets, cancel, pause/resume and single-stepping. Every method is
+// thread-safe.
 //
 // The planner passes two kinds of gate: one before each forward expansion and one before each
 // sampler call. Running, both open. Paused, the planner blocks at the next gate until resume(),
-// cancel(), or a step: stepExpansion() lets one whole expansion run (its sampler calls included) and
-// stops at the next expansion gate; stepSamplerCall() lets the search run until it has made one more
-// sampler call (at most one expansion without sampler calls passes meanwhile). Time spent blocked in
-// a gate does not count against the time budget. Long computations below the search poll
+// cancel(), or a step: stepExpansion() lets one whole expansion run (its sampler calls included)
+// and stops at the next expansion gate; stepSamplerCall() lets the search run until it has made one
+// more sampler call (at most one expansion without sampler calls passes meanwhile). Time spent
+// blocked in a gate does not count against the time budget. Long computations below the search poll
 // shouldStop(), so that cancel() returns within 100 ms.
 class Control {
-public:
+  public:
     Control() = default;
     Control(const Control&) = delete;
     Control& operator=(const Control&) = delete;
@@ -39,8 +40,8 @@ public:
     void stepSamplerCall(int count = 1);
 
     // --- planner side ---
-    void start();                    // starts the clock (called by the planner)
-    double elapsedSeconds() const;   // since start(), minus time blocked in gates
+    void start();                   // starts the clock (called by the planner)
+    double elapsedSeconds() const;  // since start(), minus time blocked in gates
     bool timeExpired() const;
     bool iterationLimitReached(std::int64_t expansionsDone) const {
         return iterationLimit_ >= 0 && expansionsDone >= iterationLimit_;
@@ -50,7 +51,7 @@ public:
     bool awaitExpansion();
     bool awaitSamplerCall();
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     bool waitLocked(std::unique_lock<std::mutex>& lock, bool (Control::*mayPass)());
     bool passExpansion();

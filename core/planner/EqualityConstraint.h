@@ -6,7 +6,7 @@ namespace hbf::planner {
 
 // `var = value`: a fact. The search reads var/value directly (no virtual call on the hot path).
 class EqualityConstraint final : public Constraint {
-public:
+  public:
     EqualityConstraint(VarId var, ValueId value) : var_(var), value_(value), vars_{var} {}
 
     VarId var() const { return var_; }
@@ -19,7 +19,7 @@ public:
     std::string key() const override { return std::to_string(var_) + "=" + std::to_string(value_); }
     std::string describe(const Problem& problem) const override;
 
-private:
+  private:
     VarId var_;
     ValueId value_;
     std::vector<VarId> vars_;

@@ -11,8 +11,10 @@ namespace hbf::planner {
 
 std::unique_ptr<ForwardSearch> ForwardSearch::create(SearchKind kind) {
     switch (kind) {
-        case SearchKind::HillClimbing: return std::make_unique<HillClimbingSearch>();
-        case SearchKind::GreedyBestFirst: return std::make_unique<GreedyBestFirstSearch>();
+        case SearchKind::HillClimbing:
+            return std::make_unique<HillClimbingSearch>();
+        case SearchKind::GreedyBestFirst:
+            return std::make_unique<GreedyBestFirstSearch>();
     }
     return std::make_unique<GreedyBestFirstSearch>();
 }
@@ -21,7 +23,8 @@ std::optional<SearchOutcome> ForwardSearch::beforeExpansion(SearchCore& core) {
     Control& control = core.control();
     if (control.isCancelled()) return SearchOutcome::Cancelled;
     if (control.timeExpired()) return SearchOutcome::TimeLimit;
-    if (control.iterationLimitReached(core.statistics().expansions)) return SearchOutcome::IterationLimit;
+    if (control.iterationLimitReached(core.statistics().expansions))
+        return SearchOutcome::IterationLimit;
     if (!control.awaitExpansion()) return SearchOutcome::Cancelled;
     if (control.timeExpired()) return SearchOutcome::TimeLimit;
     return std::nullopt;

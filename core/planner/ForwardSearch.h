@@ -17,13 +17,13 @@ struct SearchRun {
 // A forward state-space search over SearchCore's expansions (§3). Goal test when a state is taken
 // from the open list; one expansion per iteration, behind the control's expansion gate.
 class ForwardSearch {
-public:
+  public:
     virtual ~ForwardSearch() = default;
     virtual SearchRun run(SearchCore& core) = 0;
 
     static std::unique_ptr<ForwardSearch> create(SearchKind kind);
 
-protected:
+  protected:
     // The budget checks and the pause/step gate before an expansion; a value means "stop".
     static std::optional<SearchOutcome> beforeExpansion(SearchCore& core);
 };

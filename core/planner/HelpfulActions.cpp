@@ -15,7 +15,8 @@ bool HelpfulActions::applicable(ActionId a, const State& t) const {
     return true;
 }
 
-std::vector<MacroAction> HelpfulActions::compute(const RelaxedPlan& plan, const State& s, bool macros) {
+std::vector<MacroAction> HelpfulActions::compute(const RelaxedPlan& plan, const State& s,
+                                                 bool macros) {
     std::vector<MacroAction> out;
     std::vector<State> seen{s};
     auto record = [&](const std::vector<ActionId>& seq, const State& t) {
@@ -58,7 +59,8 @@ std::vector<MacroAction> HelpfulActions::compute(const RelaxedPlan& plan, const 
                     const ActionId a = plan.actions[j];
                     if (std::find(tried.begin(), tried.end(), j) != tried.end()) continue;
                     tried.push_back(j);
-                    if (std::find(seq.begin(), seq.end(), a) != seq.end() || !applicable(a, t)) continue;
+                    if (std::find(seq.begin(), seq.end(), a) != seq.end() || !applicable(a, t))
+                        continue;
                     extended = true;
                     const auto next = supportedNext(j);
                     seq.push_back(a);
@@ -75,16 +77,19 @@ std::vector<MacroAction> HelpfulActions::compute(const RelaxedPlan& plan, const 
         seq.assign(1, a);
         dfs(s.apply(actions.get(a).effects), next);
     }
-    std::stable_sort(out.begin(), out.end(),
-                     [](const MacroAction& x, const MacroAction& y) { return x.actions.size() > y.actions.size(); });
+    std::stable_sort(out.begin(), out.end(), [](const MacroAction& x, const MacroAction& y) {
+        return x.actions.size() > y.actions.size();
+    });
     if (!out.empty() && out.front().actions.size() >= 2) {
-        out.erase(std::remove_if(out.begin(), out.end(), [](const MacroAction& m) { return m.actions.size() < 2; }),
+        out.erase(std::remove_if(out.begin(), out.end(),
+                                 [](const MacroAction& m) { return m.actions.size() < 2; }),
                   out.end());
     }
     return out;
 }
 
-std::vector<MacroAction> HelpfulActions::allApplicable(const RelaxedConnectivityGraph& graph, const State& s) {
+std::vector<MacroAction> HelpfulActions::allApplicable(const RelaxedConnectivityGraph& graph,
+                                                       const State& s) {
     std::vector<MacroAction> out;
     for (ActionId a : graph.actionNodes()) {
         if (!graph.actionReached(a) || !applicable(a, s)) continue;

@@ -17,7 +17,7 @@ namespace hbf::planner {
 // longer chain exists (the author's filter_short). Chains ending in s itself or in the same state
 // as an earlier chain are dropped.
 class HelpfulActions {
-public:
+  public:
     explicit HelpfulActions(const Problem& problem) : problem_(problem) {}
 
     std::vector<MacroAction> compute(const RelaxedPlan& plan, const State& s, bool macros);
@@ -27,7 +27,7 @@ public:
 
     bool applicable(ActionId a, const State& t) const;
 
-private:
+  private:
     const Problem& problem_;
 };
 

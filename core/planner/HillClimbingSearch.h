@@ -11,7 +11,7 @@ namespace hbf::planner {
 // with more samples. States dropped from the queue are kept in reserve and requeued if the queue
 // empties, so that the search only gives up when nothing anywhere can change.
 class HillClimbingSearch final : public ForwardSearch {
-public:
+  public:
     SearchRun run(SearchCore& core) override;
 };
 

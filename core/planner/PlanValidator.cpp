@@ -26,7 +26,8 @@ ValidationReport PlanValidator::validate(const std::vector<Action>& plan) const 
             }
         }
         for (const Effect& e : a.effects) {
-            if (e.var < 0 || e.var >= problem_.numVariables() || !problem_.variable(e.var).values.contains(e.value)) {
+            if (e.var < 0 || e.var >= problem_.numVariables() ||
+                !problem_.variable(e.var).values.contains(e.value)) {
                 r.failedStep = static_cast<int>(i);
                 r.message = where + ": effect on an unknown variable or value";
                 return r;

@@ -19,11 +19,11 @@ struct ValidationReport {
 // fast path), every effect must name a known variable and value, and the final state must satisfy
 // every goal constraint.
 class PlanValidator {
-public:
+  public:
     explicit PlanValidator(const Problem& problem) : problem_(problem) {}
     ValidationReport validate(const std::vector<Action>& plan) const;
 
-private:
+  private:
     const Problem& problem_;
 };
 

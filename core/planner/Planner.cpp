@@ -12,26 +12,37 @@ namespace hbf::planner {
 
 const char* toString(PlanStatus status) {
     switch (status) {
-        case PlanStatus::Solved: return "solved";
-        case PlanStatus::Timeout: return "timeout";
-        case PlanStatus::Cancelled: return "cancelled";
-        case PlanStatus::Infeasible: return "infeasible";
-        case PlanStatus::Error: return "error";
+        case PlanStatus::Solved:
+            return "solved";
+        case PlanStatus::Timeout:
+            return "timeout";
+        case PlanStatus::Cancelled:
+            return "cancelled";
+        case PlanStatus::Infeasible:
+            return "infeasible";
+        case PlanStatus::Error:
+            return "error";
     }
     return "error";
 }
 
 const char* toString(HeuristicKind kind) {
     switch (kind) {
-        case HeuristicKind::Zero: return "zero";
-        case HeuristicKind::Ff: return "ff";
-        case HeuristicKind::Add: return "add";
-        case HeuristicKind::Max: return "max";
+        case HeuristicKind::Zero:
+            return "zero";
+        case HeuristicKind::Ff:
+            return "ff";
+        case HeuristicKind::Add:
+            return "add";
+        case HeuristicKind::Max:
+            return "max";
     }
     return "ff";
 }
 
-const char* toString(SearchKind kind) { return kind == SearchKind::HillClimbing ? "hill" : "gbfs"; }
+const char* toString(SearchKind kind) {
+    return kind == SearchKind::HillClimbing ? "hill" : "gbfs";
+}
 
 std::optional<HeuristicKind> parseHeuristic(std::string_view name) {
     if (name == "zero" || name == "h0") return HeuristicKind::Zero;
@@ -96,18 +107,23 @@ FailureDiagnosis diagnose(SearchCore& core) {
         for (ConstraintId c : cone) {
             if (graph.achievers(c).empty()) frontier.push_back(c);
         }
-        if (frontier.empty()) frontier = cone;  // every candidate achiever waits on another: a cycle
+        if (frontier.empty())
+            frontier = cone;  // every candidate achiever waits on another: a cycle
         if (frontier.size() > kMaxFrontier) frontier.resize(kMaxFrontier);
         text << "goal '" << u.text << "' never became reachable";
         for (ConstraintId c : frontier) {
-            FrontierConstraint f{c, problem.describe(c), static_cast<int>(graph.achievers(c).size()), {}};
-            for (int s : bw.samplersOf(c)) f.samplers.push_back(reportOf(bw.samplers()[static_cast<size_t>(s)]));
+            FrontierConstraint f{
+                c, problem.describe(c), static_cast<int>(graph.achievers(c).size()), {}};
+            for (int s : bw.samplersOf(c))
+                f.samplers.push_back(reportOf(bw.samplers()[static_cast<size_t>(s)]));
             text << "\n  frontier '" << f.text << "': " << f.achievers << " achiever(s)";
             if (f.samplers.empty()) text << ", no sampler for it";
             for (const SamplerReport& r : f.samplers) {
-                text << "\n    sampler " << r.sampler << ": " << r.calls << " call(s), " << r.stats.tried << " tried, "
-                     << r.stats.accepted << " accepted" << (r.exhausted ? ", exhausted" : "");
-                for (const auto& [reason, n] : r.stats.rejected) text << "; " << n << " rejected: " << reason;
+                text << "\n    sampler " << r.sampler << ": " << r.calls << " call(s), "
+                     << r.stats.tried << " tried, " << r.stats.accepted << " accepted"
+                     << (r.exhausted ? ", exhausted" : "");
+                for (const auto& [reason, n] : r.stats.rejected)
+                    text << "; " << n << " rejected: " << reason;
             }
             u.frontier.push_back(std::move(f));
         }
@@ -115,7 +131,8 @@ FailureDiagnosis diagnose(SearchCore& core) {
         d.unreachedGoals.push_back(std::move(u));
     }
     if (d.unreachedGoals.empty() && !goal.empty()) {
-        text << "every goal constraint was reachable in the relaxation; the forward search did not find a plan "
+        text << "every goal constraint was reachable in the relaxation; the forward search did not "
+                "find a plan "
                 "combining them";
     }
     d.summary = text.str();
@@ -133,11 +150,19 @@ Result Planner::solve(Problem& problem, Control& control) {
         SearchCore core(problem, options_, control, observer_);
         const SearchRun run = ForwardSearch::create(options_.search)->run(core);
         switch (run.outcome) {
-            case SearchOutcome::Solved: result.status = PlanStatus::Solved; break;
-            case SearchOutcome::Exhausted: result.status = PlanStatus::Infeasible; break;
-            case SearchOutcome::Cancelled: result.status = PlanStatus::Cancelled; break;
+            case SearchOutcome::Solved:
+                result.status = PlanStatus::Solved;
+                break;
+            case SearchOutcome::Exhausted:
+                result.status = PlanStatus::Infeasible;
+                break;
+            case SearchOutcome::Cancelled:
+                result.status = PlanStatus::Cancelled;
+                break;
             case SearchOutcome::TimeLimit:
-            case SearchOutcome::IterationLimit: result.status = PlanStatus::Timeout; break;
+            case SearchOutcome::IterationLimit:
+                result.status = PlanStatus::Timeout;
+                break;
         }
         if (run.outcome == SearchOutcome::Solved) {
             const std::vector<ActionId> ids = core.space().path(run.goal);
@@ -155,15 +180,21 @@ Result Planner::solve(Problem& problem, Control& control) {
             result.stats = core.statistics();
             switch (run.outcome) {
                 case SearchOutcome::Exhausted:
-                    result.message = "infeasible: every sampler is exhausted and no state is left to expand";
+                    result.message =
+                        "infeasible: every sampler is exhausted and no state is left to expand";
                     break;
-                case SearchOutcome::Cancelled: result.message = "cancelled"; break;
-                case SearchOutcome::TimeLimit: result.message = "time budget used up"; break;
+                case SearchOutcome::Cancelled:
+                    result.message = "cancelled";
+                    break;
+                case SearchOutcome::TimeLimit:
+                    result.message = "time budget used up";
+                    break;
                 case SearchOutcome::IterationLimit:
-                    result.message = "iteration budget used up (" + std::to_string(control.iterationLimit()) +
-                                     " expansions)";
+                    result.message = "iteration budget used up (" +
+                                     std::to_string(control.iterationLimit()) + " expansions)";
                     break;
-                default: break;
+                default:
+                    break;
             }
             if (run.outcome != SearchOutcome::Cancelled) result.diagnosis = diagnose(core);
             if (observer_) observer_->onEvent(StatisticsUpdate{result.stats});

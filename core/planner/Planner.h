@@ -13,14 +13,14 @@ namespace hbf::planner {
 // per solve(); the problem's registries grow during the run. Misconfiguration and sampler bugs
 // become a Result with status Error and a message; nothing escapes as an exception.
 class Planner {
-public:
+  public:
     explicit Planner(PlannerOptions options = {}) : options_(options) {}
     void setObserver(SearchObserver* observer) { observer_ = observer; }
     const PlannerOptions& options() const { return options_; }
 
     Result solve(Problem& problem, Control& control);
 
-private:
+  private:
     PlannerOptions options_;
     SearchObserver* observer_ = nullptr;
 };

@@ -18,8 +18,9 @@ struct PlannerOptions {
     // `greedy=True`). Off by default, as in the author's released configuration: the graph is grown
     // until the constraint queue empties or the per-expansion budget below is used.
     bool greedyGrowth = false;
-    // Resampling schedule: the k-th expansion of a state may make up to k * samplerCallsPerExpansion
-    // sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers that exhaust).
+    // Resampling schedule: the k-th expansion of a state may make up to k *
+    // samplerCallsPerExpansion sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers
+    // that exhaust).
     std::int64_t samplerCallsPerExpansion = 1000;
     // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
     bool macroActions = true;

@@ -5,7 +5,8 @@
 namespace hbf::planner {
 
 VarId Problem::addVariable(std::string name, VariableKind kind) {
-    if (findVariable(name) != kNoId) throw std::invalid_argument("Problem::addVariable: duplicate variable '" + name + "'");
+    if (findVariable(name) != kNoId)
+        throw std::invalid_argument("Problem::addVariable: duplicate variable '" + name + "'");
     Variable v;
     v.name = std::move(name);
     v.kind = kind;
@@ -34,17 +35,20 @@ bool Problem::isGoal(const State& s) const {
 
 void Problem::check() const {
     if (initial_.size() != numVariables()) {
-        throw std::invalid_argument("problem '" + name + "': the initial state has " + std::to_string(initial_.size()) +
-                                    " values for " + std::to_string(numVariables()) + " variables");
+        throw std::invalid_argument("problem '" + name + "': the initial state has " +
+                                    std::to_string(initial_.size()) + " values for " +
+                                    std::to_string(numVariables()) + " variables");
     }
     for (VarId v = 0; v < numVariables(); ++v) {
         if (!variables_[static_cast<size_t>(v)].values.contains(initial_[v])) {
             throw std::invalid_argument("problem '" + name + "': the initial value of '" +
-                                        variables_[static_cast<size_t>(v)].name + "' is not in its value table");
+                                        variables_[static_cast<size_t>(v)].name +
+                                        "' is not in its value table");
         }
     }
     for (ConstraintId c : goal_) {
-        if (!constraints_.contains(c)) throw std::invalid_argument("problem '" + name + "': unknown goal constraint id");
+        if (!constraints_.contains(c))
+            throw std::invalid_argument("problem '" + name + "': unknown goal constraint id");
     }
 }
 

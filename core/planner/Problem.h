@@ -17,7 +17,7 @@ namespace hbf::planner {
 // actions) are append-only and grow during a run as samplers add values and actions; a Problem is
 // used by one run at a time (the GUI builds one per run from an immutable scene snapshot).
 class Problem {
-public:
+  public:
     VarId addVariable(std::string name, VariableKind kind = VariableKind::Discrete);
     int numVariables() const { return static_cast<int>(variables_.size()); }
     const Variable& variable(VarId var) const { return variables_.at(static_cast<size_t>(var)); }
@@ -27,7 +27,9 @@ public:
 
     TemplateId addTemplate(ActionTemplate t);
     int numTemplates() const { return static_cast<int>(templates_.size()); }
-    const ActionTemplate& actionTemplate(TemplateId id) const { return templates_.at(static_cast<size_t>(id)); }
+    const ActionTemplate& actionTemplate(TemplateId id) const {
+        return templates_.at(static_cast<size_t>(id));
+    }
 
     ConstraintRegistry& constraints() { return constraints_; }
     const ConstraintRegistry& constraints() const { return constraints_; }
@@ -51,7 +53,7 @@ public:
     std::string describe(ConstraintId c) const { return constraints_.get(c).describe(*this); }
     std::string describeState(const State& s) const;
 
-private:
+  private:
     std::vector<Variable> variables_;
     std::vector<ActionTemplate> templates_;
     ConstraintRegistry constraints_;

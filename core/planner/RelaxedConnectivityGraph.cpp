@@ -72,7 +72,9 @@ void RelaxedConnectivityGraph::setGoal(const std::vector<ConstraintId>& goal) {
 }
 
 bool RelaxedConnectivityGraph::addConstraint(ConstraintId c) {
-    if (!problem_.constraints().contains(c)) throw std::logic_error("RelaxedConnectivityGraph: unknown constraint id " + std::to_string(c));
+    if (!problem_.constraints().contains(c))
+        throw std::logic_error("RelaxedConnectivityGraph: unknown constraint id " +
+                               std::to_string(c));
     growArrays();
     if (inGraphC_[static_cast<size_t>(c)]) return false;
     inGraphC_[static_cast<size_t>(c)] = 1;
@@ -81,7 +83,8 @@ bool RelaxedConnectivityGraph::addConstraint(ConstraintId c) {
     const ConstraintRegistry& reg = problem_.constraints();
     if (observer_) {
         const Constraint& k = reg.get(c);
-        observer_->onEvent(ConstraintNodeAdded{c, k.describe(problem_), isGoal_[static_cast<size_t>(c)] != 0,
+        observer_->onEvent(ConstraintNodeAdded{c, k.describe(problem_),
+                                               isGoal_[static_cast<size_t>(c)] != 0,
                                                k.kind() == ConstraintKind::Test});
     }
     const bool sat = reg.holds(c, state_);
@@ -106,7 +109,8 @@ bool RelaxedConnectivityGraph::addConstraint(ConstraintId c) {
     } else {
         const auto& vars = reg.get(c).variables();
         for (VarId v : vars) {
-            if (v < 0 || v >= problem_.numVariables()) throw std::logic_error("test constraint reads an unknown variable");
+            if (v < 0 || v >= problem_.numVariables())
+                throw std::logic_error("test constraint reads an unknown variable");
             testReaders_[static_cast<size_t>(v)].push_back(c);
         }
         if (!vars.empty()) {
@@ -142,14 +146,17 @@ bool RelaxedConnectivityGraph::addAction(ActionId a, ConstraintId served) {
         throw std::invalid_argument("action '" + act.name + "' has a negative or non-finite cost");
     }
     for (const Effect& e : act.effects) {
-        if (e.var < 0 || e.var >= problem_.numVariables() || !problem_.variable(e.var).values.contains(e.value)) {
-            throw std::invalid_argument("action '" + act.name + "' has an effect on an unknown variable or value");
+        if (e.var < 0 || e.var >= problem_.numVariables() ||
+            !problem_.variable(e.var).values.contains(e.value)) {
+            throw std::invalid_argument("action '" + act.name +
+                                        "' has an effect on an unknown variable or value");
         }
     }
     inGraphA_[static_cast<size_t>(a)] = 1;
     actionNodes_.push_back(a);
     ownCost_[static_cast<size_t>(a)] = act.cost;
-    if (act.cost != static_cast<double>(static_cast<std::int64_t>(act.cost)) || act.cost > 1000.0) integerCosts_ = false;
+    if (act.cost != static_cast<double>(static_cast<std::int64_t>(act.cost)) || act.cost > 1000.0)
+        integerCosts_ = false;
     ++version_;
     for (ConstraintId p : act.preconditions) addConstraint(p);
     if (observer_) {
@@ -184,9 +191,11 @@ bool RelaxedConnectivityGraph::addAction(ActionId a, ConstraintId served) {
     if (served != kNoId) {
         if (reg.isEquality(served)) {
             bool ok = false;
-            for (const Effect& e : act.effects) ok = ok || (e.var == reg.eqVar(served) && e.value == reg.eqValue(served));
+            for (const Effect& e : act.effects)
+                ok = ok || (e.var == reg.eqVar(served) && e.value == reg.eqValue(served));
             if (!ok) {
-                throw std::logic_error("a sampler for '" + problem_.describe(served) + "' yielded '" + act.name +
+                throw std::logic_error("a sampler for '" + problem_.describe(served) +
+                                       "' yielded '" + act.name +
                                        "', whose effects do not achieve it");
             }
         }
@@ -236,7 +245,9 @@ void RelaxedConnectivityGraph::compile() {
     const size_t nc = inGraphC_.size();
     const size_t na = inGraphA_.size();
     consOff_.assign(nc + 1, 0);
-    for (ConstraintId c : constraintNodes_) consOff_[static_cast<size_t>(c) + 1] = static_cast<std::int32_t>(consumers_[static_cast<size_t>(c)].size());
+    for (ConstraintId c : constraintNodes_)
+        consOff_[static_cast<size_t>(c) + 1] =
+            static_cast<std::int32_t>(consumers_[static_cast<size_t>(c)].size());
     for (size_t i = 0; i < nc; ++i) consOff_[i + 1] += consOff_[i];
     consIdx_.resize(static_cast<size_t>(consOff_[nc]));
     for (ConstraintId c : constraintNodes_) {
@@ -244,7 +255,9 @@ void RelaxedConnectivityGraph::compile() {
         std::copy(v.begin(), v.end(), consIdx_.begin() + consOff_[static_cast<size_t>(c)]);
     }
     achvOff_.assign(nc + 1, 0);
-    for (ConstraintId c : constraintNodes_) achvOff_[static_cast<size_t>(c) + 1] = static_cast<std::int32_t>(achievers_[static_cast<size_t>(c)].size());
+    for (ConstraintId c : constraintNodes_)
+        achvOff_[static_cast<size_t>(c) + 1] =
+            static_cast<std::int32_t>(achievers_[static_cast<size_t>(c)].size());
     for (size_t i = 0; i < nc; ++i) achvOff_[i + 1] += achvOff_[i];
     achvIdx_.resize(static_cast<size_t>(achvOff_[nc]));
     for (ConstraintId c : constraintNodes_) {
@@ -254,8 +267,10 @@ void RelaxedConnectivityGraph::compile() {
     achOff_.assign(na + 1, 0);
     preCount_.assign(na, 0);
     for (ActionId a : actionNodes_) {
-        achOff_[static_cast<size_t>(a) + 1] = static_cast<std::int32_t>(achieved_[static_cast<size_t>(a)].size());
-        preCount_[static_cast<size_t>(a)] = static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
+        achOff_[static_cast<size_t>(a) + 1] =
+            static_cast<std::int32_t>(achieved_[static_cast<size_t>(a)].size());
+        preCount_[static_cast<size_t>(a)] =
+            static_cast<std::int32_t>(pre_[static_cast<size_t>(a)].size());
     }
     for (size_t i = 0; i < na; ++i) achOff_[i + 1] += achOff_[i];
     preOff_.assign(na + 1, 0);
@@ -276,10 +291,14 @@ void RelaxedConnectivityGraph::propagateCompiled() {
     while (!stack_.empty()) {
         const ConstraintId c = stack_.back();
         stack_.pop_back();
-        for (std::int32_t i = consOff_[static_cast<size_t>(c)], e = consOff_[static_cast<size_t>(c) + 1]; i < e; ++i) {
+        for (std::int32_t i = consOff_[static_cast<size_t>(c)],
+                          e = consOff_[static_cast<size_t>(c) + 1];
+             i < e; ++i) {
             const ActionId a = consIdx_[static_cast<size_t>(i)];
             if (--remaining_[static_cast<size_t>(a)] != 0) continue;
-            for (std::int32_t j = achOff_[static_cast<size_t>(a)], f = achOff_[static_cast<size_t>(a) + 1]; j < f; ++j) {
+            for (std::int32_t j = achOff_[static_cast<size_t>(a)],
+                              f = achOff_[static_cast<size_t>(a) + 1];
+                 j < f; ++j) {
                 const ConstraintId c2 = achIdx_[static_cast<size_t>(j)];
                 if (!reachedC_[static_cast<size_t>(c2)]) markReached(c2);
             }
@@ -342,7 +361,9 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     };
     auto relaxFrom = [&](ActionId a) {
         const double ca = costA_[static_cast<size_t>(a)];
-        for (std::int32_t j = achOff_[static_cast<size_t>(a)], f = achOff_[static_cast<size_t>(a) + 1]; j < f; ++j) {
+        for (std::int32_t j = achOff_[static_cast<size_t>(a)],
+                          f = achOff_[static_cast<size_t>(a) + 1];
+             j < f; ++j) {
             const ConstraintId c2 = achIdx_[static_cast<size_t>(j)];
             if (ca < costC_[static_cast<size_t>(c2)]) {
                 costC_[static_cast<size_t>(c2)] = ca;
@@ -353,7 +374,9 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     };
     auto settle = [&](double k, ConstraintId c) {
         if (k > costC_[static_cast<size_t>(c)]) return;  // a stale entry
-        for (std::int32_t i = consOff_[static_cast<size_t>(c)], e = consOff_[static_cast<size_t>(c) + 1]; i < e; ++i) {
+        for (std::int32_t i = consOff_[static_cast<size_t>(c)],
+                          e = consOff_[static_cast<size_t>(c) + 1];
+             i < e; ++i) {
             const ActionId a = consIdx_[static_cast<size_t>(i)];
             double& acc = accA_[static_cast<size_t>(a)];
             acc = useMax ? std::max(acc, k) : acc + k;
@@ -375,10 +398,11 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
         }
     }
     if (integerCosts_) {
-        // Costs are integers and only grow along the queue: sweep the buckets in order (a bucket may
-        // receive entries while it is swept, with zero-cost actions).
+        // Costs are integers and only grow along the queue: sweep the buckets in order (a bucket
+        // may receive entries while it is swept, with zero-cost actions).
         for (size_t i = 0; i < buckets_.size(); ++i) {
-            for (size_t j = 0; j < buckets_[i].size(); ++j) settle(static_cast<double>(i), buckets_[i][j]);
+            for (size_t j = 0; j < buckets_[i].size(); ++j)
+                settle(static_cast<double>(i), buckets_[i][j]);
         }
     } else {
         while (!heap.empty()) {

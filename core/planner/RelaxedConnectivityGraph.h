@@ -12,47 +12,62 @@ namespace hbf::planner {
 
 // The relaxed connectivity graph of the author's discrete code (pyplanners, 2016): one graph shared
 // by every forward state. Nodes are constraints (the author's connectors; an equality constraint is
-// also its own fact vertex) and actions (edges), plus the goal. Constraint → action: a precondition.
-// Action → constraint: an achiever. It grows by additions only.
+// also its own fact vertex) and actions (edges), plus the goal. Constraint → action: a
+// precondition. Action → constraint: an achiever. It grows by additions only.
 //
-// For the current forward state s it keeps, incrementally as the graph grows, which constraints hold
-// in s and which nodes are reachable under the delete relaxation: an action is reachable when all its
-// preconditions are; a constraint when it holds in s or one of its achievers is reachable. It also
-// computes h_add / h_max costs and best supporters (generalised Dijkstra) for the FF relaxed plan.
+// For the current forward state s it keeps, incrementally as the graph grows, which constraints
+// hold in s and which nodes are reachable under the delete relaxation: an action is reachable when
+// all its preconditions are; a constraint when it holds in s or one of its achievers is reachable.
+// It also computes h_add / h_max costs and best supporters (generalised Dijkstra) for the FF
+// relaxed plan.
 class RelaxedConnectivityGraph {
-public:
+  public:
     RelaxedConnectivityGraph(Problem& problem, SearchObserver* observer);
 
     // --- structure ---
     void setGoal(const std::vector<ConstraintId>& goal);
     const std::vector<ConstraintId>& goal() const { return goal_; }
-    // Adds a constraint node (idempotent) and links the actions already in the graph that achieve it.
+    // Adds a constraint node (idempotent) and links the actions already in the graph that achieve
+    // it.
     bool addConstraint(ConstraintId c);
     // Adds an action node (idempotent), its precondition nodes, and its achiever links: equality
     // constraints matching an effect, test constraints that its effects make true (when the action
-    // writes every variable the test reads), and `served`, the constraint the sampler produced it for.
-    // Returns true when the action is new to the graph. Links added by this call are appended to
-    // newLinks().
+    // writes every variable the test reads), and `served`, the constraint the sampler produced it
+    // for. Returns true when the action is new to the graph. Links added by this call are appended
+    // to newLinks().
     bool addAction(ActionId a, ConstraintId served);
     // Links created since the last clearNewLinks(): (action, constraint).
     const std::vector<std::pair<ActionId, ConstraintId>>& newLinks() const { return newLinks_; }
     void clearNewLinks() { newLinks_.clear(); }
 
-    bool hasConstraint(ConstraintId c) const { return c < static_cast<ConstraintId>(inGraphC_.size()) && inGraphC_[c]; }
-    bool hasAction(ActionId a) const { return a < static_cast<ActionId>(inGraphA_.size()) && inGraphA_[a]; }
+    bool hasConstraint(ConstraintId c) const {
+        return c < static_cast<ConstraintId>(inGraphC_.size()) && inGraphC_[c];
+    }
+    bool hasAction(ActionId a) const {
+        return a < static_cast<ActionId>(inGraphA_.size()) && inGraphA_[a];
+    }
     const std::vector<ConstraintId>& constraintNodes() const { return constraintNodes_; }
     const std::vector<ActionId>& actionNodes() const { return actionNodes_; }
-    const std::vector<ActionId>& achievers(ConstraintId c) const { return achievers_[static_cast<size_t>(c)]; }
-    const std::vector<ActionId>& consumers(ConstraintId c) const { return consumers_[static_cast<size_t>(c)]; }
-    const std::vector<ConstraintId>& achieved(ActionId a) const { return achieved_[static_cast<size_t>(a)]; }
-    const std::vector<ConstraintId>& preconditions(ActionId a) const { return pre_[static_cast<size_t>(a)]; }
+    const std::vector<ActionId>& achievers(ConstraintId c) const {
+        return achievers_[static_cast<size_t>(c)];
+    }
+    const std::vector<ActionId>& consumers(ConstraintId c) const {
+        return consumers_[static_cast<size_t>(c)];
+    }
+    const std::vector<ConstraintId>& achieved(ActionId a) const {
+        return achieved_[static_cast<size_t>(a)];
+    }
+    const std::vector<ConstraintId>& preconditions(ActionId a) const {
+        return pre_[static_cast<size_t>(a)];
+    }
     // Bumped by every structural change: a state whose last expansion saw this version and whose
     // samplers were exhausted cannot gain anything from a regeneration.
     std::int64_t version() const { return version_; }
     std::int64_t numEdges() const { return edges_; }
 
     // Contiguous views of achievers(c) and preconditions(a), valid while compiledIsCurrent() (no
-    // structural change since the last whole-graph pass): for the backward search's activation walk.
+    // structural change since the last whole-graph pass): for the backward search's activation
+    // walk.
     bool compiledIsCurrent() const { return compiledVersion_ == version_; }
     std::pair<const ActionId*, const ActionId*> compiledAchievers(ConstraintId c) const {
         const auto i = static_cast<size_t>(c);
@@ -78,7 +93,7 @@ public:
     ActionId supporter(ConstraintId c) const { return supporter_[static_cast<size_t>(c)]; }
     double goalCost() const { return goalCost_; }
 
-private:
+  private:
     void growArrays();
     // Flat (CSR) copies of the consumer and achiever lists, rebuilt when the graph has changed: the
     // whole-graph passes (setState, computeCosts) run over contiguous arrays; incremental updates

@@ -5,25 +5,30 @@
 namespace hbf::planner {
 
 double RelaxedPlanHeuristic::evaluate(RelaxedConnectivityGraph& graph, RelaxedPlan& plan) {
-    if (!graph.goalReached()) throw std::logic_error("RelaxedPlanHeuristic::evaluate: goal not reachable");
+    if (!graph.goalReached())
+        throw std::logic_error("RelaxedPlanHeuristic::evaluate: goal not reachable");
     graph.computeCosts(kind_ == HeuristicKind::Max);
     plan = RelaxedPlan{};
     ++stamp_;
     for (ConstraintId g : graph.goal()) extract(graph, g, plan);
     switch (kind_) {
-        case HeuristicKind::Zero: return 0.0;
+        case HeuristicKind::Zero:
+            return 0.0;
         case HeuristicKind::Add:
-        case HeuristicKind::Max: return graph.goalCost();
-        case HeuristicKind::Ff: return plan.cost;
+        case HeuristicKind::Max:
+            return graph.goalCost();
+        case HeuristicKind::Ff:
+            return plan.cost;
     }
     return plan.cost;
 }
 
-void RelaxedPlanHeuristic::extract(const RelaxedConnectivityGraph& graph, ConstraintId root, RelaxedPlan& plan) {
+void RelaxedPlanHeuristic::extract(const RelaxedConnectivityGraph& graph, ConstraintId root,
+                                   RelaxedPlan& plan) {
     // Iterative post-order walk (relaxed plans can be long): a constraint is visited once; its best
-    // supporter's preconditions are extracted before the supporter is appended. Best supporters form
-    // an acyclic graph (a supporter's cost was final before it lowered the constraint's cost), so an
-    // action met again is always finished already.
+    // supporter's preconditions are extracted before the supporter is appended. Best supporters
+    // form an acyclic graph (a supporter's cost was final before it lowered the constraint's cost),
+    // so an action met again is always finished already.
     struct Frame {
         ConstraintId c;
         ActionId a;
@@ -31,12 +36,14 @@ void RelaxedPlanHeuristic::extract(const RelaxedConnectivityGraph& graph, Constr
     };
     std::vector<Frame> stack;
     auto enter = [&](ConstraintId c) {
-        if (markC_.size() <= static_cast<size_t>(c)) markC_.resize(static_cast<size_t>(c) * 2 + 16, -1);
+        if (markC_.size() <= static_cast<size_t>(c))
+            markC_.resize(static_cast<size_t>(c) * 2 + 16, -1);
         if (markC_[static_cast<size_t>(c)] == stamp_) return;
         markC_[static_cast<size_t>(c)] = stamp_;
         if (graph.satisfied(c)) return;
         const ActionId a = graph.supporter(c);
-        if (a == kNoId) throw std::logic_error("relaxed plan: reachable constraint without a supporter");
+        if (a == kNoId)
+            throw std::logic_error("relaxed plan: reachable constraint without a supporter");
         if (markA_.size() <= static_cast<size_t>(a)) {
             markA_.resize(static_cast<size_t>(a) * 2 + 16, -1);
             indexA_.resize(markA_.size(), -1);

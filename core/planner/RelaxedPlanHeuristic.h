@@ -17,13 +17,14 @@ namespace hbf::planner {
 // The relaxed plan is always extracted (with h_max supporters for `max`, h_add otherwise): it is
 // the approximate plan and the source of the helpful actions whatever heuristic orders the search.
 class RelaxedPlanHeuristic {
-public:
-    RelaxedPlanHeuristic(const Problem& problem, HeuristicKind kind) : problem_(problem), kind_(kind) {}
+  public:
+    RelaxedPlanHeuristic(const Problem& problem, HeuristicKind kind)
+        : problem_(problem), kind_(kind) {}
 
     // Requires graph.goalReached(). Returns h and fills `plan`.
     double evaluate(RelaxedConnectivityGraph& graph, RelaxedPlan& plan);
 
-private:
+  private:
     void extract(const RelaxedConnectivityGraph& graph, ConstraintId c, RelaxedPlan& plan);
 
     const Problem& problem_;

@@ -13,7 +13,7 @@ namespace hbf::planner {
 
 enum class PlanStatus {
     Solved,
-    Timeout,     // a budget (time or iterations) ended the run
+    Timeout,  // a budget (time or iterations) ended the run
     Cancelled,
     Infeasible,  // every sampler is exhausted and no state is left to expand
     Error,       // the problem or a sampler was invalid; `message` says what

@@ -42,7 +42,7 @@ struct SamplerContext {
 // subplanners). Created once per constraint by a factory and cached in the backward search; called
 // round-robin from the constraint queue, one batch per call.
 class Sampler {
-public:
+  public:
     virtual ~Sampler() = default;
     virtual std::string name() const = 0;
     virtual SampleBatch next(SamplerContext& ctx) = 0;

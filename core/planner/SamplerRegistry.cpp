@@ -5,7 +5,9 @@
 namespace hbf::planner {
 
 void SamplerRegistry::add(std::string constraintType, SamplerFactory factory) {
-    if (!factory) throw std::invalid_argument("SamplerRegistry::add: empty factory for type '" + constraintType + "'");
+    if (!factory)
+        throw std::invalid_argument("SamplerRegistry::add: empty factory for type '" +
+                                    constraintType + "'");
     factories_.emplace_back(std::move(constraintType), std::move(factory));
 }
 

@@ -19,13 +19,13 @@ using SamplerFactory =
     std::function<std::unique_ptr<Sampler>(ConstraintId id, const Constraint& c, const Problem& p)>;
 
 class SamplerRegistry {
-public:
+  public:
     void add(std::string constraintType, SamplerFactory factory);
     std::vector<std::unique_ptr<Sampler>> create(ConstraintId id, const Constraint& c,
                                                  const Problem& problem) const;
     bool empty() const { return factories_.empty(); }
 
-private:
+  private:
     std::vector<std::pair<std::string, SamplerFactory>> factories_;
 };
 

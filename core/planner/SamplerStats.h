@@ -7,9 +7,9 @@
 
 namespace hbf::planner {
 
-// What one sampler call (or a sampler's whole life) did: candidates tried, accepted, and rejected by
-// reason ("no IK solution", "in collision with the cabinet", "outside region"). The reasons are what
-// the "why did it fail?" report shows. Reasons keep first-seen order (deterministic output).
+// What one sampler call (or a sampler's whole life) did: candidates tried, accepted, and rejected
+// by reason ("no IK solution", "in collision with the cabinet", "outside region"). The reasons are
+// what the "why did it fail?" report shows. Reasons keep first-seen order (deterministic output).
 struct SamplerStats {
     std::int64_t tried = 0;
     std::int64_t accepted = 0;

@@ -6,13 +6,16 @@ namespace hbf::planner {
 
 std::vector<ActionId> SearchSpace::path(StateId id) const {
     std::vector<std::vector<ActionId>> pieces;
-    for (StateId s = id; s != kNoId && info(s).parent != kNoId; s = info(s).parent) pieces.push_back(info(s).creatingActions);
+    for (StateId s = id; s != kNoId && info(s).parent != kNoId; s = info(s).parent)
+        pieces.push_back(info(s).creatingActions);
     std::vector<ActionId> out;
-    for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) out.insert(out.end(), it->begin(), it->end());
+    for (auto it = pieces.rbegin(); it != pieces.rend(); ++it)
+        out.insert(out.end(), it->begin(), it->end());
     return out;
 }
 
-SearchCore::SearchCore(Problem& problem, const PlannerOptions& options, Control& control, SearchObserver* observer)
+SearchCore::SearchCore(Problem& problem, const PlannerOptions& options, Control& control,
+                       SearchObserver* observer)
     : problem_(problem),
       options_(options),
       control_(control),
@@ -65,8 +68,9 @@ ExpansionResult SearchCore::expand(StateId id) {
             // Regeneration also proposes every applicable action of the (grown) graph: the helpful
             // actions prune, and a search that is asked again must be able to reach what they cut.
             for (MacroAction& m : helpful_.allApplicable(graph, s)) {
-                const bool dup = std::any_of(successors.begin(), successors.end(),
-                                             [&](const MacroAction& x) { return x.result == m.result; });
+                const bool dup =
+                    std::any_of(successors.begin(), successors.end(),
+                                [&](const MacroAction& x) { return x.result == m.result; });
                 if (!dup) successors.push_back(std::move(m));
             }
         }
@@ -95,8 +99,9 @@ ExpansionResult SearchCore::expand(StateId id) {
     info.exhausted = r.exhausted;
     info.graphVersion = graph.version();
     if (observer_) {
-        observer_->onEvent(StateExpanded{id, info.parent, info.creatingActions, info.g, r.h, generation, r.goalReachable,
-                                         r.exhausted, static_cast<int>(r.newSuccessors.size())});
+        observer_->onEvent(StateExpanded{id, info.parent, info.creatingActions, info.g, r.h,
+                                         generation, r.goalReachable, r.exhausted,
+                                         static_cast<int>(r.newSuccessors.size())});
         observer_->onEvent(StatisticsUpdate{statistics()});
     }
     return r;

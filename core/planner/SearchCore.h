@@ -18,7 +18,8 @@ struct ExpansionResult {
     bool stopped = false;  // cancelled or out of time during the backward search
     bool goalReachable = false;
     bool exhausted = false;
-    bool deadEnd = false;  // goal unreachable and every relevant sampler exhausted: never regenerate
+    bool deadEnd =
+        false;  // goal unreachable and every relevant sampler exhausted: never regenerate
     double h = kInfinity;
     std::vector<StateId> newSuccessors;  // states generated for the first time, in proposal order
 };
@@ -27,8 +28,9 @@ struct ExpansionResult {
 // heuristic, the helpful actions and the counters. One forward expansion of state s = one backward
 // search from s (growing the shared graph) + heuristic + successors.
 class SearchCore {
-public:
-    SearchCore(Problem& problem, const PlannerOptions& options, Control& control, SearchObserver* observer);
+  public:
+    SearchCore(Problem& problem, const PlannerOptions& options, Control& control,
+               SearchObserver* observer);
 
     StateId root() const { return root_; }
     SearchSpace& space() { return space_; }
@@ -50,7 +52,7 @@ public:
     // Goal constraints that were reachable in the relaxation from at least one expanded state.
     const std::vector<bool>& goalEverReached() const { return goalEverReached_; }
 
-private:
+  private:
     Problem& problem_;
     const PlannerOptions& options_;
     Control& control_;

@@ -1,5 +1,5 @@
-#include "planner/EventLog.h"
 #include "planner/SearchEvent.h"
+#include "planner/EventLog.h"
 
 #include <sstream>
 
@@ -16,7 +16,8 @@ void list(std::ostringstream& out, const std::vector<T>& v) {
 struct Formatter {
     std::ostringstream& out;
     void operator()(const ConstraintNodeAdded& e) {
-        out << "constraint " << e.id << " '" << e.text << "'" << (e.goal ? " goal" : "") << (e.test ? " test" : "");
+        out << "constraint " << e.id << " '" << e.text << "'" << (e.goal ? " goal" : "")
+            << (e.test ? " test" : "");
     }
     void operator()(const ActionNodeAdded& e) {
         out << "action " << e.id << " " << e.name << " pre=";
@@ -24,12 +25,16 @@ struct Formatter {
         out << " eff=";
         list(out, e.effects);
     }
-    void operator()(const AchieverEdgeAdded& e) { out << "achieves " << e.action << " -> " << e.constraint; }
+    void operator()(const AchieverEdgeAdded& e) {
+        out << "achieves " << e.action << " -> " << e.constraint;
+    }
     void operator()(const SamplerCalled& e) {
-        out << "sampler " << e.sampler << " " << e.samplerName << " for " << e.constraint << " at state " << e.state
-            << " tried=" << e.stats.tried << " accepted=" << e.stats.accepted;
+        out << "sampler " << e.sampler << " " << e.samplerName << " for " << e.constraint
+            << " at state " << e.state << " tried=" << e.stats.tried
+            << " accepted=" << e.stats.accepted;
         for (const auto& [r, n] : e.stats.rejected) out << " rejected[" << r << "]=" << n;
-        out << " yielded=" << e.actionsYielded << " new=" << e.newActions << (e.exhausted ? " exhausted" : "");
+        out << " yielded=" << e.actionsYielded << " new=" << e.newActions
+            << (e.exhausted ? " exhausted" : "");
     }
     void operator()(const StateGenerated& e) {
         out << "generated " << e.id << " parent=" << e.parent << " g=" << e.g << " via=";
@@ -51,9 +56,10 @@ struct Formatter {
     }
     void operator()(const StatisticsUpdate& e) {
         const auto& s = e.stats;
-        out << "stats expansions=" << s.expansions << " visited=" << s.statesVisited << " expanded=" << s.statesExpanded
-            << " generated=" << s.statesGenerated << " sampler-calls=" << s.samplerCalls
-            << " graph=" << s.graphConstraints << "/" << s.graphActions << "/" << s.graphEdges;
+        out << "stats expansions=" << s.expansions << " visited=" << s.statesVisited
+            << " expanded=" << s.statesExpanded << " generated=" << s.statesGenerated
+            << " sampler-calls=" << s.samplerCalls << " graph=" << s.graphConstraints << "/"
+            << s.graphActions << "/" << s.graphEdges;
     }
 };
 

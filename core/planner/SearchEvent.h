@@ -11,8 +11,8 @@
 namespace hbf::planner {
 
 // Value-type events with stable integer ids (DESIGN.md §5). Constraint and action ids are those of
-// the problem's registries, state ids those of the run's state registry, sampler ids count up from 0
-// in creation order. The graph grows by additions only.
+// the problem's registries, state ids those of the run's state registry, sampler ids count up from
+// 0 in creation order. The graph grows by additions only.
 
 struct ConstraintNodeAdded {
     ConstraintId id = kNoId;
@@ -21,7 +21,8 @@ struct ConstraintNodeAdded {
     bool test = false;
 };
 
-// An action entered the relaxed connectivity graph: its preconditions are constraint → action edges.
+// An action entered the relaxed connectivity graph: its preconditions are constraint → action
+// edges.
 struct ActionNodeAdded {
     ActionId id = kNoId;
     std::string name;
@@ -82,9 +83,9 @@ struct StatisticsUpdate {
     SearchStatistics stats;
 };
 
-using SearchEvent = std::variant<ConstraintNodeAdded, ActionNodeAdded, AchieverEdgeAdded, SamplerCalled,
-                                 StateGenerated, StateExpanded, ApproximatePlan, SolutionFound,
-                                 StatisticsUpdate>;
+using SearchEvent =
+    std::variant<ConstraintNodeAdded, ActionNodeAdded, AchieverEdgeAdded, SamplerCalled,
+                 StateGenerated, StateExpanded, ApproximatePlan, SolutionFound, StatisticsUpdate>;
 
 // One line per event, stable across runs (no times, no addresses): the determinism tests compare
 // event logs through it. StatisticsUpdate prints its counters but not the time.

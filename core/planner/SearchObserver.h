@@ -8,7 +8,7 @@ namespace hbf::planner {
 // worker only appends to a batch it flushes every ~50 ms). With no observer attached the planner
 // builds no events at all: each emission is behind a null check.
 class SearchObserver {
-public:
+  public:
     virtual ~SearchObserver() = default;
     virtual void onEvent(const SearchEvent& event) = 0;
 };

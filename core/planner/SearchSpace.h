@@ -14,16 +14,16 @@ struct StateInfo {
     std::vector<ActionId> creatingActions;  // the (macro-)action from the parent
     double g = 0.0;
     double h = kInfinity;
-    int generations = 0;  // how many times the backward search ran for this state
+    int generations = 0;   // how many times the backward search ran for this state
     bool visited = false;  // taken from the open list at least once
     bool goalReachable = false;
-    bool exhausted = false;           // at the last expansion
+    bool exhausted = false;          // at the last expansion
     std::int64_t graphVersion = -1;  // graph version at the end of the last expansion
 };
 
 // The forward state space: interned states plus one StateInfo each.
 class SearchSpace {
-public:
+  public:
     std::pair<StateId, bool> insert(const State& s) {
         auto r = registry_.insert(s);
         if (r.second) info_.emplace_back();
@@ -36,7 +36,7 @@ public:
     // The actions from the initial state to `id`.
     std::vector<ActionId> path(StateId id) const;
 
-private:
+  private:
     StateRegistry registry_;
     std::vector<StateInfo> info_;
 };

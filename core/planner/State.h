@@ -11,7 +11,7 @@ namespace hbf::planner {
 
 // A complete assignment: one value id per variable. A value type; the registry interns it.
 class State {
-public:
+  public:
     State() = default;
     explicit State(std::vector<ValueId> values) : values_(std::move(values)) {}
 
@@ -37,7 +37,7 @@ public:
     }
     bool operator==(const State&) const = default;
 
-private:
+  private:
     std::vector<ValueId> values_;
 };
 

@@ -4,10 +4,10 @@
 
 namespace hbf::planner {
 
-// Base of the domain's test constraints (InRegion, CollisionFree, On, ...). A test that holds in the
-// state the backward search grows from counts as satisfied there (DESIGN.md §3).
+// Base of the domain's test constraints (InRegion, CollisionFree, On, ...). A test that holds in
+// the state the backward search grows from counts as satisfied there (DESIGN.md §3).
 class TestConstraint : public Constraint {
-public:
+  public:
     ConstraintKind kind() const final { return ConstraintKind::Test; }
 };
 

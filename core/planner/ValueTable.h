@@ -10,12 +10,12 @@
 
 namespace hbf::planner {
 
-// The values one variable has taken so far. Discrete values are interned by label; continuous values
-// (sampled configurations, poses, grasps) are interned by their exact coordinates, so a state is a
-// vector of small integers that hashes and compares exactly (DESIGN.md §3). Append-only: an id, once
-// handed out, keeps its meaning for the rest of the run.
+// The values one variable has taken so far. Discrete values are interned by label; continuous
+// values (sampled configurations, poses, grasps) are interned by their exact coordinates, so a
+// state is a vector of small integers that hashes and compares exactly (DESIGN.md §3). Append-only:
+// an id, once handed out, keeps its meaning for the rest of the run.
 class ValueTable {
-public:
+  public:
     // Returns the id of the value with this label, adding it if it is new.
     ValueId addDiscrete(std::string label);
     // Returns the id of the value with exactly these coordinates, adding it if it is new. NaN is
@@ -30,7 +30,7 @@ public:
     const std::string& label(ValueId id) const { return labels_.at(static_cast<size_t>(id)); }
     const std::vector<double>& data(ValueId id) const { return data_.at(static_cast<size_t>(id)); }
 
-private:
+  private:
     std::vector<std::string> labels_;
     std::vector<std::vector<double>> data_;
     std::unordered_map<std::string, ValueId> byLabel_;

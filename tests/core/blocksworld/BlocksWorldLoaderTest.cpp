@@ -27,7 +27,8 @@ std::string loadError(const std::string& file, int* line = nullptr) {
 
 TEST(BlocksWorldLoader, ReadsStacksBottomToTop) {
     const BlocksWorldSpec spec = BlocksWorldLoader::parse(
-        R"({"kind": "blocksworld", "initial": [["a","b","c"],["d"]], "goal": [["c","b"]]})", "inline.json");
+        R"({"kind": "blocksworld", "initial": [["a","b","c"],["d"]], "goal": [["c","b"]]})",
+        "inline.json");
     EXPECT_EQ(spec.name, "inline");
     ASSERT_EQ(spec.initial.size(), 2u);
     EXPECT_EQ(spec.initial[0], (std::vector<std::string>{"a", "b", "c"}));
@@ -47,21 +48,33 @@ TEST(BlocksWorldLoader, SyntaxErrorNamesFileLineAndColumn) {
 }
 
 TEST(BlocksWorldLoader, ContentErrorsNameTheField) {
-    EXPECT_NE(loadError("bad-block-name.json").find("field 'initial[1][1]': a block name must be a string"),
+    EXPECT_NE(loadError("bad-block-name.json")
+                  .find("field 'initial[1][1]': a block name must be a string"),
               std::string::npos);
-    EXPECT_NE(loadError("duplicate-block.json").find("field 'initial[1][0]': block 'a' appears twice"), std::string::npos);
-    EXPECT_NE(loadError("unknown-goal-block.json").find("field 'goal[0][1]': block 'z' is not in 'initial'"),
+    EXPECT_NE(
+        loadError("duplicate-block.json").find("field 'initial[1][0]': block 'a' appears twice"),
+        std::string::npos);
+    EXPECT_NE(loadError("unknown-goal-block.json")
+                  .find("field 'goal[0][1]': block 'z' is not in 'initial'"),
               std::string::npos);
     EXPECT_NE(loadError("missing-goal.json").find("field 'goal': missing"), std::string::npos);
-    EXPECT_NE(loadError("unknown-field.json").find("field 'goals': unknown field"), std::string::npos);
+    EXPECT_NE(loadError("unknown-field.json").find("field 'goals': unknown field"),
+              std::string::npos);
     EXPECT_NE(loadError("unknown-kind.json").find("field 'kind'"), std::string::npos);
     EXPECT_NE(loadError("empty.json").find("empty.json:1:1: JSON syntax error"), std::string::npos);
-    EXPECT_NE(loadError("no-such-file.json").find("no-such-file.json: no such file"), std::string::npos);
+    EXPECT_NE(loadError("no-such-file.json").find("no-such-file.json: no such file"),
+              std::string::npos);
 }
 
 TEST(BlocksWorldLoader, BadInputNeverCrashes) {
     const char* inputs[] = {
-        "", "null", "[]", "42", "{}", R"({"kind": 3})", R"({"kind": "blocksworld"})",
+        "",
+        "null",
+        "[]",
+        "42",
+        "{}",
+        R"({"kind": 3})",
+        R"({"kind": "blocksworld"})",
         R"({"kind": "blocksworld", "initial": {}, "goal": []})",
         R"({"kind": "blocksworld", "initial": [[]], "goal": []})",
         R"({"kind": "blocksworld", "initial": [["table"]], "goal": []})",
@@ -69,15 +82,19 @@ TEST(BlocksWorldLoader, BadInputNeverCrashes) {
         R"({"kind": "blocksworld", "initial": [["a"]], "goal": [["a", "a"]]})",
         R"({"kind": "blocksworld", "initial": [["a", ""]], "goal": []})",
         R"({"kind": "blocksworld", "name": 5, "initial": [["a"]], "goal": []})",
-        "{\"kind\": \"blocksworld\", \"initial\": [[\"a\"]], \"goal\": [[\"a\"]]", "\xff\xfe",
+        "{\"kind\": \"blocksworld\", \"initial\": [[\"a\"]], \"goal\": [[\"a\"]]",
+        "\xff\xfe",
     };
     for (const char* text : inputs) {
-        EXPECT_THROW(BlocksWorldDomain(BlocksWorldLoader::parse(text, "input.json")), ProblemFileError) << text;
+        EXPECT_THROW(BlocksWorldDomain(BlocksWorldLoader::parse(text, "input.json")),
+                     ProblemFileError)
+            << text;
     }
 }
 
 TEST(BlocksWorldLoader, ExampleScenesLoad) {
-    for (const char* f : {"example.json", "sussman.json", "restack-10-5.json", "restack-40-20.json"}) {
+    for (const char* f :
+         {"example.json", "sussman.json", "restack-10-5.json", "restack-40-20.json"}) {
         const std::string path = std::string(HBF_SOURCE_DIR) + "/scenes/blocksworld/" + f;
         EXPECT_NO_THROW(BlocksWorldDomain(BlocksWorldLoader::loadFile(path)).makeProblem()) << path;
     }

@@ -10,7 +10,8 @@ using namespace hbf::blocksworld;
 
 namespace {
 
-Result plan(const BlocksWorldSpec& spec, PlannerOptions options, std::unique_ptr<Problem>* keep = nullptr) {
+Result plan(const BlocksWorldSpec& spec, PlannerOptions options,
+            std::unique_ptr<Problem>* keep = nullptr) {
     auto problem = BlocksWorldDomain(spec).makeProblem();
     Control control;
     control.setTimeLimit(20.0);
@@ -43,8 +44,10 @@ TEST(BlocksWorldPlan, RestackRegressionBothSearchesBothHeuristics) {
                 o.search = search;
                 o.heuristic = h;
                 Result r = plan(restackSpec(2 * height, height), o);
-                ASSERT_TRUE(r.solved()) << toString(search) << "/" << toString(h) << " " << height << ": " << r.message;
-                EXPECT_EQ(r.plan.size(), static_cast<size_t>(2 * height)) << toString(search) << "/" << toString(h);
+                ASSERT_TRUE(r.solved())
+                    << toString(search) << "/" << toString(h) << " " << height << ": " << r.message;
+                EXPECT_EQ(r.plan.size(), static_cast<size_t>(2 * height))
+                    << toString(search) << "/" << toString(h);
             }
         }
     }

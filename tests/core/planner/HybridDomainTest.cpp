@@ -29,8 +29,9 @@ std::string label(double v) {
 }
 
 class PoseIn final : public TestConstraint {
-public:
-    PoseIn(VarId p, double lo, double hi, const Problem& problem) : p_(p), lo_(lo), hi_(hi), vars_{p}, problem_(problem) {}
+  public:
+    PoseIn(VarId p, double lo, double hi, const Problem& problem)
+        : p_(p), lo_(lo), hi_(hi), vars_{p}, problem_(problem) {}
     bool holds(const State& s) const override {
         const double x = problem_.variable(p_).values.data(s[p_])[0];
         return x >= lo_ && x <= hi_;
@@ -38,11 +39,13 @@ public:
     const std::vector<VarId>& variables() const override { return vars_; }
     std::string type() const override { return "PoseIn"; }
     std::string key() const override { return label(lo_) + ":" + label(hi_); }
-    std::string describe(const Problem&) const override { return "p in [" + label(lo_) + ", " + label(hi_) + "]"; }
+    std::string describe(const Problem&) const override {
+        return "p in [" + label(lo_) + ", " + label(hi_) + "]";
+    }
     double lo() const { return lo_; }
     double hi() const { return hi_; }
 
-private:
+  private:
     VarId p_;
     double lo_, hi_;
     std::vector<VarId> vars_;
@@ -50,12 +53,14 @@ private:
 };
 
 // The configuration that reaches pose x (a stand-in for inverse kinematics).
-std::vector<double> reach(double x) { return {x, 1.0}; }
+std::vector<double> reach(double x) {
+    return {x, 1.0};
+}
 
 // Place: samples poses in the region, rejects those the "robot cannot reach" (x > 8); each accepted
 // pose gives place(p): pre held = yes, q = reach(p); eff p := pose, held := no.
 class PlaceSampler final : public Sampler {
-public:
+  public:
     PlaceSampler(Ids ids, double lo, double hi) : ids_(ids), lo_(lo), hi_(hi) {}
     std::string name() const override { return "place"; }
     SampleBatch next(SamplerContext& ctx) override {
@@ -74,21 +79,22 @@ public:
             a.actionTemplate = ids_.place;
             a.name = "place(" + label(x) + ")";
             a.args = {pose};
-            a.preconditions = {P.constraints().equality(ids_.held, ids_.yes), P.constraints().equality(ids_.q, conf)};
+            a.preconditions = {P.constraints().equality(ids_.held, ids_.yes),
+                               P.constraints().equality(ids_.q, conf)};
             a.effects = {{ids_.p, pose}, {ids_.held, ids_.no}};
             b.actions.push_back(std::move(a));
         }
         return b;
     }
 
-private:
+  private:
     Ids ids_;
     double lo_, hi_;
 };
 
 // Pick: from the object's pose in the current state (a "relevant existing value"), one action.
 class PickSampler final : public Sampler {
-public:
+  public:
     explicit PickSampler(Ids ids) : ids_(ids) {}
     std::string name() const override { return "pick"; }
     SampleBatch next(SamplerContext& ctx) override {
@@ -101,7 +107,8 @@ public:
         a.actionTemplate = ids_.pick;
         a.name = "pick(" + label(x) + ")";
         a.args = {pose};
-        a.preconditions = {P.constraints().equality(ids_.held, ids_.no), P.constraints().equality(ids_.p, pose),
+        a.preconditions = {P.constraints().equality(ids_.held, ids_.no),
+                           P.constraints().equality(ids_.p, pose),
                            P.constraints().equality(ids_.q, conf)};
         a.effects = {{ids_.held, ids_.yes}};
         b.actions.push_back(std::move(a));
@@ -109,13 +116,13 @@ public:
         return b;  // not exhausted: another state may have the object elsewhere
     }
 
-private:
+  private:
     Ids ids_;
 };
 
 // Move to a configuration: one action, from anywhere (motion planning always succeeds here).
 class MoveSampler final : public Sampler {
-public:
+  public:
     MoveSampler(Ids ids, ValueId target) : ids_(ids), target_(target) {}
     std::string name() const override { return "move"; }
     SampleBatch next(SamplerContext& ctx) override {
@@ -131,7 +138,7 @@ public:
         return b;
     }
 
-private:
+  private:
     Ids ids_;
     ValueId target_;
 };
@@ -150,17 +157,23 @@ std::unique_ptr<Problem> pickPlace(std::vector<std::pair<double, double>> goalRe
     const ValueId q0 = P->values(ids.q).addSample({0.0, 0.0}, "q0");
     const ValueId p0 = P->values(ids.p).addSample({1.0}, "p1");
     P->setInitialState(State({q0, p0, ids.no}));
-    for (auto [lo, hi] : goalRegions) P->addGoal(P->constraints().intern(std::make_unique<PoseIn>(ids.p, lo, hi, *P)));
-    P->samplers().add("PoseIn", [ids](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
-        const auto& r = static_cast<const PoseIn&>(c);
-        return std::make_unique<PlaceSampler>(ids, r.lo(), r.hi());
-    });
-    P->samplers().add("equality", [ids](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
-        const auto& eq = static_cast<const EqualityConstraint&>(c);
-        if (eq.var() == ids.q) return std::make_unique<MoveSampler>(ids, eq.value());
-        if (eq.var() == ids.held && eq.value() == ids.yes) return std::make_unique<PickSampler>(ids);
-        return nullptr;  // no sampler for p = value or held = no: only Place changes them
-    });
+    for (auto [lo, hi] : goalRegions)
+        P->addGoal(P->constraints().intern(std::make_unique<PoseIn>(ids.p, lo, hi, *P)));
+    P->samplers().add(
+        "PoseIn",
+        [ids](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& r = static_cast<const PoseIn&>(c);
+            return std::make_unique<PlaceSampler>(ids, r.lo(), r.hi());
+        });
+    P->samplers().add(
+        "equality",
+        [ids](ConstraintId, const Constraint& c, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& eq = static_cast<const EqualityConstraint&>(c);
+            if (eq.var() == ids.q) return std::make_unique<MoveSampler>(ids, eq.value());
+            if (eq.var() == ids.held && eq.value() == ids.yes)
+                return std::make_unique<PickSampler>(ids);
+            return nullptr;  // no sampler for p = value or held = no: only Place changes them
+        });
     return P;
 }
 
@@ -181,7 +194,8 @@ TEST(HybridDomain, PickAndPlaceIntoARegion) {
         control.setIterationLimit(100);
         const Result r = Planner(o).solve(*P, control);
         ASSERT_TRUE(r.solved()) << r.message;
-        EXPECT_EQ(templates(*P, r.plan), (std::vector<std::string>{"Move", "Pick", "Move", "Place"}));
+        EXPECT_EQ(templates(*P, r.plan),
+                  (std::vector<std::string>{"Move", "Pick", "Move", "Place"}));
         EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid);
     }
 }
@@ -205,7 +219,8 @@ TEST(HybridDomain, UnreachableRegionReportsTheRejectionReason) {
     const Result r = Planner().solve(*P, control);
     EXPECT_EQ(r.status, PlanStatus::Timeout);
     ASSERT_EQ(r.diagnosis.unreachedGoals.size(), 1u);
-    EXPECT_NE(r.diagnosis.summary.find("rejected: no IK solution"), std::string::npos) << r.diagnosis.summary;
+    EXPECT_NE(r.diagnosis.summary.find("rejected: no IK solution"), std::string::npos)
+        << r.diagnosis.summary;
 }
 
 TEST(HybridDomain, Deterministic) {

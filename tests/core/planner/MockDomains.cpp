@@ -13,7 +13,7 @@ namespace {
 
 // Yields, in one batch, every listed action whose effects achieve the equality constraint.
 class ListSampler final : public Sampler {
-public:
+  public:
     ListSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value)
         : actions_(std::move(actions)), var_(var), value_(value) {}
     std::string name() const override { return "list"; }
@@ -32,15 +32,16 @@ public:
         return b;
     }
 
-private:
+  private:
     std::shared_ptr<const std::vector<Action>> actions_;
     VarId var_;
     ValueId value_;
 };
 
 class InRegion final : public TestConstraint {
-public:
-    InRegion(VarId x, double lo, double hi, const Problem& p) : x_(x), lo_(lo), hi_(hi), vars_{x}, problem_(p) {}
+  public:
+    InRegion(VarId x, double lo, double hi, const Problem& p)
+        : x_(x), lo_(lo), hi_(hi), vars_{x}, problem_(p) {}
     bool holds(const State& s) const override {
         const auto& d = problem_.variable(x_).values.data(s[x_]);
         return !d.empty() && d[0] >= lo_ && d[0] <= hi_;
@@ -60,7 +61,7 @@ public:
     double lo() const { return lo_; }
     double hi() const { return hi_; }
 
-private:
+  private:
     VarId x_;
     double lo_, hi_;
     std::vector<VarId> vars_;
@@ -68,7 +69,7 @@ private:
 };
 
 class RegionSampler final : public Sampler {
-public:
+  public:
     RegionSampler(VarId x, double lo, double hi, TemplateId t, int draws, int delay)
         : x_(x), lo_(lo), hi_(hi), t_(t), draws_(draws), delay_(delay) {}
     std::string name() const override { return "region"; }
@@ -96,7 +97,7 @@ public:
         return b;
     }
 
-private:
+  private:
     VarId x_;
     double lo_, hi_;
     TemplateId t_;
@@ -123,8 +124,8 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
     const TemplateId unlock = p->addTemplate({"unlock", {}, ""});
     ConstraintRegistry& c = p->constraints();
     auto actions = std::make_shared<std::vector<Action>>();
-    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args, std::vector<ConstraintId> pre,
-                   std::vector<Effect> eff) {
+    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
+                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
         Action a;
         a.actionTemplate = t;
         a.name = std::move(name);
@@ -135,8 +136,10 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
     };
     add(move, "move(r0,r1)", {0, 1}, {c.equality(robot, r0)}, {{robot, r1}});
     add(move, "move(r1,r0)", {1, 0}, {c.equality(robot, r1)}, {{robot, r0}});
-    add(move, "move(r1,r2)", {1, 2}, {c.equality(robot, r1), c.equality(door, open)}, {{robot, r2}});
-    if (withKey) add(pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)}, {{key, held}});
+    add(move, "move(r1,r2)", {1, 2}, {c.equality(robot, r1), c.equality(door, open)},
+        {{robot, r2}});
+    if (withKey)
+        add(pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)}, {{key, held}});
     add(unlock, "unlock", {}, {c.equality(robot, r1), c.equality(key, held)}, {{door, open}});
     p->setInitialState(State({r0, atR1, locked}));
     if (returnHome) {
@@ -146,10 +149,12 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
         p->addGoal(c.equality(robot, r2));
     }
     std::shared_ptr<const std::vector<Action>> list = actions;
-    p->samplers().add("equality", [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
-        const auto& eq = static_cast<const EqualityConstraint&>(k);
-        return std::make_unique<ListSampler>(list, eq.var(), eq.value());
-    });
+    p->samplers().add(
+        "equality",
+        [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& eq = static_cast<const EqualityConstraint&>(k);
+            return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+        });
     return p;
 }
 
@@ -161,10 +166,12 @@ std::unique_ptr<Problem> regionProblem(double lo, double hi, int drawsPerCall, i
     const TemplateId t = p->addTemplate({"move-to", {"x"}, ""});
     p->setInitialState(State({x0}));
     p->addGoal(p->constraints().intern(std::make_unique<InRegion>(x, lo, hi, *p)));
-    p->samplers().add("InRegion", [=](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
-        const auto& r = static_cast<const InRegion&>(k);
-        return std::make_unique<RegionSampler>(x, r.lo(), r.hi(), t, drawsPerCall, delayMicros);
-    });
+    p->samplers().add(
+        "InRegion",
+        [=](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& r = static_cast<const InRegion&>(k);
+            return std::make_unique<RegionSampler>(x, r.lo(), r.hi(), t, drawsPerCall, delayMicros);
+        });
     return p;
 }
 

@@ -21,6 +21,7 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = 
 // outside the region ("outside region") and yields move-to(x) actions for the accepted ones; it
 // never exhausts. With lo > 10 it never succeeds. `delayMicros` makes each draw slow and the
 // sampler poll cancel between draws (as an IK or motion-planner call would).
-std::unique_ptr<Problem> regionProblem(double lo, double hi, int drawsPerCall = 4, int delayMicros = 0);
+std::unique_ptr<Problem> regionProblem(double lo, double hi, int drawsPerCall = 4,
+                                       int delayMicros = 0);
 
 }  // namespace hbf::planner::testing

@@ -44,7 +44,8 @@ double rootH(HeuristicKind kind, bool returnHome) {
 
 TEST(Planner, KeyDoorOptimalPlanWithEverySearchAndHeuristic) {
     for (SearchKind search : {SearchKind::GreedyBestFirst, SearchKind::HillClimbing}) {
-        for (HeuristicKind h : {HeuristicKind::Ff, HeuristicKind::Add, HeuristicKind::Max, HeuristicKind::Zero}) {
+        for (HeuristicKind h :
+             {HeuristicKind::Ff, HeuristicKind::Add, HeuristicKind::Max, HeuristicKind::Zero}) {
             auto p = keyDoorProblem();
             PlannerOptions o;
             o.search = search;
@@ -53,7 +54,8 @@ TEST(Planner, KeyDoorOptimalPlanWithEverySearchAndHeuristic) {
             control.setTimeLimit(10);
             const Result r = Planner(o).solve(*p, control);
             ASSERT_TRUE(r.solved()) << toString(search) << "/" << toString(h) << ": " << r.message;
-            EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
+            EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock",
+                                                               "move(r1,r2)"}));
             EXPECT_DOUBLE_EQ(r.cost, 4.0);
             EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
         }
@@ -65,7 +67,8 @@ TEST(Planner, ReturnHomeNeedsTheDeletedFactBack) {
     Control control;
     const Result r = Planner().solve(*p, control);
     ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r0)"}));
+    EXPECT_EQ(names(r.plan),
+              (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r0)"}));
     EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
 }
 
@@ -167,7 +170,8 @@ TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
     ASSERT_EQ(s.stats.rejected.size(), 1u);
     EXPECT_EQ(s.stats.rejected[0].first, "outside region");
     EXPECT_EQ(s.stats.rejected[0].second, s.stats.tried);
-    EXPECT_NE(r.diagnosis.summary.find("rejected: outside region"), std::string::npos) << r.diagnosis.summary;
+    EXPECT_NE(r.diagnosis.summary.find("rejected: outside region"), std::string::npos)
+        << r.diagnosis.summary;
 }
 
 TEST(Planner, ResamplingGrowsWithRegeneration) {
@@ -196,9 +200,11 @@ TEST(Planner, SamplerBugBecomesErrorResult) {
             return b;
         }
     };
-    p->samplers().add("equality", [](ConstraintId, const Constraint&, const Problem&) -> std::unique_ptr<Sampler> {
-        return std::make_unique<Liar>();
-    });
+    p->samplers().add(
+        "equality",
+        [](ConstraintId, const Constraint&, const Problem&) -> std::unique_ptr<Sampler> {
+            return std::make_unique<Liar>();
+        });
     Control control;
     const Result r = Planner().solve(*p, control);
     EXPECT_EQ(r.status, PlanStatus::Error);
@@ -241,7 +247,8 @@ TEST(Control, CancelReturnsWithin100Milliseconds) {
     const auto t0 = std::chrono::steady_clock::now();
     control.cancel();
     worker.join();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(r.status, PlanStatus::Cancelled);
     EXPECT_LT(ms, 100.0);
 }
@@ -250,7 +257,7 @@ namespace {
 
 // Counts expansions and lets a test wait for a number of them.
 class ExpansionCounter : public SearchObserver {
-public:
+  public:
     void onEvent(const SearchEvent& e) override {
         if (std::holds_alternative<StateExpanded>(e)) {
             std::lock_guard lock(m_);
@@ -274,10 +281,11 @@ public:
     }
     bool waitFor(int n, int calls = 0) {
         std::unique_lock lock(m_);
-        return cv_.wait_for(lock, std::chrono::seconds(5), [&] { return n_ >= n && calls_ >= calls; });
+        return cv_.wait_for(lock, std::chrono::seconds(5),
+                            [&] { return n_ >= n && calls_ >= calls; });
     }
 
-private:
+  private:
     std::mutex m_;
     std::condition_variable cv_;
     int n_ = 0;
