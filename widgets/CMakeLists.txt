@@ -2,11 +2,15 @@
 set(CMAKE_AUTOMOC ON)
 
 add_library(hbf_widgets STATIC
+  ApproximatePlanModel.cpp
+  ApproximatePlanModel.h
   Autosave.cpp
   Autosave.h
   EmptyState.cpp
   EmptyState.h
   EntityId.h
+  ForwardSearchModel.cpp
+  ForwardSearchModel.h
   LogPanel.cpp
   LogPanel.h
   MainWindow.cpp

@@ -1,7 +1,9 @@
 #include "MainWindow.h"
 
 #include "Autosave.h"
+#include "ApproximatePlanModel.h"
 #include "EmptyState.h"
+#include "ForwardSearchModel.h"
 #include "EntityId.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -29,6 +31,9 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QListView>
+#include <QTableView>
+#include <QVBoxLayout>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QStatusBar>
@@ -424,18 +429,43 @@ void MainWindow::createDocks() {
               tr("The relaxed connectivity graph (constraints and the actions achieving them) "
                  "grows here while the planner runs.")),
         Qt::RightDockWidgetArea);
-    QDockWidget* approximate = addDock(
-        tr("Approximate plan"), QStringLiteral("approximatePlanDock"),
-        empty(tr("No approximate plan yet"),
-              tr("The relaxed plan of the state being expanded is shown here, action by action, "
-                 "during a run.")),
-        Qt::RightDockWidgetArea);
-    QDockWidget* forward = addDock(
-        tr("Forward search"), QStringLiteral("forwardSearchDock"),
-        empty(tr("No states yet"),
-              tr("Expanded forward-search states with g, h, parent and creating action are "
-                 "listed here during a run.")),
-        Qt::RightDockWidgetArea);
+    auto* approximateModel = new ApproximatePlanModel(this);
+    auto* approximateWidget = new QWidget(this);
+    {
+        auto* layout = new QVBoxLayout(approximateWidget);
+        layout->setContentsMargins(2, 2, 2, 2);
+        auto* caption = new QLabel(tr("No approximate plan yet: it appears here, action by action, "
+                                      "while the planner expands states."),
+                                   approximateWidget);
+        caption->setWordWrap(true);
+        connect(approximateModel, &ApproximatePlanModel::captionChanged, caption,
+                [caption](const QString& text) {
+                    if (!text.isEmpty()) caption->setText(tr("Relaxed plan of %1").arg(text));
+                });
+        auto* list = new QListView(approximateWidget);
+        list->setObjectName(QStringLiteral("approximatePlanList"));
+        list->setModel(approximateModel);
+        list->setUniformItemSizes(true);
+        layout->addWidget(caption);
+        layout->addWidget(list);
+    }
+    QDockWidget* approximate = addDock(tr("Approximate plan"), QStringLiteral("approximatePlanDock"),
+                                       approximateWidget, Qt::RightDockWidgetArea);
+    auto* forwardModel = new ForwardSearchModel(this);
+    auto* forwardTable = new QTableView(this);
+    forwardTable->setObjectName(QStringLiteral("forwardSearchTable"));
+    forwardTable->setModel(forwardModel);
+    forwardTable->verticalHeader()->hide();
+    forwardTable->verticalHeader()->setDefaultSectionSize(20);
+    forwardTable->horizontalHeader()->setStretchLastSection(true);
+    forwardTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    QDockWidget* forward = addDock(tr("Forward search"), QStringLiteral("forwardSearchDock"),
+                                   forwardTable, Qt::RightDockWidgetArea);
+    connect(planner_->runner(), &PlannerRunner::started, forwardModel, &ForwardSearchModel::clear);
+    connect(planner_->runner(), &PlannerRunner::started, approximateModel, &ApproximatePlanModel::clear);
+    connect(planner_->runner(), &PlannerRunner::eventsReady, forwardModel, &ForwardSearchModel::addEvents);
+    connect(planner_->runner(), &PlannerRunner::eventsReady, approximateModel,
+            &ApproximatePlanModel::addEvents);
     plan_ = new QListWidget(this);
     plan_->setObjectName(QStringLiteral("planList"));
     QDockWidget* plan = addDock(tr("Plan"), QStringLiteral("planDock"), plan_,

@@ -75,6 +75,7 @@ bool PlannerRunner::start(ProblemFactory factory, const planner::PlannerOptions&
     worstGapMs_ = 0;
     sinceFlush_.start();
     flushTimer_.start();
+    emit started();
     setState(startPaused ? RunState::Paused : RunState::Running);
     Worker* worker = worker_;
     auto control = control_;

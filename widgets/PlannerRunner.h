@@ -60,6 +60,8 @@ public:
     double worstBatchGapMs() const { return worstGapMs_; }
 
 signals:
+    // A run began: views of the previous run's events should clear.
+    void started();
     void eventsReady(const std::vector<planner::SearchEvent>& events);
     void statisticsChanged();
     void stateChanged(hbf::gui::PlannerRunner::RunState state);

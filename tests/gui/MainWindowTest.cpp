@@ -7,7 +7,9 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QListView>
 #include <QListWidget>
+#include <QTableView>
 #include <QMenu>
 #include <QPushButton>
 
@@ -157,6 +159,11 @@ private slots:
         QVERIFY(plan && plan->count() > 0);
         QVERIFY2(plan->item(0)->text().startsWith(QStringLiteral("1. ")), qPrintable(plan->item(0)->text()));
         QVERIFY2(window.logPanel()->text().contains(QStringLiteral("solved after")), qPrintable(window.logPanel()->text()));
+        auto* forward = window.findChild<QTableView*>(QStringLiteral("forwardSearchTable"));
+        QVERIFY(forward && forward->model()->rowCount() > 0);
+        QCOMPARE(forward->model()->index(0, 6).data().toString(), QStringLiteral("(initial state)"));
+        auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
+        QVERIFY(approximate);
     }
 
     void logKeepsMessages() {

@@ -1,9 +1,12 @@
+#include "ApproximatePlanModel.h"
+#include "ForwardSearchModel.h"
 #include "PlannerPanel.h"
 #include "PlannerRunner.h"
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
 #include "planner/Planner.h"
 
+#include <QAbstractItemModelTester>
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -47,6 +50,13 @@ private slots:
         QVERIFY(headless.solved());
 
         PlannerRunner runner;
+        hbf::gui::ForwardSearchModel forward;
+        QAbstractItemModelTester forwardTester(&forward, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        hbf::gui::ApproximatePlanModel approximate;
+        QAbstractItemModelTester approximateTester(&approximate, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        connect(&runner, &PlannerRunner::started, &forward, &hbf::gui::ForwardSearchModel::clear);
+        connect(&runner, &PlannerRunner::eventsReady, &forward, &hbf::gui::ForwardSearchModel::addEvents);
+        connect(&runner, &PlannerRunner::eventsReady, &approximate, &hbf::gui::ApproximatePlanModel::addEvents);
         QSignalSpy batches(&runner, &PlannerRunner::eventsReady);
         QSignalSpy finished(&runner, &PlannerRunner::finished);
         QVERIFY(runner.start(factoryFor(spec), options, 30, -1));
@@ -61,6 +71,11 @@ private slots:
         QVERIFY(runner.eventCount() > 0);
         QCOMPARE(runner.statistics().expansions, headless.stats.expansions);
         QCOMPARE(runner.state(), PlannerRunner::RunState::Finished);
+        // One row per expansion, in order; the first is the initial state.
+        QCOMPARE(forward.rowCount(), int(headless.stats.expansions));
+        QCOMPARE(forward.index(0, hbf::gui::ForwardSearchModel::CreatingAction).data().toString(),
+                 QStringLiteral("(initial state)"));
+        QVERIFY(!approximate.caption().isEmpty());
     }
 
     void pausedRunStepsOneExpansionAtATimeAndCancels() {

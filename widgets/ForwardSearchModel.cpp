@@ -1,0 +1,74 @@
+#include "ForwardSearchModel.h"
+
+#include <cmath>
+
+namespace hbf::gui {
+
+ForwardSearchModel::ForwardSearchModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void ForwardSearchModel::clear() {
+    beginResetModel();
+    rows_.clear();
+    actionNames_.clear();
+    endResetModel();
+}
+
+void ForwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& events) {
+    std::vector<planner::StateExpanded> added;
+    for (const planner::SearchEvent& e : events) {
+        if (const auto* a = std::get_if<planner::ActionNodeAdded>(&e)) {
+            actionNames_[a->id] = QString::fromStdString(a->name);
+        } else if (const auto* x = std::get_if<planner::StateExpanded>(&e)) {
+            added.push_back(*x);
+        }
+    }
+    if (added.empty()) return;
+    const int first = static_cast<int>(rows_.size());
+    beginInsertRows({}, first, first + static_cast<int>(added.size()) - 1);
+    rows_.insert(rows_.end(), added.begin(), added.end());
+    endInsertRows();
+}
+
+int ForwardSearchModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
+
+int ForwardSearchModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QString ForwardSearchModel::actionName(planner::ActionId id) const {
+    const auto it = actionNames_.find(id);
+    return it == actionNames_.end() ? QStringLiteral("#%1").arg(id) : it->second;
+}
+
+QVariant ForwardSearchModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= rowCount()) return {};
+    const planner::StateExpanded& r = rows_[static_cast<std::size_t>(index.row())];
+    if (role == Qt::TextAlignmentRole && index.column() != CreatingAction) {
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+    }
+    if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
+    switch (index.column()) {
+        case State: return QVariant::fromValue(r.id);
+        case Parent: return r.parent == planner::kNoId ? QVariant(QStringLiteral("—")) : QVariant::fromValue(r.parent);
+        case G: return r.g;
+        case H: return std::isinf(r.h) ? QVariant(QStringLiteral("∞")) : QVariant(r.h);
+        case Generation: return r.generation;
+        case Successors: return r.successors;
+        case CreatingAction: {
+            QStringList names;
+            for (planner::ActionId a : r.creatingActions) names << actionName(a);
+            return names.isEmpty() ? QStringLiteral("(initial state)") : names.join(QStringLiteral(" → "));
+        }
+    }
+    return {};
+}
+
+QVariant ForwardSearchModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    static const char* const names[] = {"state", "parent", "g", "h", "gen", "succ", "creating action"};
+    return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
+}
+
+}  // namespace hbf::gui

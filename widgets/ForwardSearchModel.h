@@ -1,0 +1,39 @@
+#pragma once
+
+#include "planner/Ids.h"
+#include "planner/SearchEvent.h"
+
+#include <QAbstractTableModel>
+
+#include <unordered_map>
+#include <vector>
+
+namespace hbf::gui {
+
+// The Forward search dock: one row per forward expansion (re-expansions are rows of their own,
+// with their generation), with the state, its parent, g, h, the successors it produced and the
+// action that created it. Rows are appended once per event batch, so a long run stays cheap.
+class ForwardSearchModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column { State, Parent, G, H, Generation, Successors, CreatingAction, ColumnCount };
+
+    explicit ForwardSearchModel(QObject* parent = nullptr);
+
+    void clear();
+    void addEvents(const std::vector<planner::SearchEvent>& events);
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+
+    // The name of an action seen in this run's events ("#id" when unknown).
+    QString actionName(planner::ActionId id) const;
+
+private:
+    std::vector<planner::StateExpanded> rows_;
+    std::unordered_map<planner::ActionId, QString> actionNames_;
+};
+
+}  // namespace hbf::gui
