@@ -2,6 +2,8 @@
 #include "Commands.h"
 
 #include "MainWindow.h"
+#include "PlannerPanel.h"
+#include "SceneDocument.h"
 #include "SurfaceFormat.h"
 
 #include <QApplication>
@@ -25,12 +27,20 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                                         QStringLiteral("Save a PNG of the window once it has drawn, then exit."),
                                         QStringLiteral("out.png"));
     parser.addOption(screenshot);
+    const QCommandLineOption select(QStringList{QStringLiteral("select")},
+                                    QStringLiteral("Select an entity once the scene is open (e.g. object/A, robot)."),
+                                    QStringLiteral("entity"));
+    parser.addOption(select);
+    const QCommandLineOption run(QStringList{QStringLiteral("run")},
+                                 QStringLiteral("Run the planner on FILE once it is open; with --screenshot, the "
+                                                "screenshot is taken when the run ends, then the window exits."));
+    parser.addOption(run);
     if (!parser.parse(args)) {
         printError(QStringLiteral("gui"), parser.errorText());
         return kExitBadInput;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        printOut(parser.helpText());
+        printOut(commandHelp(parser, QStringLiteral("gui")));
         return kExitOk;
     }
     const QStringList files = parser.positionalArguments();
@@ -84,9 +94,40 @@ int runGui(int& argc, char** argv, const QStringList& args) {
         }, Qt::SingleShotConnection);
         window.sceneView()->update();
     };
+    if (parser.isSet(run) && path.isEmpty()) {
+        printError(QStringLiteral("gui"), QStringLiteral("--run needs a FILE to plan"));
+        return kExitBadInput;
+    }
     if (!path.isEmpty()) {
+        const QString entity = parser.value(select);
+        const bool runPlanner = parser.isSet(run);
+        QObject::connect(&window, &hbf::gui::MainWindow::documentOpened, &window,
+                         [&window, &status, entity, runPlanner, screenshotMode, takeScreenshot] {
+            if (!entity.isEmpty()) {
+                if (!window.document()->hasEntity(entity)) {
+                    printError(QStringLiteral("gui"), QStringLiteral("--select: no entity '%1' in the scene").arg(entity));
+                    status = kExitBadInput;
+                }
+                window.document()->setSelection(entity);
+            }
+            if (runPlanner) {
+                hbf::gui::PlannerPanel* planner = window.plannerPanel();
+                if (!planner->hasProblem()) {
+                    printError(QStringLiteral("gui"), QStringLiteral("--run: this build cannot plan this file "
+                                                                     "(only blocksworld problems so far)"));
+                    QApplication::exit(kExitBadInput);
+                    return;
+                }
+                if (screenshotMode) {
+                    QObject::connect(planner, &hbf::gui::PlannerPanel::finished, &window, takeScreenshot,
+                                     Qt::SingleShotConnection);
+                }
+                planner->run();
+            } else if (screenshotMode) {
+                takeScreenshot();
+            }
+        });
         if (screenshotMode) {
-            QObject::connect(&window, &hbf::gui::MainWindow::documentOpened, &window, takeScreenshot);
             QObject::connect(&window, &hbf::gui::MainWindow::openFailed, &window, [] { QApplication::exit(kExitBadInput); });
         }
         window.openFile(path);

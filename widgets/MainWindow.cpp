@@ -267,6 +267,7 @@ void MainWindow::finishLoading() {
         dock(QStringLiteral("plannerDock"))->raise();
         if (!loadingAsCopy_) recent_->add(path);
         log(LogPanel::Level::Info, tr("opened blocksworld problem %1 in the Planner dock").arg(path));
+        statusBar()->showMessage(tr("Opened %1 in the Planner dock").arg(QFileInfo(path).fileName()), 4000);
         emit documentOpened(path);
         return;
     }

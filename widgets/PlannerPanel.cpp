@@ -90,7 +90,7 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     connect(runner_, &PlannerRunner::finished, this, [this](const planner::Result& r) {
         QString text = tr("%1 after %2 s: %3 expansions")
                            .arg(QString::fromLatin1(planner::toString(r.status)))
-                           .arg(r.stats.timeSeconds, 0, 'f', 2)
+                           .arg(r.stats.timeSeconds, 0, 'f', 3)
                            .arg(r.stats.expansions);
         if (r.solved()) text += tr(", plan of %n action(s)", nullptr, int(r.plan.size()));
         if (!r.message.empty()) text += QStringLiteral(" — ") + QString::fromStdString(r.message);
@@ -180,7 +180,7 @@ void PlannerPanel::updateStatistics() {
     stats_->setText(tr("elapsed %1 s · expansions %2 · visited %3 · generated %4\n"
                        "sampler calls %5 · samples %6/%7 · best h %8\n"
                        "graph: %9 constraints, %10 actions, %11 edges")
-                        .arg(runner_->elapsedSeconds(), 0, 'f', 2)
+                        .arg(runner_->elapsedSeconds(), 0, 'f', 3)
                         .arg(s.expansions)
                         .arg(s.statesVisited)
                         .arg(s.statesGenerated)

@@ -121,6 +121,7 @@ bool PlannerRunner::waitForFinished(int milliseconds) {
 }
 
 double PlannerRunner::elapsedSeconds() const {
+    if (state_ == RunState::Finished) return stats_.timeSeconds;
     return control_ ? control_->elapsedSeconds() : 0.0;
 }
 

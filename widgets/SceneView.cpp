@@ -87,7 +87,7 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
         // The selection glows: an emissive material that keeps the drawable's own colour.
         auto* material = new osg::Material;
         material->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
-        material->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.45f, 0.38f, 0.05f, 1.f));
+        material->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.28f, 0.24f, 0.04f, 1.f));
         highlight_ = material;
     }
     root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel, osg::StateAttribute::ON);
