@@ -1,6 +1,7 @@
 #include "Cli.h"
 
 #include <QByteArray>
+#include <QRegularExpression>
 
 namespace hbf::cli {
 
@@ -15,6 +16,18 @@ void printOut(const QString& text) {
     const QByteArray bytes = text.toUtf8();
     std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
     std::fflush(stdout);
+}
+
+QString commandHelp(const QCommandLineParser& parser, const QString& command) {
+    QString text = parser.helpText();
+    const qsizetype eol = text.indexOf(QLatin1Char('\n'));
+    const QString first = text.left(eol);
+    const qsizetype options = first.indexOf(QLatin1String(" [options]"));
+    if (first.startsWith(QLatin1String("Usage: ")) && options > 0) {
+        text = QStringLiteral("Usage: hbf ") + command + first.mid(options) + text.mid(eol);
+    }
+    text.remove(QRegularExpression(QStringLiteral("\n *--help-all +[^\n]*")));
+    return text;
 }
 
 }  // namespace hbf::cli

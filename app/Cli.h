@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QCommandLineParser>
 #include <QString>
 #include <QStringList>
 
@@ -18,5 +19,9 @@ enum ExitCode : int {
 // Writes one line to stderr, prefixed with "hbf: " (or "hbf <command>: ").
 void printError(const QString& command, const QString& message);
 void printOut(const QString& text);  // stdout, no newline added
+
+// The parser's help text with its usage line naming the sub-command ("Usage: hbf plan [options] ...")
+// rather than the executable's path, and without Qt's --help-all line.
+QString commandHelp(const QCommandLineParser& parser, const QString& command);
 
 }  // namespace hbf::cli

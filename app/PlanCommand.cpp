@@ -88,13 +88,15 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     const QCommandLineOption out(QStringLiteral("out"),
                                  QStringLiteral("Write the plan as JSON to this file."),
                                  QStringLiteral("plan.json"));
-    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, json, out});
+    const QCommandLineOption printPlan(QStringLiteral("print-plan"),
+                                       QStringLiteral("After the summary line, print the plan, one action a line."));
+    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, json, out, printPlan});
     if (!parser.parse(args)) {
         printError(cmd, parser.errorText());
         return kExitBadInput;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        printOut(parser.helpText());
+        printOut(commandHelp(parser, QStringLiteral("plan")));
         return kExitOk;
     }
     const QStringList files = parser.positionalArguments();
@@ -234,6 +236,12 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
                      QString::fromLatin1(planner::toString(options.heuristic)))
                 .arg(options.seed);
         printOut(line + QLatin1Char('\n'));
+        if (parser.isSet(printPlan)) {
+            int step = 0;
+            for (const planner::Action& a : result.plan) {
+                printOut(QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(a.name)));
+            }
+        }
         if (!result.solved() && !result.diagnosis.summary.empty()) {
             printOut(QString::fromStdString(result.diagnosis.summary));
         }

@@ -73,7 +73,7 @@ int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         return kExitBadInput;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        printOut(parser.helpText());
+        printOut(commandHelp(parser, QStringLiteral("validate")));
         return kExitOk;
     }
     const QStringList files = parser.positionalArguments();
