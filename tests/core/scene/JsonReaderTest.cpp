@@ -120,7 +120,9 @@ TEST(JsonReader, DuplicateKeyCheckIsNotQuadratic) {
     text += "}";
     const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(parseJson(text).size(), 100000u);
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    // Linear takes ~0.1 s here; a pairwise check (5e9 key comparisons) takes far longer than the
+    // bound, which leaves room for a loaded CI machine.
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
 TEST(JsonReader, TenThousandLevelsOfNestingFailCleanlyAtTheLimit) {
