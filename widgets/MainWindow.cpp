@@ -652,6 +652,7 @@ void MainWindow::createActions() {
     grid->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     grid->setCheckable(true);
     grid->setChecked(true);
+    addAction(grid);
     connect(grid, &QAction::toggled, view_, &SceneView::setGridVisible);
     view->addAction(grid);
     QAction* axes = make(tr("Show &Axes"), QStringLiteral("viewAxes"));
