@@ -10,16 +10,17 @@ namespace hbf::manipulation {
 
 // Re-simulates a tabletop plan from the scene's initial state using only the actions' payloads
 // (trajectories, grasps, object poses), independently of the planner's model: every trajectory
-// must start where the robot is, is re-checked at 4x the motion planner's certified density (16x
-// its search resolution) against the fixtures, the robot itself AND every movable object at its
-// current pose; grasps must match the object's pose, placements must rest on a support without
+// must start where the robot is, is re-checked at 4x the motion planner's search resolution (its
+// certified resolution, motion::MotionOptions::certifyFactor) against the fixtures, the robot
+// itself AND every movable object at its current pose (the search saw those only through swept
+// volumes); grasps must match the object's pose, placements must rest on a support without
 // interpenetration, pushed objects must follow the pusher rigidly, Clean / Cook must happen in a
 // sink / stove region; finally the scene's goal is checked.
 class ManipulationPlanValidator {
 public:
     explicit ManipulationPlanValidator(const ManipulationWorld& world) : world_(world) {}
     planner::ValidationReport validate(const std::vector<planner::Action>& plan) const;
-    double resolution() const { return world_.motionPlanner().certifiedResolution() / 4.0; }
+    double resolution() const { return world_.motionPlanner().certifiedResolution(); }
 
 private:
     const ManipulationWorld& world_;

@@ -47,6 +47,10 @@ std::string callName(const char* f, std::initializer_list<std::string> args) {
     return out;
 }
 
+// Accepted motions and sweeps are checked at the motion planner's certified resolution (4x its
+// search resolution), the density the independent validator re-checks at.
+double checkResolution(const ManipulationWorld& w) { return w.motionPlanner().certifiedResolution(); }
+
 // The movable objects at their poses in a state (the held one left out), for collision queries.
 std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d, const planner::State& s, int exclude = -1) {
     std::vector<collision::ObjectPlacement> out;
@@ -76,7 +80,14 @@ bool segmentFree(const ManipulationWorld& w, const Eigen::VectorXd& a, const Eig
                  const std::optional<collision::Attachment>& held, std::span<const collision::ObjectPlacement> objects,
                  std::string* blocker = nullptr) {
     const motion::Trajectory t({a, b});
-    for (const Eigen::VectorXd& q : t.densify(w.motionPlanner().certifiedResolution())) {
+    // Coarse pass first (the search resolution): most blocked segments fail there, 4x cheaper.
+    for (const Eigen::VectorXd& q : t.densify(w.motionPlanner().options().resolution)) {
+        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollides(q, held, objects)) {
+            if (blocker) *blocker = blockerAt(w, q, held, objects);
+            return false;
+        }
+    }
+    for (const Eigen::VectorXd& q : t.densify(checkResolution(w))) {
         if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollides(q, held, objects)) {
             if (blocker) *blocker = blockerAt(w, q, held, objects);
             return false;
@@ -95,7 +106,7 @@ bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& pa
 
 std::shared_ptr<const collision::SweptVolume> sweepOf(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
                                                       const std::optional<collision::Attachment>& held) {
-    const auto samples = motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution());
+    const auto samples = motion::Trajectory(path).densify(checkResolution(w));
     return std::make_shared<const collision::SweptVolume>(w.collision(), samples, held);
 }
 
@@ -156,7 +167,35 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
             if (pathFree(w, cand, held, objects)) path = cand;
         }
     }
-    for (int k = 0; path.empty() && k < 6 && !ctx.control.shouldStop(); ++k) {
+    if (path.empty() && !w.isPusher()) {
+        // Retreat and approach: back the tool out along its approach axis (and up) at both ends,
+        // the way a hand leaves and enters a grasp, then connect the two retreated configurations.
+        auto retreat = [&](const Eigen::VectorXd& q) -> std::optional<Eigen::VectorXd> {
+            geometry::Pose t = w.toolPose(q);
+            t.translation() += -0.08 * t.linear().col(2) + Eigen::Vector3d(0, 0, 0.05);
+            robot::IkOptions o = w.ik().options();
+            o.maxAttempts = 1;
+            o.positionTolerance = o.orientationTolerance = 1e-4;
+            o.cancel = [&ctx] { return ctx.control.shouldStop(); };
+            const robot::IkResult r = robot::InverseKinematics(w.robot(), o).solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
+            if (!r.solved()) return std::nullopt;
+            return r.q;
+        };
+        const auto r1 = retreat(from), r2 = retreat(to);
+        if (r1 && r2) {
+            std::vector<Eigen::VectorXd> cand{from, *r1, *r2, to};
+            if (pathFree(w, cand, held, objects)) path = cand;
+            for (int k = 0; path.empty() && k < 2 && !ctx.control.shouldStop(); ++k) {
+                Eigen::VectorXd via = 0.5 * (*r1 + *r2);
+                const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
+                for (int i = 0; i < via.size(); ++i) via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
+                via = w.robot().clampToLimits(via);
+                std::vector<Eigen::VectorXd> c2{from, *r1, via, *r2, to};
+                if (pathFree(w, c2, held, objects)) path = c2;
+            }
+        }
+    }
+    for (int k = 0; path.empty() && k < 3 && !ctx.control.shouldStop(); ++k) {
         const Eigen::VectorXd mid = 0.5 * (from + to);
         Eigen::VectorXd via = mid;
         const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
@@ -170,8 +209,11 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
         motion::MotionRequest req{from, to, held};
         const motion::MotionResult r =
             w.motionPlanner().plan(req, ctx.rng, [&ctx] { return ctx.control.shouldStop(); });
-        if (r.solved()) {
+        if (r.solved() && pathFree(w, r.trajectory.waypoints(), held, {})) {
             path = r.trajectory.waypoints();
+        } else if (r.solved()) {
+            why = "no motion found (RRT-Connect's path fails the certified check)";
+            return -1;
         } else {
             why = r.status == motion::MotionStatus::InvalidGoal || r.status == motion::MotionStatus::InvalidStart
                       ? "no motion found (" + r.message + ")"
@@ -304,18 +346,78 @@ public:
         const auto p = dom.pose(object_, pv);
         if (!p) return batch;  // already in the hand
         std::vector<ValueId> grasps = grasp_ != kNoId ? std::vector<ValueId>{grasp_} : dom.graspsOf(object_);
+        bool pickedHere = false;
         for (ValueId g : grasps) {
             if (ctx.control.shouldStop()) break;
-            const auto key = std::make_pair(pv, g);
-            if (auto it = done_.find(key); it != done_.end()) {
-                if (it->second) batch.actions.push_back(*it->second);
+            if (const Action* a = pickAt(ctx, *p, pv, g, batch.stats)) {
+                batch.actions.push_back(*a);
+                pickedHere = true;
+            }
+        }
+        // A grasp that does not work where the object stands may work elsewhere: offer picks from
+        // other poses (known ones first, then new ones near the object). Their p_o = p' precondition
+        // asks for a Place with another grasp first: the regrasp (the paper's P3).
+        if (grasp_ != kNoId && !pickedHere) regraspPoses(ctx, *p, pv, batch);
+        return batch;
+    }
+
+private:
+    const Action* pickAt(SamplerContext& ctx, const geometry::Pose& p, ValueId pv, ValueId g, planner::SamplerStats& stats) {
+        const auto key = std::make_pair(pv, g);
+        auto it = done_.find(key);
+        if (it == done_.end()) it = done_.emplace(key, makePick(ctx, p, pv, g, stats)).first;
+        return it->second ? &*it->second : nullptr;
+    }
+
+    void regraspPoses(SamplerContext& ctx, const geometry::Pose& here, ValueId hereValue, SampleBatch& batch) {
+        ManipulationDomain& dom = d();
+        const ManipulationWorld& wo = w();
+        const planner::ValueTable& t = dom.problem().variable(dom.layout().pose[static_cast<size_t>(object_)]).values;
+        int offered = 0;
+        for (ValueId v = 0; v < t.size() && offered < 3 && !ctx.control.shouldStop(); ++v) {
+            if (v == hereValue || t.data(v).empty() || done_.count({v, grasp_})) continue;
+            ++offered;
+            if (const Action* a = pickAt(ctx, *dom.pose(object_, v), v, grasp_, batch.stats)) batch.actions.push_back(*a);
+        }
+        const int support = wo.supportUnder(object_, here);
+        if (support < 0) return;
+        const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
+        const double r = wo.settings().relocationRadius;
+        const Eigen::Vector2d c = here.translation().head<2>();
+        const Eigen::Vector2d lo = (c.array() - r).max(box.min().head<2>().array());
+        const Eigen::Vector2d hi = (c.array() + r).min(box.max().head<2>().array());
+        int accepted = 0;
+        for (int k = 0; k < wo.settings().triesPerSample && accepted < wo.settings().samplesPerBatch; ++k) {
+            if (ctx.control.shouldStop()) break;
+            const geometry::Pose p = geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
+                                                        box.max().z() + wo.restingOffset(object_),
+                                                        ctx.rng.uniform(-std::numbers::pi, std::numbers::pi));
+            const auto hits = wo.collision().objectContacts(object_, p, {}, true);
+            if (!hits.empty()) {
+                batch.stats.reject("in collision with " + wo.collision().bodyName(hits.front()));
                 continue;
             }
-            std::optional<Action> made = makePick(ctx, *p, pv, g, batch.stats);
-            done_[key] = made;
-            if (made) batch.actions.push_back(*made);
+            // The pose must also take the object from a grasp that works where it stands now
+            // (the intersection of the two grasps' manifolds), or the regrasp leads nowhere.
+            bool reachable = false;
+            for (ValueId g : dom.graspsOf(object_)) {
+                if (g == grasp_ || !pickAt(ctx, here, hereValue, g, batch.stats)) continue;
+                const auto q = dom.solveIk(p * dom.grasp(g).toolInObject, ctx.rng, ctx.control);
+                if (q && !wo.collision().robotCollidesWithFixtures(*q, dom.grasp(g).attachment())) {
+                    reachable = true;
+                    break;
+                }
+            }
+            if (!reachable) {
+                batch.stats.reject("no grasp to put it there");
+                continue;
+            }
+            const ValueId v = dom.addPose(object_, p);
+            if (const Action* a = pickAt(ctx, p, v, grasp_, batch.stats)) {
+                batch.actions.push_back(*a);
+                ++accepted;
+            }
         }
-        return batch;
     }
 
 private:
@@ -561,6 +663,14 @@ private:
         // (what a regrasp needs).
         const auto& grasps = d().graspsOf(object_);
         const size_t n = grasps.size();
+        if (target_.kind == Target::Kind::ExactPose) {
+            // One pose, asked for by name: every grasp that can put the object there.
+            int made = 0;
+            for (size_t k = 0; k < n && !ctx.control.shouldStop(); ++k) {
+                if (place(ctx, p, v, grasps[k], baseValue, batch)) made = 1;
+            }
+            return made;
+        }
         for (size_t k = 0; k < n && !ctx.control.shouldStop(); ++k) {
             if (place(ctx, p, v, grasps[(rotation_ + k) % n], baseValue, batch)) {
                 ++rotation_;

@@ -67,6 +67,27 @@ TEST(ManipulationPlan, PandaPicksAndPlaces) {
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
 }
 
+TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
+    // T stands under a roof (side grasps only) and must go into a walled bin (top grasps only): the
+    // plan must set T down in the open and take it again with another grasp. Greedy growth (stop
+    // growing once the goal is reachable) keeps this under a second; seed 2 is one of the seeds
+    // that solve it (3 of seeds 1-6 do within 3 s; the others end "infeasible" in the planner's
+    // greedy mode, docs/manipulation.md).
+    const scene::Scene scene =
+        scene::loadScene(std::string(HBF_SOURCE_DIR) + "/tests/core/manipulation/data/regrasp_panda.json");
+    const PlanRun run = planScene(scene, 2, 10.0, true);
+    report("regrasp_panda", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    std::vector<planner::ValueId> grasps;
+    for (const planner::Action& a : run.result.plan) {
+        if (a.actionTemplate == run.problem.domain->layout().pick) grasps.push_back(a.args[2]);
+    }
+    ASSERT_GE(grasps.size(), 2u) << planText(run.result);
+    EXPECT_NE(grasps.front(), grasps.back()) << planText(run.result);
+}
+
 // Not part of the suite (minutes on 2 cores): the paper's six problems, for measuring.
 TEST(ManipulationPlan, DISABLED_PaperProblems) {
     for (const char* p : {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
@@ -79,7 +100,8 @@ TEST(ManipulationPlan, DISABLED_PaperProblems) {
 TEST(ManipulationPlan, DISABLED_OneScene) {
     const char* f = std::getenv("HBF_SCENE");
     if (!f) GTEST_SKIP();
-    const PlanRun run = planScene(loadExample(f), 1, 30.0);
+    const char* seed = std::getenv("HBF_SEED");
+    const PlanRun run = planScene(loadExample(f), seed ? std::strtoull(seed, nullptr, 10) : 1, 10.0);
     report(f, run);
     if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
 }

@@ -25,12 +25,12 @@ struct PlanRun {
     double seconds = 0.0;
 };
 
-inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0) {
+inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0, bool greedy = false) {
     PlanRun run;
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
     options.seed = seed;
-    if (std::getenv("HBF_GREEDY")) options.greedyGrowth = true;
+    options.greedyGrowth = greedy || std::getenv("HBF_GREEDY") != nullptr;
     if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
