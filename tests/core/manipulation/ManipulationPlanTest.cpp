@@ -140,3 +140,18 @@ TEST(ManipulationPlan, CancelStopsWithin100Milliseconds) {
     EXPECT_EQ(r.status, planner::PlanStatus::Cancelled) << planner::toString(r.status);
     EXPECT_LT(std::chrono::duration<double>(returned - cancelledAt).count(), 0.1);
 }
+
+TEST(ManipulationPlan, GripperStacksAOnB) {
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene::MovableObject b = scene.objects.front();
+    b.id = "B";
+    b.pose = scene::ScenePose::fromRpy(Eigen::Vector3d(0.3, 0.2, 0.765));
+    scene.objects.push_back(b);
+    scene.goal = {scene::GoalConstraint::on("A", "B"), scene::GoalConstraint::handEmpty()};
+    const PlanRun run = planScene(scene);
+    report("stack", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack) << planText(run.result);
+}
