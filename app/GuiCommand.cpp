@@ -113,8 +113,7 @@ int runGui(int& argc, char** argv, const QStringList& args) {
             if (runPlanner) {
                 hbf::gui::PlannerPanel* planner = window.plannerPanel();
                 if (!planner->hasProblem()) {
-                    printError(QStringLiteral("gui"), QStringLiteral("--run: this build cannot plan this file "
-                                                                     "(only blocksworld problems so far)"));
+                    printError(QStringLiteral("gui"), QStringLiteral("--run: nothing to plan in this file"));
                     QApplication::exit(kExitBadInput);
                     return;
                 }

@@ -16,6 +16,7 @@
 #include "Settings.h"
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
+#include "manipulation/TabletopProblem.h"
 #include "robot/RobotModel.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneError.h"
@@ -138,6 +139,7 @@ void MainWindow::setDocument(SceneDocument* document) {
     properties_->setDocument(document_);
     autosave_->setDocument(document_);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::rebuildView);
+    connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::updatePlannerProblem);
     connect(document_, &SceneDocument::structureChanged, tree_, &QTreeView::expandAll);
     connect(document_, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
@@ -155,6 +157,7 @@ void MainWindow::setDocument(SceneDocument* document) {
         if (!entity.isEmpty()) statusBar()->showMessage(tr("Selected %1").arg(entity), 4000);
     });
     view_->setSelectedEntity({});
+    updatePlannerProblem();
     fitOnNextBuild_ = true;
     rebuildView();
     updateTitle();
@@ -175,6 +178,17 @@ void MainWindow::rebuildView() {
         view_->fitToScene();
         fitOnNextBuild_ = false;
     }
+}
+
+void MainWindow::updatePlannerProblem() {
+    // The run plans on this copy: later edits make a new factory and never touch a running one.
+    auto snapshot = std::make_shared<const scene::Scene>(document_->scene());
+    const QString name = QString::fromStdString(snapshot->name.empty() ? std::string("untitled")
+                                                                       : snapshot->name);
+    planner_->setProblem(
+        tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr, int(snapshot->goal.size()))
+            .arg(name, document_->displayName()),
+        [snapshot] { return manipulation::buildProblem(*snapshot); });
 }
 
 void MainWindow::updateTitle() {

@@ -121,6 +121,7 @@ private:
     void setDocument(SceneDocument* document);
     void rebuildView();
     void updateTitle();
+    void updatePlannerProblem();
     void updateEditActions();
     void startLoading(const QString& path, bool asCopy);
     void finishLoading();

@@ -98,10 +98,7 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
         emit message(text);
         emit finished(r);
     });
-    setProblem(tr("Nothing to plan yet. Open a blocksworld problem (File > Open, e.g. "
-                  "scenes/blocksworld/sussman.json) to plan it here. Planning tabletop scenes "
-                  "needs core's manipulation domain, which this build does not have yet."),
-               {});
+    setProblem(tr("Nothing to plan yet: open a scene or a blocksworld problem."), {});
 }
 
 void PlannerPanel::setProblem(const QString& description, PlannerRunner::ProblemFactory factory) {

@@ -1,5 +1,8 @@
 #include "MainWindow.h"
 #include "PlannerPanel.h"
+#include "SceneDocument.h"
+#include "manipulation/TabletopProblem.h"
+#include "planner/Planner.h"
 #include "RecentFiles.h"
 #include "SceneView.h"
 #include "Settings.h"
@@ -164,6 +167,39 @@ private slots:
         QCOMPARE(forward->model()->index(0, 6).data().toString(), QStringLiteral("(initial state)"));
         auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
         QVERIFY(approximate);
+    }
+
+    void tabletopSceneIsPlannedFromTheWindowLikeHeadless() {
+        const QString file = QStringLiteral(HBF_SOURCE_DIR "/scenes/examples/push_cabinet.json");
+        // Headless: the same scene, problem and options on this thread.
+        const hbf::scene::Scene scene = hbf::gui::SceneDocument::readFile(file);
+        auto problem = hbf::manipulation::buildProblem(scene);
+        hbf::planner::Control control;
+        hbf::planner::PlannerOptions options;  // the panel's defaults: gbfs, H_FF, seed 1
+        const hbf::planner::Result headless = hbf::planner::Planner(options).solve(*problem, control);
+        QVERIFY(headless.solved());
+
+        MainWindow window;
+        window.show();
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(file);
+        QTRY_COMPARE(opened.count(), 1);
+        hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        QVERIFY(panel->hasProblem());
+        QSignalSpy finished(panel, &hbf::gui::PlannerPanel::finished);
+        QTest::mouseClick(panel->button(QStringLiteral("plannerRun")), Qt::LeftButton);
+        // Editing while the run goes never touches the run's copy of the scene.
+        window.document()->addObject(hbf::geometry::ShapeKind::Box);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        const auto result = finished.front().front().value<hbf::planner::Result>();
+        QVERIFY(result.solved());
+        QCOMPARE(result.plan.size(), headless.plan.size());
+        for (std::size_t i = 0; i < result.plan.size(); ++i) QCOMPARE(result.plan[i].name, headless.plan[i].name);
+        auto* plan = window.findChild<QListWidget*>(QStringLiteral("planList"));
+        QCOMPARE(plan->count(), int(headless.plan.size()));
+        MainWindow::Prompts prompts;
+        prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
+        window.setPrompts(prompts);
     }
 
     void logKeepsMessages() {
