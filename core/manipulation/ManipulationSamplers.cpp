@@ -143,7 +143,15 @@ private:
 int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
                const std::optional<collision::Attachment>& held, std::string& why) {
     const ManipulationWorld& w = d.world();
-    const auto objects = objectsIn(d, ctx.state, held ? held->object : -1);
+    // Objects the robot touches at either end must move anyway (their CollisionFree cannot hold):
+    // avoid only the others, so the motion does not also sweep through an object that could stay.
+    std::vector<collision::ObjectPlacement> objects;
+    for (const auto& o : objectsIn(d, ctx.state, held ? held->object : -1)) {
+        const auto one = std::span(&o, 1);
+        if (!w.collision().robotCollidesWithObjects(from, held, one) && !w.collision().robotCollidesWithObjects(to, held, one)) {
+            objects.push_back(o);
+        }
+    }
     std::vector<Eigen::VectorXd> path;
     std::string blocker;
     if (segmentFree(w, from, to, held, objects, &blocker)) {
@@ -561,6 +569,9 @@ private:
         const ManipulationWorld& wo = w();
         double yaw = current && wo.isPusher() ? geometry::yawOf(*current) : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
         if (wo.isPusher() && !current) yaw = 0.0;
+        // Half the placements are axis-aligned: a box turned by an arbitrary yaw often does not fit
+        // a narrow region (a 5 cm cube needs 7 cm at 45 degrees).
+        if (!wo.isPusher() && ctx.rng.uniform01() < 0.5) yaw = std::round(yaw / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
         const double margin = wo.isPusher() ? wo.footprintRadius(object_) : 0.0;
         Eigen::Vector2d lo, hi;
         double top = 0.0;
