@@ -110,6 +110,12 @@ planner::ValidationReport ManipulationPlanValidator::validate(const std::vector<
                     throw Failure("the grasp does not meet " + w.object(p->object).id + " where it is");
                 }
                 checkPath({s.q}, std::nullopt, -1, "the pick configuration");
+                for (int b = 0; b < w.objectCount(); ++b) {
+                    if (b != p->object && w.restsOnObject(b, s.poses[static_cast<size_t>(b)], p->object,
+                                                          s.poses[static_cast<size_t>(p->object)])) {
+                        throw Failure(w.object(b).id + " rests on " + w.object(p->object).id);
+                    }
+                }
                 s.held = p->held;
                 break;
             }

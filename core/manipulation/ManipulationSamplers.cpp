@@ -456,6 +456,24 @@ private:
                                    dom.problem().variable(l.grasp).values.label(g)});
         a.args = {qv, object_, g, pv};
         a.preconditions = {dom.atConfig(qv), dom.handEmpty(), dom.poseIs(object_, pv)};
+        // Nothing may rest on the object when it is lifted: the volume of the object raised by
+        // 1 cm is a one-sample sweep, and every other object must be CollisionFree of it (an object
+        // stacked on top intersects it and has to be moved first, as in the paper's P4).
+        if (w().objectCount() > 1) {
+            const geometry::Pose tool = w().toolPose(*q);
+            geometry::Pose up = geometry::Pose::Identity();
+            up.translation().z() = 0.01;
+            const collision::Attachment lifted{object_, tool.inverse() * up * tool * gi.attachment().grasp};
+            MotionRecord lift;
+            lift.path = {*q};
+            lift.held = lifted;
+            lift.sweeps.push_back(std::make_shared<const collision::SweptVolume>(
+                w().collision(), std::vector<Eigen::VectorXd>{*q}, std::optional<collision::Attachment>(lifted)));
+            const int m = dom.addMotion(std::move(lift));
+            for (int o = 0; o < w().objectCount(); ++o) {
+                if (o != object_) a.preconditions.push_back(dom.collisionFree(o, m));
+            }
+        }
         a.effects = {{l.holding, l.holdingObject[static_cast<size_t>(object_)]},
                      {l.grasp, g},
                      {l.pose[static_cast<size_t>(object_)], l.poseHeld[static_cast<size_t>(object_)]}};

@@ -155,3 +155,27 @@ TEST(ManipulationPlan, GripperStacksAOnB) {
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
     EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack) << planText(run.result);
 }
+
+TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
+    // A rests on B; B must go to the target. A is taken off first (the pick's lift volume of B
+    // makes A's CollisionFree a precondition), never carried along or left floating.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene::MovableObject b = scene.objects.front();
+    b.id = "B";
+    scene.objects.push_back(b);
+    scene.objects.front().pose = scene::ScenePose::fromRpy(Eigen::Vector3d(-0.3, 0, 0.815));
+    scene.goal = {scene::GoalConstraint::inRegion("B", "target"), scene::GoalConstraint::handEmpty()};
+    // Greedy growth: with the default (grow until the budget is spent) this takes over 10 s, see
+    // docs/manipulation.md.
+    const PlanRun run = planScene(scene, 1, 10.0, true);
+    report("unstack", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    const ManipulationLayout& l = run.problem.domain->layout();
+    for (const planner::Action& a : run.result.plan) {
+        if (a.actionTemplate != l.pick) continue;
+        EXPECT_EQ(a.args[1], 0) << "the first pick must take A off B\n" << planText(run.result);
+        break;
+    }
+}
