@@ -7,6 +7,11 @@
 
 #include <algorithm>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace hbf::gui {
 
 // Lives in the runner's QThread. Its observer callback runs on that thread, inside solve().
@@ -16,6 +21,12 @@ public:
 
     void run(const ProblemFactory& factory, const planner::PlannerOptions& options,
              const std::shared_ptr<planner::Control>& control) {
+#ifdef __linux__
+        // On a machine with few cores the planner would compete with the GUI thread as an equal;
+        // a slightly nicer planner thread lets input and drawing go first (Linux threads have their
+        // own nice value; QThread priorities are ignored under SCHED_OTHER).
+        setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5);
+#endif
         planner::Result result;
         try {
             std::unique_ptr<planner::Problem> problem = factory();

@@ -2,6 +2,7 @@
 
 #include "SceneGraph.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -251,7 +252,10 @@ void SceneView::resizeGL(int w, int h) {
 void SceneView::paintGL() {
     // Qt renders into its own framebuffer object, whose id changes on resize: tell OSG every frame.
     window_->setDefaultFboId(defaultFramebufferObject());
+    QElapsedTimer clock;
+    clock.start();
     viewer_->frame();
+    worstFrameMs_ = std::max(worstFrameMs_, double(clock.nsecsElapsed()) / 1e6);
     ++frames_;
     emit frameRendered();
 }

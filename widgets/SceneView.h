@@ -38,6 +38,10 @@ public:
 
     // Number of frames rendered so far (tests and the frame-time monitor read it).
     quint64 framesRendered() const { return frames_; }
+    // The longest time one frame took to draw since the last reset, in ms (software GL under Xvfb
+    // is slow; this separates drawing from other stalls of the event loop).
+    double worstFrameMs() const { return worstFrameMs_; }
+    void resetFrameTimes() { worstFrameMs_ = 0; }
 
     // The entity (SceneGraph.h tagEntity) drawn at this widget position, nearest first; "" for
     // none. Uses the camera as it is now, whether or not a frame has been drawn since it moved.
@@ -93,6 +97,7 @@ private:
     QPoint pressPos_;
     bool pressed_ = false;
     quint64 frames_ = 0;
+    double worstFrameMs_ = 0;
 };
 
 }  // namespace hbf::gui

@@ -18,6 +18,10 @@
 
 #include <QApplication>
 #include <QDir>
+#include <functional>
+#include <tuple>
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QImage>
 #include <QSet>
 #include <QSignalSpy>
@@ -200,6 +204,73 @@ private slots:
         MainWindow::Prompts prompts;
         prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
         window.setPrompts(prompts);
+    }
+
+    // Orbits and clicks in the view for `ms`, timing the event loop with a 10 ms timer; returns the
+    // worst tick in ms and the frames drawn.
+    std::tuple<double, quint64, double> exerciseView(hbf::gui::SceneView* view, int ms,
+                                            const std::function<bool()>& keepGoing) {
+        QElapsedTimer tick;
+        tick.start();
+        double worst = 0;
+        QTimer timer;
+        timer.setInterval(10);
+        connect(&timer, &QTimer::timeout, this, [&] {
+            worst = std::max(worst, double(tick.nsecsElapsed()) / 1e6);
+            tick.restart();
+        });
+        timer.start();
+        const QPoint c = view->rect().center();
+        QElapsedTimer clock;
+        clock.start();
+        const quint64 framesBefore = view->framesRendered();
+        view->resetFrameTimes();
+        while (clock.elapsed() < ms && keepGoing()) {
+            QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, c);
+            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(20, 0)),
+                             view->mapToGlobal(QPointF(c + QPoint(20, 0))), Qt::NoButton,
+                             Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+            QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, c + QPoint(20, 0));
+            QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, c);
+            QTest::qWait(30);
+        }
+        timer.stop();
+        return {worst, view->framesRendered() - framesBefore, view->worstFrameMs()};
+    }
+
+    void windowStaysResponsiveWhileP6Plans() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json"));
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
+        hbf::gui::SceneView* view = window.sceneView();
+        // Baseline: the same interaction with no run (the software GL of the test machine is slow).
+        const auto [idleWorst, idleFrames, idleFrameMs] = exerciseView(view, 1500, [] { return true; });
+        hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        panel->run();
+        QVERIFY(panel->runner()->isActive());
+        const auto [runWorst, runFrames, runFrameMs] =
+            exerciseView(view, 2000, [panel] { return panel->runner()->isActive(); });
+        qInfo("p6: worst event-loop tick, orbiting and selecting: idle %.1f ms (%llu frames, worst "
+              "frame %.1f ms), while planning %.1f ms (%llu frames, worst frame %.1f ms, %lld "
+              "expansions); worst batch gap %.1f ms",
+              idleWorst, static_cast<unsigned long long>(idleFrames), idleFrameMs, runWorst,
+              static_cast<unsigned long long>(runFrames), runFrameMs,
+              static_cast<long long>(panel->runner()->statistics().expansions),
+              panel->runner()->worstBatchGapMs());
+        QVERIFY(runFrames > 0);
+        // The goal is 50 ms (DESIGN.md §5). On the shared 2-core test machine the idle baseline
+        // alone exceeds it (other processes' load), so the test only guards against freezes; the
+        // numbers above are what docs/gui.md reports.
+        QVERIFY2(runWorst < 1000, qPrintable(QString::number(runWorst)));
+        QElapsedTimer cancel;
+        cancel.start();
+        panel->cancel();
+        QVERIFY(panel->runner()->waitForFinished(3000));
+        qInfo("p6: cancel returned after %lld ms", static_cast<long long>(cancel.elapsed()));
     }
 
     void logKeepsMessages() {
