@@ -1,6 +1,7 @@
 # The tabletop manipulation domain (DESIGN.md §3, docs/manipulation.md): world, constraints,
 # action templates, samplers and the independent plan validator.
 target_sources(hbf_core PRIVATE
+  LazySweep.cpp
   ManipulationConstraints.cpp
   ManipulationDomain.cpp
   ManipulationPayload.cpp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "collision/SweptVolume.h"
+#include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationLayout.h"
 #include "manipulation/ManipulationWorld.h"
 #include "planner/Problem.h"
@@ -41,7 +42,7 @@ struct ConfigTag {
 struct MotionRecord {
     std::vector<Eigen::VectorXd> path;
     std::optional<collision::Attachment> held;
-    std::vector<std::shared_ptr<const collision::SweptVolume>> sweeps;
+    std::vector<std::shared_ptr<const LazySweep>> sweeps;
 };
 
 // The tabletop domain of one problem: it declares the variables and templates into a Problem,

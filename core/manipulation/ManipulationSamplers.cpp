@@ -104,10 +104,10 @@ bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& pa
     return true;
 }
 
-std::shared_ptr<const collision::SweptVolume> sweepOf(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
-                                                      const std::optional<collision::Attachment>& held) {
-    const auto samples = motion::Trajectory(path).densify(checkResolution(w));
-    return std::make_shared<const collision::SweptVolume>(w.collision(), samples, held);
+std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d, const std::vector<Eigen::VectorXd>& path,
+                                         const std::optional<collision::Attachment>& held) {
+    auto samples = motion::Trajectory(path).densify(checkResolution(d.world()));
+    return std::make_shared<const LazySweep>(d.worldPtr(), std::move(samples), held);
 }
 
 // Samplers share this: the domain, and the back-off schedule that decides which calls draw new
@@ -236,7 +236,7 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     MotionRecord rec;
     rec.path = path;
     rec.held = held;
-    rec.sweeps.push_back(sweepOf(w, path, held));
+    rec.sweeps.push_back(sweepOf(d, path, held));
     return d.addMotion(std::move(rec));
 }
 
@@ -467,8 +467,8 @@ private:
             MotionRecord lift;
             lift.path = {*q};
             lift.held = lifted;
-            lift.sweeps.push_back(std::make_shared<const collision::SweptVolume>(
-                w().collision(), std::vector<Eigen::VectorXd>{*q}, std::optional<collision::Attachment>(lifted)));
+            lift.sweeps.push_back(std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
+                                                                    std::optional<collision::Attachment>(lifted)));
             const int m = dom.addMotion(std::move(lift));
             for (int o = 0; o < w().objectCount(); ++o) {
                 if (o != object_) a.preconditions.push_back(dom.collisionFree(o, m));
@@ -810,8 +810,8 @@ private:
         const ValueId q2v = dom.addConfig(*q2, ConfigTag{});
         MotionRecord rec;
         rec.path = {*q1, *qc, *q2};
-        rec.sweeps.push_back(sweepOf(wo, {*q1, *qc}, std::nullopt));
-        rec.sweeps.push_back(sweepOf(wo, {*qc, *q2}, att));
+        rec.sweeps.push_back(sweepOf(dom, {*q1, *qc}, std::nullopt));
+        rec.sweeps.push_back(sweepOf(dom, {*qc, *q2}, att));
         const int motion = dom.addMotion(rec);
         Action a;
         a.actionTemplate = l.push;

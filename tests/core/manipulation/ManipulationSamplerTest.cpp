@@ -1,7 +1,9 @@
 #include "PlanHelpers.h"
 
+#include "collision/SweptVolume.h"
 #include "manipulation/CollisionFreeConstraint.h"
 #include "manipulation/InRegionConstraint.h"
+#include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationPayload.h"
 #include "motion/Trajectory.h"
 #include "planner/Control.h"
@@ -191,4 +193,36 @@ TEST(ManipulationSampler, RejectionsNameTheirReason) {
     EXPECT_TRUE(actions.empty());
     ASSERT_FALSE(stats.rejected.empty());
     EXPECT_EQ(stats.rejected.front().first, "in collision with post");
+}
+
+TEST(ManipulationSampler, LazySweepAgreesWithTheExactSweptVolume) {
+    // The CollisionFree test (ball prefilter, then robot-versus-object at the near samples) must
+    // answer exactly like collision::SweptVolume over the same samples.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_panda.json");
+    scene.objects.push_back(scene.objects.front());
+    scene.objects.back().id = "other";
+    TabletopProblem tp = buildTabletopProblem(scene);
+    const ManipulationWorld& w = tp.domain->world();
+    const Eigen::VectorXd a = w.homeConfiguration();
+    Eigen::VectorXd b = a;
+    b[0] += 1.2;
+    b[1] += 0.5;
+    b[3] += 0.6;
+    const auto samples = motion::Trajectory({a, b}).densify(w.motionPlanner().certifiedResolution());
+    const collision::Attachment held{0, geometry::makePose(0, 0, 0.03, 0.3)};
+    for (const std::optional<collision::Attachment>& h : {std::optional<collision::Attachment>{}, std::optional(held)}) {
+        const LazySweep lazy(tp.domain->worldPtr(), samples, h);
+        const collision::SweptVolume exact(w.collision(), samples, h);
+        Rng rng(3);
+        int hits = 0;
+        const int object = 1;
+        for (int k = 0; k < 3000; ++k) {
+            const geometry::Pose p = geometry::makePose(rng.uniform(-0.2, 0.8), rng.uniform(-0.8, 0.8), rng.uniform(0.74, 1.4),
+                                                        rng.uniform(-3, 3));
+            const bool e = exact.collides(object, p);
+            hits += e;
+            ASSERT_EQ(lazy.collides(object, p), e) << "pose " << p.translation().transpose();
+        }
+        EXPECT_GT(hits, 50);
+    }
 }
