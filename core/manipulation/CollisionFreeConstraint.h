@@ -14,8 +14,9 @@ class ManipulationDomain;
 // the volume motion τ sweeps. Motions are planned against the fixtures only; this precondition is
 // how the backward search learns that o is in the way and must be moved first (DESIGN.md §3).
 class CollisionFreeConstraint final : public planner::TestConstraint {
-public:
-    CollisionFreeConstraint(std::shared_ptr<const ManipulationDomain> domain, int object, int motion);
+  public:
+    CollisionFreeConstraint(std::shared_ptr<const ManipulationDomain> domain, int object,
+                            int motion);
 
     int object() const { return object_; }
     int motion() const { return motion_; }
@@ -27,7 +28,7 @@ public:
     std::string key() const override;
     std::string describe(const planner::Problem& problem) const override;
 
-private:
+  private:
     std::shared_ptr<const ManipulationDomain> domain_;
     int object_, motion_;
     std::vector<planner::VarId> vars_;

@@ -13,7 +13,7 @@ class ManipulationDomain;
 // p_o ∈ Region(R): the object rests with its bounds inside the region's box (never while held).
 // Reads only p_o, so a Place or Push that writes p_o inside R achieves it (the graph links them).
 class InRegionConstraint final : public planner::TestConstraint {
-public:
+  public:
     InRegionConstraint(std::shared_ptr<const ManipulationDomain> domain, int object, int region);
 
     int object() const { return object_; }
@@ -24,7 +24,7 @@ public:
     std::string key() const override;
     std::string describe(const planner::Problem& problem) const override;
 
-private:
+  private:
     std::shared_ptr<const ManipulationDomain> domain_;
     int object_, region_;
     std::vector<planner::VarId> vars_;

@@ -18,14 +18,14 @@ class ManipulationWorld;
 // samples an object comes close to get the exact robot-versus-object test. (Building a
 // collision::SweptVolume for every motion dominated planning time: 45-70 %, measured with perf.)
 class LazySweep {
-public:
+  public:
     LazySweep(std::shared_ptr<const ManipulationWorld> world, std::vector<Eigen::VectorXd> samples,
               std::optional<collision::Attachment> held);
 
     bool collides(int object, const geometry::Pose& pose) const;
     int sampleCount() const { return static_cast<int>(samples_.size()); }
 
-private:
+  private:
     struct Sphere {
         Eigen::Vector3d centre;
         double radius;
@@ -34,6 +34,7 @@ private:
     std::vector<Eigen::VectorXd> samples_;
     std::optional<collision::Attachment> held_;
     std::vector<Sphere> spheres_;
+    std::vector<Eigen::AlignedBox3d> sampleBounds_;  // of each sample's balls
     Eigen::AlignedBox3d bounds_;
 };
 

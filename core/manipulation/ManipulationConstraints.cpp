@@ -14,8 +14,11 @@ std::int8_t& memoSlot(std::vector<std::int8_t>& memo, planner::ValueId v) {
 
 }  // namespace
 
-InRegionConstraint::InRegionConstraint(std::shared_ptr<const ManipulationDomain> domain, int object, int region)
-    : domain_(std::move(domain)), object_(object), region_(region),
+InRegionConstraint::InRegionConstraint(std::shared_ptr<const ManipulationDomain> domain, int object,
+                                       int region)
+    : domain_(std::move(domain)),
+      object_(object),
+      region_(region),
       vars_{domain_->layout().pose.at(static_cast<size_t>(object))} {}
 
 bool InRegionConstraint::holds(const planner::State& state) const {
@@ -28,14 +31,17 @@ bool InRegionConstraint::holds(const planner::State& state) const {
     return m == 1;
 }
 
-std::string InRegionConstraint::key() const { return std::to_string(object_) + "@" + std::to_string(region_); }
+std::string InRegionConstraint::key() const {
+    return std::to_string(object_) + "@" + std::to_string(region_);
+}
 
 std::string InRegionConstraint::describe(const planner::Problem&) const {
     const ManipulationWorld& w = domain_->world();
     return "InRegion(" + w.object(object_).id + ", " + w.region(region_).id + ")";
 }
 
-OnConstraint::OnConstraint(std::shared_ptr<const ManipulationDomain> domain, int object, int fixture, int baseObject)
+OnConstraint::OnConstraint(std::shared_ptr<const ManipulationDomain> domain, int object,
+                           int fixture, int baseObject)
     : domain_(std::move(domain)), object_(object), fixture_(fixture), base_(baseObject) {
     vars_.push_back(domain_->layout().pose.at(static_cast<size_t>(object)));
     if (base_ >= 0) vars_.push_back(domain_->layout().pose.at(static_cast<size_t>(base_)));
@@ -51,20 +57,27 @@ bool OnConstraint::holds(const planner::State& state) const {
 }
 
 std::string OnConstraint::key() const {
-    return std::to_string(object_) + (base_ >= 0 ? "/o" + std::to_string(base_) : "/f" + std::to_string(fixture_));
+    return std::to_string(object_) +
+           (base_ >= 0 ? "/o" + std::to_string(base_) : "/f" + std::to_string(fixture_));
 }
 
 std::string OnConstraint::describe(const planner::Problem&) const {
     const ManipulationWorld& w = domain_->world();
-    const std::string below = base_ >= 0 ? w.object(base_).id : w.scene().fixtures.at(static_cast<size_t>(fixture_)).id;
+    const std::string below =
+        base_ >= 0 ? w.object(base_).id : w.scene().fixtures.at(static_cast<size_t>(fixture_)).id;
     return "On(" + w.object(object_).id + ", " + below + ")";
 }
 
-CollisionFreeConstraint::CollisionFreeConstraint(std::shared_ptr<const ManipulationDomain> domain, int object, int motion)
-    : domain_(std::move(domain)), object_(object), motion_(motion),
+CollisionFreeConstraint::CollisionFreeConstraint(std::shared_ptr<const ManipulationDomain> domain,
+                                                 int object, int motion)
+    : domain_(std::move(domain)),
+      object_(object),
+      motion_(motion),
       vars_{domain_->layout().pose.at(static_cast<size_t>(object))} {}
 
-bool CollisionFreeConstraint::holds(const planner::State& state) const { return poseIsFree(state[vars_[0]]); }
+bool CollisionFreeConstraint::holds(const planner::State& state) const {
+    return poseIsFree(state[vars_[0]]);
+}
 
 bool CollisionFreeConstraint::poseIsFree(planner::ValueId v) const {
     std::int8_t& m = memoSlot(memo_, v);
@@ -74,17 +87,21 @@ bool CollisionFreeConstraint::poseIsFree(planner::ValueId v) const {
         const auto p = domain_->pose(object_, v);
         bool free = true;
         if (p) {
-            for (const auto& sweep : domain_->motion(motion_).sweeps) free = free && !sweep->collides(object_, *p);
+            for (const auto& sweep : domain_->motion(motion_).sweeps)
+                free = free && !sweep->collides(object_, *p);
         }
         m = free ? 1 : 0;
     }
     return m == 1;
 }
 
-std::string CollisionFreeConstraint::key() const { return std::to_string(object_) + "~" + std::to_string(motion_); }
+std::string CollisionFreeConstraint::key() const {
+    return std::to_string(object_) + "~" + std::to_string(motion_);
+}
 
 std::string CollisionFreeConstraint::describe(const planner::Problem&) const {
-    return "CollisionFree(" + domain_->world().object(object_).id + ", τ" + std::to_string(motion_) + ")";
+    return "CollisionFree(" + domain_->world().object(object_).id + ", τ" +
+           std::to_string(motion_) + ")";
 }
 
 }  // namespace hbf::manipulation

@@ -22,10 +22,14 @@ namespace {
 const std::vector<ConfigTag> kNoTags;
 const std::vector<int> kNoMotions;
 
-std::vector<double> toData(const Eigen::VectorXd& q) { return {q.data(), q.data() + q.size()}; }
+std::vector<double> toData(const Eigen::VectorXd& q) {
+    return {q.data(), q.data() + q.size()};
+}
 
 // "name(object)". Built with append (GCC 12 warns falsely on chains of operator+).
-std::string call(const char* f, const std::string& a) { return std::string(f).append("(").append(a).append(")"); }
+std::string call(const char* f, const std::string& a) {
+    return std::string(f).append("(").append(a).append(")");
+}
 
 }  // namespace
 
@@ -38,7 +42,8 @@ std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int 
     // Fingertips reach at most 2.5 cm (or half the height) below the top: clear of the support.
     const double depth = std::min(0.5 * height, 0.025);
     const geometry::ShapeKind kind = world.objectShape(object).kind;
-    const int yaws = kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere ? 4 : 2;
+    const int yaws =
+        kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere ? 4 : 2;
     for (int k = 0; k < yaws; ++k) {
         const double yaw = k * std::numbers::pi / yaws;
         geometry::Pose g = geometry::Pose::Identity();
@@ -69,7 +74,8 @@ std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int 
     return out;
 }
 
-ManipulationDomain::ManipulationDomain(std::shared_ptr<const ManipulationWorld> world, planner::Problem& problem)
+ManipulationDomain::ManipulationDomain(std::shared_ptr<const ManipulationWorld> world,
+                                       planner::Problem& problem)
     : world_(std::move(world)), problem_(problem) {
     declare();
 }
@@ -82,12 +88,15 @@ void ManipulationDomain::declare() {
     l.config = p.addVariable("q", planner::VariableKind::Continuous);
     l.holding = p.addVariable("holding");
     l.grasp = p.addVariable("grasp", planner::VariableKind::Continuous);
-    for (int o = 0; o < n; ++o) l.pose.push_back(p.addVariable(call("pose", w.object(o).id), planner::VariableKind::Continuous));
+    for (int o = 0; o < n; ++o)
+        l.pose.push_back(
+            p.addVariable(call("pose", w.object(o).id), planner::VariableKind::Continuous));
     for (int o = 0; o < n; ++o) l.cleaned.push_back(p.addVariable(call("cleaned", w.object(o).id)));
     for (int o = 0; o < n; ++o) l.cooked.push_back(p.addVariable(call("cooked", w.object(o).id)));
 
     l.holdingNone = p.values(l.holding).addDiscrete("none");
-    for (int o = 0; o < n; ++o) l.holdingObject.push_back(p.values(l.holding).addDiscrete(w.object(o).id));
+    for (int o = 0; o < n; ++o)
+        l.holdingObject.push_back(p.values(l.holding).addDiscrete(w.object(o).id));
     l.graspNone = p.values(l.grasp).addDiscrete("none");
     graspsOf_.resize(static_cast<size_t>(n));
     for (int o = 0; o < n; ++o) {
@@ -95,7 +104,8 @@ void ManipulationDomain::declare() {
         for (const geometry::Pose& g : candidateGrasps(w, o)) {
             std::vector<double> data = poseData(g);
             data.push_back(o);  // grasps of different objects never share a value
-            const ValueId id = p.values(l.grasp).addSample(std::move(data), w.object(o).id + "/g" + std::to_string(k++));
+            const ValueId id = p.values(l.grasp).addSample(
+                std::move(data), w.object(o).id + "/g" + std::to_string(k++));
             grasps_[id] = GraspInfo{o, g};
             graspsOf_[static_cast<size_t>(o)].push_back(id);
         }
@@ -110,14 +120,21 @@ void ManipulationDomain::declare() {
         }
     }
 
-    l.move = p.addTemplate({"Move", {"q1", "q2"}, "move the empty hand from q1 to q2 (a motion against the fixtures)"});
-    l.moveHolding = p.addTemplate({"MoveHolding", {"q1", "q2", "o", "g"}, "carry o in grasp g from q1 to q2"});
+    l.move = p.addTemplate({"Move",
+                            {"q1", "q2"},
+                            "move the empty hand from q1 to q2 (a motion against the fixtures)"});
+    l.moveHolding =
+        p.addTemplate({"MoveHolding", {"q1", "q2", "o", "g"}, "carry o in grasp g from q1 to q2"});
     l.pick = p.addTemplate({"Pick", {"q", "o", "g"}, "grasp o with g at configuration q"});
-    l.place = p.addTemplate({"Place", {"q", "o", "g"}, "release o, held with g, at configuration q"});
-    l.push = p.addTemplate({"Push", {"q1", "q2", "o", "p1", "p2"}, "push o in a straight line from p1 to p2"});
-    l.stack = p.addTemplate({"Stack", {"q", "o", "g", "base"}, "release o on top of the object base"});
+    l.place =
+        p.addTemplate({"Place", {"q", "o", "g"}, "release o, held with g, at configuration q"});
+    l.push = p.addTemplate(
+        {"Push", {"q1", "q2", "o", "p1", "p2"}, "push o in a straight line from p1 to p2"});
+    l.stack =
+        p.addTemplate({"Stack", {"q", "o", "g", "base"}, "release o on top of the object base"});
     l.clean = p.addTemplate({"Clean", {"o", "sink"}, "clean o while it stands in a sink region"});
-    l.cook = p.addTemplate({"Cook", {"o", "stove"}, "cook the clean o while it stands in a stove region"});
+    l.cook = p.addTemplate(
+        {"Cook", {"o", "stove"}, "cook the clean o while it stands in a stove region"});
 
     std::vector<ValueId> init(static_cast<size_t>(p.numVariables()), kNoId);
     init[static_cast<size_t>(l.config)] = addConfig(w.initialConfiguration(), ConfigTag{});
@@ -126,8 +143,10 @@ void ManipulationDomain::declare() {
     init[static_cast<size_t>(l.grasp)] = l.graspNone;
     for (int o = 0; o < n; ++o) {
         init[static_cast<size_t>(l.pose[static_cast<size_t>(o)])] = addPose(o, w.initialPose(o));
-        init[static_cast<size_t>(l.cleaned[static_cast<size_t>(o)])] = w.object(o).cleaned.value_or(false) ? l.yes : l.no;
-        init[static_cast<size_t>(l.cooked[static_cast<size_t>(o)])] = w.object(o).cooked.value_or(false) ? l.yes : l.no;
+        init[static_cast<size_t>(l.cleaned[static_cast<size_t>(o)])] =
+            w.object(o).cleaned.value_or(false) ? l.yes : l.no;
+        init[static_cast<size_t>(l.cooked[static_cast<size_t>(o)])] =
+            w.object(o).cooked.value_or(false) ? l.yes : l.no;
     }
     p.setInitialState(planner::State(std::move(init)));
 }
@@ -141,7 +160,8 @@ std::vector<double> ManipulationDomain::poseData(const geometry::Pose& pose) {
 }
 
 geometry::Pose ManipulationDomain::poseFromData(const std::vector<double>& d) {
-    return geometry::makePose(Eigen::Vector3d(d[0], d[1], d[2]), Eigen::Quaterniond(d[3], d[4], d[5], d[6]));
+    return geometry::makePose(Eigen::Vector3d(d[0], d[1], d[2]),
+                              Eigen::Quaterniond(d[3], d[4], d[5], d[6]));
 }
 
 ValueId ManipulationDomain::addConfig(const Eigen::VectorXd& q, const ConfigTag& tag) {
@@ -173,7 +193,8 @@ ValueId ManipulationDomain::addPose(int object, const geometry::Pose& pose) {
 }
 
 std::optional<geometry::Pose> ManipulationDomain::pose(int object, ValueId value) const {
-    const auto& d = problem_.variable(layout_.pose.at(static_cast<size_t>(object))).values.data(value);
+    const auto& d =
+        problem_.variable(layout_.pose.at(static_cast<size_t>(object))).values.data(value);
     if (d.empty()) return std::nullopt;
     return poseFromData(d);
 }
@@ -187,7 +208,8 @@ int ManipulationDomain::heldObject(const planner::State& s) const {
 }
 
 ConstraintId ManipulationDomain::holding(int object) {
-    return problem_.constraints().equality(layout_.holding, layout_.holdingObject.at(static_cast<size_t>(object)));
+    return problem_.constraints().equality(layout_.holding,
+                                           layout_.holdingObject.at(static_cast<size_t>(object)));
 }
 
 ConstraintId ManipulationDomain::poseIs(int object, ValueId p) {
@@ -195,19 +217,23 @@ ConstraintId ManipulationDomain::poseIs(int object, ValueId p) {
 }
 
 ConstraintId ManipulationDomain::inRegion(int object, int region) {
-    return problem_.constraints().intern(std::make_unique<InRegionConstraint>(shared_from_this(), object, region));
+    return problem_.constraints().intern(
+        std::make_unique<InRegionConstraint>(shared_from_this(), object, region));
 }
 
 ConstraintId ManipulationDomain::onFixture(int object, int fixture) {
-    return problem_.constraints().intern(std::make_unique<OnConstraint>(shared_from_this(), object, fixture, -1));
+    return problem_.constraints().intern(
+        std::make_unique<OnConstraint>(shared_from_this(), object, fixture, -1));
 }
 
 ConstraintId ManipulationDomain::onObject(int object, int base) {
-    return problem_.constraints().intern(std::make_unique<OnConstraint>(shared_from_this(), object, -1, base));
+    return problem_.constraints().intern(
+        std::make_unique<OnConstraint>(shared_from_this(), object, -1, base));
 }
 
 ConstraintId ManipulationDomain::collisionFree(int object, int motion) {
-    return problem_.constraints().intern(std::make_unique<CollisionFreeConstraint>(shared_from_this(), object, motion));
+    return problem_.constraints().intern(
+        std::make_unique<CollisionFreeConstraint>(shared_from_this(), object, motion));
 }
 
 int ManipulationDomain::addMotion(MotionRecord record) {
@@ -215,12 +241,14 @@ int ManipulationDomain::addMotion(MotionRecord record) {
     return static_cast<int>(motions_.size()) - 1;
 }
 
-const std::vector<int>& ManipulationDomain::motionsBetween(ValueId from, ValueId to, const ConfigTag& tag) const {
+const std::vector<int>& ManipulationDomain::motionsBetween(ValueId from, ValueId to,
+                                                           const ConfigTag& tag) const {
     auto it = motionIndex_.find({from, to, tag.held, tag.grasp});
     return it == motionIndex_.end() ? kNoMotions : it->second;
 }
 
-void ManipulationDomain::rememberMotion(ValueId from, ValueId to, const ConfigTag& tag, int motion) {
+void ManipulationDomain::rememberMotion(ValueId from, ValueId to, const ConfigTag& tag,
+                                        int motion) {
     motionIndex_[{from, to, tag.held, tag.grasp}].push_back(motion);
 }
 

@@ -50,7 +50,7 @@ struct MotionRecord {
 // hand context of sampled configurations, motions, an IK cache). One per Problem; the Problem's
 // samplers and constraints keep it alive.
 class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomain> {
-public:
+  public:
     ManipulationDomain(std::shared_ptr<const ManipulationWorld> world, planner::Problem& problem);
 
     const ManipulationWorld& world() const { return *world_; }
@@ -69,15 +69,23 @@ public:
     // nullopt for the "held" value.
     std::optional<geometry::Pose> pose(int object, planner::ValueId value) const;
     const GraspInfo& grasp(planner::ValueId g) const { return grasps_.at(g); }
-    const std::vector<planner::ValueId>& graspsOf(int object) const { return graspsOf_.at(static_cast<size_t>(object)); }
+    const std::vector<planner::ValueId>& graspsOf(int object) const {
+        return graspsOf_.at(static_cast<size_t>(object));
+    }
     // The object held in a state (-1 when none).
     int heldObject(const planner::State& s) const;
 
     // --- constraints ---
-    planner::ConstraintId atConfig(planner::ValueId q) { return problem_.constraints().equality(layout_.config, q); }
-    planner::ConstraintId handEmpty() { return problem_.constraints().equality(layout_.holding, layout_.holdingNone); }
+    planner::ConstraintId atConfig(planner::ValueId q) {
+        return problem_.constraints().equality(layout_.config, q);
+    }
+    planner::ConstraintId handEmpty() {
+        return problem_.constraints().equality(layout_.holding, layout_.holdingNone);
+    }
     planner::ConstraintId holding(int object);
-    planner::ConstraintId graspIs(planner::ValueId g) { return problem_.constraints().equality(layout_.grasp, g); }
+    planner::ConstraintId graspIs(planner::ValueId g) {
+        return problem_.constraints().equality(layout_.grasp, g);
+    }
     planner::ConstraintId poseIs(int object, planner::ValueId p);
     planner::ConstraintId inRegion(int object, int region);
     planner::ConstraintId onFixture(int object, int fixture);
@@ -92,13 +100,16 @@ public:
     const MotionRecord& motion(int id) const { return motions_.at(static_cast<size_t>(id)); }
     int motionCount() const { return static_cast<int>(motions_.size()); }
     // Motions already found between two configuration values in a hand context (reuse, §3).
-    const std::vector<int>& motionsBetween(planner::ValueId from, planner::ValueId to, const ConfigTag& tag) const;
-    void rememberMotion(planner::ValueId from, planner::ValueId to, const ConfigTag& tag, int motion);
+    const std::vector<int>& motionsBetween(planner::ValueId from, planner::ValueId to,
+                                           const ConfigTag& tag) const;
+    void rememberMotion(planner::ValueId from, planner::ValueId to, const ConfigTag& tag,
+                        int motion);
     // IK for a tool pose, cached by the pose's exact coordinates: a configuration, or nullopt when
     // none was found (also cached: the same target is not retried).
-    std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng, const planner::Control& control);
+    std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng,
+                                           const planner::Control& control);
 
-private:
+  private:
     void declare();
 
     std::shared_ptr<const ManipulationWorld> world_;
@@ -108,7 +119,9 @@ private:
     std::map<planner::ValueId, GraspInfo> grasps_;
     std::vector<std::vector<planner::ValueId>> graspsOf_;
     std::vector<MotionRecord> motions_;
-    std::map<std::tuple<planner::ValueId, planner::ValueId, int, planner::ValueId>, std::vector<int>> motionIndex_;
+    std::map<std::tuple<planner::ValueId, planner::ValueId, int, planner::ValueId>,
+             std::vector<int>>
+        motionIndex_;
     std::map<std::vector<double>, std::optional<Eigen::VectorXd>> ik_;
 };
 

@@ -4,14 +4,22 @@ namespace hbf::manipulation {
 
 const char* toString(ManipulationActionKind kind) {
     switch (kind) {
-    case ManipulationActionKind::Move: return "move";
-    case ManipulationActionKind::MoveHolding: return "move_holding";
-    case ManipulationActionKind::Pick: return "pick";
-    case ManipulationActionKind::Place: return "place";
-    case ManipulationActionKind::Push: return "push";
-    case ManipulationActionKind::Stack: return "stack";
-    case ManipulationActionKind::Clean: return "clean";
-    case ManipulationActionKind::Cook: return "cook";
+        case ManipulationActionKind::Move:
+            return "move";
+        case ManipulationActionKind::MoveHolding:
+            return "move_holding";
+        case ManipulationActionKind::Pick:
+            return "pick";
+        case ManipulationActionKind::Place:
+            return "place";
+        case ManipulationActionKind::Push:
+            return "push";
+        case ManipulationActionKind::Stack:
+            return "stack";
+        case ManipulationActionKind::Clean:
+            return "clean";
+        case ManipulationActionKind::Cook:
+            return "cook";
     }
     return "?";
 }

@@ -20,7 +20,7 @@ const char* toString(ManipulationActionKind kind);
 // configurations over time, the object in the hand, and the poses of a picked, placed or pushed
 // object. Immutable once the sampler has built it.
 class ManipulationPayload final : public planner::ActionPayload {
-public:
+  public:
     ManipulationActionKind kind = ManipulationActionKind::Move;
     // Joint-space waypoints joined by straight segments; Pick/Place/Stack: the one configuration.
     std::vector<Eigen::VectorXd> path;

@@ -17,12 +17,12 @@ namespace hbf::manipulation {
 // interpenetration, pushed objects must follow the pusher rigidly, Clean / Cook must happen in a
 // sink / stove region; finally the scene's goal is checked.
 class ManipulationPlanValidator {
-public:
+  public:
     explicit ManipulationPlanValidator(const ManipulationWorld& world) : world_(world) {}
     planner::ValidationReport validate(const std::vector<planner::Action>& plan) const;
     double resolution() const { return world_.motionPlanner().certifiedResolution(); }
 
-private:
+  private:
     const ManipulationWorld& world_;
 };
 

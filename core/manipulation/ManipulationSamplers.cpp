@@ -49,10 +49,13 @@ std::string callName(const char* f, std::initializer_list<std::string> args) {
 
 // Accepted motions and sweeps are checked at the motion planner's certified resolution (4x its
 // search resolution), the density the independent validator re-checks at.
-double checkResolution(const ManipulationWorld& w) { return w.motionPlanner().certifiedResolution(); }
+double checkResolution(const ManipulationWorld& w) {
+    return w.motionPlanner().certifiedResolution();
+}
 
 // The movable objects at their poses in a state (the held one left out), for collision queries.
-std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d, const planner::State& s, int exclude = -1) {
+std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d,
+                                                  const planner::State& s, int exclude = -1) {
     std::vector<collision::ObjectPlacement> out;
     for (int o = 0; o < d.world().objectCount(); ++o) {
         if (o == exclude) continue;
@@ -63,7 +66,8 @@ std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d, c
 }
 
 // The name of what the robot hits at q ("table", "B"), or "itself".
-std::string blockerAt(const ManipulationWorld& w, const Eigen::VectorXd& q, const std::optional<collision::Attachment>& held,
+std::string blockerAt(const ManipulationWorld& w, const Eigen::VectorXd& q,
+                      const std::optional<collision::Attachment>& held,
                       std::span<const collision::ObjectPlacement> objects) {
     const auto contacts = w.collision().robotContacts(q, held, objects);
     for (const auto& c : contacts) {
@@ -77,7 +81,8 @@ std::string blockerAt(const ManipulationWorld& w, const Eigen::VectorXd& q, cons
 // Whether the straight segment a-b is free of fixtures, self-collision and the given objects, at
 // the certified (validator's) resolution.
 bool segmentFree(const ManipulationWorld& w, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                 const std::optional<collision::Attachment>& held, std::span<const collision::ObjectPlacement> objects,
+                 const std::optional<collision::Attachment>& held,
+                 std::span<const collision::ObjectPlacement> objects,
                  std::string* blocker = nullptr) {
     const motion::Trajectory t({a, b});
     // Coarse pass first (the search resolution): most blocked segments fail there, 4x cheaper.
@@ -97,14 +102,16 @@ bool segmentFree(const ManipulationWorld& w, const Eigen::VectorXd& a, const Eig
 }
 
 bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
-              const std::optional<collision::Attachment>& held, std::span<const collision::ObjectPlacement> objects) {
+              const std::optional<collision::Attachment>& held,
+              std::span<const collision::ObjectPlacement> objects) {
     for (size_t i = 0; i + 1 < path.size(); ++i) {
         if (!segmentFree(w, path[i], path[i + 1], held, objects)) return false;
     }
     return true;
 }
 
-std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d, const std::vector<Eigen::VectorXd>& path,
+std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d,
+                                         const std::vector<Eigen::VectorXd>& path,
                                          const std::optional<collision::Attachment>& held) {
     auto samples = motion::Trajectory(path).densify(checkResolution(d.world()));
     return std::make_shared<const LazySweep>(d.worldPtr(), std::move(samples), held);
@@ -115,8 +122,9 @@ std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d, const std:
 // until its per-expansion budget is spent, so a sampler draws fresh values on its 1st, 16th, 256th,
 // ... call for one forward state and answers the others from what it already has (nothing new).
 class DomainSampler : public planner::Sampler {
-protected:
-    explicit DomainSampler(std::shared_ptr<ManipulationDomain> domain) : domain_(std::move(domain)) {}
+  protected:
+    explicit DomainSampler(std::shared_ptr<ManipulationDomain> domain)
+        : domain_(std::move(domain)) {}
 
     bool freshCall(StateId s) {
         int& n = calls_[s];
@@ -129,7 +137,7 @@ protected:
 
     std::shared_ptr<ManipulationDomain> domain_;
 
-private:
+  private:
     std::map<StateId, int> calls_;
 };
 
@@ -138,17 +146,19 @@ private:
 // Finds a motion from `from` to `to` in a hand context and records it (with its swept volumes).
 // Prefers paths that also avoid the movable objects where they stand in the state (so the motion's
 // CollisionFree preconditions hold there), cheapest first: the straight segment, a lift over the
-// table for robots with a vertical joint, random via points; then, planned against the fixtures only
-// as the paper does, the straight segment and RRT-Connect. Returns -1 when none was found.
-int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-               const std::optional<collision::Attachment>& held, std::string& why) {
+// table for robots with a vertical joint, random via points; then, planned against the fixtures
+// only as the paper does, the straight segment and RRT-Connect. Returns -1 when none was found.
+int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from,
+               const Eigen::VectorXd& to, const std::optional<collision::Attachment>& held,
+               std::string& why) {
     const ManipulationWorld& w = d.world();
     // Objects the robot touches at either end must move anyway (their CollisionFree cannot hold):
     // avoid only the others, so the motion does not also sweep through an object that could stay.
     std::vector<collision::ObjectPlacement> objects;
     for (const auto& o : objectsIn(d, ctx.state, held ? held->object : -1)) {
         const auto one = std::span(&o, 1);
-        if (!w.collision().robotCollidesWithObjects(from, held, one) && !w.collision().robotCollidesWithObjects(to, held, one)) {
+        if (!w.collision().robotCollidesWithObjects(from, held, one) &&
+            !w.collision().robotCollidesWithObjects(to, held, one)) {
             objects.push_back(o);
         }
     }
@@ -162,9 +172,11 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
         Eigen::VectorXd up1 = from, up2 = to;
         bool lifted = false;
         for (int i = 0; i < w.robot().dof(); ++i) {
-            const robot::Joint& j = w.robot().joints()[static_cast<size_t>(w.robot().movableJoint(i))];
+            const robot::Joint& j =
+                w.robot().joints()[static_cast<size_t>(w.robot().movableJoint(i))];
             if (j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) > 0.99) {
-                const double z = std::min(w.robot().upperLimits()[i], std::max(from[i], to[i]) + 0.2);
+                const double z =
+                    std::min(w.robot().upperLimits()[i], std::max(from[i], to[i]) + 0.2);
                 up1[i] = z;
                 up2[i] = z;
                 lifted = true;
@@ -185,7 +197,9 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
             o.maxAttempts = 1;
             o.positionTolerance = o.orientationTolerance = 1e-4;
             o.cancel = [&ctx] { return ctx.control.shouldStop(); };
-            const robot::IkResult r = robot::InverseKinematics(w.robot(), o).solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
+            const robot::IkResult r =
+                robot::InverseKinematics(w.robot(), o)
+                    .solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
             if (!r.solved()) return std::nullopt;
             return r.q;
         };
@@ -196,7 +210,8 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
             for (int k = 0; path.empty() && k < 2 && !ctx.control.shouldStop(); ++k) {
                 Eigen::VectorXd via = 0.5 * (*r1 + *r2);
                 const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
-                for (int i = 0; i < via.size(); ++i) via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
+                for (int i = 0; i < via.size(); ++i)
+                    via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
                 via = w.robot().clampToLimits(via);
                 std::vector<Eigen::VectorXd> c2{from, *r1, via, *r2, to};
                 if (pathFree(w, c2, held, objects)) path = c2;
@@ -207,7 +222,8 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
         const Eigen::VectorXd mid = 0.5 * (from + to);
         Eigen::VectorXd via = mid;
         const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
-        for (int i = 0; i < via.size(); ++i) via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
+        for (int i = 0; i < via.size(); ++i)
+            via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
         via = w.robot().clampToLimits(via);
         std::vector<Eigen::VectorXd> cand{from, via, to};
         if (pathFree(w, cand, held, objects)) path = cand;
@@ -223,7 +239,8 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
             why = "no motion found (RRT-Connect's path fails the certified check)";
             return -1;
         } else {
-            why = r.status == motion::MotionStatus::InvalidGoal || r.status == motion::MotionStatus::InvalidStart
+            why = r.status == motion::MotionStatus::InvalidGoal ||
+                          r.status == motion::MotionStatus::InvalidStart
                       ? "no motion found (" + r.message + ")"
                       : "no motion found";
             return -1;
@@ -249,7 +266,8 @@ bool motionFreeIn(ManipulationDomain& d, int motion, int exclude, const planner:
     return true;
 }
 
-Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const ConfigTag& tag, int motion) {
+Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const ConfigTag& tag,
+                        int motion) {
     const ManipulationLayout& l = d.layout();
     const ManipulationWorld& w = d.world();
     const MotionRecord& m = d.motion(motion);
@@ -284,7 +302,7 @@ Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const C
 // q = v: Move (hand empty) or MoveHolding from the state's configuration to v, in every hand
 // context v was sampled for (the home configuration: the state's own context).
 class MotionSampler final : public DomainSampler {
-public:
+  public:
     MotionSampler(std::shared_ptr<ManipulationDomain> domain, ValueId target)
         : DomainSampler(std::move(domain)), target_(target) {}
     std::string name() const override { return "motion"; }
@@ -331,7 +349,7 @@ public:
         return batch;
     }
 
-private:
+  private:
     ValueId target_;
 };
 
@@ -340,7 +358,7 @@ private:
 // holding = o, grasp = g, or p_o = held: Pick(q, o, g) at the object's pose in the state, for every
 // grasp of o (or just g) that has an IK solution clear of the fixtures and of the object itself.
 class PickSampler final : public DomainSampler {
-public:
+  public:
     PickSampler(std::shared_ptr<ManipulationDomain> domain, int object, ValueId grasp)
         : DomainSampler(std::move(domain)), object_(object), grasp_(grasp) {}
     std::string name() const override { return "pick"; }
@@ -353,7 +371,8 @@ public:
         const ValueId pv = ctx.state[l.pose[static_cast<size_t>(object_)]];
         const auto p = dom.pose(object_, pv);
         if (!p) return batch;  // already in the hand
-        std::vector<ValueId> grasps = grasp_ != kNoId ? std::vector<ValueId>{grasp_} : dom.graspsOf(object_);
+        std::vector<ValueId> grasps =
+            grasp_ != kNoId ? std::vector<ValueId>{grasp_} : dom.graspsOf(object_);
         bool pickedHere = false;
         for (ValueId g : grasps) {
             if (ctx.control.shouldStop()) break;
@@ -363,29 +382,33 @@ public:
             }
         }
         // A grasp that does not work where the object stands may work elsewhere: offer picks from
-        // other poses (known ones first, then new ones near the object). Their p_o = p' precondition
-        // asks for a Place with another grasp first: the regrasp (the paper's P3).
+        // other poses (known ones first, then new ones near the object). Their p_o = p'
+        // precondition asks for a Place with another grasp first: the regrasp (the paper's P3).
         if (grasp_ != kNoId && !pickedHere) regraspPoses(ctx, *p, pv, batch);
         return batch;
     }
 
-private:
-    const Action* pickAt(SamplerContext& ctx, const geometry::Pose& p, ValueId pv, ValueId g, planner::SamplerStats& stats) {
+  private:
+    const Action* pickAt(SamplerContext& ctx, const geometry::Pose& p, ValueId pv, ValueId g,
+                         planner::SamplerStats& stats) {
         const auto key = std::make_pair(pv, g);
         auto it = done_.find(key);
         if (it == done_.end()) it = done_.emplace(key, makePick(ctx, p, pv, g, stats)).first;
         return it->second ? &*it->second : nullptr;
     }
 
-    void regraspPoses(SamplerContext& ctx, const geometry::Pose& here, ValueId hereValue, SampleBatch& batch) {
+    void regraspPoses(SamplerContext& ctx, const geometry::Pose& here, ValueId hereValue,
+                      SampleBatch& batch) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
-        const planner::ValueTable& t = dom.problem().variable(dom.layout().pose[static_cast<size_t>(object_)]).values;
+        const planner::ValueTable& t =
+            dom.problem().variable(dom.layout().pose[static_cast<size_t>(object_)]).values;
         int offered = 0;
         for (ValueId v = 0; v < t.size() && offered < 3 && !ctx.control.shouldStop(); ++v) {
             if (v == hereValue || t.data(v).empty() || done_.count({v, grasp_})) continue;
             ++offered;
-            if (const Action* a = pickAt(ctx, *dom.pose(object_, v), v, grasp_, batch.stats)) batch.actions.push_back(*a);
+            if (const Action* a = pickAt(ctx, *dom.pose(object_, v), v, grasp_, batch.stats))
+                batch.actions.push_back(*a);
         }
         const int support = wo.supportUnder(object_, here);
         if (support < 0) return;
@@ -395,11 +418,13 @@ private:
         const Eigen::Vector2d lo = (c.array() - r).max(box.min().head<2>().array());
         const Eigen::Vector2d hi = (c.array() + r).min(box.max().head<2>().array());
         int accepted = 0;
-        for (int k = 0; k < wo.settings().triesPerSample && accepted < wo.settings().samplesPerBatch; ++k) {
+        for (int k = 0;
+             k < wo.settings().triesPerSample && accepted < wo.settings().samplesPerBatch; ++k) {
             if (ctx.control.shouldStop()) break;
-            const geometry::Pose p = geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
-                                                        box.max().z() + wo.restingOffset(object_),
-                                                        ctx.rng.uniform(-std::numbers::pi, std::numbers::pi));
+            const geometry::Pose p =
+                geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
+                                   box.max().z() + wo.restingOffset(object_),
+                                   ctx.rng.uniform(-std::numbers::pi, std::numbers::pi));
             const auto hits = wo.collision().objectContacts(object_, p, {}, true);
             if (!hits.empty()) {
                 batch.stats.reject("in collision with " + wo.collision().bodyName(hits.front()));
@@ -428,9 +453,9 @@ private:
         }
     }
 
-private:
-    std::optional<Action> makePick(SamplerContext& ctx, const geometry::Pose& p, ValueId pv, ValueId g,
-                                   planner::SamplerStats& stats) {
+  private:
+    std::optional<Action> makePick(SamplerContext& ctx, const geometry::Pose& p, ValueId pv,
+                                   ValueId g, planner::SamplerStats& stats) {
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const GraspInfo& gi = dom.grasp(g);
@@ -452,8 +477,9 @@ private:
         const ValueId qv = dom.addConfig(*q, ConfigTag{});
         Action a;
         a.actionTemplate = l.pick;
-        a.name = callName("Pick", {dom.problem().variable(l.config).values.label(qv), w().object(object_).id,
-                                   dom.problem().variable(l.grasp).values.label(g)});
+        a.name = callName(
+            "Pick", {dom.problem().variable(l.config).values.label(qv), w().object(object_).id,
+                     dom.problem().variable(l.grasp).values.label(g)});
         a.args = {qv, object_, g, pv};
         a.preconditions = {dom.atConfig(qv), dom.handEmpty(), dom.poseIs(object_, pv)};
         // Nothing may rest on the object when it is lifted: the volume of the object raised by
@@ -463,20 +489,23 @@ private:
             const geometry::Pose tool = w().toolPose(*q);
             geometry::Pose up = geometry::Pose::Identity();
             up.translation().z() = 0.01;
-            const collision::Attachment lifted{object_, tool.inverse() * up * tool * gi.attachment().grasp};
+            const collision::Attachment lifted{object_,
+                                               tool.inverse() * up * tool * gi.attachment().grasp};
             MotionRecord lift;
             lift.path = {*q};
             lift.held = lifted;
-            lift.sweeps.push_back(std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
-                                                                    std::optional<collision::Attachment>(lifted)));
+            lift.sweeps.push_back(
+                std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
+                                                  std::optional<collision::Attachment>(lifted)));
             const int m = dom.addMotion(std::move(lift));
             for (int o = 0; o < w().objectCount(); ++o) {
                 if (o != object_) a.preconditions.push_back(dom.collisionFree(o, m));
             }
         }
-        a.effects = {{l.holding, l.holdingObject[static_cast<size_t>(object_)]},
-                     {l.grasp, g},
-                     {l.pose[static_cast<size_t>(object_)], l.poseHeld[static_cast<size_t>(object_)]}};
+        a.effects = {
+            {l.holding, l.holdingObject[static_cast<size_t>(object_)]},
+            {l.grasp, g},
+            {l.pose[static_cast<size_t>(object_)], l.poseHeld[static_cast<size_t>(object_)]}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = ManipulationActionKind::Pick;
         payload->path = {*q};
@@ -506,11 +535,11 @@ struct Target {
 };
 
 // Places (prehensile robots) or pushes (the pusher) one object to poses that satisfy a target:
-// InRegion / On a fixture (uniform in the area), p_o = v (exactly v), CollisionFree (near the object,
-// outside the sweep), hand empty (near the hand), On another object (Stack on its current pose).
-// Existing pose values that satisfy the target are offered before new ones are drawn.
+// InRegion / On a fixture (uniform in the area), p_o = v (exactly v), CollisionFree (near the
+// object, outside the sweep), hand empty (near the hand), On another object (Stack on its current
+// pose). Existing pose values that satisfy the target are offered before new ones are drawn.
 class RelocateSampler final : public DomainSampler {
-public:
+  public:
     RelocateSampler(std::shared_ptr<ManipulationDomain> domain, int object, Target target)
         : DomainSampler(std::move(domain)), object_(object), target_(target) {}
     std::string name() const override {
@@ -527,7 +556,9 @@ public:
         const ValueId current = s[l.pose[static_cast<size_t>(object_)]];
         const auto currentPose = dom.pose(object_, current);
         if (w().isPusher() && !currentPose) return batch;
-        if (!w().isPusher() && target_.kind == Target::Kind::PutDown && dom.heldObject(s) != object_) return batch;
+        if (!w().isPusher() && target_.kind == Target::Kind::PutDown &&
+            dom.heldObject(s) != object_)
+            return batch;
         std::optional<geometry::Pose> basePose;
         ValueId baseValue = kNoId;
         if (target_.kind == Target::Kind::OnObject) {
@@ -539,8 +570,10 @@ public:
         std::vector<ValueId> candidates;
         if (target_.kind == Target::Kind::ExactPose) {
             candidates.push_back(target_.pose);
-        } else if (target_.kind != Target::Kind::OnObject && target_.kind != Target::Kind::PutDown) {
-            const planner::ValueTable& t = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
+        } else if (target_.kind != Target::Kind::OnObject &&
+                   target_.kind != Target::Kind::PutDown) {
+            const planner::ValueTable& t =
+                dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
             for (ValueId v = 0; v < t.size() && static_cast<int>(candidates.size()) < 3; ++v) {
                 if (v == current || t.data(v).empty() || offered_.count({current, v})) continue;
                 if (satisfies(v)) candidates.push_back(v);
@@ -549,7 +582,8 @@ public:
         int accepted = 0;
         for (ValueId v : candidates) {
             offered_.insert({current, v});
-            accepted += relocate(ctx, currentPose, current, *dom.pose(object_, v), v, baseValue, batch);
+            accepted +=
+                relocate(ctx, currentPose, current, *dom.pose(object_, v), v, baseValue, batch);
         }
         if (target_.kind == Target::Kind::ExactPose) return batch;
         const int wanted = w().settings().samplesPerBatch;
@@ -568,85 +602,96 @@ public:
         return batch;
     }
 
-private:
+  private:
     bool satisfies(ValueId v) {
         const auto p = d().pose(object_, v);
         if (!p) return false;
         switch (target_.kind) {
-        case Target::Kind::Region: return w().inRegion(object_, *p, target_.region);
-        case Target::Kind::FixtureTop: return w().supportUnder(object_, *p) == target_.fixture;
-        case Target::Kind::OutOfSweep:
-            return static_cast<const CollisionFreeConstraint&>(d().problem().constraints().get(target_.collisionFree)).poseIsFree(v);
-        default: return false;
+            case Target::Kind::Region:
+                return w().inRegion(object_, *p, target_.region);
+            case Target::Kind::FixtureTop:
+                return w().supportUnder(object_, *p) == target_.fixture;
+            case Target::Kind::OutOfSweep:
+                return static_cast<const CollisionFreeConstraint&>(
+                           d().problem().constraints().get(target_.collisionFree))
+                    .poseIsFree(v);
+            default:
+                return false;
         }
     }
 
     // A stable pose drawn from the target's area, upright, at a random yaw (pushes keep the yaw).
-    std::optional<geometry::Pose> propose(SamplerContext& ctx, const std::optional<geometry::Pose>& current,
+    std::optional<geometry::Pose> propose(SamplerContext& ctx,
+                                          const std::optional<geometry::Pose>& current,
                                           const std::optional<geometry::Pose>& basePose) {
         const ManipulationWorld& wo = w();
-        double yaw = current && wo.isPusher() ? geometry::yawOf(*current) : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
+        double yaw = current && wo.isPusher()
+                         ? geometry::yawOf(*current)
+                         : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
         if (wo.isPusher() && !current) yaw = 0.0;
         // Half the placements are axis-aligned: a box turned by an arbitrary yaw often does not fit
         // a narrow region (a 5 cm cube needs 7 cm at 45 degrees).
-        if (!wo.isPusher() && ctx.rng.uniform01() < 0.5) yaw = std::round(yaw / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
+        if (!wo.isPusher() && ctx.rng.uniform01() < 0.5)
+            yaw = std::round(yaw / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
         const double margin = wo.isPusher() ? wo.footprintRadius(object_) : 0.0;
         Eigen::Vector2d lo, hi;
         double top = 0.0;
         switch (target_.kind) {
-        case Target::Kind::Region: {
-            const Eigen::AlignedBox3d box = wo.scene().regionBox(wo.region(target_.region));
-            lo = box.min().head<2>();
-            hi = box.max().head<2>();
-            top = box.min().z();
-            break;
-        }
-        case Target::Kind::FixtureTop: {
-            const Eigen::AlignedBox3d box = wo.fixtureTopBox(target_.fixture);
-            lo = box.min().head<2>();
-            hi = box.max().head<2>();
-            top = box.max().z();
-            break;
-        }
-        case Target::Kind::OnObject: {
-            const Eigen::AlignedBox3d box = wo.objectShape(target_.base).worldBounds(*basePose);
-            const Eigen::Vector2d c = basePose->translation().head<2>();
-            const Eigen::Vector2d half = 0.25 * (box.max() - box.min()).head<2>();
-            lo = c - half;
-            hi = c + half;
-            top = box.max().z();
-            break;
-        }
-        default: {
-            // Near the object (or, while it is held, below the hand), on the surface it stands on.
-            Eigen::Vector2d centre;
-            int support = -1;
-            if (current) {
-                centre = current->translation().head<2>();
-                support = wo.supportUnder(object_, *current);
-            } else {
-                const Eigen::VectorXd q = d().config(ctx.state[d().layout().config]);
-                centre = wo.toolPose(q).translation().head<2>();
+            case Target::Kind::Region: {
+                const Eigen::AlignedBox3d box = wo.scene().regionBox(wo.region(target_.region));
+                lo = box.min().head<2>();
+                hi = box.max().head<2>();
+                top = box.min().z();
+                break;
             }
-            if (support < 0) {
-                for (int f : wo.supportFixtures()) {
-                    const Eigen::AlignedBox3d box = wo.fixtureTopBox(f);
-                    if (centre.x() >= box.min().x() && centre.x() <= box.max().x() && centre.y() >= box.min().y() &&
-                        centre.y() <= box.max().y()) {
-                        support = f;
-                        break;
+            case Target::Kind::FixtureTop: {
+                const Eigen::AlignedBox3d box = wo.fixtureTopBox(target_.fixture);
+                lo = box.min().head<2>();
+                hi = box.max().head<2>();
+                top = box.max().z();
+                break;
+            }
+            case Target::Kind::OnObject: {
+                const Eigen::AlignedBox3d box = wo.objectShape(target_.base).worldBounds(*basePose);
+                const Eigen::Vector2d c = basePose->translation().head<2>();
+                const Eigen::Vector2d half = 0.25 * (box.max() - box.min()).head<2>();
+                lo = c - half;
+                hi = c + half;
+                top = box.max().z();
+                break;
+            }
+            default: {
+                // Near the object (or, while it is held, below the hand), on the surface it stands
+                // on.
+                Eigen::Vector2d centre;
+                int support = -1;
+                if (current) {
+                    centre = current->translation().head<2>();
+                    support = wo.supportUnder(object_, *current);
+                } else {
+                    const Eigen::VectorXd q = d().config(ctx.state[d().layout().config]);
+                    centre = wo.toolPose(q).translation().head<2>();
+                }
+                if (support < 0) {
+                    for (int f : wo.supportFixtures()) {
+                        const Eigen::AlignedBox3d box = wo.fixtureTopBox(f);
+                        if (centre.x() >= box.min().x() && centre.x() <= box.max().x() &&
+                            centre.y() >= box.min().y() && centre.y() <= box.max().y()) {
+                            support = f;
+                            break;
+                        }
                     }
                 }
+                if (support < 0 && !wo.supportFixtures().empty())
+                    support = wo.supportFixtures().front();
+                if (support < 0) return std::nullopt;
+                const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
+                const double r = wo.settings().relocationRadius;
+                lo = (centre.array() - r).max(box.min().head<2>().array());
+                hi = (centre.array() + r).min(box.max().head<2>().array());
+                top = box.max().z();
+                break;
             }
-            if (support < 0 && !wo.supportFixtures().empty()) support = wo.supportFixtures().front();
-            if (support < 0) return std::nullopt;
-            const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
-            const double r = wo.settings().relocationRadius;
-            lo = (centre.array() - r).max(box.min().head<2>().array());
-            hi = (centre.array() + r).min(box.max().head<2>().array());
-            top = box.max().z();
-            break;
-        }
         }
         lo.array() += margin;
         hi.array() -= margin;
@@ -658,7 +703,8 @@ private:
         return p;
     }
 
-    bool checkPose(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose, planner::SamplerStats& stats) {
+    bool checkPose(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose,
+                   planner::SamplerStats& stats) {
         const ManipulationWorld& wo = w();
         std::vector<collision::ObjectPlacement> others;
         if (basePose) others.push_back({target_.base, *basePose});
@@ -672,7 +718,8 @@ private:
             return false;
         }
         if (target_.kind == Target::Kind::OutOfSweep) {
-            const auto& cf = static_cast<const CollisionFreeConstraint&>(d().problem().constraints().get(target_.collisionFree));
+            const auto& cf = static_cast<const CollisionFreeConstraint&>(
+                d().problem().constraints().get(target_.collisionFree));
             for (const auto& sw : d().motion(cf.motion()).sweeps) {
                 if (sw->collides(object_, p)) {
                     stats.reject("inside the swept volume");
@@ -710,7 +757,8 @@ private:
         return 0;
     }
 
-    bool place(SamplerContext& ctx, const geometry::Pose& p, ValueId v, ValueId g, ValueId baseValue, SampleBatch& batch) {
+    bool place(SamplerContext& ctx, const geometry::Pose& p, ValueId v, ValueId g,
+               ValueId baseValue, SampleBatch& batch) {
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const GraspInfo& gi = dom.grasp(g);
@@ -731,7 +779,8 @@ private:
         a.actionTemplate = stack ? l.stack : l.place;
         const auto& qt = dom.problem().variable(l.config).values;
         const auto& gt = dom.problem().variable(l.grasp).values;
-        a.name = stack ? callName("Stack", {qt.label(qv), w().object(object_).id, gt.label(g), w().object(target_.base).id})
+        a.name = stack ? callName("Stack", {qt.label(qv), w().object(object_).id, gt.label(g),
+                                            w().object(target_.base).id})
                        : callName("Place", {qt.label(qv), w().object(object_).id, gt.label(g)});
         a.args = {qv, object_, g, v};
         a.preconditions = {dom.atConfig(qv), dom.holding(object_), dom.graspIs(g)};
@@ -739,7 +788,9 @@ private:
             a.args.push_back(target_.base);
             a.preconditions.push_back(dom.poseIs(target_.base, baseValue));
         }
-        a.effects = {{l.holding, l.holdingNone}, {l.grasp, l.graspNone}, {l.pose[static_cast<size_t>(object_)], v}};
+        a.effects = {{l.holding, l.holdingNone},
+                     {l.grasp, l.graspNone},
+                     {l.pose[static_cast<size_t>(object_)], v}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = stack ? ManipulationActionKind::Stack : ManipulationActionKind::Place;
         payload->path = {*q};
@@ -755,7 +806,8 @@ private:
     // Push(q1, q2, o, p1, p2): the disk approaches from behind o, closes the gap, and pushes o in a
     // straight line; o keeps its orientation. The path is checked against the fixtures with o
     // carried rigidly (the contact offset is constant along a straight push).
-    bool push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v, const geometry::Pose& p2, SampleBatch& batch) {
+    bool push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v, const geometry::Pose& p2,
+              SampleBatch& batch) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
         const ManipulationLayout& l = dom.layout();
@@ -768,9 +820,10 @@ private:
         const Eigen::Vector3d local = p1.linear().transpose() * dir;
         const Eigen::AlignedBox3d b = wo.objectShape(object_).localBounds();
         const geometry::ShapeKind kind = wo.objectShape(object_).kind;
-        const double reach = kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere
-                                 ? wo.objectShape(object_).radius
-                                 : std::abs(local.x()) * b.max().x() + std::abs(local.y()) * b.max().y();
+        const double reach =
+            kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere
+                ? wo.objectShape(object_).radius
+                : std::abs(local.x()) * b.max().x() + std::abs(local.y()) * b.max().y();
         const double contact = pusherRadius() + reach + kPushContactGap;
         const double toolZ = wo.toolPose(wo.homeConfiguration()).translation().z();
         auto toolAt = [&](const Eigen::Vector3d& c) {
@@ -778,7 +831,9 @@ private:
             t.translation() = Eigen::Vector3d(c.x(), c.y(), toolZ);
             return t;
         };
-        const auto q1 = dom.solveIk(toolAt(p1.translation() - dir * (contact + wo.settings().pushStandoff)), ctx.rng, ctx.control);
+        const auto q1 =
+            dom.solveIk(toolAt(p1.translation() - dir * (contact + wo.settings().pushStandoff)),
+                        ctx.rng, ctx.control);
         const auto qc = dom.solveIk(toolAt(p1.translation() - dir * contact), ctx.rng, ctx.control);
         const auto q2 = dom.solveIk(toolAt(p2.translation() - dir * contact), ctx.rng, ctx.control);
         if (!q1 || !qc || !q2) {
@@ -790,7 +845,8 @@ private:
         const collision::Attachment att{object_, wo.toolPose(*qc).inverse() * p1};
         const geometry::Pose end = wo.toolPose(*q2) * att.grasp;
         std::string blocker;
-        if (!segmentFree(wo, *q1, *qc, std::nullopt, {}, &blocker) || !segmentFree(wo, *qc, *q2, att, {}, &blocker)) {
+        if (!segmentFree(wo, *q1, *qc, std::nullopt, {}, &blocker) ||
+            !segmentFree(wo, *qc, *q2, att, {}, &blocker)) {
             batch.stats.reject("in collision with " + blocker);
             return false;
         }
@@ -799,10 +855,13 @@ private:
             return false;
         }
         batch.stats.accept();
-        const ValueId endValue = target_.kind == Target::Kind::ExactPose &&
-                                         geometry::approxEqual(end, p2, 1e-9, 1e-9) ? target_.pose : dom.addPose(object_, end);
+        const ValueId endValue =
+            target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
+                ? target_.pose
+                : dom.addPose(object_, end);
         if (target_.kind == Target::Kind::ExactPose && endValue != target_.pose) {
-            // The realised pose missed the requested one by IK round-off: it does not achieve p_o = v.
+            // The realised pose missed the requested one by IK round-off: it does not achieve p_o =
+            // v.
             batch.stats.reject("push misses the pose");
             return false;
         }
@@ -817,7 +876,8 @@ private:
         a.actionTemplate = l.push;
         const auto& qt = dom.problem().variable(l.config).values;
         const auto& pt = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
-        a.name = callName("Push", {qt.label(q1v), qt.label(q2v), wo.object(object_).id, pt.label(p1v), pt.label(endValue)});
+        a.name = callName("Push", {qt.label(q1v), qt.label(q2v), wo.object(object_).id,
+                                   pt.label(p1v), pt.label(endValue)});
         a.args = {q1v, q2v, object_, p1v, endValue};
         a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
         for (int o = 0; o < wo.objectCount(); ++o) {
@@ -841,7 +901,8 @@ private:
         for (const robot::Link& link : w().robot().links()) {
             for (const robot::CollisionShape& c : link.collision) {
                 const geometry::Shape& s = c.shape;
-                if (s.kind == geometry::ShapeKind::Cylinder || s.kind == geometry::ShapeKind::Sphere ||
+                if (s.kind == geometry::ShapeKind::Cylinder ||
+                    s.kind == geometry::ShapeKind::Sphere ||
                     s.kind == geometry::ShapeKind::Capsule) {
                     r = std::max(r, s.radius);
                 } else {
@@ -860,7 +921,7 @@ private:
 
 // holding = none: put down whatever the state holds, near the hand.
 class PutDownSampler final : public DomainSampler {
-public:
+  public:
     explicit PutDownSampler(std::shared_ptr<ManipulationDomain> domain) : DomainSampler(domain) {
         for (int o = 0; o < w().objectCount(); ++o) {
             Target t;
@@ -875,14 +936,14 @@ public:
         return perObject_[static_cast<size_t>(held)]->next(ctx);
     }
 
-private:
+  private:
     std::vector<std::unique_ptr<RelocateSampler>> perObject_;
 };
 
-// cleaned(o) = yes / cooked(o) = yes: Clean(o) in a sink region, Cook(o) in a stove region (of a clean
-// object). Discrete: one batch with every such action, then exhausted.
+// cleaned(o) = yes / cooked(o) = yes: Clean(o) in a sink region, Cook(o) in a stove region (of a
+// clean object). Discrete: one batch with every such action, then exhausted.
 class AttributeSampler final : public DomainSampler {
-public:
+  public:
     AttributeSampler(std::shared_ptr<ManipulationDomain> domain, int object, bool cook)
         : DomainSampler(std::move(domain)), object_(object), cook_(cook) {}
     std::string name() const override { return cook_ ? "cook" : "clean"; }
@@ -896,7 +957,8 @@ public:
             if (w().scene().regions[r].role != role) continue;
             Action a;
             a.actionTemplate = cook_ ? l.cook : l.clean;
-            a.name = callName(cook_ ? "Cook" : "Clean", {w().object(object_).id, w().scene().regions[r].id});
+            a.name = callName(cook_ ? "Cook" : "Clean",
+                              {w().object(object_).id, w().scene().regions[r].id});
             a.args = {object_, static_cast<std::int64_t>(r)};
             a.preconditions = {dom.inRegion(object_, static_cast<int>(r))};
             if (cook_) a.preconditions.push_back(dom.attribute(l.cleaned, object_));
@@ -912,7 +974,7 @@ public:
         return batch;
     }
 
-private:
+  private:
     int object_;
     bool cook_;
 };
@@ -928,69 +990,78 @@ void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
     // The factories own the domain: it lives as long as the problem (it only refers back to it).
     std::shared_ptr<ManipulationDomain> owner = domain;
     planner::Problem& problem = domain->problem();
-    problem.samplers().add("equality", [owner](ConstraintId, const planner::Constraint& c,
-                                              const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
-        const std::shared_ptr<ManipulationDomain>& dom = owner;
-        const auto& eq = static_cast<const planner::EqualityConstraint&>(c);
-        const ManipulationLayout& l = dom->layout();
-        const ManipulationWorld& w = dom->world();
-        if (eq.var() == l.config) return std::make_unique<MotionSampler>(dom, eq.value());
-        if (eq.var() == l.holding) {
-            if (eq.value() == l.holdingNone) return w.isPusher() ? nullptr : std::make_unique<PutDownSampler>(dom);
-            const int o = indexOf(l.holdingObject, eq.value());
-            return w.isPusher() ? nullptr : std::make_unique<PickSampler>(dom, o, kNoId);
-        }
-        if (eq.var() == l.grasp) {
-            if (eq.value() == l.graspNone || w.isPusher()) return nullptr;
-            return std::make_unique<PickSampler>(dom, dom->grasp(eq.value()).object, eq.value());
-        }
-        if (const int o = indexOf(l.pose, eq.var()); o >= 0) {
-            if (eq.value() == l.poseHeld[static_cast<size_t>(o)]) {
+    problem.samplers().add(
+        "equality",
+        [owner](ConstraintId, const planner::Constraint& c,
+                const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+            const std::shared_ptr<ManipulationDomain>& dom = owner;
+            const auto& eq = static_cast<const planner::EqualityConstraint&>(c);
+            const ManipulationLayout& l = dom->layout();
+            const ManipulationWorld& w = dom->world();
+            if (eq.var() == l.config) return std::make_unique<MotionSampler>(dom, eq.value());
+            if (eq.var() == l.holding) {
+                if (eq.value() == l.holdingNone)
+                    return w.isPusher() ? nullptr : std::make_unique<PutDownSampler>(dom);
+                const int o = indexOf(l.holdingObject, eq.value());
                 return w.isPusher() ? nullptr : std::make_unique<PickSampler>(dom, o, kNoId);
             }
-            Target t;
-            t.kind = Target::Kind::ExactPose;
-            t.pose = eq.value();
-            return std::make_unique<RelocateSampler>(dom, o, t);
-        }
-        if (eq.value() != l.yes) return nullptr;
-        if (const int o = indexOf(l.cleaned, eq.var()); o >= 0) return std::make_unique<AttributeSampler>(dom, o, false);
-        if (const int o = indexOf(l.cooked, eq.var()); o >= 0) return std::make_unique<AttributeSampler>(dom, o, true);
-        return nullptr;
-    });
-    problem.samplers().add("InRegion", [owner](ConstraintId, const planner::Constraint& c,
-                                              const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
-        const std::shared_ptr<ManipulationDomain>& dom = owner;
-        const auto& k = static_cast<const InRegionConstraint&>(c);
-        Target t;
-        t.kind = Target::Kind::Region;
-        t.region = k.region();
-        return std::make_unique<RelocateSampler>(dom, k.object(), t);
-    });
-    problem.samplers().add("On", [owner](ConstraintId, const planner::Constraint& c,
-                                        const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
-        const std::shared_ptr<ManipulationDomain>& dom = owner;
-        const auto& k = static_cast<const OnConstraint&>(c);
-        Target t;
-        if (k.baseObject() >= 0) {
-            if (dom->world().isPusher()) return nullptr;
-            t.kind = Target::Kind::OnObject;
-            t.base = k.baseObject();
-        } else {
-            t.kind = Target::Kind::FixtureTop;
-            t.fixture = k.fixture();
-        }
-        return std::make_unique<RelocateSampler>(dom, k.object(), t);
-    });
-    problem.samplers().add("CollisionFree", [owner](ConstraintId id, const planner::Constraint& c,
-                                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
-        const std::shared_ptr<ManipulationDomain>& dom = owner;
-        const auto& k = static_cast<const CollisionFreeConstraint&>(c);
-        Target t;
-        t.kind = Target::Kind::OutOfSweep;
-        t.collisionFree = id;
-        return std::make_unique<RelocateSampler>(dom, k.object(), t);
-    });
+            if (eq.var() == l.grasp) {
+                if (eq.value() == l.graspNone || w.isPusher()) return nullptr;
+                return std::make_unique<PickSampler>(dom, dom->grasp(eq.value()).object,
+                                                     eq.value());
+            }
+            if (const int o = indexOf(l.pose, eq.var()); o >= 0) {
+                if (eq.value() == l.poseHeld[static_cast<size_t>(o)]) {
+                    return w.isPusher() ? nullptr : std::make_unique<PickSampler>(dom, o, kNoId);
+                }
+                Target t;
+                t.kind = Target::Kind::ExactPose;
+                t.pose = eq.value();
+                return std::make_unique<RelocateSampler>(dom, o, t);
+            }
+            if (eq.value() != l.yes) return nullptr;
+            if (const int o = indexOf(l.cleaned, eq.var()); o >= 0)
+                return std::make_unique<AttributeSampler>(dom, o, false);
+            if (const int o = indexOf(l.cooked, eq.var()); o >= 0)
+                return std::make_unique<AttributeSampler>(dom, o, true);
+            return nullptr;
+        });
+    problem.samplers().add("InRegion",
+                           [owner](ConstraintId, const planner::Constraint& c,
+                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+                               const std::shared_ptr<ManipulationDomain>& dom = owner;
+                               const auto& k = static_cast<const InRegionConstraint&>(c);
+                               Target t;
+                               t.kind = Target::Kind::Region;
+                               t.region = k.region();
+                               return std::make_unique<RelocateSampler>(dom, k.object(), t);
+                           });
+    problem.samplers().add("On",
+                           [owner](ConstraintId, const planner::Constraint& c,
+                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+                               const std::shared_ptr<ManipulationDomain>& dom = owner;
+                               const auto& k = static_cast<const OnConstraint&>(c);
+                               Target t;
+                               if (k.baseObject() >= 0) {
+                                   if (dom->world().isPusher()) return nullptr;
+                                   t.kind = Target::Kind::OnObject;
+                                   t.base = k.baseObject();
+                               } else {
+                                   t.kind = Target::Kind::FixtureTop;
+                                   t.fixture = k.fixture();
+                               }
+                               return std::make_unique<RelocateSampler>(dom, k.object(), t);
+                           });
+    problem.samplers().add("CollisionFree",
+                           [owner](ConstraintId id, const planner::Constraint& c,
+                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+                               const std::shared_ptr<ManipulationDomain>& dom = owner;
+                               const auto& k = static_cast<const CollisionFreeConstraint&>(c);
+                               Target t;
+                               t.kind = Target::Kind::OutOfSweep;
+                               t.collisionFree = id;
+                               return std::make_unique<RelocateSampler>(dom, k.object(), t);
+                           });
 }
 
 }  // namespace hbf::manipulation

@@ -25,26 +25,32 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     std::shared_ptr<ManipulationWorld> w(new ManipulationWorld());
     w->scene_ = scene;
     w->settings_ = settings;
-    if (scene.planner.motionResolution) w->settings_.motionResolution = *scene.planner.motionResolution;
+    if (scene.planner.motionResolution)
+        w->settings_.motionResolution = *scene.planner.motionResolution;
     if (scene.planner.samplesPerBatch) {
-        w->settings_.samplesPerBatch = static_cast<int>(std::max<std::uint64_t>(1, *scene.planner.samplesPerBatch));
+        w->settings_.samplesPerBatch =
+            static_cast<int>(std::max<std::uint64_t>(1, *scene.planner.samplesPerBatch));
     }
     const scene::RobotSpec& spec = scene.robot;
     if (!spec.model.empty()) {
-        w->robot_ = std::make_shared<const robot::RobotModel>(robot::RobotModel::builtin(spec.model));
+        w->robot_ =
+            std::make_shared<const robot::RobotModel>(robot::RobotModel::builtin(spec.model));
     } else {
-        w->robot_ = std::make_shared<const robot::RobotModel>(robot::RobotModel::fromUrdfFile(spec.urdfFile));
+        w->robot_ = std::make_shared<const robot::RobotModel>(
+            robot::RobotModel::fromUrdfFile(spec.urdfFile));
     }
     const robot::RobotModel& model = *w->robot_;
     w->base_ = spec.base.isometry();
     if (static_cast<int>(spec.initial.size()) != model.dof()) {
-        throw std::invalid_argument("scene '" + scene.name + "': robot.initial has " + std::to_string(spec.initial.size()) +
-                                    " values, robot '" + model.name() + "' has " + std::to_string(model.dof()) + " joints");
+        throw std::invalid_argument(
+            "scene '" + scene.name + "': robot.initial has " + std::to_string(spec.initial.size()) +
+            " values, robot '" + model.name() + "' has " + std::to_string(model.dof()) + " joints");
     }
     w->initial_ = toVector(spec.initial);
     w->home_ = spec.home ? toVector(*spec.home) : w->initial_;
     if (w->home_.size() != w->initial_.size()) {
-        throw std::invalid_argument("scene '" + scene.name + "': robot.home has the wrong number of values");
+        throw std::invalid_argument("scene '" + scene.name +
+                                    "': robot.home has the wrong number of values");
     }
     // A robot whose joints are all prismatic and horizontal moves a tool of fixed orientation in
     // the plane: the disk pusher.
@@ -56,10 +62,13 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     w->pusher_ = planar;
     w->topOnly_ = !planar && model.dof() <= 4;
 
-    for (const scene::Fixture& f : scene.fixtures) w->collision_.addFixture(f.id, f.shape.shape, f.pose.isometry());
+    for (const scene::Fixture& f : scene.fixtures)
+        w->collision_.addFixture(f.id, f.shape.shape, f.pose.isometry());
     for (const scene::MovableObject& o : scene.objects) {
         if (o.shape.shape.kind == geometry::ShapeKind::Mesh && !o.shape.shape.mesh) {
-            throw std::invalid_argument("object '" + o.id + "': its mesh was not loaded (load the scene with a mesh importer)");
+            throw std::invalid_argument(
+                "object '" + o.id +
+                "': its mesh was not loaded (load the scene with a mesh importer)");
         }
         w->shapes_.push_back(o.shape.shape);
         w->collision_.addObject(o.id, o.shape.shape);
@@ -79,7 +88,8 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     w->ik_ = std::make_unique<robot::InverseKinematics>(*w->robot_, io);
     for (size_t i = 0; i < scene.fixtures.size(); ++i) {
         const auto role = scene.fixtures[i].role;
-        if (role == scene::FixtureRole::Table || role == scene::FixtureRole::Shelf) w->supports_.push_back(static_cast<int>(i));
+        if (role == scene::FixtureRole::Table || role == scene::FixtureRole::Shelf)
+            w->supports_.push_back(static_cast<int>(i));
     }
     return w;
 }
@@ -120,7 +130,8 @@ bool ManipulationWorld::inRegion(int object, const geometry::Pose& pose, int reg
     const Eigen::AlignedBox3d box = scene_.regionBox(this->region(region));
     const Eigen::AlignedBox3d b = objectShape(object).worldBounds(pose);
     const Eigen::Vector3d slack(1e-9, 1e-9, kRestTolerance);
-    return (b.min().array() >= (box.min() - slack).array()).all() && (b.max().array() <= (box.max() + slack).array()).all();
+    return (b.min().array() >= (box.min() - slack).array()).all() &&
+           (b.max().array() <= (box.max() + slack).array()).all();
 }
 
 Eigen::AlignedBox3d ManipulationWorld::fixtureTopBox(int fixture) const {
@@ -135,17 +146,21 @@ int ManipulationWorld::supportUnder(int object, const geometry::Pose& pose) cons
         const Eigen::AlignedBox3d top = fixtureTopBox(f);
         if (std::abs(bottom - top.max().z()) > kRestTolerance) continue;
         const Eigen::Vector3d c = pose.translation();
-        if (c.x() >= top.min().x() && c.x() <= top.max().x() && c.y() >= top.min().y() && c.y() <= top.max().y()) return f;
+        if (c.x() >= top.min().x() && c.x() <= top.max().x() && c.y() >= top.min().y() &&
+            c.y() <= top.max().y())
+            return f;
     }
     return -1;
 }
 
-bool ManipulationWorld::restsOnObject(int a, const geometry::Pose& pa, int b, const geometry::Pose& pb) const {
+bool ManipulationWorld::restsOnObject(int a, const geometry::Pose& pa, int b,
+                                      const geometry::Pose& pb) const {
     const Eigen::AlignedBox3d ba = objectShape(a).worldBounds(pa);
     const Eigen::AlignedBox3d bb = objectShape(b).worldBounds(pb);
     if (std::abs(ba.min().z() - bb.max().z()) > kRestTolerance) return false;
     const Eigen::Vector3d c = pa.translation();
-    return c.x() >= bb.min().x() && c.x() <= bb.max().x() && c.y() >= bb.min().y() && c.y() <= bb.max().y();
+    return c.x() >= bb.min().x() && c.x() <= bb.max().x() && c.y() >= bb.min().y() &&
+           c.y() <= bb.max().y();
 }
 
 }  // namespace hbf::manipulation

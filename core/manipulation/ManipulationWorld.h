@@ -18,20 +18,21 @@ namespace hbf::manipulation {
 // Knobs of the tabletop domain; the defaults are what the tests and `hbf plan` use
 // (docs/manipulation.md gives the reasons).
 struct ManipulationSettings {
-    double motionResolution = 0.02;   // joint-space distance between motion checks (m or rad)
-    double motionTimeBudget = 1.0;    // seconds per RRT-Connect query
-    int samplesPerBatch = 1;          // new values accepted per fresh sampler call
-    int triesPerSample = 12;          // rejection-sampling candidates per accepted value
-    double pushStandoff = 0.01;       // gap between the pusher and the object before a push, m
-    double relocationRadius = 0.35;   // how far a cleared-away object is sampled from its pose, m
+    double motionResolution = 0.02;  // joint-space distance between motion checks (m or rad)
+    double motionTimeBudget = 1.0;   // seconds per RRT-Connect query
+    int samplesPerBatch = 1;         // new values accepted per fresh sampler call
+    int triesPerSample = 12;         // rejection-sampling candidates per accepted value
+    double pushStandoff = 0.01;      // gap between the pusher and the object before a push, m
+    double relocationRadius = 0.35;  // how far a cleared-away object is sampled from its pose, m
 };
 
 // Everything the manipulation samplers, constraints and the plan validator share about one scene,
 // built once and never changed afterwards (the planner gets an immutable snapshot, DESIGN.md §5):
 // the robot, a collision world over the fixtures and movable objects, the motion planner and the
-// inverse kinematics. Object indices are the scene's object order; fixture indices its fixture order.
+// inverse kinematics. Object indices are the scene's object order; fixture indices its fixture
+// order.
 class ManipulationWorld {
-public:
+  public:
     // Throws std::invalid_argument naming what cannot be modelled (an unknown robot, a movable
     // mesh without triangles, an initial configuration of the wrong size).
     static std::shared_ptr<const ManipulationWorld> create(const scene::Scene& scene,
@@ -57,7 +58,9 @@ public:
     bool topGraspsOnly() const { return topOnly_; }
 
     int objectCount() const { return static_cast<int>(scene_.objects.size()); }
-    const scene::MovableObject& object(int i) const { return scene_.objects.at(static_cast<size_t>(i)); }
+    const scene::MovableObject& object(int i) const {
+        return scene_.objects.at(static_cast<size_t>(i));
+    }
     int objectIndex(const std::string& id) const;  // -1 when absent
     const geometry::Shape& objectShape(int i) const { return shapes_.at(static_cast<size_t>(i)); }
     geometry::Pose initialPose(int i) const { return object(i).pose.isometry(); }
@@ -85,7 +88,7 @@ public:
 
     geometry::Pose toolPose(const Eigen::VectorXd& q) const { return robot_->toolPose(q, base_); }
 
-private:
+  private:
     ManipulationWorld() = default;
 
     scene::Scene scene_;

@@ -6,7 +6,8 @@
 
 namespace hbf::manipulation {
 
-TabletopProblem buildTabletopProblem(const scene::Scene& scene, const ManipulationSettings& settings) {
+TabletopProblem buildTabletopProblem(const scene::Scene& scene,
+                                     const ManipulationSettings& settings) {
     TabletopProblem out;
     out.problem = std::make_unique<planner::Problem>();
     planner::Problem& p = *out.problem;
@@ -16,33 +17,48 @@ TabletopProblem buildTabletopProblem(const scene::Scene& scene, const Manipulati
     ManipulationDomain& d = *out.domain;
     auto object = [&](const std::string& id) {
         const int o = world->objectIndex(id);
-        if (o < 0) throw std::invalid_argument("scene '" + scene.name + "': goal names unknown object '" + id + "'");
+        if (o < 0)
+            throw std::invalid_argument("scene '" + scene.name + "': goal names unknown object '" +
+                                        id + "'");
         return o;
     };
     for (const scene::GoalConstraint& g : scene.goal) {
         using T = scene::GoalConstraint::Type;
         switch (g.type) {
-        case T::InRegion: {
-            const int r = world->regionIndex(g.region);
-            if (r < 0) throw std::invalid_argument("scene '" + scene.name + "': goal names unknown region '" + g.region + "'");
-            p.addGoal(d.inRegion(object(g.object), r));
-            break;
-        }
-        case T::On: {
-            if (const int b = world->objectIndex(g.base); b >= 0) {
-                p.addGoal(d.onObject(object(g.object), b));
-            } else if (const int f = world->fixtureIndex(g.base); f >= 0) {
-                p.addGoal(d.onFixture(object(g.object), f));
-            } else {
-                throw std::invalid_argument("scene '" + scene.name + "': goal 'on' names unknown base '" + g.base + "'");
+            case T::InRegion: {
+                const int r = world->regionIndex(g.region);
+                if (r < 0)
+                    throw std::invalid_argument("scene '" + scene.name +
+                                                "': goal names unknown region '" + g.region + "'");
+                p.addGoal(d.inRegion(object(g.object), r));
+                break;
             }
-            break;
-        }
-        case T::Holding: p.addGoal(d.holding(object(g.object))); break;
-        case T::HandEmpty: p.addGoal(d.handEmpty()); break;
-        case T::RobotAtHome: p.addGoal(d.atConfig(d.layout().homeConfig)); break;
-        case T::Cleaned: p.addGoal(d.attribute(d.layout().cleaned, object(g.object))); break;
-        case T::Cooked: p.addGoal(d.attribute(d.layout().cooked, object(g.object))); break;
+            case T::On: {
+                if (const int b = world->objectIndex(g.base); b >= 0) {
+                    p.addGoal(d.onObject(object(g.object), b));
+                } else if (const int f = world->fixtureIndex(g.base); f >= 0) {
+                    p.addGoal(d.onFixture(object(g.object), f));
+                } else {
+                    throw std::invalid_argument("scene '" + scene.name +
+                                                "': goal 'on' names unknown base '" + g.base + "'");
+                }
+                break;
+            }
+            case T::Holding:
+                p.addGoal(d.holding(object(g.object)));
+                break;
+            case T::HandEmpty:
+                p.addGoal(d.handEmpty());
+                break;
+            case T::RobotAtHome:
+                p.addGoal(d.atConfig(d.layout().homeConfig));
+                break;
+            case T::Cleaned:
+                p.addGoal(d.attribute(d.layout().cleaned, object(g.object)));
+                break;
+            case T::Cooked:
+                p.addGoal(d.attribute(d.layout().cooked, object(g.object)));
+                break;
         }
     }
     registerSamplers(out.domain);
@@ -50,7 +66,8 @@ TabletopProblem buildTabletopProblem(const scene::Scene& scene, const Manipulati
     return out;
 }
 
-std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene, const ManipulationSettings& settings) {
+std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene,
+                                               const ManipulationSettings& settings) {
     return buildTabletopProblem(scene, settings).problem;
 }
 

@@ -14,11 +14,13 @@ using namespace hbf::manipulation::test;
 namespace {
 
 void report(const char* name, const PlanRun& run) {
-    std::cout << name << ": " << planner::toString(run.result.status) << ", " << run.result.plan.size() << " actions, "
-              << run.seconds << " s, visited " << run.result.stats.statesVisited << ", samples "
-              << run.result.stats.samplesAccepted << "/" << run.result.stats.samplesTried << "\n"
+    std::cout << name << ": " << planner::toString(run.result.status) << ", "
+              << run.result.plan.size() << " actions, " << run.seconds << " s, visited "
+              << run.result.stats.statesVisited << ", samples " << run.result.stats.samplesAccepted
+              << "/" << run.result.stats.samplesTried << "\n"
               << planText(run.result);
-    if (!run.result.solved()) std::cout << run.result.message << "\n" << run.result.diagnosis.summary << "\n";
+    if (!run.result.solved())
+        std::cout << run.result.message << "\n" << run.result.diagnosis.summary << "\n";
 }
 
 }  // namespace
@@ -73,8 +75,8 @@ TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
     // growing once the goal is reachable) keeps this under a second; seed 2 is one of the seeds
     // that solve it (3 of seeds 1-6 do within 3 s; the others end "infeasible" in the planner's
     // greedy mode, docs/manipulation.md).
-    const scene::Scene scene =
-        scene::loadScene(std::string(HBF_SOURCE_DIR) + "/tests/core/manipulation/data/regrasp_panda.json");
+    const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
+                                                "/tests/core/manipulation/data/regrasp_panda.json");
     const PlanRun run = planScene(scene, 2, 10.0, true);
     report("regrasp_panda", run);
     ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
@@ -90,8 +92,10 @@ TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
 
 // Not part of the suite (minutes on 2 cores): the paper's six problems, for measuring.
 TEST(ManipulationPlan, DISABLED_PaperProblems) {
-    for (const char* p : {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
-        const PlanRun run = planScene(loadExample(std::string("scenes/paper/") + p + ".json"), 1, 30.0);
+    for (const char* p :
+         {"p1_push", "p2_distractors", "p3_regrasp", "p4_stacking", "p5_crowded", "p6_separate"}) {
+        const PlanRun run =
+            planScene(loadExample(std::string("scenes/paper/") + p + ".json"), 1, 30.0);
         report(p, run);
         if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
     }
@@ -101,7 +105,8 @@ TEST(ManipulationPlan, DISABLED_OneScene) {
     const char* f = std::getenv("HBF_SCENE");
     if (!f) GTEST_SKIP();
     const char* seed = std::getenv("HBF_SEED");
-    const PlanRun run = planScene(loadExample(f), seed ? std::strtoull(seed, nullptr, 10) : 1, 10.0);
+    const PlanRun run =
+        planScene(loadExample(f), seed ? std::strtoull(seed, nullptr, 10) : 1, 10.0);
     report(f, run);
     if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
 }
@@ -153,7 +158,8 @@ TEST(ManipulationPlan, GripperStacksAOnB) {
     ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
     EXPECT_TRUE(run.model.valid) << run.model.message;
     EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack) << planText(run.result);
+    EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack)
+        << planText(run.result);
 }
 
 TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
@@ -164,7 +170,8 @@ TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
     b.id = "B";
     scene.objects.push_back(b);
     scene.objects.front().pose = scene::ScenePose::fromRpy(Eigen::Vector3d(-0.3, 0, 0.815));
-    scene.goal = {scene::GoalConstraint::inRegion("B", "target"), scene::GoalConstraint::handEmpty()};
+    scene.goal = {scene::GoalConstraint::inRegion("B", "target"),
+                  scene::GoalConstraint::handEmpty()};
     // Greedy growth: with the default (grow until the budget is spent) this takes over 10 s, see
     // docs/manipulation.md.
     const PlanRun run = planScene(scene, 1, 10.0, true);

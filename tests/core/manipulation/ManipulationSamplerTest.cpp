@@ -19,8 +19,10 @@ namespace {
 
 // Calls every sampler registered for constraint c `calls` times from state s and returns the
 // actions they yielded, and their merged statistics.
-std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c, const planner::State& s, int calls,
-                                    planner::SamplerStats* stats = nullptr, std::uint64_t seed = 7) {
+std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c,
+                                    const planner::State& s, int calls,
+                                    planner::SamplerStats* stats = nullptr,
+                                    std::uint64_t seed = 7) {
     planner::Problem& p = *tp.problem;
     auto samplers = p.samplers().create(c, p.constraints().get(c), p);
     EXPECT_FALSE(samplers.empty()) << p.describe(c);
@@ -45,15 +47,18 @@ const ManipulationPayload& payloadOf(const planner::Action& a) {
     return *p;
 }
 
-bool achieves(const planner::Problem& p, const planner::Action& a, planner::ConstraintId c, const planner::State& s) {
+bool achieves(const planner::Problem& p, const planner::Action& a, planner::ConstraintId c,
+              const planner::State& s) {
     return p.constraints().holds(c, s.apply(a.effects));
 }
 
 // Every configuration of the path is inside the limits and clear of the fixtures (and itself).
 bool pathClearOfFixtures(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,
                          const std::optional<collision::Attachment>& held) {
-    for (const auto& q : motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution() / 4)) {
-        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollidesWithFixtures(q, held)) return false;
+    for (const auto& q :
+         motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution() / 4)) {
+        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollidesWithFixtures(q, held))
+            return false;
     }
     return true;
 }
@@ -61,7 +66,8 @@ bool pathClearOfFixtures(const ManipulationWorld& w, const std::vector<Eigen::Ve
 }  // namespace
 
 TEST(ManipulationSampler, PlaceInRegionYieldsPlacesThatAchieveItClearOfFixtures) {
-    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
+    TabletopProblem tp =
+        buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
     const ManipulationDomain& d = *tp.domain;
     const ManipulationWorld& w = d.world();
     // A state where A is already held, so the Place actions apply once the robot is there.
@@ -74,10 +80,14 @@ TEST(ManipulationSampler, PlaceInRegionYieldsPlacesThatAchieveItClearOfFixtures)
         EXPECT_TRUE(achieves(*tp.problem, a, goal, s)) << a.name;
         const ManipulationPayload& p = payloadOf(a);
         ASSERT_TRUE(p.held.has_value());
-        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp, p.objectAfter, 1e-5, 1e-5)) << a.name;
+        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp, p.objectAfter,
+                                          1e-5, 1e-5))
+            << a.name;
         EXPECT_TRUE(pathClearOfFixtures(w, p.path, p.held)) << a.name;
-        EXPECT_TRUE(w.collision().objectContacts(p.object, p.objectAfter, {}, true).empty()) << a.name;
-        EXPECT_GE(w.supportUnder(p.object, p.objectAfter), 0) << a.name << " does not rest on the table";
+        EXPECT_TRUE(w.collision().objectContacts(p.object, p.objectAfter, {}, true).empty())
+            << a.name;
+        EXPECT_GE(w.supportUnder(p.object, p.objectAfter), 0)
+            << a.name << " does not rest on the table";
     }
 }
 
@@ -98,14 +108,16 @@ TEST(ManipulationSampler, PushIntoCabinetYieldsStraightPushesClearOfTheWalls) {
         const collision::Attachment att{p.object, w.toolPose(p.path[1]).inverse() * p.objectBefore};
         EXPECT_TRUE(pathClearOfFixtures(w, {p.path[1], p.path[2]}, att)) << a.name;
         // A straight push: the object moves along the line the disk moves along, keeping its yaw.
-        const Eigen::Vector3d disk = w.toolPose(p.path[2]).translation() - w.toolPose(p.path[1]).translation();
+        const Eigen::Vector3d disk =
+            w.toolPose(p.path[2]).translation() - w.toolPose(p.path[1]).translation();
         const Eigen::Vector3d obj = p.objectAfter.translation() - p.objectBefore.translation();
         EXPECT_LT((disk - obj).norm(), 1e-9);
         EXPECT_NEAR(geometry::yawOf(p.objectAfter), geometry::yawOf(p.objectBefore), 1e-9);
         // B blocks the way into the cabinet: a push of A names B's CollisionFree precondition.
         bool namesB = false;
         for (planner::ConstraintId c : a.preconditions) {
-            const auto* cf = dynamic_cast<const CollisionFreeConstraint*>(&tp.problem->constraints().get(c));
+            const auto* cf =
+                dynamic_cast<const CollisionFreeConstraint*>(&tp.problem->constraints().get(c));
             namesB = namesB || (cf && cf->object() == w.objectIndex("B"));
         }
         EXPECT_TRUE(namesB) << a.name;
@@ -113,7 +125,8 @@ TEST(ManipulationSampler, PushIntoCabinetYieldsStraightPushesClearOfTheWalls) {
 }
 
 TEST(ManipulationSampler, PickAndMoveYieldGraspsAtTheObjectAndCollisionFreeMotions) {
-    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
+    TabletopProblem tp =
+        buildTabletopProblem(loadExample("scenes/examples/pick_place_gripper.json"));
     ManipulationDomain& d = *tp.domain;
     const ManipulationWorld& w = d.world();
     const planner::State s = tp.problem->initialState();
@@ -124,7 +137,8 @@ TEST(ManipulationSampler, PickAndMoveYieldGraspsAtTheObjectAndCollisionFreeMotio
     for (const planner::Action& pick : picks) {
         EXPECT_TRUE(achieves(*tp.problem, pick, holdA, s)) << pick.name;
         const ManipulationPayload& p = payloadOf(pick);
-        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp, w.initialPose(a), 1e-5, 1e-5));
+        EXPECT_TRUE(geometry::approxEqual(w.toolPose(p.path.front()) * p.held->grasp,
+                                          w.initialPose(a), 1e-5, 1e-5));
         EXPECT_TRUE(pathClearOfFixtures(w, p.path, std::nullopt)) << pick.name;
         // The Move to the pick configuration starts where the robot is and avoids the post.
         const planner::ConstraintId at = pick.preconditions.front();
@@ -137,7 +151,8 @@ TEST(ManipulationSampler, PickAndMoveYieldGraspsAtTheObjectAndCollisionFreeMotio
         EXPECT_LT((mp.path.front() - w.initialConfiguration()).norm(), 1e-12);
         EXPECT_LT((mp.path.back() - p.path.front()).norm(), 1e-12);
         EXPECT_TRUE(pathClearOfFixtures(w, mp.path, std::nullopt)) << move.name;
-        for (planner::ConstraintId c : move.preconditions) EXPECT_TRUE(tp.problem->constraints().holds(c, s)) << tp.problem->describe(c);
+        for (planner::ConstraintId c : move.preconditions)
+            EXPECT_TRUE(tp.problem->constraints().holds(c, s)) << tp.problem->describe(c);
     }
 }
 
@@ -152,7 +167,8 @@ TEST(ManipulationSampler, CollisionFreeSamplerMovesTheBlockerOutOfTheSweep) {
         if (!tp.problem->constraints().holds(c, s)) blocked = c;
     }
     ASSERT_NE(blocked, planner::kNoId) << "B should block the push of A";
-    const auto& cf = dynamic_cast<const CollisionFreeConstraint&>(tp.problem->constraints().get(blocked));
+    const auto& cf =
+        dynamic_cast<const CollisionFreeConstraint&>(tp.problem->constraints().get(blocked));
     EXPECT_EQ(cf.object(), w.objectIndex("B"));
     planner::SamplerStats stats;
     const auto clear = sample(tp, blocked, s, 20, &stats);
@@ -173,12 +189,14 @@ TEST(ManipulationSampler, CleanAndCookNeedTheirRegions) {
     const auto cook = sample(tp, d.attribute(d.layout().cooked, cabbage), s, 3);
     ASSERT_EQ(cook.size(), 1u);
     EXPECT_EQ(cook[0].actionTemplate, d.layout().cook);
-    const auto& stove = dynamic_cast<const InRegionConstraint&>(tp.problem->constraints().get(cook[0].preconditions[0]));
+    const auto& stove = dynamic_cast<const InRegionConstraint&>(
+        tp.problem->constraints().get(cook[0].preconditions[0]));
     EXPECT_EQ(w.region(stove.region()).role, scene::RegionRole::Stove);
     EXPECT_EQ(cook[0].preconditions[1], d.attribute(d.layout().cleaned, cabbage));
     const auto clean = sample(tp, d.attribute(d.layout().cleaned, cabbage), s, 3);
     ASSERT_EQ(clean.size(), 1u);
-    const auto& sink = dynamic_cast<const InRegionConstraint&>(tp.problem->constraints().get(clean[0].preconditions[0]));
+    const auto& sink = dynamic_cast<const InRegionConstraint&>(
+        tp.problem->constraints().get(clean[0].preconditions[0]));
     EXPECT_EQ(w.region(sink.region()).role, scene::RegionRole::Sink);
 }
 
@@ -189,7 +207,8 @@ TEST(ManipulationSampler, RejectionsNameTheirReason) {
     scene.regions[0].max = Eigen::Vector3d(0.03, 0.03, 0);
     TabletopProblem tp = buildTabletopProblem(scene);
     planner::SamplerStats stats;
-    const auto actions = sample(tp, tp.problem->goal().front(), tp.problem->initialState(), 20, &stats);
+    const auto actions =
+        sample(tp, tp.problem->goal().front(), tp.problem->initialState(), 20, &stats);
     EXPECT_TRUE(actions.empty());
     ASSERT_FALSE(stats.rejected.empty());
     EXPECT_EQ(stats.rejected.front().first, "in collision with post");
@@ -208,17 +227,20 @@ TEST(ManipulationSampler, LazySweepAgreesWithTheExactSweptVolume) {
     b[0] += 1.2;
     b[1] += 0.5;
     b[3] += 0.6;
-    const auto samples = motion::Trajectory({a, b}).densify(w.motionPlanner().certifiedResolution());
+    const auto samples =
+        motion::Trajectory({a, b}).densify(w.motionPlanner().certifiedResolution());
     const collision::Attachment held{0, geometry::makePose(0, 0, 0.03, 0.3)};
-    for (const std::optional<collision::Attachment>& h : {std::optional<collision::Attachment>{}, std::optional(held)}) {
+    for (const std::optional<collision::Attachment>& h :
+         {std::optional<collision::Attachment>{}, std::optional(held)}) {
         const LazySweep lazy(tp.domain->worldPtr(), samples, h);
         const collision::SweptVolume exact(w.collision(), samples, h);
         Rng rng(3);
         int hits = 0;
         const int object = 1;
         for (int k = 0; k < 3000; ++k) {
-            const geometry::Pose p = geometry::makePose(rng.uniform(-0.2, 0.8), rng.uniform(-0.8, 0.8), rng.uniform(0.74, 1.4),
-                                                        rng.uniform(-3, 3));
+            const geometry::Pose p =
+                geometry::makePose(rng.uniform(-0.2, 0.8), rng.uniform(-0.8, 0.8),
+                                   rng.uniform(0.74, 1.4), rng.uniform(-3, 3));
             const bool e = exact.collides(object, p);
             hits += e;
             ASSERT_EQ(lazy.collides(object, p), e) << "pose " << p.translation().transpose();

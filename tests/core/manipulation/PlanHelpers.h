@@ -25,7 +25,8 @@ struct PlanRun {
     double seconds = 0.0;
 };
 
-inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0, bool greedy = false) {
+inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0,
+                         bool greedy = false) {
     PlanRun run;
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
@@ -39,7 +40,8 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (run.result.solved()) {
         run.model = planner::PlanValidator(*run.problem.problem).validate(run.result.plan);
-        run.geometric = ManipulationPlanValidator(run.problem.domain->world()).validate(run.result.plan);
+        run.geometric =
+            ManipulationPlanValidator(run.problem.domain->world()).validate(run.result.plan);
     }
     return run;
 }
