@@ -186,3 +186,16 @@ TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
         break;
     }
 }
+
+TEST(ManipulationPlan, FailureDiagnosisNamesTheSamplersRejections) {
+    // The goal region lies under the post: the planner's "why it failed" names the reason.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene.regions[0].min = Eigen::Vector3d(-0.03, -0.03, 0);
+    scene.regions[0].max = Eigen::Vector3d(0.03, 0.03, 0);
+    const PlanRun run = planScene(scene, 1, 0.3);
+    ASSERT_FALSE(run.result.solved());
+    EXPECT_NE(run.result.diagnosis.summary.find("InRegion(A, target)"), std::string::npos)
+        << run.result.diagnosis.summary;
+    EXPECT_NE(run.result.diagnosis.summary.find("in collision with post"), std::string::npos)
+        << run.result.diagnosis.summary;
+}

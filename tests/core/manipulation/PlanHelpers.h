@@ -32,6 +32,7 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
     planner::PlannerOptions options;
     options.seed = seed;
     options.greedyGrowth = greedy || std::getenv("HBF_GREEDY") != nullptr;
+    if (std::getenv("HBF_HILL")) options.search = planner::SearchKind::HillClimbing;
     if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
