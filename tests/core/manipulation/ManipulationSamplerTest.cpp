@@ -248,3 +248,24 @@ TEST(ManipulationSampler, LazySweepAgreesWithTheExactSweptVolume) {
         EXPECT_GT(hits, 50);
     }
 }
+
+TEST(ManipulationSampler, ImpossibleGraspWhereTheObjectStandsOffersPicksElsewhere) {
+    // Under the roof T cannot be taken from above: asking for a top grasp yields picks from other
+    // poses (the regrasp's intermediate placement), each asking for T to be put there first.
+    TabletopProblem tp = buildTabletopProblem(scene::loadScene(
+        std::string(HBF_SOURCE_DIR) + "/tests/core/manipulation/data/regrasp_panda.json"));
+    ManipulationDomain& d = *tp.domain;
+    const planner::State s = tp.problem->initialState();
+    const planner::ValueId top = d.graspsOf(0).front();
+    planner::SamplerStats stats;
+    const auto picks = sample(tp, d.graspIs(top), s, 1, &stats);
+    ASSERT_FALSE(picks.empty());
+    EXPECT_EQ(stats.rejected.front().first, "in collision with roof");
+    for (const planner::Action& a : picks) {
+        EXPECT_EQ(a.actionTemplate, d.layout().pick);
+        const planner::ConstraintId at = a.preconditions[2];
+        ASSERT_TRUE(tp.problem->constraints().isEquality(at));
+        EXPECT_EQ(tp.problem->constraints().eqVar(at), d.layout().pose[0]);
+        EXPECT_NE(tp.problem->constraints().eqValue(at), s[d.layout().pose[0]]);
+    }
+}
