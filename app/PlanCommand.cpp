@@ -4,8 +4,13 @@
 
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
+#include "geometry/MeshLoader.h"
+#include "manipulation/TabletopProblem.h"
 #include "planner/PlanValidator.h"
 #include "planner/Planner.h"
+#include "scene/RobotJointCount.h"
+#include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -21,7 +26,7 @@ namespace {
 
 using blocksworld::ProblemFileError;
 
-// The problem-kind dispatch: one entry per kind of problem file. The tabletop kind adds a branch.
+// The problem-kind dispatch: one entry per kind of problem file (blocksworld, tabletop).
 std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
     const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
     kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
@@ -33,11 +38,27 @@ std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::
             throw ProblemFileError(path + ": " + e.what(), path);
         }
     }
+    if (kind == "tabletop") {
+        try {
+            scene::SceneLoadOptions options;
+            options.robotJointCount = &scene::robotJointCount;
+            options.meshImporter = [](const std::filesystem::path& file) {
+                return geometry::MeshLoader::loadShared(file);
+            };
+            return manipulation::buildProblem(scene::loadScene(path, options));
+        } catch (const scene::SceneError& e) {
+            throw ProblemFileError(e.what(), path, static_cast<int>(e.line()),
+                                   static_cast<int>(e.column()));
+        } catch (const std::invalid_argument& e) {
+            throw ProblemFileError(path + ": " + e.what(), path);
+        }
+    }
     if (kind.empty())
-        throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld)", path);
-    throw ProblemFileError(
-        path + ": field 'kind': unknown problem kind '" + kind + "' (supported: blocksworld)",
-        path);
+        throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld, tabletop)",
+                               path);
+    throw ProblemFileError(path + ": field 'kind': unknown problem kind '" + kind +
+                               "' (supported: blocksworld, tabletop)",
+                           path);
 }
 
 QJsonObject statsJson(const planner::SearchStatistics& s) {
@@ -63,7 +84,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     parser.setApplicationDescription(QStringLiteral("Plan with HBF on a problem file (headless)."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("FILE"),
-                                 QStringLiteral("Problem file (kind: blocksworld)."));
+                                 QStringLiteral("Problem file (kind: blocksworld or tabletop)."));
     const QCommandLineOption heuristic(QStringLiteral("heuristic"),
                                        QStringLiteral("ff (default), zero, add or max."),
                                        QStringLiteral("name"), QStringLiteral("ff"));
