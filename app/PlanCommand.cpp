@@ -30,6 +30,8 @@ using blocksworld::ProblemFileError;
 std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
     const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
     kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
+    // docs/scene-format.md: a file without "kind" is a tabletop scene (the scene loader agrees).
+    if (kind.empty()) kind = "tabletop";
     if (kind == "blocksworld") {
         try {
             return blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::parse(text, path))
@@ -53,9 +55,6 @@ std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::
             throw ProblemFileError(path + ": " + e.what(), path);
         }
     }
-    if (kind.empty())
-        throw ProblemFileError(path + ": field 'kind': missing (supported: blocksworld, tabletop)",
-                               path);
     throw ProblemFileError(path + ": field 'kind': unknown problem kind '" + kind +
                                "' (supported: blocksworld, tabletop)",
                            path);
