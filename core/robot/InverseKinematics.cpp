@@ -168,24 +168,24 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
         double cost = residual(tool, which, e, posErr, rotErr);
         double lambda = options_.initialDamping;
         int stalls = 0;
+        // Keeps the lowest-cost configuration seen; true (best = q, Solved) once q has converged.
+        const auto keepBest = [&]() {
+            if (cost < bestCost || converged(posErr, rotErr)) {
+                bestCost = std::min(bestCost, cost);
+                best.q = q;
+                best.positionError = posErr;
+                best.orientationError = rotErr;
+            }
+            if (!converged(posErr, rotErr)) return false;
+            best.status = IkResult::Status::Solved;
+            return true;
+        };
         for (int it = 0; it < options_.maxIterations; ++it) {
             if (options_.cancel && options_.cancel()) {
                 best.status = IkResult::Status::Cancelled;
                 return best;
             }
-            if (cost < bestCost) {
-                bestCost = cost;
-                best.q = q;
-                best.positionError = posErr;
-                best.orientationError = rotErr;
-            }
-            if (converged(posErr, rotErr)) {
-                best.q = q;
-                best.positionError = posErr;
-                best.orientationError = rotErr;
-                best.status = IkResult::Status::Solved;
-                return best;
-            }
+            if (keepBest()) return best;
             ++best.iterations;
             robot_.toolJacobian(q, base, J, poses);
             Jw.topRows<3>() = J.topRows<3>();
@@ -239,19 +239,7 @@ IkResult InverseKinematics::solve(const IkTarget& target, const geometry::Pose& 
             }
             if (!improved || stalls >= 5) break;
         }
-        if (cost < bestCost) {
-            bestCost = cost;
-            best.q = q;
-            best.positionError = posErr;
-            best.orientationError = rotErr;
-        }
-        if (converged(posErr, rotErr)) {
-            best.q = q;
-            best.positionError = posErr;
-            best.orientationError = rotErr;
-            best.status = IkResult::Status::Solved;
-            return best;
-        }
+        if (keepBest()) return best;
     }
     best.status = IkResult::Status::NotConverged;
     return best;
