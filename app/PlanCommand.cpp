@@ -18,7 +18,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include "io/FileIo.h"
+
 #include <memory>
+#include <string_view>
 #include <stdexcept>
 
 namespace hbf::cli {
@@ -232,14 +235,15 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         }
         QJsonObject fileJson = o;
         fileJson[QStringLiteral("actions")] = actions;
-        QFile file(parser.value(out));
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            printError(
-                cmd,
-                QStringLiteral("%1: cannot write: %2").arg(parser.value(out), file.errorString()));
+        // Atomic (temporary file, fsync, rename): an interrupted run never leaves half a plan.
+        const QByteArray bytes = QJsonDocument(fileJson).toJson(QJsonDocument::Indented);
+        try {
+            io::writeFileAtomically(parser.value(out).toStdString(),
+                                    std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())));
+        } catch (const std::exception& e) {
+            printError(cmd, QString::fromUtf8(e.what()));  // names the file and what failed
             return kExitBadInput;
         }
-        file.write(QJsonDocument(fileJson).toJson(QJsonDocument::Indented));
     }
     if (parser.isSet(json)) {
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) +

@@ -182,3 +182,5 @@ hbf_add_cli_test(plan_out_file EXIT 0 STDOUT "^solved: 4 actions" ARGS plan scen
 hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":4.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
 # A scene file without "kind" is a tabletop scene (docs/scene-format.md), for hbf plan as for the loader.
 hbf_add_cli_test(plan_scene_without_kind EXIT 0 STDOUT "^solved: [0-9]+ actions" ARGS plan tests/data/scenes/valid/minimal.json --seed 1)
+# --out is written atomically; a folder that does not exist is a clear error (exit 2).
+hbf_add_cli_test(plan_out_missing_folder EXIT 2 STDERR "no-such-folder/plan\\.json: cannot save: folder .*no-such-folder does not exist" ARGS plan scenes/blocksworld/example.json --out no-such-folder/plan.json)
