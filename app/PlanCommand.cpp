@@ -4,7 +4,6 @@
 
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
-#include "geometry/MeshLoader.h"
 #include "manipulation/TabletopProblem.h"
 #include "planner/PlanValidator.h"
 #include "planner/Planner.h"
@@ -45,12 +44,7 @@ std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::
     }
     if (kind == "tabletop") {
         try {
-            scene::SceneLoadOptions options;
-            options.robotJointCount = &scene::robotJointCount;
-            options.meshImporter = [](const std::filesystem::path& file) {
-                return geometry::MeshLoader::loadShared(file);
-            };
-            return manipulation::buildProblem(scene::loadScene(path, options));
+            return manipulation::buildProblem(scene::loadScene(path, scene::fullLoadOptions()));
         } catch (const scene::SceneError& e) {
             throw ProblemFileError(e.what(), path, static_cast<int>(e.line()),
                                    static_cast<int>(e.column()));

@@ -5,7 +5,6 @@
 #include "Commands.h"
 
 #include "blocksworld/BlocksWorldLoader.h"
-#include "geometry/MeshLoader.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
@@ -37,12 +36,7 @@ QString validateFile(const std::string& path) {
             .arg(quoted(spec.name), count(blocks, "block", "blocks"),
                  count(spec.goal.size(), "goal stack", "goal stacks"));
     }
-    scene::SceneLoadOptions options;
-    options.robotJointCount = &scene::robotJointCount;
-    options.meshImporter = [](const std::filesystem::path& file) {
-        return geometry::MeshLoader::loadShared(file);
-    };
-    const scene::Scene s = scene::loadScene(path, options);
+    const scene::Scene s = scene::loadScene(path, scene::fullLoadOptions());
     const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
     return QStringLiteral("tabletop scene%1: robot %2 (%3), %4, %5, %6, %7")
         .arg(quoted(s.name), QString::fromStdString(robot),

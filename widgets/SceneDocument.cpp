@@ -2,8 +2,7 @@
 
 #include "EntityId.h"
 #include "SceneEditCommand.h"
-#include "geometry/MeshLoader.h"
-#include "robot/RobotModel.h"
+#include "scene/RobotJointCount.h"
 #include "scene/SceneWriter.h"
 
 #include <QFileInfo>
@@ -96,18 +95,14 @@ SceneDocument::SceneDocument(scene::Scene scene, const QString& filePath, QObjec
 SceneDocument::~SceneDocument() = default;
 
 scene::SceneLoadOptions SceneDocument::loadOptions() {
-    scene::SceneLoadOptions options;
-    options.meshImporter = [](const std::filesystem::path& file) {
-        return geometry::MeshLoader::loadShared(file);
-    };
+    scene::SceneLoadOptions options = scene::fullLoadOptions();
+    // Unlike the headless commands, the window opens a scene whose robot cannot be loaded: the
+    // robot's own error is reported when it is drawn.
     options.robotJointCount = [](const scene::RobotSpec& spec) -> std::optional<std::size_t> {
         try {
-            const robot::RobotModel model = spec.model.empty()
-                                                ? robot::RobotModel::fromUrdfFile(spec.urdfFile)
-                                                : robot::RobotModel::builtin(spec.model);
-            return static_cast<std::size_t>(model.dof());
+            return scene::robotJointCount(spec);
         } catch (const std::exception&) {
-            return std::nullopt;  // the robot's own error is reported when it is drawn
+            return std::nullopt;
         }
     };
     return options;
