@@ -294,6 +294,7 @@ bool CollisionWorld::robotVsObjects(Scratch& s, std::span<const ObjectPlacement>
 
 bool CollisionWorld::robotCollidesWithFixtures(const Eigen::VectorXd& q, const std::optional<Attachment>& held) const {
     requireRobot("robotCollidesWithFixtures");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     Scratch& s = threadScratch();
     placeRobot(q, held, s);
     return robotVsFixtures(s, nullptr) || robotVsSelf(s, nullptr);
@@ -302,6 +303,7 @@ bool CollisionWorld::robotCollidesWithFixtures(const Eigen::VectorXd& q, const s
 bool CollisionWorld::robotCollidesWithObjects(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                               std::span<const ObjectPlacement> objects) const {
     requireRobot("robotCollidesWithObjects");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     Scratch& s = threadScratch();
     placeRobot(q, held, s);
     return robotVsObjects(s, objects, s.heldObject, nullptr);
@@ -310,6 +312,7 @@ bool CollisionWorld::robotCollidesWithObjects(const Eigen::VectorXd& q, const st
 bool CollisionWorld::robotCollides(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                    std::span<const ObjectPlacement> objects) const {
     requireRobot("robotCollides");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     Scratch& s = threadScratch();
     placeRobot(q, held, s);
     return robotVsFixtures(s, nullptr) || robotVsSelf(s, nullptr) || robotVsObjects(s, objects, s.heldObject, nullptr);
@@ -318,6 +321,7 @@ bool CollisionWorld::robotCollides(const Eigen::VectorXd& q, const std::optional
 std::vector<Contact> CollisionWorld::robotContacts(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                                    std::span<const ObjectPlacement> objects) const {
     requireRobot("robotContacts");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     Scratch& s = threadScratch();
     placeRobot(q, held, s);
     std::vector<Contact> contacts;
@@ -360,6 +364,7 @@ void objectQuery(const PlacedShape& placed, double tolerance, bool withFixtures,
 bool CollisionWorld::objectCollides(int object, const geometry::Pose& pose, std::span<const ObjectPlacement> others,
                                     bool withFixtures) const {
     requireObject(object, "objectCollides");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     bool hit = false;
     objectQuery(PlacedShape(*objects_[std::size_t(object)].shape, pose), options_.tolerance, withFixtures,
                 [&](BodyRef) { return hit = true; }, object, others, fixtures_, objects_,
@@ -370,6 +375,7 @@ bool CollisionWorld::objectCollides(int object, const geometry::Pose& pose, std:
 std::vector<BodyRef> CollisionWorld::objectContacts(int object, const geometry::Pose& pose,
                                                     std::span<const ObjectPlacement> others, bool withFixtures) const {
     requireObject(object, "objectContacts");
+    queries_->fetch_add(1, std::memory_order_relaxed);
     std::vector<BodyRef> hits;
     objectQuery(PlacedShape(*objects_[std::size_t(object)].shape, pose), options_.tolerance, withFixtures,
                 [&](BodyRef b) {

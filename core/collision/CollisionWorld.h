@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -109,6 +111,11 @@ public:
     std::vector<BodyRef> objectContacts(int object, const geometry::Pose& pose,
                                         std::span<const ObjectPlacement> others, bool withFixtures = true) const;
 
+    // Robot and object queries answered so far, from all threads (one per call of the queries
+    // above): the `collision_checks` counter of `hbf bench`. Relaxed atomic, so counting costs a
+    // few nanoseconds per query.
+    std::int64_t queryCount() const { return queries_->load(std::memory_order_relaxed); }
+
     // World pose of every link at q, and of the held object (tool pose * grasp).
     std::vector<geometry::Pose> linkPoses(const Eigen::VectorXd& q) const;
     geometry::Pose heldPose(const Eigen::VectorXd& q, const Attachment& held) const;
@@ -147,6 +154,8 @@ private:
     std::vector<std::pair<int, int>> selfPairs_;  // element index pairs checked for self-collision
     std::vector<char> elementTouchesHeld_;        // per element: 1 = a hand link, may touch the held object
     std::vector<char> elementIsStatic_;           // per element: 1 = on a static link, skips fixtures
+    std::unique_ptr<std::atomic<std::int64_t>> queries_ =
+        std::make_unique<std::atomic<std::int64_t>>(0);
 };
 
 }  // namespace hbf::collision

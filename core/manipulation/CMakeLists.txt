@@ -8,5 +8,6 @@ target_sources(hbf_core PRIVATE
   ManipulationPlanValidator.cpp
   ManipulationSamplers.cpp
   ManipulationWorld.cpp
+  TabletopPlanningProblem.cpp
   TabletopProblem.cpp
 )

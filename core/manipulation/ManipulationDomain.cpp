@@ -263,6 +263,7 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     options.cancel = [&control] { return control.shouldStop(); };
     const robot::InverseKinematics solver(w.robot(), options);
     // Seeded from home: solutions near one configuration keep motions between them short.
+    counters_->add(counters_->ikCalls);
     const robot::IkResult r = solver.solve(target, w.base(), w.homeConfiguration(), rng);
     if (r.status == robot::IkResult::Status::Cancelled) return std::nullopt;  // not cached
     std::optional<Eigen::VectorXd> out;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "collision/SweptVolume.h"
+#include "manipulation/DomainCounters.h"
 #include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationLayout.h"
 #include "manipulation/ManipulationWorld.h"
@@ -58,6 +59,9 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     const ManipulationLayout& layout() const { return layout_; }
     planner::Problem& problem() { return problem_; }
     const planner::Problem& problem() const { return problem_; }
+    // Work counters (IK, motion searches); shared so the problem can report them after a run.
+    DomainCounters& counters() const { return *counters_; }
+    std::shared_ptr<const DomainCounters> countersPtr() const { return counters_; }
 
     // --- values ---
     static std::vector<double> poseData(const geometry::Pose& pose);
@@ -123,6 +127,7 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
              std::vector<int>>
         motionIndex_;
     std::map<std::vector<double>, std::optional<Eigen::VectorXd>> ik_;
+    std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
 };
 
 // The grasps the domain offers for an object (tool frame in the object frame): top grasps for

@@ -10,6 +10,7 @@
 #include "util/Random.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -148,9 +149,9 @@ class DomainSampler : public planner::Sampler {
 // CollisionFree preconditions hold there), cheapest first: the straight segment, a lift over the
 // table for robots with a vertical joint, random via points; then, planned against the fixtures
 // only as the paper does, the straight segment and RRT-Connect. Returns -1 when none was found.
-int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from,
-               const Eigen::VectorXd& to, const std::optional<collision::Attachment>& held,
-               std::string& why) {
+int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from,
+                 const Eigen::VectorXd& to, const std::optional<collision::Attachment>& held,
+                 std::string& why) {
     const ManipulationWorld& w = d.world();
     // Objects the robot touches at either end must move anyway (their CollisionFree cannot hold):
     // avoid only the others, so the motion does not also sweep through an object that could stay.
@@ -197,6 +198,7 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
             o.maxAttempts = 1;
             o.positionTolerance = o.orientationTolerance = 1e-4;
             o.cancel = [&ctx] { return ctx.control.shouldStop(); };
+            d.counters().add(d.counters().ikCalls);
             const robot::IkResult r =
                 robot::InverseKinematics(w.robot(), o)
                     .solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
@@ -230,6 +232,7 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     }
     if (path.empty() && w.motionPlanner().isSegmentValid(from, to, held)) path = {from, to};
     if (path.empty() && !ctx.control.shouldStop()) {
+        d.counters().add(d.counters().rrtQueries);
         motion::MotionRequest req{from, to, held};
         const motion::MotionResult r =
             w.motionPlanner().plan(req, ctx.rng, [&ctx] { return ctx.control.shouldStop(); });
@@ -255,6 +258,20 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     rec.held = held;
     rec.sweeps.push_back(sweepOf(d, path, held));
     return d.addMotion(std::move(rec));
+}
+
+// searchMotion, counted and timed for the domain statistics.
+int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd& from,
+               const Eigen::VectorXd& to, const std::optional<collision::Attachment>& held,
+               std::string& why) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int m = searchMotion(d, ctx, from, to, held, why);
+    DomainCounters& c = d.counters();
+    c.add(c.motionQueries);
+    c.add(c.motionNanoseconds,
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+              .count());
+    return m;
 }
 
 bool motionFreeIn(ManipulationDomain& d, int motion, int exclude, const planner::State& s) {

@@ -1,6 +1,7 @@
 #include "manipulation/TabletopProblem.h"
 
 #include "manipulation/ManipulationSamplers.h"
+#include "manipulation/TabletopPlanningProblem.h"
 
 #include <stdexcept>
 
@@ -9,11 +10,13 @@ namespace hbf::manipulation {
 TabletopProblem buildTabletopProblem(const scene::Scene& scene,
                                      const ManipulationSettings& settings) {
     TabletopProblem out;
-    out.problem = std::make_unique<planner::Problem>();
-    planner::Problem& p = *out.problem;
+    auto problem = std::make_unique<TabletopPlanningProblem>();
+    TabletopPlanningProblem& p = *problem;
+    out.problem = std::move(problem);
     p.name = scene.name.empty() ? "tabletop" : scene.name;
     auto world = ManipulationWorld::create(scene, settings);
     out.domain = std::make_shared<ManipulationDomain>(world, p);
+    p.attach(world, out.domain->countersPtr());
     ManipulationDomain& d = *out.domain;
     auto object = [&](const std::string& id) {
         const int o = world->objectIndex(id);

@@ -8,6 +8,7 @@
 #include "planner/Variable.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hbf::planner {
@@ -18,6 +19,11 @@ namespace hbf::planner {
 // used by one run at a time (the GUI builds one per run from an immutable scene snapshot).
 class Problem {
   public:
+    Problem() = default;
+    virtual ~Problem() = default;
+    Problem(Problem&&) = default;
+    Problem& operator=(Problem&&) = default;
+
     VarId addVariable(std::string name, VariableKind kind = VariableKind::Discrete);
     int numVariables() const { return static_cast<int>(variables_.size()); }
     const Variable& variable(VarId var) const { return variables_.at(static_cast<size_t>(var)); }
@@ -45,6 +51,9 @@ class Problem {
     bool isGoal(const State& s) const;
 
     std::string name;
+    // The growth mode the domain is tuned for, used when PlannerOptions::greedyGrowth is unset:
+    // domains with expensive samplers that never exhaust (the tabletop) want greedy growth.
+    bool prefersGreedyGrowth = false;
 
     // Throws std::invalid_argument naming what is inconsistent (initial state size or value ids,
     // goal ids). Called by the planner before a run.
@@ -52,6 +61,11 @@ class Problem {
 
     std::string describe(ConstraintId c) const { return constraints_.get(c).describe(*this); }
     std::string describeState(const State& s) const;
+
+    // Per-run counters of the domain behind the problem (e.g. collision checks, IK calls, seconds
+    // in motion planning), as (name, value) pairs in a fixed order, for `hbf bench`. Safe to call
+    // while or after the planner runs. None by default.
+    virtual std::vector<std::pair<std::string, double>> domainStatistics() const { return {}; }
 
   private:
     std::vector<Variable> variables_;

@@ -1,4 +1,5 @@
 hbf_add_core_test(manipulation_tests
+  DomainStatisticsTest.cpp
   ManipulationPlanTest.cpp
   ManipulationSamplerTest.cpp
 )
