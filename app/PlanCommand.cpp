@@ -99,7 +99,12 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N"));
     const QCommandLineOption greedy(
         QStringLiteral("greedy-growth"),
-        QStringLiteral("Stop growing the backward graph once the goal is reachable."));
+        QStringLiteral("Stop growing the backward graph once the goal is reachable "
+                       "(default for tabletop scenes)."));
+    const QCommandLineOption fullGrowth(
+        QStringLiteral("full-growth"),
+        QStringLiteral("Grow the backward graph until its queue empties or the budget is used "
+                       "(default for blocksworld)."));
     const QCommandLineOption json(
         QStringLiteral("json"), QStringLiteral("Print one JSON object instead of a summary line."));
     const QCommandLineOption out(QStringLiteral("out"),
@@ -107,7 +112,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
                                  QStringLiteral("plan.json"));
     const QCommandLineOption printPlan(QStringLiteral("print-plan"),
                                        QStringLiteral("After the summary line, print the plan, one action a line."));
-    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, json, out, printPlan});
+    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth, json, out, printPlan});
     if (!parser.parse(args)) {
         printError(cmd, parser.errorText());
         return kExitBadInput;
@@ -163,7 +168,8 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
             return kExitBadInput;
         }
     }
-    options.greedyGrowth = parser.isSet(greedy);
+    if (parser.isSet(greedy)) options.greedyGrowth = true;  // unset: the problem's preference
+    if (parser.isSet(fullGrowth)) options.greedyGrowth = false;
 
     const std::string path = files.front().toStdString();
     std::unique_ptr<planner::Problem> problem;

@@ -31,7 +31,7 @@ static void BM_Restack(benchmark::State& state) {
     state.counters["expanded"] = static_cast<double>(last.stats.statesExpanded);
     state.counters["graph_actions"] = static_cast<double>(last.stats.graphActions);
     state.SetLabel(std::string(toString(options.search)) + "/" + toString(options.heuristic) +
-                   (options.greedyGrowth ? "/greedy-growth" : ""));
+                   (options.greedyGrowth.value_or(false) ? "/greedy-growth" : ""));
 }
 
 // Args: N, H, search (0 gbfs, 1 hill), heuristic (0 ff, 1 zero), growth (0 default, 1 greedy).

@@ -15,6 +15,7 @@ BackwardSearch::BackwardSearch(Problem& problem, const PlannerOptions& options, 
       observer_(observer),
       rng_(Rng(options.seed).fork(0x5A4D)),
       graph_(problem, observer) {
+    greedy_ = options.greedyGrowth.value_or(problem.prefersGreedyGrowth);
     graph_.setGoal(problem.goal());
 }
 
@@ -52,7 +53,7 @@ void BackwardSearch::activateAction(ActionId a) {
 }
 
 void BackwardSearch::drainActivation() {
-    const bool greedy = options_.greedyGrowth;
+    const bool greedy = greedyWalk_;
     const auto nc = static_cast<size_t>(problem_.constraints().size());
     const auto na = static_cast<size_t>(problem_.actions().size());
     if (activeC_.size() < nc) activeC_.resize(nc * 2 + 16, -1);
@@ -65,7 +66,10 @@ void BackwardSearch::drainActivation() {
             const ActionId a = ~item;
             if (activeA_[static_cast<size_t>(a)] == stamp_) continue;
             activeA_[static_cast<size_t>(a)] = stamp_;
-            if (greedy && graph_.actionReached(a)) continue;
+            if (greedy && graph_.actionReached(a)) {
+                greedyCut_ = true;
+                continue;
+            }
             if (compiled) {
                 for (auto [it, end] = graph_.compiledPreconditions(a); it != end; ++it) {
                     if (activeC_[static_cast<size_t>(*it)] != stamp_) work_.push_back(*it);
@@ -81,7 +85,11 @@ void BackwardSearch::drainActivation() {
             activeC_[static_cast<size_t>(c)] = stamp_;
             // A constraint that holds in s needs no achiever (the author never activates start
             // vertices); in greedy mode neither does one already reachable.
-            if (graph_.satisfied(c) || (greedy && graph_.reached(c))) continue;
+            if (graph_.satisfied(c)) continue;
+            if (greedy && graph_.reached(c)) {
+                greedyCut_ = true;
+                continue;
+            }
             ensureSamplers(c);
             for (int i : samplersOf_[static_cast<size_t>(c)]) {
                 SamplerRecord& rec = samplers_[static_cast<size_t>(i)];
@@ -109,21 +117,47 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     ++stamp_;
     graph_.setState(s);
     queue_.clear();
+    // Greedy growth (the author's greedy=True) walks only the unreached part of the backward cone
+    // and stops once the goal is reachable. Two additions (docs/algorithm.md, choice 6): a
+    // regeneration (generation >= 2) walks the whole cone, reached constraints too, with its own
+    // small budget, so that it draws new samples although the goal is already reachable; and a
+    // greedy walk that empties its queue without reaching the goal, having skipped reached
+    // constraints, falls back to the whole cone (their samplers may yield what is missing), so
+    // that "exhausted" -- and so "infeasible" -- is only ever concluded from a full walk.
+    const bool regrowth = greedy_ && generation >= 2 && options_.regrowthCallsPerExpansion > 0;
+    const bool stopAtReachability = greedy_ && !regrowth;
+    greedyWalk_ = stopAtReachability;
+    greedyCut_ = false;
     for (ConstraintId g : graph_.goal()) activateConstraint(g);
     drainActivation();
 
-    const std::int64_t budget = options_.samplerCallsPerExpansion > 0
-                                    ? options_.samplerCallsPerExpansion * std::max(1, generation)
-                                    : -1;
+    const std::int64_t perExpansion =
+        regrowth ? options_.regrowthCallsPerExpansion : options_.samplerCallsPerExpansion;
+    const int rounds = regrowth ? generation - 1 : std::max(1, generation);
+    const std::int64_t budget = perExpansion > 0 ? perExpansion * rounds : -1;
     GrowthResult result;
     bool budgetHit = false;
     bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
-    while (!queue_.empty()) {
+    for (;;) {
+        if (queue_.empty()) {
+            if (!greedyWalk_ || !greedyCut_ || graph_.goalReached()) break;
+            // The greedy walk found nothing more; walk the whole cone before giving up.
+            greedyWalk_ = false;
+            greedyCut_ = false;
+            skippedLive = false;
+            ++stamp_;
+            for (ConstraintId g : graph_.goal()) activateConstraint(g);
+            drainActivation();
+            continue;
+        }
         if (control_.shouldStop()) {
             result.stopped = true;
             break;
         }
-        if (options_.greedyGrowth && graph_.goalReached()) break;
+        if (stopAtReachability && graph_.goalReached()) {
+            skippedLive = true;
+            break;
+        }
         if (budget >= 0 && result.samplerCalls >= budget) {
             budgetHit = true;
             break;
@@ -133,7 +167,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         ++queuePops_;
         SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
         rec.queuedStamp = -1;
-        if (options_.greedyGrowth && graph_.reached(rec.constraint)) {
+        if (greedyWalk_ && graph_.reached(rec.constraint)) {
             skippedLive = true;
             continue;
         }
@@ -178,7 +212,13 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         }
     }
     result.goalReachable = graph_.goalReached();
-    result.exhausted = queue_.empty() && !budgetHit && !result.stopped && !skippedLive;
+    // Exhausted means no sampler relevant from s can add anything: the whole cone was walked and
+    // its queue emptied. A greedy walk that skipped reached constraints (or stopped at
+    // reachability) did not look at their samplers, which may still yield achievers of the
+    // unreached ones (e.g. a pose sampled for one constraint that satisfies a test of another):
+    // it is never exhausted, so "infeasible" is only reported after a full walk.
+    result.exhausted = queue_.empty() && !budgetHit && !result.stopped && !skippedLive &&
+                       !greedyCut_;
     return result;
 }
 

@@ -50,6 +50,7 @@ class BackwardSearch {
     // is generation * options.samplerCallsPerExpansion (the resampling schedule).
     GrowthResult grow(const State& s, StateId id, int generation);
 
+    bool greedy() const { return greedy_; }
     RelaxedConnectivityGraph& graph() { return graph_; }
     const RelaxedConnectivityGraph& graph() const { return graph_; }
     const std::vector<SamplerRecord>& samplers() const { return samplers_; }
@@ -67,6 +68,9 @@ class BackwardSearch {
 
     Problem& problem_;
     const PlannerOptions& options_;
+    bool greedy_ = false;       // options.greedyGrowth, or the problem's preference when unset
+    bool greedyWalk_ = false;   // this growth's activation walk skips reached constraints
+    bool greedyCut_ = false;    // ... and it did skip one: the growth cannot be exhausted
     Control& control_;
     SearchObserver* observer_;
     Rng rng_;

@@ -15,13 +15,20 @@ struct PlannerOptions {
     SearchKind search = SearchKind::GreedyBestFirst;
     std::uint64_t seed = 1;
     // Stop growing the relaxed graph as soon as the goal is reachable from the state (the author's
-    // `greedy=True`). Off by default, as in the author's released configuration: the graph is grown
-    // until the constraint queue empties or the per-expansion budget below is used.
-    bool greedyGrowth = false;
+    // `greedy=True`) in a state's first expansion; its regenerations grow the whole backward cone
+    // with `regrowthCallsPerExpansion`. Unset: the problem's preference (Problem::prefersGreedyGrowth:
+    // off for the discrete domains, as in the author's released configuration, where the graph is
+    // grown until the constraint queue empties or the per-expansion budget below is used; on for
+    // the tabletop, docs/algorithm.md choice 6).
+    std::optional<bool> greedyGrowth;
     // Resampling schedule: the k-th expansion of a state may make up to k *
     // samplerCallsPerExpansion sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers
     // that exhaust).
     std::int64_t samplerCallsPerExpansion = 1000;
+    // Greedy growth only: the k-th expansion (k >= 2) of a state makes up to (k - 1) *
+    // regrowthCallsPerExpansion sampler calls over the whole cone (reached constraints included),
+    // so that a regeneration draws new samples although the goal is already reachable.
+    std::int64_t regrowthCallsPerExpansion = 10;
     // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
     bool macroActions = true;
 };

@@ -34,6 +34,7 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
     options.greedyGrowth = greedy || std::getenv("HBF_GREEDY") != nullptr;
     if (std::getenv("HBF_HILL")) options.search = planner::SearchKind::HillClimbing;
     if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
+    if (const char* b = std::getenv("HBF_REGROWTH")) options.regrowthCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
     const auto t0 = std::chrono::steady_clock::now();
