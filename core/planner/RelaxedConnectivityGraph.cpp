@@ -160,7 +160,7 @@ bool RelaxedConnectivityGraph::addAction(ActionId a, ConstraintId served) {
     ++version_;
     for (ConstraintId p : act.preconditions) addConstraint(p);
     if (observer_) {
-        ActionNodeAdded ev{a, act.name, act.preconditions, {}};
+        ActionNodeAdded ev{a, act.name, act.preconditions, {}, act.payload};
         for (const Effect& e : act.effects) ev.effects.push_back(effectText(problem_, e));
         observer_->onEvent(ev);
     }

@@ -56,6 +56,17 @@ ExpansionResult SearchCore::expand(StateId id) {
     for (size_t i = 0; i < problem_.goal().size(); ++i) {
         if (graph.reached(problem_.goal()[i])) goalEverReached_[i] = true;
     }
+    if (observer_) {
+        GraphReachability reach{id, {}, {}, {}};
+        for (ConstraintId c : graph.constraintNodes()) {
+            if (graph.satisfied(c)) reach.satisfied.push_back(c);
+            if (graph.reached(c)) reach.reached.push_back(c);
+        }
+        for (ActionId a : graph.actionNodes()) {
+            if (graph.actionReached(a)) reach.reachedActions.push_back(a);
+        }
+        observer_->onEvent(std::move(reach));
+    }
     r.goalReachable = growth.goalReachable;
     r.exhausted = growth.exhausted;
     std::vector<MacroAction> successors;

@@ -54,6 +54,10 @@ struct Formatter {
         out << "solution state=" << e.state << " cost=" << e.cost << " ";
         list(out, e.plan);
     }
+    void operator()(const GraphReachability& e) {
+        out << "reachability state=" << e.state << " satisfied=" << e.satisfied.size()
+            << " reached=" << e.reached.size() << " actions=" << e.reachedActions.size();
+    }
     void operator()(const StatisticsUpdate& e) {
         const auto& s = e.stats;
         out << "stats expansions=" << s.expansions << " visited=" << s.statesVisited

@@ -1,9 +1,11 @@
 #pragma once
 
+#include "planner/ActionPayload.h"
 #include "planner/Ids.h"
 #include "planner/SamplerStats.h"
 #include "planner/SearchStatistics.h"
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -28,6 +30,9 @@ struct ActionNodeAdded {
     std::string name;
     std::vector<ConstraintId> preconditions;
     std::vector<std::string> effects;  // "var = value", with sampled values' labels
+    // The domain's data (trajectory, grasp, poses): shared and immutable, so passing it costs one
+    // reference count; the GUI draws an action's sampled values from it.
+    std::shared_ptr<const ActionPayload> payload;
 };
 
 // action → constraint: the action achieves the constraint.
@@ -73,6 +78,16 @@ struct ApproximatePlan {
     double h = kInfinity;
 };
 
+// After growing the graph for a forward state: which constraints hold in it (satisfied) and which
+// are reachable under the delete relaxation (satisfied ones included), and the reachable actions.
+// Sent only when someone listens; the backward search view styles its nodes by it.
+struct GraphReachability {
+    StateId state = kNoId;
+    std::vector<ConstraintId> satisfied;
+    std::vector<ConstraintId> reached;
+    std::vector<ActionId> reachedActions;
+};
+
 struct SolutionFound {
     StateId state = kNoId;
     std::vector<ActionId> plan;
@@ -85,7 +100,8 @@ struct StatisticsUpdate {
 
 using SearchEvent =
     std::variant<ConstraintNodeAdded, ActionNodeAdded, AchieverEdgeAdded, SamplerCalled,
-                 StateGenerated, StateExpanded, ApproximatePlan, SolutionFound, StatisticsUpdate>;
+                 StateGenerated, StateExpanded, ApproximatePlan, SolutionFound, StatisticsUpdate,
+                 GraphReachability>;
 
 // One line per event, stable across runs (no times, no addresses): the determinism tests compare
 // event logs through it. StatisticsUpdate prints its counters but not the time.
