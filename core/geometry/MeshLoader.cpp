@@ -1,6 +1,8 @@
 #include "geometry/MeshLoader.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/config.h>
+#include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
@@ -109,6 +111,28 @@ void precheckDeclaredCounts(const std::filesystem::path& file, const std::string
     }
 }
 
+// assimp 5.2 picks a reader by extension, but falls back to sniffing the content with every
+// reader it has (40-odd formats, several with known memory-safety bugs). Unregistering all readers
+// except those that claim this extension means a file named .stl is read as STL or refused.
+void keepOnlyImportersFor(Assimp::Importer& importer, const std::string& dotExt) {
+    const std::string ext = dotExt.substr(1);
+    std::vector<Assimp::BaseImporter*> others;
+    for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+        const aiImporterDesc* info = importer.GetImporterInfo(i);
+        bool claims = false;
+        if (info != nullptr && info->mFileExtensions != nullptr) {
+            std::istringstream list(info->mFileExtensions);
+            std::string e;
+            while (list >> e) claims = claims || e == ext;
+        }
+        if (!claims) others.push_back(importer.GetImporter(i));
+    }
+    // UnregisterLoader hands ownership back (assimp deletes only the readers still registered).
+    for (Assimp::BaseImporter* other : others) {
+        if (importer.UnregisterLoader(other) == aiReturn_SUCCESS) delete other;
+    }
+}
+
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
     Eigen::Matrix4d out;
     out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
@@ -119,7 +143,7 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
 }  // namespace
 
 MeshError::MeshError(const std::filesystem::path& file, const std::string& what)
-    : std::runtime_error("mesh '" + file.string() + "': " + what), file_(file) {}
+    : std::runtime_error("mesh '" + file.string() + "': " + what), file_(file), reason_(what) {}
 
 bool MeshLoader::isSupportedExtension(const std::filesystem::path& file) {
     static const std::array<const char*, 6> exts{".obj", ".stl", ".ply", ".dae", ".gltf", ".glb"};
@@ -162,6 +186,7 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
     precheckDeclaredCounts(file, ext, bytes, options);
 
     Assimp::Importer importer;
+    keepOnlyImportersFor(importer, ext);
     // Points and lines are dropped: only triangles collide.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_POINT | aiPrimitiveType_LINE);

@@ -17,9 +17,12 @@ class MeshError : public std::runtime_error {
   public:
     MeshError(const std::filesystem::path& file, const std::string& what);
     const std::filesystem::path& file() const { return file_; }
+    // What is wrong, without the file name (what() is "mesh 'FILE': REASON").
+    const std::string& reason() const { return reason_; }
 
   private:
     std::filesystem::path file_;
+    std::string reason_;
 };
 
 struct MeshLoadOptions {

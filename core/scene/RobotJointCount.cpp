@@ -1,6 +1,6 @@
 #include "scene/RobotJointCount.h"
 
-#include "geometry/MeshLoader.h"
+#include "geometry/IsolatedMeshImporter.h"
 #include "robot/RobotModel.h"
 
 namespace hbf::scene {
@@ -15,8 +15,9 @@ std::optional<std::size_t> robotJointCount(const RobotSpec& robot) {
 SceneLoadOptions fullLoadOptions() {
     SceneLoadOptions options;
     options.robotJointCount = &robotJointCount;
+    // In a child process: a mesh that crashes assimp must not take the window down with it.
     options.meshImporter = [](const std::filesystem::path& file) {
-        return geometry::MeshLoader::loadShared(file);
+        return geometry::IsolatedMeshImporter::loadShared(file);
     };
     return options;
 }

@@ -15,7 +15,8 @@ namespace hbf::scene {
 std::optional<std::size_t> robotJointCount(const RobotSpec& robot);
 
 // The full checks, as `hbf validate`, `hbf plan` and the window load a scene: every mesh read
-// with geometry::MeshLoader, and the robot's joint count from its URDF. One place, so that a bad
+// with geometry::MeshLoader in a child process (geometry::IsolatedMeshImporter), and the robot's
+// joint count from its URDF. One place, so that a bad
 // file gets the same error everywhere (issue 7).
 SceneLoadOptions fullLoadOptions();
 

@@ -1,0 +1,40 @@
+# Fuzzing the loaders (docs/reliability.md): libFuzzer targets in a clang build with HBF_FUZZ=ON
+# (preset "fuzz", build/fuzz), and in every build a replay of the seed corpus and of every input
+# that once crashed, through the same entry points (FuzzTargets.cpp), as an ordinary test.
+option(HBF_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+set(HBF_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+hbf_add_core_test(fuzz_corpus_replay_tests CorpusReplayTest.cpp FuzzTargets.cpp)
+target_include_directories(fuzz_corpus_replay_tests PRIVATE ${HBF_FUZZ_DIR})
+target_compile_definitions(fuzz_corpus_replay_tests PRIVATE HBF_FUZZ_DIR="${HBF_FUZZ_DIR}")
+
+if(HBF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HBF_FUZZ needs clang (libFuzzer): configure with the 'fuzz' preset")
+  endif()
+  # Only the loaders' sources, instrumented for coverage: building all of hbf_core with clang
+  # would cost a quarter of an hour for code the fuzzers never reach.
+  set(core ${PROJECT_SOURCE_DIR}/core)
+  add_library(hbf_fuzz_loaders STATIC
+    ${core}/io/FileIo.cpp ${core}/io/JsonReader.cpp ${core}/io/JsonValue.cpp
+    ${core}/io/JsonWriter.cpp ${core}/io/NumberFormat.cpp
+    ${core}/scene/Scene.cpp ${core}/scene/SceneError.cpp ${core}/scene/SceneLoader.cpp
+    ${core}/scene/ScenePose.cpp ${core}/scene/SceneWriter.cpp ${core}/scene/Suggest.cpp
+    ${core}/geometry/MeshBuffer.cpp ${core}/geometry/MeshLoader.cpp ${core}/geometry/Pose.cpp
+    ${core}/geometry/Shape.cpp
+    FuzzTargets.cpp)
+  target_include_directories(hbf_fuzz_loaders PUBLIC ${core} ${HBF_FUZZ_DIR})
+  target_link_libraries(hbf_fuzz_loaders PUBLIC Eigen3::Eigen assimp::assimp)
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  target_compile_options(hbf_fuzz_loaders PUBLIC -g -fno-omit-frame-pointer
+                         -fsanitize=fuzzer-no-link ${sanitizers})
+  target_link_options(hbf_fuzz_loaders PUBLIC ${sanitizers})
+  foreach(target fuzz_scene_loader fuzz_mesh_import)
+    add_executable(${target} ${target}.cpp)
+    target_link_libraries(${target} PRIVATE hbf_fuzz_loaders)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${target} PRIVATE
+      HBF_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes/valid")
+  endforeach()
+endif()

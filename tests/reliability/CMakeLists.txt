@@ -1,0 +1,1 @@
+# Reliability tests (issue 7, docs/reliability.md): crash-safe saving, the isolated mesh importer.
