@@ -1,0 +1,10 @@
+# Plan files (docs/plan-format.md): the CLI writes and re-validates them, the GUI exports them.
+target_sources(hbf_core PRIVATE
+  MotionFields.cpp
+  PlanExport.cpp
+  PlanFileError.cpp
+  PlanReader.cpp
+  PlanReplay.cpp
+  PlanWriter.cpp
+  SceneHash.cpp
+)
