@@ -10,6 +10,9 @@ void ApproximatePlanModel::clear() {
     beginResetModel();
     plan_ = {};
     havePlan_ = false;
+    pinned_ = planner::kNoId;
+    byState_.clear();
+    latest_ = {};
     actionNames_.clear();
     endResetModel();
     emit captionChanged(caption());
@@ -22,14 +25,37 @@ void ApproximatePlanModel::addEvents(const std::vector<planner::SearchEvent>& ev
             actionNames_[a->id] = QString::fromStdString(a->name);
         } else if (const auto* p = std::get_if<planner::ApproximatePlan>(&e)) {
             latest = p;
+            byState_[p->state] = *p;
         }
     }
     if (!latest) return;  // only the newest plan of a batch is worth showing
+    latest_ = *latest;
+    if (pinned_ == planner::kNoId) show(latest_);
+}
+
+void ApproximatePlanModel::show(const planner::ApproximatePlan& plan) {
     beginResetModel();
-    plan_ = *latest;
+    plan_ = plan;
     havePlan_ = true;
     endResetModel();
     emit captionChanged(caption());
+}
+
+bool ApproximatePlanModel::pinState(planner::StateId state) {
+    if (state == planner::kNoId) {
+        pinned_ = planner::kNoId;
+        if (latest_.state != planner::kNoId) show(latest_);
+        return true;
+    }
+    const auto it = byState_.find(state);
+    if (it == byState_.end()) return false;
+    pinned_ = state;
+    show(it->second);
+    return true;
+}
+
+planner::ActionId ApproximatePlanModel::actionAt(int row) const {
+    return row >= 0 && row < rowCount() ? plan_.actions[static_cast<std::size_t>(row)] : planner::kNoId;
 }
 
 QString ApproximatePlanModel::caption() const {

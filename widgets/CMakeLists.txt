@@ -6,11 +6,21 @@ add_library(hbf_widgets STATIC
   ApproximatePlanModel.h
   Autosave.cpp
   Autosave.h
+  BackwardSearchModel.cpp
+  BackwardSearchModel.h
+  BackwardSearchPanel.cpp
+  BackwardSearchPanel.h
   EmptyState.cpp
   EmptyState.h
   EntityId.h
   ForwardSearchModel.cpp
   ForwardSearchModel.h
+  GhostController.cpp
+  GhostController.h
+  GhostLayer.cpp
+  GhostLayer.h
+  GoalsPanel.cpp
+  GoalsPanel.h
   LogPanel.cpp
   LogPanel.h
   MainWindow.cpp

@@ -1,5 +1,6 @@
 #include "ForwardSearchModel.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hbf::gui {
@@ -9,6 +10,7 @@ ForwardSearchModel::ForwardSearchModel(QObject* parent) : QAbstractTableModel(pa
 void ForwardSearchModel::clear() {
     beginResetModel();
     rows_.clear();
+    generated_.clear();
     actionNames_.clear();
     endResetModel();
 }
@@ -20,6 +22,10 @@ void ForwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& even
             actionNames_[a->id] = QString::fromStdString(a->name);
         } else if (const auto* x = std::get_if<planner::StateExpanded>(&e)) {
             added.push_back(*x);
+        } else if (const auto* g = std::get_if<planner::StateGenerated>(&e); g && g->id >= 0) {
+            const auto i = static_cast<std::size_t>(g->id);
+            if (generated_.size() <= i) generated_.resize(std::max(i + 1, generated_.size() * 2));
+            generated_[i] = {true, g->parent, g->actions};
         }
     }
     if (added.empty()) return;
@@ -40,6 +46,24 @@ int ForwardSearchModel::columnCount(const QModelIndex& parent) const {
 QString ForwardSearchModel::actionName(planner::ActionId id) const {
     const auto it = actionNames_.find(id);
     return it == actionNames_.end() ? QStringLiteral("#%1").arg(id) : it->second;
+}
+
+const planner::StateExpanded* ForwardSearchModel::expansionAt(int row) const {
+    return row >= 0 && row < rowCount() ? &rows_[static_cast<std::size_t>(row)] : nullptr;
+}
+
+std::vector<planner::ActionId> ForwardSearchModel::actionsFromRoot(planner::StateId state) const {
+    std::vector<const std::vector<planner::ActionId>*> pieces;
+    // Bounded by the number of states: a parent chain cannot be longer (guards a malformed stream).
+    for (std::size_t guard = 0; state >= 0 && guard <= generated_.size(); ++guard) {
+        const auto i = static_cast<std::size_t>(state);
+        if (i >= generated_.size() || !generated_[i].known) break;
+        pieces.push_back(&generated_[i].actions);
+        state = generated_[i].parent;
+    }
+    std::vector<planner::ActionId> out;
+    for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) out.insert(out.end(), (*it)->begin(), (*it)->end());
+    return out;
 }
 
 QVariant ForwardSearchModel::data(const QModelIndex& index, int role) const {

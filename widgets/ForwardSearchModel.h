@@ -30,9 +30,20 @@ public:
 
     // The name of an action seen in this run's events ("#id" when unknown).
     QString actionName(planner::ActionId id) const;
+    // The expansion shown in a row (null for an invalid row).
+    const planner::StateExpanded* expansionAt(int row) const;
+    // The actions from the initial state to `state`, in order (its creating macro-actions up the
+    // parent chain), from the StateGenerated events; empty for the root or an unknown state.
+    std::vector<planner::ActionId> actionsFromRoot(planner::StateId state) const;
 
 private:
+    struct Generated {
+        bool known = false;
+        planner::StateId parent = planner::kNoId;
+        std::vector<planner::ActionId> actions;
+    };
     std::vector<planner::StateExpanded> rows_;
+    std::vector<Generated> generated_;  // by state id
     std::unordered_map<planner::ActionId, QString> actionNames_;
 };
 

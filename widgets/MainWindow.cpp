@@ -2,8 +2,11 @@
 
 #include "Autosave.h"
 #include "ApproximatePlanModel.h"
+#include "BackwardSearchPanel.h"
+#include "GhostController.h"
 #include "EmptyState.h"
 #include "ForwardSearchModel.h"
+#include "GoalsPanel.h"
 #include "EntityId.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -137,6 +140,7 @@ void MainWindow::setDocument(SceneDocument* document) {
     treeModel_->setDocument(document_);
     tree_->expandAll();
     properties_->setDocument(document_);
+    goals_->setDocument(document_);
     autosave_->setDocument(document_);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::rebuildView);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::updatePlannerProblem);
@@ -183,12 +187,17 @@ void MainWindow::rebuildView() {
 void MainWindow::updatePlannerProblem() {
     // The run plans on this copy: later edits make a new factory and never touch a running one.
     auto snapshot = std::make_shared<const scene::Scene>(document_->scene());
+    if (const QString why = document_->goalIssues(); !why.isEmpty()) {
+        // Refused here, with the reason, rather than by the domain builder on the planner thread.
+        planner_->setProblem(tr("Cannot plan this scene: %1. Fix it in the Goals dock.").arg(why), {});
+        return;
+    }
     const QString name = QString::fromStdString(snapshot->name.empty() ? std::string("untitled")
                                                                        : snapshot->name);
     planner_->setProblem(
         tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr, int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
-        [snapshot] { return manipulation::buildProblem(*snapshot); });
+        [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
 }
 
 void MainWindow::updateTitle() {
@@ -412,12 +421,9 @@ void MainWindow::createDocks() {
     properties_ = new PropertiesPanel(this);
     QDockWidget* properties = addDock(tr("Properties"), QStringLiteral("propertiesDock"),
                                       properties_, Qt::LeftDockWidgetArea);
-    QDockWidget* goals = addDock(
-        tr("Goals"), QStringLiteral("goalsDock"),
-        empty(tr("No goals yet"),
-              tr("The goal constraints of the open scene (object in region, on object, holding, "
-                 "robot at home) will be listed here.")),
-        Qt::LeftDockWidgetArea);
+    goals_ = new GoalsPanel(this);
+    QDockWidget* goals = addDock(tr("Goals"), QStringLiteral("goalsDock"), goals_,
+                                 Qt::LeftDockWidgetArea);
     planner_ = new PlannerPanel(this);
     QDockWidget* plannerDock = addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_,
                                    Qt::RightDockWidgetArea);
@@ -438,12 +444,13 @@ void MainWindow::createDocks() {
                                     .arg(planner_->runner()->elapsedSeconds(), 0, 'f', 1)
                                     .arg(s.expansions));
     });
-    QDockWidget* backward = addDock(
-        tr("Backward search"), QStringLiteral("backwardSearchDock"),
-        empty(tr("No search yet"),
-              tr("The relaxed connectivity graph (constraints and the actions achieving them) "
-                 "grows here while the planner runs.")),
-        Qt::RightDockWidgetArea);
+    backward_ = new BackwardSearchPanel(this);
+    backward_->attach(planner_->runner());
+    connect(backward_, &BackwardSearchPanel::entityRequested, this, [this](const QString& entity) {
+        if (document_) document_->setSelection(entity);
+    });
+    QDockWidget* backward = addDock(tr("Backward search"), QStringLiteral("backwardSearchDock"),
+                                    backward_, Qt::RightDockWidgetArea);
     auto* approximateModel = new ApproximatePlanModel(this);
     auto* approximateWidget = new QWidget(this);
     {
@@ -476,6 +483,9 @@ void MainWindow::createDocks() {
     forwardTable->setSelectionBehavior(QAbstractItemView::SelectRows);
     QDockWidget* forward = addDock(tr("Forward search"), QStringLiteral("forwardSearchDock"),
                                    forwardTable, Qt::RightDockWidgetArea);
+    ghosts_ = new GhostController(planner_, backward_, forwardModel, forwardTable, approximateModel,
+                                  findChild<QListView*>(QStringLiteral("approximatePlanList")),
+                                  view_, this);
     connect(planner_->runner(), &PlannerRunner::started, forwardModel, &ForwardSearchModel::clear);
     connect(planner_->runner(), &PlannerRunner::started, approximateModel, &ApproximatePlanModel::clear);
     connect(planner_->runner(), &PlannerRunner::eventsReady, forwardModel, &ForwardSearchModel::addEvents);

@@ -26,6 +26,9 @@ struct Scene;
 namespace hbf::gui {
 
 class Autosave;
+class BackwardSearchPanel;
+class GhostController;
+class GoalsPanel;
 class PlannerPanel;
 class PropertiesPanel;
 class RecentFiles;
@@ -60,6 +63,9 @@ public:
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Autosave* autosave() const { return autosave_; }
     PlannerPanel* plannerPanel() const { return planner_; }
+    BackwardSearchPanel* backwardSearchPanel() const { return backward_; }
+    GhostController* ghostController() const { return ghosts_; }
+    GoalsPanel* goalsPanel() const { return goals_; }
 
     // Reads a scene file in the background and shows it when read (documentOpened), or shows its
     // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
@@ -148,6 +154,9 @@ private:
     PropertiesPanel* properties_ = nullptr;
     Autosave* autosave_ = nullptr;
     PlannerPanel* planner_ = nullptr;
+    BackwardSearchPanel* backward_ = nullptr;
+    GhostController* ghosts_ = nullptr;
+    GoalsPanel* goals_ = nullptr;
     QListWidget* plan_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
     Prompts prompts_;

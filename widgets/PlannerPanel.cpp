@@ -101,9 +101,11 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     setProblem(tr("Nothing to plan yet: open a scene or a blocksworld problem."), {});
 }
 
-void PlannerPanel::setProblem(const QString& description, PlannerRunner::ProblemFactory factory) {
+void PlannerPanel::setProblem(const QString& description, PlannerRunner::ProblemFactory factory,
+                              std::shared_ptr<const scene::Scene> scene) {
     problem_->setText(description);
     factory_ = std::move(factory);
+    scene_ = std::move(scene);
     updateButtons();
     updateStatistics();
 }
@@ -120,11 +122,17 @@ QPushButton* PlannerPanel::button(const QString& objectName) const {
     return findChild<QPushButton*>(objectName);
 }
 
-void PlannerPanel::run() {
-    if (!factory_ || runner_->isActive()) return;
+void PlannerPanel::startRun(bool paused) {
     const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
     const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
-    runner_->start(factory_, options(), limit, iterations);
+    // Set before start(): its started() signal is where the views take the run's scene.
+    runScene_ = scene_;
+    runner_->start(factory_, options(), limit, iterations, paused);
+}
+
+void PlannerPanel::run() {
+    if (!factory_ || runner_->isActive()) return;
+    startRun(false);
     status_->setText(tr("Running…"));
     emit message(tr("planner started (seed %1)").arg(seed_->value()));
 }
@@ -137,19 +145,13 @@ void PlannerPanel::pauseOrResume() {
 void PlannerPanel::step() {
     if (!runner_->isActive() && factory_) {
         // Step on an idle panel starts a paused run and takes its first expansion.
-        const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
-        const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
-        runner_->start(factory_, options(), limit, iterations, true);
+        startRun(true);
     }
     runner_->stepExpansion();
 }
 
 void PlannerPanel::stepSampler() {
-    if (!runner_->isActive() && factory_) {
-        const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
-        const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
-        runner_->start(factory_, options(), limit, iterations, true);
-    }
+    if (!runner_->isActive() && factory_) startRun(true);
     runner_->stepSamplerCall();
 }
 

@@ -2,6 +2,7 @@
 
 #include "PlannerRunner.h"
 #include "planner/Result.h"
+#include "scene/Scene.h"
 
 #include <QWidget>
 
@@ -25,8 +26,12 @@ public:
     PlannerRunner* runner() const { return runner_; }
     // Something to plan: a description for the panel and a factory building the problem from an
     // immutable copy (it runs on the planner thread). An empty factory means nothing to plan,
-    // with `description` saying why.
-    void setProblem(const QString& description, PlannerRunner::ProblemFactory factory);
+    // with `description` saying why. `scene` is the tabletop snapshot the factory plans (null for
+    // a problem without one): the views that draw a run's values take it from runScene().
+    void setProblem(const QString& description, PlannerRunner::ProblemFactory factory,
+                    std::shared_ptr<const scene::Scene> scene = {});
+    // The scene of the current (or last) run, fixed when it started; null when it had none.
+    std::shared_ptr<const scene::Scene> runScene() const { return runScene_; }
     bool hasProblem() const { return static_cast<bool>(factory_); }
 
     planner::PlannerOptions options() const;
@@ -47,10 +52,12 @@ signals:
 
 private:
     void updateButtons();
+    void startRun(bool paused);
     void updateStatistics();
 
     PlannerRunner* runner_ = nullptr;
     PlannerRunner::ProblemFactory factory_;
+    std::shared_ptr<const scene::Scene> scene_, runScene_;
     QLabel* problem_ = nullptr;
     QComboBox* search_ = nullptr;
     QComboBox* heuristic_ = nullptr;

@@ -3,6 +3,7 @@
 #include "EntityId.h"
 #include "SceneEditCommand.h"
 #include "scene/RobotJointCount.h"
+#include "scene/SceneError.h"
 #include "scene/SceneWriter.h"
 
 #include <QFileInfo>
@@ -139,6 +140,11 @@ void SceneDocument::markRecovered() {
 }
 
 void SceneDocument::save(const QString& path) {
+    // A goal naming a deleted entity would make a file the loader refuses.
+    if (const QString why = goalIssues(); !why.isEmpty()) {
+        throw scene::SceneError(path.toStdString(), 0, 0, "goal",
+                                why.toStdString() + "; remove or fix it in the Goals dock first");
+    }
     scene::saveScene(scene_, std::filesystem::path(path.toStdString()));
     scene_.baseDir = std::filesystem::path(QFileInfo(path).absolutePath().toStdString());
     const bool renamed = path != filePath_;
@@ -290,23 +296,22 @@ bool SceneDocument::removeEntity(const QString& entity) {
                     return true;
                 default: return false;
             }
-            // A goal about something that no longer exists could not be saved or planned for.
-            const auto before = s.goal.size();
-            s.goal.erase(std::remove_if(s.goal.begin(), s.goal.end(),
-                                        [&](const auto& g) {
-                                            for (const auto& id : gone) {
-                                                if (goalUses(g, id)) return true;
-                                            }
-                                            return false;
-                                        }),
-                         s.goal.end());
-            goalsRemoved = static_cast<int>(before - s.goal.size());
+            // Goals naming what is gone stay, flagged in the Goals dock (goalIssue): the user
+            // chooses to retarget, remove or undo; the planner and the saver refuse them.
+            for (const auto& g : s.goal) {
+                for (const auto& id : gone) {
+                    if (goalUses(g, id)) {
+                        ++goalsRemoved;
+                        break;
+                    }
+                }
+            }
             return true;
         },
         {});
     if (done && goalsRemoved > 0) {
         const_cast<QUndoCommand*>(undo_.command(undo_.index() - 1))
-            ->setText(tr("Delete %1 (and %n goal(s))", nullptr, goalsRemoved)
+            ->setText(tr("Delete %1 (%n goal(s) flagged)", nullptr, goalsRemoved)
                           .arg(QString::fromStdString(e.id)));
     }
     return done;
@@ -501,6 +506,125 @@ bool SceneDocument::setRegionBounds(const QString& entity, const Eigen::Vector3d
             return true;
         },
         selection_, QStringLiteral("bounds:") + entity);
+}
+
+QString SceneDocument::describeGoal(const scene::GoalConstraint& g) {
+    using T = scene::GoalConstraint::Type;
+    const QString object = QString::fromStdString(g.object);
+    switch (g.type) {
+        case T::InRegion: return tr("%1 in region %2").arg(object, QString::fromStdString(g.region));
+        case T::On: return tr("%1 on %2").arg(object, QString::fromStdString(g.base));
+        case T::Holding: return tr("holding %1").arg(object);
+        case T::HandEmpty: return tr("hand empty");
+        case T::RobotAtHome: return tr("robot at home");
+        case T::Cleaned: return tr("%1 cleaned").arg(object);
+        case T::Cooked: return tr("%1 cooked").arg(object);
+    }
+    return {};
+}
+
+QString SceneDocument::goalIssue(int index) const {
+    if (index < 0 || index >= static_cast<int>(scene_.goal.size())) return tr("no such goal");
+    const scene::GoalConstraint& g = scene_.goal[static_cast<std::size_t>(index)];
+    using T = scene::GoalConstraint::Type;
+    const bool needsObject = g.type != T::HandEmpty && g.type != T::RobotAtHome;
+    if (needsObject && !scene_.findObject(g.object)) {
+        return tr("object '%1' no longer exists").arg(QString::fromStdString(g.object));
+    }
+    if (g.type == T::InRegion && !scene_.findRegion(g.region)) {
+        return tr("region '%1' no longer exists").arg(QString::fromStdString(g.region));
+    }
+    if (g.type == T::On && !scene_.findObject(g.base) && !scene_.findFixture(g.base)) {
+        return tr("'%1' (what it should rest on) no longer exists").arg(QString::fromStdString(g.base));
+    }
+    return {};
+}
+
+QString SceneDocument::goalIssues() const {
+    for (int i = 0; i < static_cast<int>(scene_.goal.size()); ++i) {
+        const QString why = goalIssue(i);
+        if (!why.isEmpty()) {
+            return tr("goal %1 (%2): %3")
+                .arg(i + 1)
+                .arg(describeGoal(scene_.goal[static_cast<std::size_t>(i)]), why);
+        }
+    }
+    return {};
+}
+
+bool SceneDocument::addGoal(const scene::GoalConstraint& g, QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error) *error = why;
+        return false;
+    };
+    using T = scene::GoalConstraint::Type;
+    const bool needsObject = g.type != T::HandEmpty && g.type != T::RobotAtHome;
+    if (needsObject && !scene_.findObject(g.object)) {
+        return fail(g.object.empty() ? tr("choose an object")
+                                     : tr("there is no object '%1'").arg(QString::fromStdString(g.object)));
+    }
+    if (g.type == T::InRegion && !scene_.findRegion(g.region)) {
+        return fail(g.region.empty() ? tr("choose a region (the scene has none: add one first)")
+                                     : tr("there is no region '%1'").arg(QString::fromStdString(g.region)));
+    }
+    if (g.type == T::On) {
+        if (!scene_.findObject(g.base) && !scene_.findFixture(g.base)) {
+            return fail(tr("choose what %1 should rest on").arg(QString::fromStdString(g.object)));
+        }
+        if (g.base == g.object) return fail(tr("an object cannot rest on itself"));
+    }
+    const auto hasRole = [&](scene::RegionRole role) {
+        return std::any_of(scene_.regions.begin(), scene_.regions.end(),
+                           [&](const scene::Region& r) { return r.role == role; });
+    };
+    if (g.type == T::Cleaned && !hasRole(scene::RegionRole::Sink)) {
+        return fail(tr("'cleaned' needs a region with role 'sink' to clean in; the scene has none"));
+    }
+    if (g.type == T::Cooked && !hasRole(scene::RegionRole::Stove)) {
+        return fail(tr("'cooked' needs a region with role 'stove' to cook on; the scene has none"));
+    }
+    if (g.type == T::RobotAtHome && !scene_.robot.home) {
+        return fail(tr("'robot at home' needs the robot's home configuration (robot.home in the "
+                       "scene file); this scene has none"));
+    }
+    if (g.type == T::Holding && scene_.robot.model == "pusher") {
+        return fail(tr("the pusher robot cannot hold objects"));
+    }
+    for (std::size_t j = 0; j < scene_.goal.size(); ++j) {
+        const scene::GoalConstraint& h = scene_.goal[j];
+        if (h == g) return fail(tr("goal %1 already says that").arg(j + 1));
+        const bool handClash = (h.type == T::HandEmpty && g.type == T::Holding) ||
+                               (h.type == T::Holding && g.type == T::HandEmpty) ||
+                               (h.type == T::Holding && g.type == T::Holding);
+        if (handClash) return fail(tr("contradicts goal %1: the robot has one hand").arg(j + 1));
+    }
+    // Keep only the fields the goal's type uses, so equal goals compare equal.
+    scene::GoalConstraint clean;
+    clean.type = g.type;
+    if (needsObject) clean.object = g.object;
+    if (g.type == T::InRegion) clean.region = g.region;
+    if (g.type == T::On) clean.base = g.base;
+    const int index = static_cast<int>(scene_.goal.size());
+    return edit(
+        tr("Add goal: %1").arg(describeGoal(clean)),
+        [&](scene::Scene& s) {
+            s.goal.push_back(clean);
+            return true;
+        },
+        EntityId::goal(index));
+}
+
+bool SceneDocument::removeGoal(int index) {
+    if (index < 0 || index >= static_cast<int>(scene_.goal.size())) return false;
+    const QString text =
+        tr("Remove goal: %1").arg(describeGoal(scene_.goal[static_cast<std::size_t>(index)]));
+    return edit(
+        text,
+        [&](scene::Scene& s) {
+            s.goal.erase(s.goal.begin() + index);
+            return true;
+        },
+        {});
 }
 
 }  // namespace hbf::gui

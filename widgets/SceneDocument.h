@@ -62,6 +62,20 @@ public:
     bool setRegionBounds(const QString& entity, const Eigen::Vector3d& min,
                          const Eigen::Vector3d& max);
 
+    // Goals (the Goals dock). addGoal refuses, with the reason in `error`, what the loader would
+    // refuse: unknown references, a repeated goal, two goals for the one hand, cleaned / cooked
+    // without a sink / stove, robot_at_home without robot.home, holding for the pusher.
+    bool addGoal(const scene::GoalConstraint& goal, QString* error = nullptr);
+    bool removeGoal(int index);
+    // Why goal `index` cannot be planned for (its object, region or base was deleted), "" when it
+    // can. Deleting an entity keeps the goals that name it, flagged, so the user decides.
+    QString goalIssue(int index) const;
+    // The first goal issue as one sentence naming the goal ("" when none): what the planner
+    // panel and the save refusal say.
+    QString goalIssues() const;
+    // "A in region target", "A on B", "holding A", "robot at home", "A cleaned", ...
+    static QString describeGoal(const scene::GoalConstraint& goal);
+
     // The roll-pitch-yaw of any pose, R = Rz(yaw) Ry(pitch) Rx(roll) (the scene format's).
     static Eigen::Vector3d rpyOf(const geometry::Pose& pose);
     // Whether a name is a valid scene id (as the loader checks it).

@@ -105,6 +105,10 @@ osg::ref_ptr<osg::Group> SceneRenderer::build(const scene::Scene& s) {
             }
             return std::nullopt;
         };
+        // A goal about an object that no longer exists has no marker (the Goals dock flags it).
+        const bool aboutObject = g.type == scene::GoalConstraint::Type::InRegion ||
+                                 g.type == scene::GoalConstraint::Type::On;
+        if (aboutObject && s.findObject(g.object) == nullptr) continue;
         switch (g.type) {
             case scene::GoalConstraint::Type::InRegion:
                 if (const auto* r = s.findRegion(g.region)) {

@@ -122,6 +122,11 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
     update();
 }
 
+void SceneView::addLayer(osg::ref_ptr<osg::Node> node) {
+    if (node) root_->insertChild(root_->getChildIndex(overlay_.get()), node);
+    update();
+}
+
 void SceneView::clearHighlight() {
     for (auto& weak : highlighted_) {
         osg::ref_ptr<osg::Node> node;

@@ -30,6 +30,9 @@ public:
     // Root of the user's content; the grid and axes are kept separately.
     osg::Group* contentRoot() const { return content_.get(); }
     void setContent(osg::ref_ptr<osg::Node> node);
+    // A layer drawn over the content that clicks do not pick and setContent() keeps (the search
+    // ghosts, GhostLayer.h). Call update() after changing it.
+    void addLayer(osg::ref_ptr<osg::Node> node);
 
     // Aim the camera so that the whole content is in view.
     void fitToScene();

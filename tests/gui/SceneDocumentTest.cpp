@@ -104,20 +104,24 @@ private slots:
         QCOMPARE(doc.selection(), EntityId::object("A"));
     }
 
-    void deletingAGoalsObjectRemovesTheGoalUntilUndone() {
+    void deletingAGoalsObjectFlagsTheGoalUntilUndone() {
         SceneDocument doc(SceneDocument::readFile(pushCabinet()));
         QCOMPARE(doc.scene().goal.size(), std::size_t(1));
+        QVERIFY(doc.goalIssues().isEmpty());
         QVERIFY(doc.removeEntity(EntityId::object("A")));
-        QVERIFY(doc.scene().goal.empty());
+        // The goal stays (the Goals dock flags it) and says what is missing.
+        QCOMPARE(doc.scene().goal.size(), std::size_t(1));
+        QVERIFY(doc.goalIssue(0).contains(QStringLiteral("'A' no longer exists")));
         QVERIFY(doc.undoStack()->text(0).contains(QStringLiteral("goal")));
-        // Deleting the table takes the region lying on it (and the goal about that region).
+        // Deleting the table takes the region lying on it; the goal about that region is flagged.
         doc.undoStack()->undo();
+        QVERIFY(doc.goalIssue(0).isEmpty());
         QVERIFY(doc.removeEntity(EntityId::fixture("table")));
         QVERIFY(doc.scene().regions.empty());
-        QVERIFY(doc.scene().goal.empty());
+        QVERIFY(doc.goalIssue(0).contains(QStringLiteral("region 'cabinet'")));
         doc.undoStack()->undo();
         QCOMPARE(doc.scene().regions.size(), std::size_t(1));
-        QCOMPARE(doc.scene().goal.size(), std::size_t(1));
+        QVERIFY(doc.goalIssues().isEmpty());
         QVERIFY(!doc.removeEntity(EntityId::robot()));
     }
 
