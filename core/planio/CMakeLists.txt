@@ -6,5 +6,7 @@ target_sources(hbf_core PRIVATE
   PlanReader.cpp
   PlanReplay.cpp
   PlanWriter.cpp
+  PlanCheck.cpp
+  ProblemFile.cpp
   SceneHash.cpp
 )

@@ -2,8 +2,8 @@
 
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
-#include "planio/PlanFileError.h"
 #include "planio/MotionFields.h"
+#include "planio/PlanFileError.h"
 #include "scene/Suggest.h"
 
 #include <cmath>
@@ -49,7 +49,8 @@ class Reader {
             fail(m.keyPos(), join(field, m.key()), message);
         }
         for (const char* r : required) {
-            if (!obj.find(r)) fail(obj.pos(), field, std::string("missing required field '") + r + "'");
+            if (!obj.find(r))
+                fail(obj.pos(), field, std::string("missing required field '") + r + "'");
         }
     }
 
@@ -79,7 +80,8 @@ class Reader {
 
     std::int64_t integer(const JsonValue& v, const std::string& field) const {
         expectType(v, JsonValue::Type::Number, field);
-        if (!v.isIntegerToken()) fail(v.pos(), field, "must be a whole number, got " + v.numberToken());
+        if (!v.isIntegerToken())
+            fail(v.pos(), field, "must be a whole number, got " + v.numberToken());
         try {
             std::size_t used = 0;
             const long long x = std::stoll(v.numberToken(), &used);
@@ -91,7 +93,8 @@ class Reader {
 
     std::uint64_t unsignedInteger(const JsonValue& v, const std::string& field) const {
         expectType(v, JsonValue::Type::Number, field);
-        if (!v.isIntegerToken()) fail(v.pos(), field, "must be a whole number, got " + v.numberToken());
+        if (!v.isIntegerToken())
+            fail(v.pos(), field, "must be a whole number, got " + v.numberToken());
         if (v.numberToken().front() == '-')
             fail(v.pos(), field, "must not be negative, got " + v.numberToken());
         try {
@@ -109,7 +112,8 @@ class Reader {
     }
 
     template <std::size_t N>
-    std::string oneOf(const JsonValue& v, const std::string& field, const char* const (&names)[N]) const {
+    std::string oneOf(const JsonValue& v, const std::string& field,
+                      const char* const (&names)[N]) const {
         return oneOf(v, field, std::vector<std::string>(std::begin(names), std::end(names)));
     }
 
@@ -131,8 +135,8 @@ class Reader {
                                     std::size_t size) const {
         expectType(v, JsonValue::Type::Array, field, "an array of numbers");
         if (size && v.size() != size)
-            fail(v.pos(), field, "must have " + std::to_string(size) + " numbers, got " +
-                                     std::to_string(v.size()));
+            fail(v.pos(), field,
+                 "must have " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
         std::vector<double> out;
         for (std::size_t i = 0; i < v.size(); ++i) out.push_back(number(v[i], index(field, i)));
         return out;
@@ -213,7 +217,8 @@ class Reader {
                 fail(p->pos(), pf,
                      "must have one pose per waypoint of 'path' (" + std::to_string(m.path.size()) +
                          "), got " + std::to_string(p->size()));
-            for (std::size_t i = 0; i < p->size(); ++i) m.objectPath.push_back(pose((*p)[i], index(pf, i)));
+            for (std::size_t i = 0; i < p->size(); ++i)
+                m.objectPath.push_back(pose((*p)[i], index(pf, i)));
         }
         return m;
     }
@@ -241,7 +246,8 @@ class Reader {
             }
         }
         const JsonValue* m = v.find("motion");
-        if (tabletop && !m) fail(v.pos(), field, "missing required field 'motion' (a tabletop plan)");
+        if (tabletop && !m)
+            fail(v.pos(), field, "missing required field 'motion' (a tabletop plan)");
         if (!tabletop && m)
             fail(m->pos(), join(field, "motion"), "a blocksworld plan has no motions");
         if (!tabletop && a.effects.empty())
@@ -252,12 +258,24 @@ class Reader {
 
     PlanFile plan(const JsonValue& root) const {
         if (!root.isObject())
-            fail(root.pos(), "", "a plan must be a JSON object, got " + io::describeType(root.type()));
+            fail(root.pos(), "",
+                 "a plan must be a JSON object, got " + io::describeType(root.type()));
+        // The format first: a scene (or any other JSON file) given as a plan is told so, rather
+        // than about its first unknown key.
+        const JsonValue* formatMember = root.find("format");
+        if (!formatMember)
+            fail(root.pos(), "",
+                 "not a plan file: missing required field 'format' (\"" +
+                     std::string(PlanFile::kFormat) + "\")");
+        const JsonValue& format = *formatMember;
+        if (format.isString() && format.stringValue() != PlanFile::kFormat)
+            fail(format.pos(), "format",
+                 "not a plan file: expected \"" + std::string(PlanFile::kFormat) + "\", got \"" +
+                     format.stringValue() + "\"");
         checkKeys(root, "",
                   {"format", "version", "scene", "planner", "status", "length", "cost", "time_s",
                    "statistics", "actions"},
                   {"format", "version"});
-        const JsonValue& format = *root.find("format");
         if (string(format, "format") != PlanFile::kFormat)
             fail(format.pos(), "format",
                  "not a plan file: expected \"" + std::string(PlanFile::kFormat) + "\", got \"" +
@@ -268,14 +286,16 @@ class Reader {
             fail(version.pos(), "version",
                  "unsupported plan format version " + std::to_string(ver) +
                      " (this build reads version " + std::to_string(PlanFile::kVersion) + ")");
-        for (const char* r : {"scene", "planner", "status", "length", "cost", "time_s",
-                              "statistics", "actions"}) {
-            if (!root.find(r)) fail(root.pos(), "", std::string("missing required field '") + r + "'");
+        for (const char* r :
+             {"scene", "planner", "status", "length", "cost", "time_s", "statistics", "actions"}) {
+            if (!root.find(r))
+                fail(root.pos(), "", std::string("missing required field '") + r + "'");
         }
 
         PlanFile p;
         const JsonValue& scene = *root.find("scene");
-        checkKeys(scene, "scene", {"path", "kind", "name", "hash"}, {"path", "kind", "name", "hash"});
+        checkKeys(scene, "scene", {"path", "kind", "name", "hash"},
+                  {"path", "kind", "name", "hash"});
         p.scenePath = string(*scene.find("path"), "scene.path");
         static const char* const kKinds[] = {"tabletop", "blocksworld"};
         p.sceneKind = oneOf(*scene.find("kind"), "scene.kind", kKinds);
@@ -303,7 +323,8 @@ class Reader {
         if (const JsonValue* n = planner.find("max_iterations")) {
             p.settings.maxIterations = integer(*n, "planner.max_iterations");
             if (*p.settings.maxIterations < 0)
-                fail(n->pos(), "planner.max_iterations", "must not be negative, got " + n->numberToken());
+                fail(n->pos(), "planner.max_iterations",
+                     "must not be negative, got " + n->numberToken());
         }
         if (const JsonValue* g = planner.find("greedy_growth"))
             p.settings.greedyGrowth = boolean(*g, "planner.greedy_growth");

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "planner/Problem.h"
+
+#include <memory>
+#include <string>
+
+namespace hbf::manipulation {
+class ManipulationDomain;
+class ManipulationWorld;
+}  // namespace hbf::manipulation
+
+namespace hbf::planio {
+
+// A problem file loaded for planning or for re-validating a plan: the planner's problem, and for
+// a tabletop scene the domain behind it (the world the independent validator re-simulates in).
+struct LoadedProblem {
+    std::string path;
+    std::string kind;  // "tabletop" or "blocksworld" (scene::detectSceneKind)
+    std::string hash;  // sceneFileHash() of the file's bytes
+    std::unique_ptr<planner::Problem> problem;
+    std::shared_ptr<manipulation::ManipulationDomain> domain;  // tabletop only
+    const manipulation::ManipulationWorld* world() const;      // nullptr for blocksworld
+};
+
+// Loads a problem file of either kind with every check the planner relies on (the scene's
+// fullLoadOptions(), the blocksworld loader). Every problem is one blocksworld::ProblemFileError
+// whose what() names the file, and where the loader knows them, line, column and field.
+LoadedProblem loadProblemFile(const std::string& path);
+
+}  // namespace hbf::planio

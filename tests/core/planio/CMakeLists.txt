@@ -1,0 +1,3 @@
+hbf_add_core_test(planio_tests
+  PlanIoTest.cpp
+)
