@@ -8,7 +8,10 @@ add_executable(hbf
   Commands.cpp
   Commands.h
   PlanCommand.cpp
+  ProgressLine.cpp
+  ProgressLine.h
   ValidateCommand.cpp
+  BenchCommand.cpp
 )
 target_link_libraries(hbf PRIVATE hbf_core Qt6::Core)
 if(HBF_BUILD_GUI)

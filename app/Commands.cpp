@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
 #endif
         {"plan", "Plan with HBF on a problem file (headless) and print the outcome", false, &runPlan},
         {"validate", "Check scene or problem files and print a one-line summary of each", false, &runValidate},
+        {"bench", "Benchmark: repeated trials in child processes, the paper's table, CSV / JSON rows", false, &runBench},
     };
     return table;
 }

@@ -6,8 +6,8 @@
 
 namespace hbf::cli {
 
-// One sub-command of `hbf`. `args` holds "hbf <name>" followed by the command's own arguments (so it
-// can be handed to QCommandLineParser as it is). Headless commands run inside a QCoreApplication
+// One sub-command of `hbf`. `args` holds "hbf <name>" followed by the command's own arguments (so
+// it can be handed to QCommandLineParser as it is). Headless commands run inside a QCoreApplication
 // that main() creates; GUI commands parse their arguments first and create their QApplication
 // themselves from argc/argv, so that `--help` and argument errors never need a display.
 struct Command {
@@ -25,8 +25,10 @@ const Command* findCommand(const QString& name);
 int runGui(int& argc, char** argv, const QStringList& args);
 int runPlan(int& argc, char** argv, const QStringList& args);
 int runValidate(int& argc, char** argv, const QStringList& args);
+int runBench(int& argc, char** argv, const QStringList& args);
 
-// True when a window system is reachable (DISPLAY, WAYLAND_DISPLAY, or an explicit QT_QPA_PLATFORM).
+// True when a window system is reachable (DISPLAY, WAYLAND_DISPLAY, or an explicit
+// QT_QPA_PLATFORM).
 bool haveDisplay();
 
 }  // namespace hbf::cli

@@ -2,14 +2,14 @@
 #include "Cli.h"
 #include "Commands.h"
 
-#include "blocksworld/BlocksWorldDomain.h"
+#include "ProgressLine.h"
+
 #include "blocksworld/BlocksWorldLoader.h"
-#include "manipulation/TabletopProblem.h"
+#include "planio/PlanExport.h"
+#include "planio/PlanWriter.h"
+#include "planio/ProblemFile.h"
 #include "planner/PlanValidator.h"
 #include "planner/Planner.h"
-#include "scene/RobotJointCount.h"
-#include "scene/SceneError.h"
-#include "scene/SceneLoader.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -17,47 +17,22 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include "io/FileIo.h"
-
+#include <chrono>
 #include <memory>
-#include <string_view>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace hbf::cli {
 namespace {
 
 using blocksworld::ProblemFileError;
 
-// The problem-kind dispatch: one entry per kind of problem file (blocksworld, tabletop).
-std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
-    const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
-    kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
-    // docs/scene-format.md: a file without "kind" is a tabletop scene (the scene loader agrees).
-    if (kind.empty()) kind = "tabletop";
-    if (kind == "blocksworld") {
-        try {
-            return blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::parse(text, path))
-                .makeProblem();
-        } catch (const std::invalid_argument& e) {
-            throw ProblemFileError(path + ": " + e.what(), path);
-        }
-    }
-    if (kind == "tabletop") {
-        try {
-            return manipulation::buildProblem(scene::loadScene(path, scene::fullLoadOptions()));
-        } catch (const scene::SceneError& e) {
-            throw ProblemFileError(e.what(), path, static_cast<int>(e.line()),
-                                   static_cast<int>(e.column()));
-        } catch (const std::invalid_argument& e) {
-            throw ProblemFileError(path + ": " + e.what(), path);
-        }
-    }
-    throw ProblemFileError(path + ": field 'kind': unknown problem kind '" + kind +
-                               "' (supported: blocksworld, tabletop)",
-                           path);
-}
-
-QJsonObject statsJson(const planner::SearchStatistics& s) {
+// The search's counters, then the domain's (planner::Problem::domainStatistics(): for tabletop
+// scenes collision_checks, motion_planning_s, ik_calls, motion_queries, rrt_queries).
+QJsonObject statsJson(const planner::SearchStatistics& s,
+                      const std::vector<std::pair<std::string, double>>& domain) {
     QJsonObject o;
     o[QStringLiteral("expansions")] = static_cast<qint64>(s.expansions);
     o[QStringLiteral("generated")] = static_cast<qint64>(s.statesGenerated);
@@ -69,6 +44,7 @@ QJsonObject statsJson(const planner::SearchStatistics& s) {
     o[QStringLiteral("graph_constraints")] = static_cast<qint64>(s.graphConstraints);
     o[QStringLiteral("graph_actions")] = static_cast<qint64>(s.graphActions);
     o[QStringLiteral("graph_edges")] = static_cast<qint64>(s.graphEdges);
+    for (const auto& [key, value] : domain) o[QString::fromStdString(key)] = value;
     return o;
 }
 
@@ -110,9 +86,15 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     const QCommandLineOption out(QStringLiteral("out"),
                                  QStringLiteral("Write the plan as JSON to this file."),
                                  QStringLiteral("plan.json"));
-    const QCommandLineOption printPlan(QStringLiteral("print-plan"),
-                                       QStringLiteral("After the summary line, print the plan, one action a line."));
-    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth, json, out, printPlan});
+    const QCommandLineOption printPlan(
+        QStringLiteral("print-plan"),
+        QStringLiteral("After the summary line, print the plan, one action a line."));
+    const QCommandLineOption progress(
+        QStringLiteral("progress"),
+        QStringLiteral("Draw a live progress line on stderr (visited, samples, best h, elapsed) "
+                       "when stderr is a terminal; silent otherwise."));
+    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth, json,
+                       out, printPlan, progress});
     if (!parser.parse(args)) {
         printError(cmd, parser.errorText());
         return kExitBadInput;
@@ -172,19 +154,33 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     if (parser.isSet(fullGrowth)) options.greedyGrowth = false;
 
     const std::string path = files.front().toStdString();
-    std::unique_ptr<planner::Problem> problem;
-    std::string kind;
+    planio::LoadedProblem loaded;
     try {
-        problem = loadProblemFile(path, kind);
+        loaded = planio::loadProblemFile(path);
     } catch (const ProblemFileError& e) {
         printError(cmd, QString::fromStdString(e.what()));
         return kExitBadInput;
     }
+    planner::Problem* problem = loaded.problem.get();
+    const std::string& kind = loaded.kind;
 
     planner::Control control;
     control.setTimeLimit(seconds);
     control.setIterationLimit(iterations);
-    const planner::Result result = planner::Planner(options).solve(*problem, control);
+    planner::Planner planner(options);
+    // The observer costs event construction: attached only when a line is drawn.
+    std::unique_ptr<PlanProgress> progressData;
+    std::unique_ptr<LiveLine> progressLine;
+    if (parser.isSet(progress) && stderrIsTerminal()) {
+        progressData = std::make_unique<PlanProgress>();
+        planner.setObserver(progressData.get());
+        progressLine = std::make_unique<LiveLine>([p = progressData.get()] { return p->line(); },
+                                                  std::chrono::milliseconds(100));
+    }
+    const planner::Result result = planner.solve(*problem, control);
+    if (progressLine) progressLine->stop();
+    // Read before validation, which queries the same collision world.
+    const std::vector<std::pair<std::string, double>> domainStats = problem->domainStatistics();
     if (result.status == planner::PlanStatus::Error) {
         printError(
             cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
@@ -209,7 +205,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     o[QStringLiteral("seed")] = static_cast<qint64>(options.seed);
     o[QStringLiteral("heuristic")] = QString::fromLatin1(planner::toString(options.heuristic));
     o[QStringLiteral("search")] = QString::fromLatin1(planner::toString(options.search));
-    o[QStringLiteral("statistics")] = statsJson(result.stats);
+    o[QStringLiteral("statistics")] = statsJson(result.stats, domainStats);
     if (result.solved()) {
         o[QStringLiteral("valid")] = validation.valid;
         o[QStringLiteral("plan")] = planJson;
@@ -218,28 +214,25 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     }
 
     if (parser.isSet(out)) {
-        // The file also gets each action's template and arguments, for playback and other tools.
-        QJsonArray actions;
-        for (const planner::Action& a : result.plan) {
-            QJsonObject ja;
-            ja[QStringLiteral("name")] = QString::fromStdString(a.name);
-            ja[QStringLiteral("template")] =
-                a.actionTemplate >= 0 && a.actionTemplate < problem->numTemplates()
-                    ? QString::fromStdString(problem->actionTemplate(a.actionTemplate).name)
-                    : QString();
-            QJsonArray jargs;
-            for (std::int64_t x : a.args) jargs.append(static_cast<qint64>(x));
-            ja[QStringLiteral("args")] = jargs;
-            ja[QStringLiteral("cost")] = a.cost;
-            actions.append(ja);
-        }
-        QJsonObject fileJson = o;
-        fileJson[QStringLiteral("actions")] = actions;
-        // Atomic (temporary file, fsync, rename): an interrupted run never leaves half a plan.
-        const QByteArray bytes = QJsonDocument(fileJson).toJson(QJsonDocument::Indented);
+        // Plan format v1 (docs/plan-format.md), written atomically: an interrupted run never
+        // leaves half a plan.
+        planio::PlanOrigin origin;
+        origin.scenePath = path;
+        origin.sceneKind = kind;
+        origin.sceneHash = loaded.hash;
+        origin.timeoutS = seconds;
+        if (iterations >= 0) origin.maxIterations = iterations;
+        origin.extraStatistics = domainStats;
+        planio::PlanFile file;
         try {
-            io::writeFileAtomically(parser.value(out).toStdString(),
-                                    std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())));
+            file = planio::exportPlan(*problem, result, options, origin, loaded.world());
+        } catch (const std::invalid_argument& e) {
+            printError(cmd, QStringLiteral("internal error: cannot export the plan: %1")
+                                .arg(QString::fromUtf8(e.what())));
+            return kExitInternalError;
+        }
+        try {
+            planio::savePlan(parser.value(out).toStdString(), file);
         } catch (const std::exception& e) {
             printError(cmd, QString::fromUtf8(e.what()));  // names the file and what failed
             return kExitBadInput;
@@ -263,7 +256,8 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         if (parser.isSet(printPlan)) {
             int step = 0;
             for (const planner::Action& a : result.plan) {
-                printOut(QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(a.name)));
+                printOut(
+                    QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(a.name)));
             }
         }
         if (!result.solved() && !result.diagnosis.summary.empty()) {

@@ -1,10 +1,12 @@
 // `hbf validate FILE...`: loads each problem file with every check the planner relies on and
-// prints one line per file; see docs/cli.md. Plan re-validation (--plan) comes with the plan
-// format.
+// prints one line per file; `hbf validate FILE --plan PLAN` re-validates a plan file against its
+// scene independently of the planner (planio::checkPlanFile); see docs/cli.md.
 #include "Cli.h"
 #include "Commands.h"
 
 #include "blocksworld/BlocksWorldLoader.h"
+#include "planio/PlanCheck.h"
+#include "planio/ProblemFile.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
@@ -47,21 +49,63 @@ QString validateFile(const std::string& path) {
              count(s.goal.size(), "goal constraint", "goal constraints"));
 }
 
+// `--plan`: exit 0 valid, 1 invalid (which step and why), 2 bad plan file / scene mismatch / bad
+// scene.
+int validatePlan(const QString& sceneFile, const QString& planFile) {
+    const QString cmd = QStringLiteral("validate");
+    planio::LoadedProblem scene;
+    try {
+        scene = planio::loadProblemFile(sceneFile.toStdString());
+    } catch (const blocksworld::ProblemFileError& e) {
+        printError(cmd, QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+    const planio::PlanCheckResult r = planio::checkPlanFile(scene, planFile.toStdString());
+    switch (r.status) {
+        case planio::PlanCheckStatus::Valid:
+            printOut(
+                QStringLiteral("%1: valid plan for %2: %3 actions re-validated independently\n")
+                    .arg(planFile, sceneFile)
+                    .arg(r.length));
+            return kExitOk;
+        case planio::PlanCheckStatus::Invalid:
+            printError(cmd,
+                       QStringLiteral("invalid plan: %1").arg(QString::fromStdString(r.message)));
+            return kExitNotSolved;
+        case planio::PlanCheckStatus::SceneMismatch:
+            printError(cmd,
+                       QStringLiteral("scene mismatch: %1").arg(QString::fromStdString(r.message)));
+            return kExitBadInput;
+        case planio::PlanCheckStatus::BadPlanFile:
+            printError(cmd, QString::fromStdString(r.message));
+            return kExitBadInput;
+    }
+    return kExitInternalError;
+}
+
 }  // namespace
 
 int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Check scene or problem files (tabletop scenes and blocksworld problems) "
-                       "the way `hbf plan` and the "
-                       "window load them. Prints one line per valid file on stdout and the first "
-                       "error of each invalid "
-                       "file on stderr, as FILE:LINE:COLUMN: FIELD: MESSAGE.\n"
-                       "Exit code 0 when every file is valid, 2 when any is not."));
+    parser.setApplicationDescription(QStringLiteral(
+        "Check scene or problem files (tabletop scenes and blocksworld problems) "
+        "the way `hbf plan` and the "
+        "window load them. Prints one line per valid file on stdout and the first "
+        "error of each invalid "
+        "file on stderr, as FILE:LINE:COLUMN: FIELD: MESSAGE.\n"
+        "Exit code 0 when every file is valid, 2 when any is not.\n"
+        "With --plan PLAN (one FILE): re-validate the plan file independently of the "
+        "planner; exit 0 valid, 1 invalid (the step and why), 2 bad plan file or a "
+        "plan for another scene."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Scene or problem file(s)."),
                                  QStringLiteral("FILE..."));
+    const QCommandLineOption plan(
+        QStringLiteral("plan"),
+        QStringLiteral("Re-validate this plan file (docs/plan-format.md) against FILE."),
+        QStringLiteral("plan.json"));
+    parser.addOption(plan);
     if (!parser.parse(args)) {
         printError(QStringLiteral("validate"), parser.errorText());
         return kExitBadInput;
@@ -75,6 +119,15 @@ int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         printError(QStringLiteral("validate"),
                    QStringLiteral("expected a FILE (see hbf validate --help)"));
         return kExitBadInput;
+    }
+    if (parser.isSet(plan)) {
+        if (files.size() != 1) {
+            printError(
+                QStringLiteral("validate"),
+                QStringLiteral("--plan needs exactly one scene FILE, got %1").arg(files.size()));
+            return kExitBadInput;
+        }
+        return validatePlan(files.front(), parser.value(plan));
     }
     bool allValid = true;
     for (const QString& file : files) {

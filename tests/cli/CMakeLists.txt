@@ -27,10 +27,10 @@ hbf_add_cli_test(plan_blocksworld_json EXIT 0 STDOUT "\"length\":10.*\"seed\":1.
 hbf_add_cli_test(plan_blocksworld_summary EXIT 0 STDOUT "^solved: 8 actions" ARGS plan scenes/blocksworld/sussman.json)
 hbf_add_cli_test(plan_blocksworld_hill_zero EXIT 0 STDOUT "^solved: 10 actions" ARGS plan scenes/blocksworld/restack-10-5.json --search hill --heuristic zero)
 hbf_add_cli_test(plan_iteration_budget EXIT 1 STDOUT "^timeout: 0 actions" ARGS plan scenes/blocksworld/restack-10-5.json --max-iterations 2)
-hbf_add_cli_test(plan_missing_file EXIT 2 STDERR "no-such-problem.json: no such file" ARGS plan no-such-problem.json)
-hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error.json:4:[0-9]+: JSON syntax error" ARGS plan tests/data/blocksworld/syntax-error.json)
+hbf_add_cli_test(plan_missing_file EXIT 2 STDERR "no-such-problem\\.json: cannot open: no such file" ARGS plan no-such-problem.json)
+hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error\\.json:4:3: initial\\[0\\]: malformed JSON: expected ','" ARGS plan tests/data/blocksworld/syntax-error.json)
 hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "field 'initial\\[1\\]\\[1\\]': a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
-hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown problem kind 'warehouse'" ARGS plan tests/data/blocksworld/unknown-kind.json)
+hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown-kind\\.json:1:10: kind: unknown kind 'warehouse' \\(expected 'tabletop' or 'blocksworld'\\)" ARGS plan tests/data/blocksworld/unknown-kind.json)
 hbf_add_cli_test(plan_bad_heuristic EXIT 2 STDERR "unknown heuristic 'fast'" ARGS plan scenes/blocksworld/sussman.json --heuristic fast)
 
 # hbf validate (scene helper): every shipped problem file is valid; every file of the invalid-input
@@ -184,3 +184,69 @@ hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":4.*\"status\":\"so
 hbf_add_cli_test(plan_scene_without_kind EXIT 0 STDOUT "^solved: [0-9]+ actions" ARGS plan tests/data/scenes/valid/minimal.json --seed 1)
 # --out is written atomically; a folder that does not exist is a clear error (exit 2).
 hbf_add_cli_test(plan_out_missing_folder EXIT 2 STDERR "no-such-folder/plan\\.json: cannot save: folder .*no-such-folder does not exist" ARGS plan scenes/blocksworld/example.json --out no-such-folder/plan.json)
+
+# Plan files (docs/plan-format.md): hbf plan --out writes format v1; hbf validate --plan re-validates
+# it independently: valid (0), invalid with the step (1), bad plan file (2), another scene (2).
+set(HBF_CLI_PLAN ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-plan.json)
+set(HBF_CLI_TAMPERED ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-tampered.json)
+hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 4 actions"
+  ARGS plan scenes/examples/push_cabinet.json --seed 1 --out ${HBF_CLI_PLAN})
+add_test(NAME cli_make_tampered_plan
+         COMMAND ${CMAKE_COMMAND} -DIN=${HBF_CLI_PLAN} -DOUT=${HBF_CLI_TAMPERED}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_tampered_plan.cmake)
+set_tests_properties(cli_plan_out_push_cabinet PROPERTIES FIXTURES_SETUP push_plan)
+set_tests_properties(cli_make_tampered_plan PROPERTIES LABELS cli FIXTURES_REQUIRED push_plan FIXTURES_SETUP tampered_plan)
+hbf_add_cli_test(validate_plan_valid EXIT 0
+  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 4 actions re-validated independently"
+  ARGS validate scenes/examples/push_cabinet.json --plan ${HBF_CLI_PLAN})
+hbf_add_cli_test(validate_plan_invalid_step EXIT 1
+  STDERR "^hbf validate: invalid plan: [^\n]*push-cabinet-tampered\\.json:[0-9]+:[0-9]+: actions\\[0\\]: step 1 \\("
+  ARGS validate scenes/examples/push_cabinet.json --plan ${HBF_CLI_TAMPERED})
+hbf_add_cli_test(validate_plan_other_scene EXIT 2
+  STDERR "scene mismatch: [^\n]*push-cabinet-plan\\.json: scene\\.hash: the plan was made for another scene"
+  ARGS validate tests/data/scenes/valid/minimal.json --plan ${HBF_CLI_PLAN})
+hbf_add_cli_test(validate_plan_other_kind EXIT 2
+  STDERR "scene mismatch: [^\n]*scene\\.kind: the plan is for a tabletop problem"
+  ARGS validate scenes/blocksworld/example.json --plan ${HBF_CLI_PLAN})
+set_tests_properties(cli_validate_plan_valid cli_validate_plan_other_scene cli_validate_plan_other_kind
+                     PROPERTIES FIXTURES_REQUIRED push_plan)
+set_tests_properties(cli_validate_plan_invalid_step PROPERTIES FIXTURES_REQUIRED tampered_plan)
+hbf_add_cli_test(validate_plan_unknown_key EXIT 2
+  STDERR "unknown_key\\.json:10:[0-9]+: planner\\.timout_s: unknown key 'timout_s' \\(did you mean 'timeout_s'\\?\\)"
+  ARGS validate scenes/blocksworld/example.json --plan tests/data/plans/unknown_key.json)
+hbf_add_cli_test(validate_plan_wrong_version EXIT 2
+  STDERR "wrong_version\\.json:3:14: version: unsupported plan format version 2"
+  ARGS validate scenes/blocksworld/example.json --plan tests/data/plans/wrong_version.json)
+hbf_add_cli_test(validate_plan_scene_as_plan EXIT 2
+  STDERR "push_cabinet\\.json:1:1: not a plan file: missing required field 'format'"
+  ARGS validate scenes/examples/push_cabinet.json --plan scenes/examples/push_cabinet.json)
+hbf_add_cli_test(validate_plan_missing_file EXIT 2 STDERR "no-such-plan\\.json: "
+  ARGS validate scenes/blocksworld/example.json --plan no-such-plan.json)
+hbf_add_cli_test(validate_plan_two_scenes EXIT 2 STDERR "--plan needs exactly one scene FILE, got 2"
+  ARGS validate scenes/blocksworld/example.json scenes/blocksworld/sussman.json --plan x.json)
+# A blocksworld plan: written, then re-grounded through the domain and validated.
+set(HBF_CLI_BW_PLAN ${CMAKE_CURRENT_BINARY_DIR}/sussman-plan.json)
+hbf_add_cli_test(plan_out_blocksworld EXIT 0 STDOUT "^solved: 8 actions" ARGS plan scenes/blocksworld/sussman.json --out ${HBF_CLI_BW_PLAN})
+hbf_add_cli_test(validate_plan_blocksworld EXIT 0 STDOUT "sussman-plan\\.json: valid plan for scenes/blocksworld/sussman\\.json: 8 actions"
+  ARGS validate scenes/blocksworld/sussman.json --plan ${HBF_CLI_BW_PLAN})
+set_tests_properties(cli_plan_out_blocksworld PROPERTIES FIXTURES_SETUP sussman_plan)
+set_tests_properties(cli_validate_plan_blocksworld PROPERTIES FIXTURES_REQUIRED sussman_plan)
+
+# --progress draws only on a terminal: under ctest stderr is a pipe, so nothing is written there.
+hbf_add_cli_test(plan_progress_silent_without_tty EXIT 0 STDOUT "^solved: 8 actions" STDERR "^$"
+  ARGS plan scenes/blocksworld/sussman.json --progress)
+# --json carries the domain's statistics (planner::Problem::domainStatistics()).
+hbf_add_cli_test(plan_json_domain_statistics EXIT 0 STDOUT "\"statistics\":\\{[^}]*\"collision_checks\":[1-9][0-9]*[^}]*\"motion_planning_s\":"
+  ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
+
+# hbf bench: two trials on the default scene, two at a time, rows checked in the CSV and JSON.
+add_test(NAME cli_bench_short_run
+         COMMAND ${CMAKE_COMMAND} -DHBF=$<TARGET_FILE:hbf> -DWORKDIR=${PROJECT_SOURCE_DIR}
+                 -DCSV=${CMAKE_CURRENT_BINARY_DIR}/bench.csv -DJSON=${CMAKE_CURRENT_BINARY_DIR}/bench.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_check.cmake)
+set_tests_properties(cli_bench_short_run PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+hbf_add_cli_test(bench_help EXIT 0 STDOUT "Benchmark HBF.*--trials.*--jobs" ARGS bench --help)
+hbf_add_cli_test(bench_no_file EXIT 2 STDERR "expected a FILE" ARGS bench)
+hbf_add_cli_test(bench_bad_heuristic EXIT 2 STDERR "--heuristics: unknown heuristic 'fast'" ARGS bench scenes/blocksworld/sussman.json --heuristics ff,fast)
+hbf_add_cli_test(bench_bad_file EXIT 2 STDERR "no-such-problem\\.json: " ARGS bench scenes/blocksworld/sussman.json no-such-problem.json)
+hbf_add_cli_test(bench_blocksworld EXIT 0 STDOUT "sussman +ff +100 % .*sussman +zero +100 %" ARGS bench scenes/blocksworld/sussman.json --trials 2 --timeout 20)
