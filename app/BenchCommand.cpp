@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -265,7 +266,13 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     const QCommandLineOption json(
         QStringLiteral("json"), QStringLiteral("Write the trials and the table to this JSON file."),
         QStringLiteral("out.json"));
-    parser.addOptions({trials, timeout, heuristics, search, jobs, seedBase, csv, json});
+    const QCommandLineOption graceOption(
+        QStringLiteral("grace"),
+        QStringLiteral("Seconds a trial may run past --timeout before it is killed as hung "
+                       "(default 10 + timeout/4)."),
+        QStringLiteral("S"));
+    parser.addOptions(
+        {trials, timeout, heuristics, search, jobs, seedBase, csv, json, graceOption});
     if (!parser.parse(args)) {
         printError(cmd, parser.errorText());
         return kExitBadInput;
@@ -299,6 +306,15 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
             cmd,
             QStringLiteral("--jobs: '%1' is not an integer from 1 to 256").arg(parser.value(jobs)));
         return kExitBadInput;
+    }
+    double grace = 10.0 + 0.25 * seconds;  // loading, writing the plan, a slow machine
+    if (parser.isSet(graceOption)) {
+        grace = parser.value(graceOption).toDouble(&ok);
+        if (!ok || !(grace >= 0) || grace > 1e6) {
+            printError(cmd, QStringLiteral("--grace: '%1' is not a non-negative number of seconds")
+                                .arg(parser.value(graceOption)));
+            return kExitBadInput;
+        }
     }
     const std::uint64_t base = parser.value(seedBase).toULongLong(&ok);
     if (!ok) {
@@ -365,8 +381,10 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         }
     }
 
-    const std::string self = QCoreApplication::applicationFilePath().toStdString();
-    const double grace = 10.0 + 0.25 * seconds;  // loading, writing the plan, a slow machine
+    // The trials run this very executable. HBF_BENCH_CHILD replaces it (the CLI tests use it to
+    // stand in a child that crashes, hangs or writes an invalid plan).
+    std::string self = QCoreApplication::applicationFilePath().toStdString();
+    if (const char* child = std::getenv("HBF_BENCH_CHILD"); child && *child) self = child;
     std::atomic<int> done{0}, failed{0};
     std::atomic<int> runningCount{0};
     const auto batchStart = Clock::now();
@@ -378,8 +396,11 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
                 const int d = done.load();
                 const int width = 30;
                 const int filled = total ? d * width / total : width;
-                std::string s = "[" + std::string(static_cast<std::size_t>(filled), '#') +
-                                std::string(static_cast<std::size_t>(width - filled), '.') + "] ";
+                std::string s(static_cast<std::size_t>(width + 3), '.');
+                s.front() = '[';
+                for (int i = 0; i < filled; ++i) s[static_cast<std::size_t>(i + 1)] = '#';
+                s[static_cast<std::size_t>(width + 1)] = ']';
+                s.back() = ' ';
                 char buf[128];
                 std::snprintf(buf, sizeof buf, "%d/%d trials, %d running, %d not solved, %.0f s", d,
                               total, runningCount.load(), failed.load(),
@@ -443,6 +464,14 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     }
     runningCount = 0;
     if (bar) bar->stop();
+    bool anyInvalid = false;
+    for (const Trial& t : all) anyInvalid = anyInvalid || t.status == "invalid";
+    if (anyInvalid) {
+        // Keep the evidence: the invalid plans (and every trial's output) stay on disk.
+        tmp.setAutoRemove(false);
+        printError(cmd, QStringLiteral("INVALID PLANS: the trials' plans and output are kept in %1")
+                            .arg(tmp.path()));
+    }
 
     // The table, per problem and heuristic, in the order given.
     std::vector<Summary> table;
