@@ -250,7 +250,8 @@ hbf_add_cli_test(bench_no_file EXIT 2 STDERR "expected a FILE" ARGS bench)
 hbf_add_cli_test(bench_bad_heuristic EXIT 2 STDERR "--heuristics: unknown heuristic 'fast'" ARGS bench scenes/blocksworld/sussman.json --heuristics ff,fast)
 hbf_add_cli_test(bench_bad_file EXIT 2 STDERR "no-such-problem\\.json: " ARGS bench scenes/blocksworld/sussman.json no-such-problem.json)
 hbf_add_cli_test(bench_blocksworld EXIT 0 STDOUT "sussman +ff +100 % .*sussman +zero +100 %" ARGS bench scenes/blocksworld/sussman.json --trials 2 --timeout 20)
-# A crashing, a hung and a lying child: each is a failed trial, the batch goes on, exit 1.
+# A crashing, a hung and a lying child: each is a failed trial, the batch goes on, exit 1. (The
+# invalid plans are kept: in the build folder, through TMPDIR.)
 set(HBF_CLI_NO_DISPLAY "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
 hbf_add_cli_test(bench_child_crash EXIT 1
   STDOUT "sussman +ff +0 % .*2 crashed/hung/error" STDERR "sussman ff seed 1: crash: killed by signal 11"
@@ -263,4 +264,4 @@ set_tests_properties(cli_bench_child_hang PROPERTIES ENVIRONMENT "${HBF_CLI_NO_D
 hbf_add_cli_test(bench_invalid_plan EXIT 1
   STDOUT "sussman +ff +0 % .*2 INVALID" STDERR "sussman ff seed 2: INVALID PLAN: invalid: [^\n]*step 1"
   ARGS bench scenes/blocksworld/sussman.json --trials 2 --heuristics ff)
-set_tests_properties(cli_bench_invalid_plan PROPERTIES ENVIRONMENT "${HBF_CLI_NO_DISPLAY};HBF_BENCH_CHILD=${CMAKE_CURRENT_SOURCE_DIR}/fake_plan_invalid.sh;HBF_REAL=$<TARGET_FILE:hbf>")
+set_tests_properties(cli_bench_invalid_plan PROPERTIES ENVIRONMENT "${HBF_CLI_NO_DISPLAY};HBF_BENCH_CHILD=${CMAKE_CURRENT_SOURCE_DIR}/fake_plan_invalid.sh;HBF_REAL=$<TARGET_FILE:hbf>;TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
