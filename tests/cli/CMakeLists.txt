@@ -265,3 +265,7 @@ hbf_add_cli_test(bench_invalid_plan EXIT 1
   STDOUT "sussman +ff +0 % .*2 INVALID" STDERR "sussman ff seed 2: INVALID PLAN: invalid: [^\n]*step 1"
   ARGS bench scenes/blocksworld/sussman.json --trials 2 --heuristics ff)
 set_tests_properties(cli_bench_invalid_plan PROPERTIES ENVIRONMENT "${HBF_CLI_NO_DISPLAY};HBF_BENCH_CHILD=${CMAKE_CURRENT_SOURCE_DIR}/fake_plan_invalid.sh;HBF_REAL=$<TARGET_FILE:hbf>;TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME cli_plan_out_deterministic
+         COMMAND ${CMAKE_COMMAND} -DHBF=$<TARGET_FILE:hbf> -DWORKDIR=${PROJECT_SOURCE_DIR}
+                 -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_deterministic.cmake)
+set_tests_properties(cli_plan_out_deterministic PROPERTIES LABELS cli ENVIRONMENT "${HBF_CLI_NO_DISPLAY}")
