@@ -5,6 +5,7 @@
 #include "ProgressLine.h"
 
 #include "blocksworld/BlocksWorldLoader.h"
+#include "manipulation/ManipulationPlanValidator.h"
 #include "planio/PlanExport.h"
 #include "planio/PlanWriter.h"
 #include "planio/ProblemFile.h"
@@ -186,8 +187,16 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
             cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
         return kExitInternalError;
     }
+    // Two checks of a solved plan: against the planner's model (every precondition through the
+    // constraints' own holds()), and for tabletop scenes the independent geometric re-simulation
+    // (ManipulationPlanValidator: trajectories against every object, grasps, placements, pushes).
     planner::ValidationReport validation;
-    if (result.solved()) validation = planner::PlanValidator(*problem).validate(result.plan);
+    if (result.solved()) {
+        validation = planner::PlanValidator(*problem).validate(result.plan);
+        if (validation.valid && loaded.world())
+            validation =
+                manipulation::ManipulationPlanValidator(*loaded.world()).validate(result.plan);
+    }
 
     QJsonArray planJson;
     for (const planner::Action& a : result.plan) planJson.append(QString::fromStdString(a.name));
@@ -208,6 +217,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
     o[QStringLiteral("statistics")] = statsJson(result.stats, domainStats);
     if (result.solved()) {
         o[QStringLiteral("valid")] = validation.valid;
+        o[QStringLiteral("validation")] = QString::fromStdString(validation.message);
         o[QStringLiteral("plan")] = planJson;
     } else {
         o[QStringLiteral("why")] = QString::fromStdString(result.diagnosis.summary);
