@@ -2,6 +2,7 @@
 
 #include "collision/RobotGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -76,7 +77,7 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     w->collision_.setRobot(collision::RobotGeometry::fromModel(w->robot_, w->base_));
     motion::MotionOptions mo;
     mo.resolution = w->settings_.motionResolution;
-    mo.timeBudget = w->settings_.motionTimeBudget;
+    mo.checkBudget = w->settings_.motionCheckBudget;
     w->motion_ = std::make_unique<motion::MotionPlanner>(w->collision_, mo);
     // Tight tolerances: an object placed at Pose(q, o, g) must land on the sampled stable pose to
     // well under the collision tolerance (0.1 mm), or it would sink into its support.
@@ -86,6 +87,31 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     io.maxIterations = 40;
     io.maxAttempts = w->pusher_ ? 3 : 12;
     w->ik_ = std::make_unique<robot::InverseKinematics>(*w->robot_, io);
+    // The hand in the tool frame, from the robot's geometry at home (the hand is rigid).
+    {
+        const collision::RobotGeometry& g = w->collision_.robot();
+        std::vector<geometry::Pose> links;
+        g.linkPoses(w->home_, links);
+        const geometry::Pose toolInv = w->toolPose(w->home_).inverse();
+        double left = 1e9, right = 1e9;  // nearest finger faces on +y and -y
+        for (const auto& s : g.shapes) {
+            if (std::find(g.handLinks.begin(), g.handLinks.end(), s.link) == g.handLinks.end())
+                continue;
+            const Eigen::AlignedBox3d box =
+                s.shape.worldBounds(toolInv * links[static_cast<size_t>(s.link)] * s.origin);
+            w->handBoxes_.push_back(box);
+            // Fingers are the shapes on one side of the closing axis that reach the tool's depth.
+            if (box.min().y() > 0.0 && box.max().z() > -0.01) left = std::min(left, box.min().y());
+            if (box.max().y() < 0.0 && box.max().z() > -0.01)
+                right = std::min(right, -box.max().y());
+        }
+        if (left < 1e9 && right < 1e9) w->handOpening_ = left + right;
+    }
+    for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
+        w->pushOnly_.push_back(!w->pusher_ && w->handOpening_ > 0.0 &&
+                               !w->fingersFit(o, Eigen::Vector3d::UnitX()) &&
+                               !w->fingersFit(o, Eigen::Vector3d::UnitY()));
+    }
     for (size_t i = 0; i < scene.fixtures.size(); ++i) {
         const auto role = scene.fixtures[i].role;
         if (role == scene::FixtureRole::Table || role == scene::FixtureRole::Shelf)
@@ -113,6 +139,21 @@ int ManipulationWorld::fixtureIndex(const std::string& id) const {
         if (scene_.fixtures[i].id == id) return static_cast<int>(i);
     }
     return -1;
+}
+
+bool ManipulationWorld::fingersFit(int i, const Eigen::Vector3d& axis) const {
+    if (handOpening_ <= 0.0) return true;  // no fingers measured: nothing to refuse
+    const geometry::Shape& s = objectShape(i);
+    double width = 0.0;
+    if (s.kind == geometry::ShapeKind::Cylinder || s.kind == geometry::ShapeKind::Sphere ||
+        s.kind == geometry::ShapeKind::Capsule) {
+        width = 2.0 * s.radius;
+    } else {
+        const Eigen::Vector3d size = s.localBounds().sizes();
+        width = std::abs(axis.x()) * size.x() + std::abs(axis.y()) * size.y() +
+                std::abs(axis.z()) * size.z();
+    }
+    return width + 0.002 <= handOpening_;
 }
 
 double ManipulationWorld::footprintRadius(int i) const {

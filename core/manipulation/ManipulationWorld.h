@@ -19,7 +19,9 @@ namespace hbf::manipulation {
 // (docs/manipulation.md gives the reasons).
 struct ManipulationSettings {
     double motionResolution = 0.02;  // joint-space distance between motion checks (m or rad)
-    double motionTimeBudget = 1.0;   // seconds per RRT-Connect query
+    // Collision checks per RRT-Connect query (motion::MotionOptions::checkBudget): a count, not a
+    // clock, so the same seed gives the same plan on a loaded machine.
+    std::int64_t motionCheckBudget = 100000;
     int samplesPerBatch = 1;         // new values accepted per fresh sampler call
     int triesPerSample = 12;         // rejection-sampling candidates per accepted value
     double pushStandoff = 0.01;      // gap between the pusher and the object before a push, m
@@ -88,6 +90,20 @@ class ManipulationWorld {
 
     geometry::Pose toolPose(const Eigen::VectorXd& q) const { return robot_->toolPose(q, base_); }
 
+    // The hand (the tool link's parent and the links below it) in the tool frame: one box per
+    // collision shape (z along the approach axis, y the fingers' closing axis). Empty for robots
+    // without a hand link (the pusher).
+    const std::vector<Eigen::AlignedBox3d>& handBoxes() const { return handBoxes_; }
+    // The free gap between the fingers along the tool's y axis, m (0 for the pusher): an object
+    // wider than this across a grasp's closing axis cannot be grasped that way.
+    double handOpening() const { return handOpening_; }
+    // Whether the object is relocated by pushing it with the hand (a prehensile robot, but no
+    // grasp fits the object: too wide for the fingers) — the pusher pushes everything.
+    bool pushesObject(int i) const { return pusher_ || pushOnly_.at(static_cast<size_t>(i)); }
+    // Whether the fingers close around the object along `axis` (a unit vector in the object's
+    // frame): its extent along the axis plus 2 mm of clearance fits the opening.
+    bool fingersFit(int i, const Eigen::Vector3d& axis) const;
+
   private:
     ManipulationWorld() = default;
 
@@ -103,6 +119,9 @@ class ManipulationWorld {
     bool topOnly_ = false;
     std::vector<geometry::Shape> shapes_;
     std::vector<int> supports_;
+    std::vector<Eigen::AlignedBox3d> handBoxes_;
+    double handOpening_ = 0.0;
+    std::vector<bool> pushOnly_;
 };
 
 }  // namespace hbf::manipulation

@@ -25,11 +25,16 @@ namespace hbf::motion {
 
 const char* toString(MotionStatus status) {
     switch (status) {
-        case MotionStatus::Solved: return "solved";
-        case MotionStatus::InvalidStart: return "invalid start";
-        case MotionStatus::InvalidGoal: return "invalid goal";
-        case MotionStatus::Timeout: return "timeout";
-        case MotionStatus::Cancelled: return "cancelled";
+        case MotionStatus::Solved:
+            return "solved";
+        case MotionStatus::InvalidStart:
+            return "invalid start";
+        case MotionStatus::InvalidGoal:
+            return "invalid goal";
+        case MotionStatus::Timeout:
+            return "timeout";
+        case MotionStatus::Cancelled:
+            return "cancelled";
     }
     return "?";
 }
@@ -49,20 +54,23 @@ void silenceOmpl() {
 // Uniform samples drawn from an hbf::Rng instead of OMPL's process-global-seeded generator, so a
 // query is reproducible from its seed (DESIGN.md §6). RRT-Connect draws nothing else at random.
 class RngStateSampler : public ob::StateSampler {
-public:
+  public:
     RngStateSampler(const ob::StateSpace* space, Rng* engine)
-        : ob::StateSampler(space), engine_(engine),
+        : ob::StateSampler(space),
+          engine_(engine),
           bounds_(space->as<ob::RealVectorStateSpace>()->getBounds()) {}
 
     void sampleUniform(ob::State* state) override {
         double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (std::size_t i = 0; i < bounds_.low.size(); ++i) v[i] = engine_->uniform(bounds_.low[i], bounds_.high[i]);
+        for (std::size_t i = 0; i < bounds_.low.size(); ++i)
+            v[i] = engine_->uniform(bounds_.low[i], bounds_.high[i]);
     }
     void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
         double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
         const double* c = near->as<ob::RealVectorStateSpace::StateType>()->values;
         for (std::size_t i = 0; i < bounds_.low.size(); ++i)
-            v[i] = engine_->uniform(std::max(bounds_.low[i], c[i] - distance), std::min(bounds_.high[i], c[i] + distance));
+            v[i] = engine_->uniform(std::max(bounds_.low[i], c[i] - distance),
+                                    std::min(bounds_.high[i], c[i] + distance));
     }
     void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override {
         double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -71,17 +79,22 @@ public:
             v[i] = std::clamp(c[i] + stdDev * engine_->normal(), bounds_.low[i], bounds_.high[i]);
     }
 
-private:
+  private:
     Rng* engine_;
     ob::RealVectorBounds bounds_;
 };
 
 // Fixtures and self-collision only: the movable objects are the swept volume's business.
 class FixtureValidityChecker : public ob::StateValidityChecker {
-public:
-    FixtureValidityChecker(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
+  public:
+    FixtureValidityChecker(const ob::SpaceInformationPtr& si,
+                           const collision::CollisionWorld& world,
                            const std::optional<collision::Attachment>& held, std::int64_t* checks)
-        : ob::StateValidityChecker(si), world_(world), held_(held), checks_(checks), q_(world.robot().dof()) {}
+        : ob::StateValidityChecker(si),
+          world_(world),
+          held_(held),
+          checks_(checks),
+          q_(world.robot().dof()) {}
 
     bool isValid(const ob::State* state) const override {
         const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -90,7 +103,7 @@ public:
         return !world_.robotCollidesWithFixtures(q_, held_);
     }
 
-private:
+  private:
     const collision::CollisionWorld& world_;
     const std::optional<collision::Attachment>& held_;
     std::int64_t* checks_;
@@ -119,7 +132,8 @@ struct SegmentChecker {
 
 // Greedy vertex reduction: from each kept waypoint, jump to the farthest later waypoint reachable
 // in a straight line. Deterministic, and it removes most of RRT-Connect's detours by itself.
-std::vector<Eigen::VectorXd> reduceVertices(const std::vector<Eigen::VectorXd>& path, const SegmentChecker& check,
+std::vector<Eigen::VectorXd> reduceVertices(const std::vector<Eigen::VectorXd>& path,
+                                            const SegmentChecker& check,
                                             const std::function<bool()>& stop) {
     if (path.size() < 3) return path;
     std::vector<Eigen::VectorXd> out{path.front()};
@@ -141,8 +155,9 @@ std::vector<Eigen::VectorXd> reduceVertices(const std::vector<Eigen::VectorXd>& 
 
 // Random shortcuts between two points on different segments (OMPL's PathSimplifier does the same
 // but draws from its own generator, seeded from the process-global seed).
-std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> path, const SegmentChecker& check, Rng& rng,
-                                      int attempts, const std::function<bool()>& stop) {
+std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> path,
+                                      const SegmentChecker& check, Rng& rng, int attempts,
+                                      const std::function<bool()>& stop) {
     for (int attempt = 0; attempt < attempts && path.size() >= 3; ++attempt) {
         if (stop()) break;
         std::vector<double> cumulative{0.0};
@@ -154,17 +169,19 @@ std::vector<Eigen::VectorXd> shortcut(std::vector<Eigen::VectorXd> path, const S
         if (s1 > s2) std::swap(s1, s2);
         const auto seg = [&](double s) {
             const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), s);
-            return std::min<std::size_t>(std::size_t(it - cumulative.begin()), path.size() - 1);  // end index
+            return std::min<std::size_t>(std::size_t(it - cumulative.begin()),
+                                         path.size() - 1);  // end index
         };
         const std::size_t e1 = seg(s1), e2 = seg(s2);  // s1 on segment (e1-1, e1), s2 on (e2-1, e2)
-        if (e1 >= e2) continue;                         // same segment: nothing to gain
+        if (e1 >= e2) continue;                        // same segment: nothing to gain
         const auto point = [&](double s, std::size_t e) {
             const double len = cumulative[e] - cumulative[e - 1];
             const double t = len > 0.0 ? (s - cumulative[e - 1]) / len : 0.0;
             return Eigen::VectorXd(path[e - 1] + (path[e] - path[e - 1]) * t);
         };
         const Eigen::VectorXd p1 = point(s1, e1), p2 = point(s2, e2);
-        const double before = (cumulative[e1] - s1) + (cumulative[e2 - 1] - cumulative[e1]) + (s2 - cumulative[e2 - 1]);
+        const double before = (cumulative[e1] - s1) + (cumulative[e2 - 1] - cumulative[e1]) +
+                              (s2 - cumulative[e2 - 1]);
         if ((p2 - p1).norm() >= before - 1e-9) continue;
         ++check.checks;
         if (check.world.robotCollidesWithFixtures(p1, check.held) ||
@@ -186,8 +203,8 @@ std::string describeContacts(const collision::CollisionWorld& world, const Eigen
     for (const auto& c : world.robotContacts(q, held, {})) {
         if (c.b.kind == collision::BodyKind::Object) continue;
         if (!text.empty()) text += ", ";
-        text += std::string(collision::toString(c.a.kind)) + " '" + world.bodyName(c.a) + "' with " +
-                collision::toString(c.b.kind) + " '" + world.bodyName(c.b) + "'";
+        text += std::string(collision::toString(c.a.kind)) + " '" + world.bodyName(c.a) +
+                "' with " + collision::toString(c.b.kind) + " '" + world.bodyName(c.b) + "'";
     }
     return text;
 }
@@ -196,19 +213,27 @@ std::string describeContacts(const collision::CollisionWorld& world, const Eigen
 
 MotionPlanner::MotionPlanner(const collision::CollisionWorld& world, MotionOptions options)
     : world_(world), options_(options) {
-    if (!world_.hasRobot()) throw std::invalid_argument("MotionPlanner: the collision world has no robot");
+    if (!world_.hasRobot())
+        throw std::invalid_argument("MotionPlanner: the collision world has no robot");
     if (!(options_.resolution > 0.0))
-        throw std::invalid_argument("MotionOptions.resolution must be positive, got " + std::to_string(options_.resolution));
+        throw std::invalid_argument("MotionOptions.resolution must be positive, got " +
+                                    std::to_string(options_.resolution));
+    if (options_.checkBudget < 0)
+        throw std::invalid_argument("MotionOptions.checkBudget must not be negative, got " +
+                                    std::to_string(options_.checkBudget));
     if (!(options_.timeBudget >= 0.0))
-        throw std::invalid_argument("MotionOptions.timeBudget must not be negative, got " + std::to_string(options_.timeBudget));
+        throw std::invalid_argument("MotionOptions.timeBudget must not be negative, got " +
+                                    std::to_string(options_.timeBudget));
     if (options_.certifyFactor < 1)
         throw std::invalid_argument("MotionOptions.certifyFactor must be at least 1, got " +
                                     std::to_string(options_.certifyFactor));
     if (options_.range < 0.0)
-        throw std::invalid_argument("MotionOptions.range must not be negative, got " + std::to_string(options_.range));
+        throw std::invalid_argument("MotionOptions.range must not be negative, got " +
+                                    std::to_string(options_.range));
 }
 
-bool MotionPlanner::isValid(const Eigen::VectorXd& q, const std::optional<collision::Attachment>& held) const {
+bool MotionPlanner::isValid(const Eigen::VectorXd& q,
+                            const std::optional<collision::Attachment>& held) const {
     const auto& robot = world_.robot();
     for (Eigen::Index i = 0; i < q.size() && i < robot.dof(); ++i)
         if (q[i] < robot.lower[i] - 1e-9 || q[i] > robot.upper[i] + 1e-9) return false;
@@ -216,14 +241,17 @@ bool MotionPlanner::isValid(const Eigen::VectorXd& q, const std::optional<collis
 }
 
 bool MotionPlanner::isSegmentValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                   const std::optional<collision::Attachment>& held, double resolution) const {
+                                   const std::optional<collision::Attachment>& held,
+                                   double resolution) const {
     if (!isValid(a, held) || !isValid(b, held)) return false;
     std::int64_t checks = 0;
-    const SegmentChecker check{world_, held, resolution > 0.0 ? resolution : certifiedResolution(), checks};
+    const SegmentChecker check{world_, held, resolution > 0.0 ? resolution : certifiedResolution(),
+                               checks};
     return check.interiorValid(a, b);
 }
 
-bool MotionPlanner::isTrajectoryValid(const Trajectory& trajectory, const std::optional<collision::Attachment>& held,
+bool MotionPlanner::isTrajectoryValid(const Trajectory& trajectory,
+                                      const std::optional<collision::Attachment>& held,
                                       double resolution) const {
     const auto& w = trajectory.waypoints();
     if (w.empty()) return false;
@@ -233,16 +261,19 @@ bool MotionPlanner::isTrajectoryValid(const Trajectory& trajectory, const std::o
     return true;
 }
 
-MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const std::function<bool()>& cancel) const {
+MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng,
+                                 const std::function<bool()>& cancel) const {
     silenceOmpl();
     const auto t0 = Clock::now();
-    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.timeBudget));
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(options_.timeBudget));
     Rng engine = rng.fork(0x4d4f54494f4eULL);  // "MOTION"
     const collision::RobotGeometry& robot = world_.robot();
     const int dof = robot.dof();
     if (request.start.size() != dof || request.goal.size() != dof)
-        throw std::invalid_argument("MotionPlanner::plan: start has " + std::to_string(request.start.size()) +
-                                    " and goal " + std::to_string(request.goal.size()) + " entries, robot '" +
+        throw std::invalid_argument("MotionPlanner::plan: start has " +
+                                    std::to_string(request.start.size()) + " and goal " +
+                                    std::to_string(request.goal.size()) + " entries, robot '" +
                                     robot.name + "' has " + std::to_string(dof) + " joints");
 
     MotionResult result;
@@ -250,7 +281,9 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const s
     const std::function<bool()> stop = [&] {
         if (cancelled) return true;
         if (cancel && cancel()) return cancelled = true;
-        return Clock::now() >= deadline;
+        if (options_.checkBudget > 0 && result.stats.collisionChecks >= options_.checkBudget)
+            return true;
+        return options_.timeBudget > 0.0 && Clock::now() >= deadline;
     };
     const auto finish = [&](MotionStatus status) {
         result.status = status;
@@ -266,19 +299,22 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const s
         const MotionStatus bad = end == 0 ? MotionStatus::InvalidStart : MotionStatus::InvalidGoal;
         for (int i = 0; i < dof; ++i)
             if (q[i] < robot.lower[i] - 1e-9 || q[i] > robot.upper[i] + 1e-9) {
-                result.message = std::string(which) + " configuration: joint " + std::to_string(i) + " = " +
-                                 std::to_string(q[i]) + " is outside [" + std::to_string(robot.lower[i]) + ", " +
+                result.message = std::string(which) + " configuration: joint " + std::to_string(i) +
+                                 " = " + std::to_string(q[i]) + " is outside [" +
+                                 std::to_string(robot.lower[i]) + ", " +
                                  std::to_string(robot.upper[i]) + "]";
                 return finish(bad);
             }
         if (world_.robotCollidesWithFixtures(q, request.held)) {
-            result.message = std::string(which) + " configuration in collision: " + describeContacts(world_, q, request.held);
+            result.message = std::string(which) + " configuration in collision: " +
+                             describeContacts(world_, q, request.held);
             return finish(bad);
         }
     }
 
     // Shortcuts and the final certification run at the validator's density.
-    const SegmentChecker check{world_, request.held, certifiedResolution(), result.stats.collisionChecks};
+    const SegmentChecker check{world_, request.held, certifiedResolution(),
+                               result.stats.collisionChecks};
     std::vector<Eigen::VectorXd> path;
     // The straight segment is tried before any search (cheap, and common on an open table).
     if (check.interiorValid(request.start, request.goal)) {
@@ -297,13 +333,15 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const s
         bounds.setHigh(unsigned(i), std::max(robot.upper[i], robot.lower[i] + 1e-9));
     }
     space->setBounds(bounds);
-    space->setStateSamplerAllocator(
-        [&engine](const ob::StateSpace* s) { return std::make_shared<RngStateSampler>(s, &engine); });
+    space->setStateSamplerAllocator([&engine](const ob::StateSpace* s) {
+        return std::make_shared<RngStateSampler>(s, &engine);
+    });
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(
-        std::make_shared<FixtureValidityChecker>(si, world_, request.held, &result.stats.collisionChecks));
+    si->setStateValidityChecker(std::make_shared<FixtureValidityChecker>(
+        si, world_, request.held, &result.stats.collisionChecks));
     // OMPL's resolution is a fraction of the space's extent; ours is a joint-space distance.
-    si->setStateValidityCheckingResolution(std::min(1.0, options_.resolution / space->getMaximumExtent()));
+    si->setStateValidityCheckingResolution(
+        std::min(1.0, options_.resolution / space->getMaximumExtent()));
     si->setup();
     ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
     for (int i = 0; i < dof; ++i) {
@@ -316,8 +354,8 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const s
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
         pdef->setStartAndGoalStates(start, goal);
         auto planner = std::make_shared<og::RRTConnect>(si);
-        // Exact linear nearest-neighbour search: GNAT, OMPL's default, picks its pivots with its own
-        // generator, which could break ties differently from run to run.
+        // Exact linear nearest-neighbour search: GNAT, OMPL's default, picks its pivots with its
+        // own generator, which could break ties differently from run to run.
         planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
         if (options_.range > 0.0) planner->setRange(options_.range);
         planner->setProblemDefinition(pdef);
@@ -348,14 +386,21 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng, const s
         // obstacle between its checks fails here, and the query is planned again (the engine has
         // moved on, so the next run differs).
         bool certified = true;
-        for (std::size_t i = 1; i < path.size() && certified; ++i) certified = check.interiorValid(path[i - 1], path[i]);
+        for (std::size_t i = 1; i < path.size() && certified; ++i)
+            certified = check.interiorValid(path[i - 1], path[i]);
         result.stats.simplifySeconds += std::chrono::duration<double>(Clock::now() - ts).count();
         if (certified && !cancelled) {
             result.trajectory = Trajectory(std::move(path));
             return finish(MotionStatus::Solved);
         }
     }
-    result.message = cancelled ? "cancelled" : "no path found within " + std::to_string(options_.timeBudget) + " s";
+    if (cancelled)
+        result.message = "cancelled";
+    else if (options_.checkBudget > 0 && result.stats.collisionChecks >= options_.checkBudget)
+        result.message =
+            "no path found within " + std::to_string(options_.checkBudget) + " collision checks";
+    else
+        result.message = "no path found within " + std::to_string(options_.timeBudget) + " s";
     return finish(cancelled ? MotionStatus::Cancelled : MotionStatus::Timeout);
 }
 

@@ -29,8 +29,15 @@ struct MotionOptions {
     // obstacle corner between two samples. Shortcuts are checked at this density too. Build swept
     // volumes at certifiedResolution() so CollisionFree sees the same samples the validator does.
     int certifyFactor = 4;
-    // Wall-clock budget for one query, seconds (planning and simplification together).
-    double timeBudget = 5.0;
+    // Work budget for one query, in collision checks (RRT-Connect's tree extensions, shortcuts and
+    // certification together); 0: unlimited. A count, not a clock, so a query ends at the same
+    // point on an idle and on a loaded machine and the same seed gives the same result (DESIGN.md
+    // §6). 200 000 checks are about 0.5-1 s of one core for the Panda.
+    std::int64_t checkBudget = 200000;
+    // Optional wall-clock cap for one query, seconds; 0: none (the default). A cap that is reached
+    // makes the result depend on the machine's load — keep it off where determinism matters and
+    // stop a query from outside through the cancel callback instead.
+    double timeBudget = 0.0;
     // RRT-Connect's extension step in joint-space distance; 0: OMPL's default (a fifth of the
     // joint-space diagonal).
     double range = 0.0;
@@ -59,7 +66,7 @@ struct MotionResult {
     MotionStatus status = MotionStatus::Timeout;
     Trajectory trajectory;  // start ... goal, when solved
     MotionStats stats;
-    std::string message;    // why it failed (names the bodies in collision), empty when solved
+    std::string message;  // why it failed (names the bodies in collision), empty when solved
     bool solved() const { return status == MotionStatus::Solved; }
 };
 
@@ -70,28 +77,33 @@ struct MotionResult {
 // (OMPL's own generators are never drawn from), so the same seed gives the same trajectory.
 // plan() is const and builds its OMPL problem per call, so queries may run in parallel.
 class MotionPlanner {
-public:
+  public:
     explicit MotionPlanner(const collision::CollisionWorld& world, MotionOptions options = {});
 
     const MotionOptions& options() const { return options_; }
     double certifiedResolution() const { return options_.resolution / options_.certifyFactor; }
     const collision::CollisionWorld& world() const { return world_; }
 
-    // Plans start -> goal. `cancel` is polled between tree extensions and shortcut checks (it and
-    // the time budget stop a query within a few milliseconds); a cancelled query returns
-    // MotionStatus::Cancelled. Advances `rng` by one step (fork).
-    MotionResult plan(const MotionRequest& request, Rng& rng, const std::function<bool()>& cancel = {}) const;
+    // Plans start -> goal. `cancel` is polled between tree extensions and shortcut checks (it, the
+    // check budget and the optional time cap stop a query within a few milliseconds); a cancelled
+    // query returns MotionStatus::Cancelled, a query that spent its budget MotionStatus::Timeout.
+    // Advances `rng` by one step (fork).
+    MotionResult plan(const MotionRequest& request, Rng& rng,
+                      const std::function<bool()>& cancel = {}) const;
 
     // Whether the configuration is collision-free against fixtures and itself.
-    bool isValid(const Eigen::VectorXd& q, const std::optional<collision::Attachment>& held = {}) const;
+    bool isValid(const Eigen::VectorXd& q,
+                 const std::optional<collision::Attachment>& held = {}) const;
     // Discrete check of a straight joint-space segment at `resolution` (default: the certified
     // resolution), endpoints included.
     bool isSegmentValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                        const std::optional<collision::Attachment>& held = {}, double resolution = 0.0) const;
-    bool isTrajectoryValid(const Trajectory& trajectory, const std::optional<collision::Attachment>& held = {},
+                        const std::optional<collision::Attachment>& held = {},
+                        double resolution = 0.0) const;
+    bool isTrajectoryValid(const Trajectory& trajectory,
+                           const std::optional<collision::Attachment>& held = {},
                            double resolution = 0.0) const;
 
-private:
+  private:
     const collision::CollisionWorld& world_;
     MotionOptions options_;
 };

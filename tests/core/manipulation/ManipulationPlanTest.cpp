@@ -2,7 +2,9 @@
 
 #include "manipulation/ManipulationPayload.h"
 
+#include <atomic>
 #include <thread>
+#include <vector>
 
 #include <cstdlib>
 #include <iostream>
@@ -111,9 +113,7 @@ TEST(ManipulationPlan, DISABLED_OneScene) {
     if (run.result.solved()) std::cout << "valid: " << run.geometric.message << "\n";
 }
 
-TEST(ManipulationPlan, SameSeedSamePlan) {
-    const scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
-    const PlanRun a = planScene(scene, 5), b = planScene(scene, 5);
+static void expectSamePlans(const PlanRun& a, const PlanRun& b) {
     ASSERT_TRUE(a.result.solved());
     ASSERT_TRUE(b.result.solved());
     ASSERT_EQ(planText(a.result), planText(b.result));
@@ -124,6 +124,34 @@ TEST(ManipulationPlan, SameSeedSamePlan) {
         for (size_t k = 0; k < pa.path.size(); ++k) EXPECT_EQ(pa.path[k], pb.path[k]);
         EXPECT_TRUE(pa.objectAfter.isApprox(pb.objectAfter, 0.0));
     }
+    EXPECT_EQ(a.result.stats.statesVisited, b.result.stats.statesVisited);
+    EXPECT_EQ(a.result.stats.samplesTried, b.result.stats.samplesTried);
+}
+
+TEST(ManipulationPlan, SameSeedSamePlan) {
+    const scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    const PlanRun a = planScene(scene, 5), b = planScene(scene, 5);
+    expectSamePlans(a, b);
+}
+
+TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
+    // Motion queries stop on a collision-check budget, not the clock
+    // (docs/collision-and-motion.md): two threads spinning beside the planner (on 2 cores) change
+    // nothing in the plan.
+    const scene::Scene scene = loadExample("scenes/examples/pick_place_panda.json");
+    const PlanRun quiet = planScene(scene, 3);
+    std::atomic<bool> done{false};
+    std::vector<std::thread> hogs;
+    for (int i = 0; i < 2; ++i)
+        hogs.emplace_back([&done] {
+            volatile double x = 0;
+            while (!done) x = x + 1.0;
+        });
+    const PlanRun loaded = planScene(scene, 3);
+    done = true;
+    for (std::thread& t : hogs) t.join();
+    expectSamePlans(quiet, loaded);
+    EXPECT_GT(quiet.result.plan.size(), 0u);
 }
 
 TEST(ManipulationPlan, CancelStopsWithin100Milliseconds) {

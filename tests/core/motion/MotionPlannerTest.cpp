@@ -53,15 +53,18 @@ CollisionWorld diskJail() {
     return world;
 }
 
-void expectValidPath(const MotionPlanner& planner, const MotionResult& r, const MotionRequest& req) {
+void expectValidPath(const MotionPlanner& planner, const MotionResult& r,
+                     const MotionRequest& req) {
     ASSERT_TRUE(r.solved()) << toString(r.status) << ": " << r.message;
     ASSERT_GE(r.trajectory.size(), 2);
     EXPECT_EQ(r.trajectory.front(), req.start);
     EXPECT_EQ(r.trajectory.back(), req.goal);
     // The validator's standard: four times denser than the search checked its tree edges (which
     // is what the planner certifies), and four times denser again.
-    EXPECT_TRUE(planner.isTrajectoryValid(r.trajectory, req.held, planner.options().resolution / 4));
-    EXPECT_TRUE(planner.isTrajectoryValid(r.trajectory, req.held, planner.certifiedResolution() / 4));
+    EXPECT_TRUE(
+        planner.isTrajectoryValid(r.trajectory, req.held, planner.options().resolution / 4));
+    EXPECT_TRUE(
+        planner.isTrajectoryValid(r.trajectory, req.held, planner.certifiedResolution() / 4));
 }
 
 }  // namespace
@@ -144,19 +147,22 @@ TEST(MotionPlanner, InvalidEndpointsAreReportedWithTheObstacle) {
     const CollisionWorld world = diskRoom();
     const MotionPlanner planner(world);
     Rng rng(1);
-    const MotionResult r = planner.plan({Eigen::Vector2d(0.0, -0.3), Eigen::Vector2d(0.6, -0.6), {}}, rng);
+    const MotionResult r =
+        planner.plan({Eigen::Vector2d(0.0, -0.3), Eigen::Vector2d(0.6, -0.6), {}}, rng);
     EXPECT_EQ(r.status, MotionStatus::InvalidStart);
     EXPECT_NE(r.message.find("wall south"), std::string::npos) << r.message;
-    const MotionResult g = planner.plan({Eigen::Vector2d(0.6, -0.6), Eigen::Vector2d(1.5, 0.0), {}}, rng);
+    const MotionResult g =
+        planner.plan({Eigen::Vector2d(0.6, -0.6), Eigen::Vector2d(1.5, 0.0), {}}, rng);
     EXPECT_EQ(g.status, MotionStatus::InvalidGoal);
     EXPECT_NE(g.message.find("outside"), std::string::npos) << g.message;
-    EXPECT_THROW(planner.plan({Eigen::Vector3d(0, 0, 0), Eigen::Vector2d(0, 0), {}}, rng), std::invalid_argument);
+    EXPECT_THROW(planner.plan({Eigen::Vector3d(0, 0, 0), Eigen::Vector2d(0, 0), {}}, rng),
+                 std::invalid_argument);
 }
 
 TEST(MotionPlanner, CancelReturnsWithin100Milliseconds) {
     const CollisionWorld world = diskJail();
     MotionOptions options;
-    options.timeBudget = 30.0;
+    options.checkBudget = 0;  // only the cancel flag can end it
     const MotionPlanner planner(world, options);
     Rng rng(3);
     std::atomic<bool> cancel{false};
@@ -166,21 +172,50 @@ TEST(MotionPlanner, CancelReturnsWithin100Milliseconds) {
         cancelledAt = std::chrono::steady_clock::now();
         cancel = true;
     });
-    const MotionResult r = planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, rng, [&] { return cancel.load(); });
+    const MotionResult r = planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, rng,
+                                        [&] { return cancel.load(); });
     const auto returnedAt = std::chrono::steady_clock::now();
     canceller.join();
     EXPECT_EQ(r.status, MotionStatus::Cancelled);
     EXPECT_LT(std::chrono::duration<double>(returnedAt - cancelledAt).count(), 0.1);
 }
 
-TEST(MotionPlanner, TimeBudgetEndsAnImpossibleQuery) {
+TEST(MotionPlanner, CheckBudgetEndsAnImpossibleQueryAtTheSameCount) {
     const CollisionWorld world = diskJail();
     MotionOptions options;
+    options.checkBudget = 20000;
+    const MotionPlanner planner(world, options);
+    Rng a(3), b(3);
+    const MotionResult r1 = planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, a);
+    // A second run with another thread hogging the CPU stops at the same point.
+    std::atomic<bool> done{false};
+    std::thread hog([&] {
+        volatile double x = 0;
+        while (!done) x = x + 1.0;
+    });
+    const MotionResult r2 = planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, b);
+    done = true;
+    hog.join();
+    EXPECT_EQ(r1.status, MotionStatus::Timeout);
+    EXPECT_EQ(r2.status, MotionStatus::Timeout);
+    EXPECT_NE(r1.message.find("collision checks"), std::string::npos) << r1.message;
+    EXPECT_GE(r1.stats.collisionChecks, options.checkBudget);
+    // The budget is polled between extensions: it overshoots by at most one extension's checks.
+    EXPECT_LT(r1.stats.collisionChecks, options.checkBudget + 2000);
+    EXPECT_EQ(r1.stats.collisionChecks, r2.stats.collisionChecks);
+    EXPECT_EQ(r1.stats.attempts, r2.stats.attempts);
+}
+
+TEST(MotionPlanner, OptionalTimeCapEndsAnImpossibleQuery) {
+    const CollisionWorld world = diskJail();
+    MotionOptions options;
+    options.checkBudget = 0;
     options.timeBudget = 0.2;
     const MotionPlanner planner(world, options);
     Rng rng(3);
     const auto t0 = std::chrono::steady_clock::now();
-    const MotionResult r = planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, rng);
+    const MotionResult r =
+        planner.plan({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, 0.7), {}}, rng);
     EXPECT_EQ(r.status, MotionStatus::Timeout);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.3);
 }
@@ -189,7 +224,7 @@ TEST(MotionPlanner, HoldingAnObjectChangesWhatIsValid) {
     // The bare disk fits through the door; holding a wide plank it does not.
     CollisionWorld world = diskRoom();
     const int plank = world.addObject("plank", Shape::box(0.1, 0.5, 0.05));
-    const MotionPlanner planner(world, MotionOptions{0.02, 4, 0.5, 0.0, 60, true});
+    const MotionPlanner planner(world, MotionOptions{.resolution = 0.02, .checkBudget = 50000});
     const Attachment held{plank, makePose(0, 0, 0.06)};
     MotionRequest req{Eigen::Vector2d(-0.6, -0.6), Eigen::Vector2d(0.6, -0.6), held};
     Rng rng(4);
@@ -211,7 +246,7 @@ TEST(MotionPlanner, SweptVolumeOfAPlannedMotionFindsTheObjectsInTheWay) {
     const MotionResult r = planner.plan(req, rng);
     ASSERT_TRUE(r.solved());
     const collision::SweptVolume sweep(world, r.trajectory.densify(planner.certifiedResolution()));
-    EXPECT_TRUE(sweep.collides(box, makePose(0.0, 0.55, 0.05)));  // in the doorway
+    EXPECT_TRUE(sweep.collides(box, makePose(0.0, 0.55, 0.05)));   // in the doorway
     EXPECT_FALSE(sweep.collides(box, makePose(0.6, -0.6, 0.05)));  // out of the way
 }
 
@@ -246,7 +281,8 @@ TEST(MotionPlanner, GripperCarriesABlockFromTableToTableAroundAWall) {
     goal << 0.4, 0.2, 0.01, 1.0;
     const geometry::Pose blockAtStart = makePose(-0.4, 0.0, 0.04);
     const Attachment held{block, model->toolPose(start).inverse() * blockAtStart};
-    ASSERT_FALSE(world.robotCollidesWithFixtures(start, held)) << "resting on the table is touching, not colliding";
+    ASSERT_FALSE(world.robotCollidesWithFixtures(start, held))
+        << "resting on the table is touching, not colliding";
     const MotionPlanner planner(world);
     Rng rng(12);
     const MotionRequest req{start, goal, held};
@@ -264,9 +300,11 @@ TEST(Trajectory, DensifyKeepsEndpointsAndSpacing) {
     const auto pts = t.densify(0.1);
     EXPECT_EQ(pts.front(), t.front());
     EXPECT_EQ(pts.back(), t.back());
-    for (std::size_t i = 1; i < pts.size(); ++i) EXPECT_LE((pts[i] - pts[i - 1]).norm(), 0.1 + 1e-12);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+        EXPECT_LE((pts[i] - pts[i - 1]).norm(), 0.1 + 1e-12);
     EXPECT_EQ(pts.size(), 16u);
     EXPECT_TRUE(t.at(1.25).isApprox(Eigen::Vector2d(1, 0.25)));
     EXPECT_EQ(t.reversed().front(), t.back());
-    EXPECT_THROW(Trajectory({Eigen::Vector2d(0, 0), Eigen::Vector3d(0, 0, 0)}), std::invalid_argument);
+    EXPECT_THROW(Trajectory({Eigen::Vector2d(0, 0), Eigen::Vector3d(0, 0, 0)}),
+                 std::invalid_argument);
 }
