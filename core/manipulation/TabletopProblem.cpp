@@ -65,6 +65,10 @@ TabletopProblem buildTabletopProblem(const scene::Scene& scene,
         }
     }
     registerSamplers(out.domain);
+    // Greedy growth (stop growing once the goal is reachable): the tabletop samplers are expensive
+    // and never exhaust, and full growth spends the whole sampling budget at every expansion
+    // (docs/algorithm.md, choice 6, gives the measurements).
+    p.prefersGreedyGrowth = true;
     p.check();
     return out;
 }

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace hbf::manipulation::test {
@@ -25,16 +26,20 @@ struct PlanRun {
     double seconds = 0.0;
 };
 
+// greedy: unset leaves the growth to the problem's preference (greedy for the tabletop domain);
+// HBF_GREEDY=0/1 in the environment overrides it for measurements.
 inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0,
-                         bool greedy = false) {
+                         std::optional<bool> greedy = std::nullopt) {
     PlanRun run;
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
     options.seed = seed;
-    options.greedyGrowth = greedy || std::getenv("HBF_GREEDY") != nullptr;
+    options.greedyGrowth = greedy;
+    if (const char* g = std::getenv("HBF_GREEDY")) options.greedyGrowth = std::atoi(g) != 0;
     if (std::getenv("HBF_HILL")) options.search = planner::SearchKind::HillClimbing;
     if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
-    if (const char* b = std::getenv("HBF_REGROWTH")) options.regrowthCallsPerExpansion = std::atoi(b);
+    if (const char* b = std::getenv("HBF_REGROWTH"))
+        options.regrowthCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
     const auto t0 = std::chrono::steady_clock::now();
