@@ -49,7 +49,7 @@ std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int 
         geometry::Pose g = geometry::Pose::Identity();
         g.linear() = robot::IkTarget::topDownRotation(yaw);
         g.translation() = Eigen::Vector3d(0, 0, top - depth);
-        out.push_back(g);
+        if (world.fingersFit(object, g.linear().col(1))) out.push_back(g);
     }
     if (world.topGraspsOnly()) return out;
     // Side grasps: the tool's z axis horizontal, pointing into the object from each of its four
@@ -69,7 +69,7 @@ std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int 
         geometry::Pose g = geometry::Pose::Identity();
         g.linear() = r;
         g.translation() = -dir * (half - std::min(half, 0.025)) + Eigen::Vector3d(0, 0, zc);
-        out.push_back(g);
+        if (world.fingersFit(object, g.linear().col(1))) out.push_back(g);
     }
     return out;
 }

@@ -31,6 +31,12 @@ namespace {
 // Gap kept between the pusher and the object it pushes: contact without interpenetration (the
 // collision world lets bodies touch up to 0.1 mm, CollisionOptions::tolerance).
 constexpr double kPushContactGap = 0.001;
+// Hand pushes (gripper, arm): the hand's lowest point this far above the object's bottom (clear of
+// the support), IK waypoints this far apart along the push, and the largest joint change allowed
+// between neighbouring waypoints (rad or m; a larger one means the IK jumped to another branch).
+constexpr double kHandPushClearance = 0.005;
+constexpr double kHandPushStep = 0.02;
+constexpr double kHandPushMaxJointStep = 0.3;
 // Motions between two values are recomputed at most this often (different states may need
 // different detours around the movable objects).
 constexpr int kMaxMotionsPerPair = 3;
@@ -268,9 +274,9 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     const int m = searchMotion(d, ctx, from, to, held, why);
     DomainCounters& c = d.counters();
     c.add(c.motionQueries);
-    c.add(c.motionNanoseconds,
-          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
-              .count());
+    c.add(c.motionNanoseconds, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::steady_clock::now() - t0)
+                                   .count());
     return m;
 }
 
@@ -561,7 +567,7 @@ class RelocateSampler final : public DomainSampler {
         : DomainSampler(std::move(domain)), object_(object), target_(target) {}
     std::string name() const override {
         if (target_.kind == Target::Kind::OnObject) return "stack";
-        return w().isPusher() ? "push" : "place";
+        return pushes() ? "push" : "place";
     }
 
     SampleBatch next(SamplerContext& ctx) override {
@@ -572,7 +578,9 @@ class RelocateSampler final : public DomainSampler {
         const planner::State& s = ctx.state;
         const ValueId current = s[l.pose[static_cast<size_t>(object_)]];
         const auto currentPose = dom.pose(object_, current);
-        if (w().isPusher() && !currentPose) return batch;
+        if (pushes() && !currentPose) return batch;
+        if (pushes() && target_.kind == Target::Kind::OnObject)
+            return batch;  // no stacking by push
         if (!w().isPusher() && target_.kind == Target::Kind::PutDown &&
             dom.heldObject(s) != object_)
             return batch;
@@ -642,15 +650,14 @@ class RelocateSampler final : public DomainSampler {
                                           const std::optional<geometry::Pose>& current,
                                           const std::optional<geometry::Pose>& basePose) {
         const ManipulationWorld& wo = w();
-        double yaw = current && wo.isPusher()
-                         ? geometry::yawOf(*current)
-                         : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
-        if (wo.isPusher() && !current) yaw = 0.0;
+        double yaw = current && pushes() ? geometry::yawOf(*current)
+                                         : ctx.rng.uniform(-std::numbers::pi, std::numbers::pi);
+        if (pushes() && !current) yaw = 0.0;
         // Half the placements are axis-aligned: a box turned by an arbitrary yaw often does not fit
         // a narrow region (a 5 cm cube needs 7 cm at 45 degrees).
-        if (!wo.isPusher() && ctx.rng.uniform01() < 0.5)
+        if (!pushes() && ctx.rng.uniform01() < 0.5)
             yaw = std::round(yaw / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
-        const double margin = wo.isPusher() ? wo.footprintRadius(object_) : 0.0;
+        const double margin = pushes() ? wo.footprintRadius(object_) : 0.0;
         Eigen::Vector2d lo, hi;
         double top = 0.0;
         switch (target_.kind) {
@@ -716,7 +723,7 @@ class RelocateSampler final : public DomainSampler {
         const double x = ctx.rng.uniform(lo.x(), hi.x());
         const double y = ctx.rng.uniform(lo.y(), hi.y());
         geometry::Pose p = geometry::makePose(x, y, top + wo.restingOffset(object_), yaw);
-        if (current && wo.isPusher()) p.linear() = current->linear();
+        if (current && pushes()) p.linear() = current->linear();
         return p;
     }
 
@@ -751,6 +758,7 @@ class RelocateSampler final : public DomainSampler {
     int relocate(SamplerContext& ctx, const std::optional<geometry::Pose>& from, ValueId fromValue,
                  const geometry::Pose& p, ValueId v, ValueId baseValue, SampleBatch& batch) {
         if (w().isPusher()) return push(ctx, *from, fromValue, p, batch) ? 1 : 0;
+        if (pushes()) return handPush(ctx, *from, fromValue, p, batch) ? 1 : 0;
         // One grasp per pose, the first that works in an order rotated from pose to pose: every
         // place configuration costs a motion, and different poses still offer different grasps
         // (what a regrasp needs).
@@ -908,6 +916,159 @@ class RelocateSampler final : public DomainSampler {
         payload->objectBefore = p1;
         payload->objectAfter = end;
         payload->objectPath = {p1, p1, end};
+        a.payload = std::move(payload);
+        batch.actions.push_back(std::move(a));
+        return true;
+    }
+
+    bool pushes() const { return w().pushesObject(object_); }
+
+    // How far the object reaches from its centre along -dir (its support in the local frame).
+    double objectReach(const geometry::Pose& p1, const Eigen::Vector3d& dir) const {
+        const ManipulationWorld& wo = w();
+        const Eigen::Vector3d local = p1.linear().transpose() * dir;
+        const Eigen::AlignedBox3d b = wo.objectShape(object_).localBounds();
+        const geometry::ShapeKind kind = wo.objectShape(object_).kind;
+        return kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere
+                   ? wo.objectShape(object_).radius
+                   : std::abs(local.x()) * b.max().x() + std::abs(local.y()) * b.max().y();
+    }
+
+    // Push(q1, q2, o, p1, p2) with the hand of a prehensile robot, for an object no grasp fits:
+    // the tool points down with its x axis along the push, the lowest point of the hand
+    // kHandPushClearance above the object's bottom; the hand shapes at the object's height lead by
+    // their extent along x. The hand comes down at a standoff behind the object (the Move to q1),
+    // closes the gap, then pushes along a straight line in the workspace: a chain of IK
+    // solutions every kHandPushStep, each seeded from the one before (an arm's joint-space
+    // interpolation between far-apart solutions is no straight line), the object carried rigidly.
+    // Every segment is collision-checked against the fixtures (the object included), and the
+    // other objects enter as CollisionFree on the approach's and the push's sweeps.
+    bool handPush(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v,
+                  const geometry::Pose& p2, SampleBatch& batch) {
+        ManipulationDomain& dom = d();
+        const ManipulationWorld& wo = w();
+        const ManipulationLayout& l = dom.layout();
+        Eigen::Vector3d delta = p2.translation() - p1.translation();
+        delta.z() = 0;
+        const double dist = delta.norm();
+        if (dist < 1e-4) return false;
+        const Eigen::Vector3d dir = delta / dist;
+        const Eigen::AlignedBox3d ob = wo.objectShape(object_).worldBounds(p1);
+        const double bottom = ob.min().z(), top = ob.max().z();
+        double tip = -1e9;
+        for (const Eigen::AlignedBox3d& b : wo.handBoxes()) tip = std::max(tip, b.max().z());
+        // Tool z points down: a hand point at tool depth z is at world height toolZ - z.
+        const double toolZ = bottom + kHandPushClearance + tip;
+        double front = -1e9;
+        for (const Eigen::AlignedBox3d& b : wo.handBoxes()) {
+            if (toolZ - b.min().z() < bottom || toolZ - b.max().z() > top) continue;
+            front = std::max(front, b.max().x());
+        }
+        if (front < -1e8) {
+            batch.stats.reject("the hand cannot reach the object's height");
+            return false;
+        }
+        const double contact = objectReach(p1, dir) + front + kPushContactGap;
+        const double yaw = std::atan2(dir.y(), dir.x());
+        auto toolAt = [&](const Eigen::Vector3d& c) {
+            geometry::Pose t = geometry::Pose::Identity();
+            t.linear() = robot::IkTarget::topDownRotation(yaw);
+            t.translation() = Eigen::Vector3d(c.x(), c.y(), toolZ);
+            return t;
+        };
+        robot::IkOptions io = wo.ik().options();
+        io.maxAttempts = 1;
+        io.cancel = [&ctx] { return ctx.control.shouldStop(); };
+        const robot::InverseKinematics near(wo.robot(), io);
+        auto solveNear = [&](const geometry::Pose& t,
+                             const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
+            dom.counters().add(dom.counters().ikCalls);
+            const robot::IkResult r =
+                near.solve(robot::IkTarget::fullPose(t, false), wo.base(), seed, ctx.rng);
+            // A continuous chain: no joint jumps by more than this between neighbours.
+            if (!r.solved() || (r.q - seed).cwiseAbs().maxCoeff() > kHandPushMaxJointStep)
+                return std::nullopt;
+            return r.q;
+        };
+        const Eigen::Vector3d c0 = p1.translation() - dir * contact;
+        const auto q1 =
+            dom.solveIk(toolAt(c0 - dir * wo.settings().pushStandoff), ctx.rng, ctx.control);
+        if (!q1) {
+            batch.stats.reject("no IK solution");
+            return false;
+        }
+        std::vector<Eigen::VectorXd> path{*q1};
+        const int steps = std::max(1, static_cast<int>(std::ceil(dist / kHandPushStep)));
+        for (int k = 0; k <= steps && !ctx.control.shouldStop(); ++k) {
+            const auto q = solveNear(toolAt(c0 + dir * (dist * k / steps)), path.back());
+            if (!q) {
+                batch.stats.reject("push leaves the arm's reach");
+                return false;
+            }
+            path.push_back(*q);
+        }
+        if (static_cast<int>(path.size()) != steps + 2) return false;  // stopped
+        const geometry::Pose toolC = wo.toolPose(path[1]);
+        const collision::Attachment att{object_, toolC.inverse() * p1};
+        std::vector<geometry::Pose> objectPath{p1, p1};
+        for (size_t k = 2; k < path.size(); ++k)
+            objectPath.push_back(wo.toolPose(path[k]) * att.grasp);
+        const geometry::Pose end = objectPath.back();
+        std::string blocker;
+        if (!segmentFree(wo, path[0], path[1], std::nullopt, {}, &blocker)) {
+            batch.stats.reject("in collision with " + blocker);
+            return false;
+        }
+        for (size_t k = 2; k < path.size(); ++k) {
+            if (!segmentFree(wo, path[k - 1], path[k], att, {}, &blocker)) {
+                batch.stats.reject("in collision with " + blocker);
+                return false;
+            }
+        }
+        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, end, target_.region)) {
+            batch.stats.reject("outside region");
+            return false;
+        }
+        if (wo.supportUnder(object_, end) < 0) {
+            batch.stats.reject("pushed off its support");
+            return false;
+        }
+        batch.stats.accept();
+        const ValueId endValue =
+            target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
+                ? target_.pose
+                : dom.addPose(object_, end);
+        if (target_.kind == Target::Kind::ExactPose && endValue != target_.pose) {
+            batch.stats.reject("push misses the pose");
+            return false;
+        }
+        const ValueId q1v = dom.addConfig(path.front(), ConfigTag{});
+        const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
+        MotionRecord rec;
+        rec.path = path;
+        rec.sweeps.push_back(sweepOf(dom, {path[0], path[1]}, std::nullopt));
+        rec.sweeps.push_back(
+            sweepOf(dom, std::vector<Eigen::VectorXd>(path.begin() + 1, path.end()), att));
+        const int motion = dom.addMotion(rec);
+        Action a;
+        a.actionTemplate = l.push;
+        const auto& qt = dom.problem().variable(l.config).values;
+        const auto& pt = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
+        a.name = callName("Push", {qt.label(q1v), qt.label(q2v), wo.object(object_).id,
+                                   pt.label(p1v), pt.label(endValue)});
+        a.args = {q1v, q2v, object_, p1v, endValue};
+        a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
+        for (int o = 0; o < wo.objectCount(); ++o) {
+            if (o != object_) a.preconditions.push_back(dom.collisionFree(o, motion));
+        }
+        a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
+        auto payload = std::make_shared<ManipulationPayload>();
+        payload->kind = ManipulationActionKind::Push;
+        payload->path = path;
+        payload->object = object_;
+        payload->objectBefore = p1;
+        payload->objectAfter = end;
+        payload->objectPath = std::move(objectPath);
         a.payload = std::move(payload);
         batch.actions.push_back(std::move(a));
         return true;

@@ -227,3 +227,78 @@ TEST(ManipulationPlan, FailureDiagnosisNamesTheSamplersRejections) {
     EXPECT_NE(run.result.diagnosis.summary.find("in collision with post"), std::string::npos)
         << run.result.diagnosis.summary;
 }
+
+namespace {
+
+// The pushes of a plan: the object moves along a straight horizontal line, upright.
+void expectStraightHandPushes(const PlanRun& run, const std::string& object, int* pushes) {
+    const ManipulationWorld& w = run.problem.domain->world();
+    *pushes = 0;
+    for (const planner::Action& a : run.result.plan) {
+        const auto* p = dynamic_cast<const ManipulationPayload*>(a.payload.get());
+        ASSERT_NE(p, nullptr);
+        EXPECT_NE(p->kind, ManipulationActionKind::Pick) << "the object cannot be grasped";
+        if (p->kind != ManipulationActionKind::Push) continue;
+        ++*pushes;
+        EXPECT_EQ(p->object, w.objectIndex(object));
+        ASSERT_GE(p->objectPath.size(), 3u);
+        ASSERT_EQ(p->objectPath.size(), p->path.size());
+        const Eigen::Vector3d a0 = p->objectPath.front().translation();
+        const Eigen::Vector3d a1 = p->objectPath.back().translation();
+        ASSERT_GT((a1 - a0).norm(), 1e-3);
+        const Eigen::Vector3d dir = (a1 - a0).normalized();
+        for (const geometry::Pose& pose : p->objectPath) {
+            const Eigen::Vector3d d = pose.translation() - a0;
+            EXPECT_LT((d - d.dot(dir) * dir).norm(), 1e-4) << "off the push line";
+            EXPECT_NEAR(pose.translation().z(), a0.z(), 1e-5);
+            EXPECT_TRUE(pose.linear().isApprox(p->objectPath.front().linear(), 1e-5));
+        }
+    }
+}
+
+}  // namespace
+
+TEST(ManipulationPlan, PandaPushesABlockTooWideToGrasp) {
+    // Paper problem 1: a 12 cm block, the Panda's fingers open 8 cm: only a hand push moves it.
+    const scene::Scene scene = loadExample("scenes/paper/p1_push.json");
+    const PlanRun run = planScene(scene, 1);
+    report("p1_push", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    EXPECT_TRUE(run.problem.domain->world().pushesObject(0));
+    int pushes = 0;
+    expectStraightHandPushes(run, "block", &pushes);
+    EXPECT_GE(pushes, 1);
+
+    // The validator re-checks the push: an object path that leaves the hand is refused.
+    std::vector<planner::Action> tampered = run.result.plan;
+    for (planner::Action& a : tampered) {
+        const auto* p = dynamic_cast<const ManipulationPayload*>(a.payload.get());
+        if (p->kind != ManipulationActionKind::Push) continue;
+        auto copy = std::make_shared<ManipulationPayload>(*p);
+        copy->objectPath.back().translation().y() += 0.01;
+        a.payload = copy;
+        break;
+    }
+    const planner::ValidationReport bad =
+        ManipulationPlanValidator(run.problem.domain->world()).validate(tampered);
+    EXPECT_FALSE(bad.valid);
+    EXPECT_NE(bad.message.find("follow"), std::string::npos) << bad.message;
+}
+
+TEST(ManipulationPlan, GripperPushesABlockTooWideToGrasp) {
+    // The gripper's fingers open 10 cm; a 12 cm block must be pushed into the target.
+    scene::Scene scene = loadExample("scenes/examples/pick_place_gripper.json");
+    scene.objects[0].shape.shape = geometry::Shape::box(0.12, 0.12, 0.05);
+    scene.objects[0].pose =
+        scene::ScenePose::fromRpy(Eigen::Vector3d(-0.3, 0.25, 0.765), Eigen::Vector3d::Zero());
+    const PlanRun run = planScene(scene, 1);
+    report("gripper_push", run);
+    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
+    EXPECT_TRUE(run.model.valid) << run.model.message;
+    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    int pushes = 0;
+    expectStraightHandPushes(run, "A", &pushes);
+    EXPECT_GE(pushes, 1);
+}
