@@ -178,8 +178,9 @@ hbf_add_cli_test(validate_huge_file EXIT 2 STDERR "huge_scene\\.json: file too l
   ARGS validate ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
 set_tests_properties(cli_validate_huge_file PROPERTIES FIXTURES_REQUIRED huge_scene)
 hbf_add_cli_test(plan_out_file EXIT 0 STDOUT "^solved: 4 actions" ARGS plan scenes/blocksworld/example.json --out ${CMAKE_CURRENT_BINARY_DIR}/example-plan.json)
-# The tabletop kind: the default scene plans, and the plan passes the independent validator.
-hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":4.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
+# The tabletop kind: the default scene plans, and the plan passes the independent validator (6 actions
+# for seed 1 with the tabletop default, greedy growth: B is pushed aside first).
+hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":6.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
 # A scene file without "kind" is a tabletop scene (docs/scene-format.md), for hbf plan as for the loader.
 hbf_add_cli_test(plan_scene_without_kind EXIT 0 STDOUT "^solved: [0-9]+ actions" ARGS plan tests/data/scenes/valid/minimal.json --seed 1)
 # --out is written atomically; a folder that does not exist is a clear error (exit 2).
