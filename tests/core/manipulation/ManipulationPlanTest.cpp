@@ -138,8 +138,10 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     // Motion queries stop on a collision-check budget, not the clock
     // (docs/collision-and-motion.md): two threads spinning beside the planner (on 2 cores) change
     // nothing in the plan.
-    const scene::Scene scene = loadExample("scenes/examples/pick_place_panda.json");
-    const PlanRun quiet = planScene(scene, 3);
+    // The kitchen (seed 1) runs some 55 RRT-Connect queries: the budget is exercised.
+    const scene::Scene scene = loadExample("scenes/examples/kitchen.json");
+    const std::uint64_t seed = 1;
+    const PlanRun quiet = planScene(scene, seed);
     std::atomic<bool> done{false};
     std::vector<std::thread> hogs;
     for (int i = 0; i < 2; ++i)
@@ -147,11 +149,17 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
             volatile double x = 0;
             while (!done) x = x + 1.0;
         });
-    const PlanRun loaded = planScene(scene, 3);
+    const PlanRun loaded = planScene(scene, seed);
     done = true;
     for (std::thread& t : hogs) t.join();
     expectSamePlans(quiet, loaded);
     EXPECT_GT(quiet.result.plan.size(), 0u);
+    double rrt = -1;
+    for (const auto& [name, value] : quiet.problem.problem->domainStatistics())
+        if (name == "rrt_queries") rrt = value;
+    std::cout << "rrt_queries = " << rrt << "\n";
+    EXPECT_GT(rrt, 0.0)
+        << "no motion query reached RRT-Connect: the test would not exercise its budget";
 }
 
 TEST(ManipulationPlan, CancelStopsWithin100Milliseconds) {
