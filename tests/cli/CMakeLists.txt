@@ -190,7 +190,7 @@ hbf_add_cli_test(plan_out_missing_folder EXIT 2 STDERR "no-such-folder/plan\\.js
 # it independently: valid (0), invalid with the step (1), bad plan file (2), another scene (2).
 set(HBF_CLI_PLAN ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-plan.json)
 set(HBF_CLI_TAMPERED ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-tampered.json)
-hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 4 actions"
+hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 6 actions"
   ARGS plan scenes/examples/push_cabinet.json --seed 1 --out ${HBF_CLI_PLAN})
 add_test(NAME cli_make_tampered_plan
          COMMAND ${CMAKE_COMMAND} -DIN=${HBF_CLI_PLAN} -DOUT=${HBF_CLI_TAMPERED}
