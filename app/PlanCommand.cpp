@@ -31,7 +31,19 @@ using blocksworld::ProblemFileError;
 // The problem-kind dispatch: one entry per kind of problem file (blocksworld, tabletop).
 std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
     const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
-    kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
+    try {
+        kind = blocksworld::BlocksWorldLoader::peekKind(text, path);
+    } catch (const ProblemFileError&) {
+        // Not valid JSON: report it as `hbf validate` and the window do (core's reader: line,
+        // column and field, e.g. "objects[1].pose.xyz[0]: 'NaN' is not a JSON number").
+        try {
+            (void)scene::detectSceneKind(path);
+        } catch (const scene::SceneError& e) {
+            throw ProblemFileError(e.what(), path, static_cast<int>(e.line()),
+                                   static_cast<int>(e.column()));
+        }
+        throw;
+    }
     // docs/scene-format.md: a file without "kind" is a tabletop scene (the scene loader agrees).
     if (kind.empty()) kind = "tabletop";
     if (kind == "blocksworld") {

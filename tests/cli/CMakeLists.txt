@@ -28,7 +28,7 @@ hbf_add_cli_test(plan_blocksworld_summary EXIT 0 STDOUT "^solved: 8 actions" ARG
 hbf_add_cli_test(plan_blocksworld_hill_zero EXIT 0 STDOUT "^solved: 10 actions" ARGS plan scenes/blocksworld/restack-10-5.json --search hill --heuristic zero)
 hbf_add_cli_test(plan_iteration_budget EXIT 1 STDOUT "^timeout: 0 actions" ARGS plan scenes/blocksworld/restack-10-5.json --max-iterations 2)
 hbf_add_cli_test(plan_missing_file EXIT 2 STDERR "no-such-problem.json: no such file" ARGS plan no-such-problem.json)
-hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error.json:4:[0-9]+: JSON syntax error" ARGS plan tests/data/blocksworld/syntax-error.json)
+hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error.json:4:3: initial\\[0\\]: malformed JSON: expected .,. or ... after an array element" ARGS plan tests/data/blocksworld/syntax-error.json)
 hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "field 'initial\\[1\\]\\[1\\]': a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
 hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown problem kind 'warehouse'" ARGS plan tests/data/blocksworld/unknown-kind.json)
 hbf_add_cli_test(plan_bad_heuristic EXIT 2 STDERR "unknown heuristic 'fast'" ARGS plan scenes/blocksworld/sussman.json --heuristic fast)
