@@ -246,6 +246,9 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
             actions.append(ja);
         }
         QJsonObject fileJson = o;
+        // The file is a function of the problem, the options and the seed only (same seed, same
+        // bytes: docs/reliability.md); the run's wall-clock time goes to stdout, not into it.
+        fileJson.remove(QStringLiteral("time_s"));
         fileJson[QStringLiteral("actions")] = actions;
         // Atomic (temporary file, fsync, rename): an interrupted run never leaves half a plan.
         const QByteArray bytes = QJsonDocument(fileJson).toJson(QJsonDocument::Indented);

@@ -76,3 +76,31 @@ if(HBF_BUILD_GUI)
     HBF_AUTOSAVE_HELPER="$<TARGET_FILE:hbf_autosave_helper>")
   set_tests_properties(reliability_gui_tests PROPERTIES LABELS "gui;reliability")
 endif()
+
+# --- Determinism across processes: every scene in scenes/, three fresh `hbf plan --seed 1` runs,
+# byte-identical plan files. Budgets (expansions) keep each test under ~10 s on a loaded 2-core
+# machine; p5_crowded needs 8 s for its first expansion, so it runs only in the full check
+# (scripts/check-determinism, docs/reliability.md).
+set(HBF_DETERMINISM_BUDGET_p2_distractors 1)
+set(HBF_DETERMINISM_BUDGET_p4_stacking 2)
+set(HBF_DETERMINISM_BUDGET_p6_separate 2)
+set(HBF_DETERMINISM_SKIP p5_crowded)
+file(GLOB_RECURSE HBF_DETERMINISM_SCENES RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/*.json)
+list(SORT HBF_DETERMINISM_SCENES)
+foreach(scene ${HBF_DETERMINISM_SCENES})
+  get_filename_component(stem ${scene} NAME_WE)
+  if(stem IN_LIST HBF_DETERMINISM_SKIP)
+    continue()
+  endif()
+  set(budget 50)
+  if(DEFINED HBF_DETERMINISM_BUDGET_${stem})
+    set(budget ${HBF_DETERMINISM_BUDGET_${stem}})
+  endif()
+  add_test(NAME rel_determinism_${stem}
+           COMMAND ${CMAKE_COMMAND} -DHBF=$<TARGET_FILE:hbf> -DSCENE=${scene} -DITER=${budget}
+                   -DTIMEOUT=120 -DWORKDIR=${PROJECT_SOURCE_DIR}
+                   -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism/${stem}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+  set_tests_properties(rel_determinism_${stem} PROPERTIES LABELS reliability TIMEOUT 300
+                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+endforeach()
