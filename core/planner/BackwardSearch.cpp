@@ -17,6 +17,7 @@ BackwardSearch::BackwardSearch(Problem& problem, const PlannerOptions& options, 
       graph_(problem, observer) {
     greedy_ = options.greedyGrowth.value_or(problem.prefersGreedyGrowth);
     graph_.setGoal(problem.goal());
+    graph_.setControl(&control_);
 }
 
 const std::vector<int>& BackwardSearch::samplersOf(ConstraintId c) const {
@@ -189,6 +190,13 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         const int yielded = static_cast<int>(batch.actions.size());
         const ConstraintId served = rec.constraint;
         for (Action& action : batch.actions) {
+            // Each new action is tested against every test constraint that reads what it writes
+            // (CollisionFree: a swept-volume check each), so a batch can take longer than the
+            // 100 ms cancel bound: stop between actions (docs/reliability.md).
+            if (control_.shouldStop()) {
+                result.stopped = true;
+                break;
+            }
             const ActionId a = problem_.actions().add(std::move(action)).first;
             graph_.clearNewLinks();
             if (graph_.addAction(a, served)) ++newActions;

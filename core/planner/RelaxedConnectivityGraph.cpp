@@ -1,5 +1,7 @@
 #include "planner/RelaxedConnectivityGraph.h"
 
+#include "planner/Control.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -115,6 +117,7 @@ bool RelaxedConnectivityGraph::addConstraint(ConstraintId c) {
         }
         if (!vars.empty()) {
             for (ActionId a : writers_[static_cast<size_t>(vars.front())]) {
+                if (control_ && control_->shouldStop()) break;  // the search ends (setControl)
                 if (testMadeTrueBy(c, a)) link(a, c);
             }
         }
@@ -183,6 +186,7 @@ bool RelaxedConnectivityGraph::addAction(ActionId a, ConstraintId served) {
     std::vector<ConstraintId> checked;
     for (const Effect& e : act.effects) {
         for (ConstraintId t : testReaders_[static_cast<size_t>(e.var)]) {
+            if (control_ && control_->shouldStop()) break;  // the search ends (setControl)
             if (std::find(checked.begin(), checked.end(), t) != checked.end()) continue;
             checked.push_back(t);
             if (testMadeTrueBy(t, a)) link(a, t);

@@ -10,6 +10,8 @@
 
 namespace hbf::planner {
 
+class Control;
+
 // The relaxed connectivity graph of the author's discrete code (pyplanners, 2016): one graph shared
 // by every forward state. Nodes are constraints (the author's connectors; an equality constraint is
 // also its own fact vertex) and actions (edges), plus the goal. Constraint → action: a
@@ -36,6 +38,10 @@ class RelaxedConnectivityGraph {
     // for. Returns true when the action is new to the graph. Links added by this call are appended
     // to newLinks().
     bool addAction(ActionId a, ConstraintId served);
+    // Lets addAction/addConstraint stop between test checks (each may be a swept-volume collision
+    // check) once `control` says stop, so that a cancel returns within 100 ms
+    // (docs/reliability.md). The graph is then incomplete: the caller ends the search.
+    void setControl(const Control* control) { control_ = control; }
     // Links created since the last clearNewLinks(): (action, constraint).
     const std::vector<std::pair<ActionId, ConstraintId>>& newLinks() const { return newLinks_; }
     void clearNewLinks() { newLinks_.clear(); }
@@ -107,6 +113,7 @@ class RelaxedConnectivityGraph {
 
     Problem& problem_;
     SearchObserver* observer_;
+    const Control* control_ = nullptr;
     std::vector<ConstraintId> goal_;
     std::vector<std::uint8_t> isGoal_;
 

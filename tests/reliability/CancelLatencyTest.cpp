@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -24,9 +25,19 @@
 #include <thread>
 #include <vector>
 
+#include <execinfo.h>
+#include <pthread.h>
+#include <unistd.h>
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+void printStack(int) {
+    void* frames[48];
+    const int n = ::backtrace(frames, 48);
+    ::backtrace_symbols_fd(frames, n, 2);
+}
 
 int envInt(const char* name, int fallback) {
     const char* v = std::getenv(name);
@@ -47,6 +58,11 @@ Latencies measure(const std::string& relative, int instants, int minMs, int maxM
     std::mt19937_64 rng(seed);
     std::uniform_int_distribution<int> instant(minMs, maxMs);
     Latencies out;
+    if (std::getenv("HBF_CANCEL_STACKS")) {
+        void* warm[1];
+        ::backtrace(warm, 1);  // loads libgcc outside the signal handler
+        std::signal(SIGUSR1, printStack);
+    }
     for (int i = 0; i < instants; ++i) {
         const int at = instant(rng);
         m::TabletopProblem tp = m::buildTabletopProblem(scene);
@@ -54,6 +70,7 @@ Latencies measure(const std::string& relative, int instants, int minMs, int maxM
         options.seed = static_cast<std::uint64_t>(i) + 1;  // a different run each time
         p::Control control;
         std::atomic<bool> done{false};
+        const pthread_t plannerThread = ::pthread_self();
         Clock::time_point requested{};
         std::atomic<bool> sent{false};
         std::thread canceller([&] {
@@ -64,6 +81,16 @@ Latencies measure(const std::string& relative, int instants, int minMs, int maxM
             requested = Clock::now();
             sent = true;
             control.cancel();
+            // Diagnosis (HBF_CANCEL_STACKS=1): the planner thread's stack when it is still running
+            // 40 ms after the request, on stderr (resolve with addr2line -e <test> <offsets>):
+            // which loop does not poll Control::shouldStop() often enough.
+            if (std::getenv("HBF_CANCEL_STACKS")) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(40));
+                if (!done.load()) {
+                    std::fprintf(stderr, "slow cancel at %d ms (seed %d):\n", at, i + 1);
+                    ::pthread_kill(plannerThread, SIGUSR1);
+                }
+            }
         });
         const p::Result r = p::Planner(options).solve(*tp.problem, control);
         const auto returned = Clock::now();
@@ -74,6 +101,8 @@ Latencies measure(const std::string& relative, int instants, int minMs, int maxM
             continue;
         }
         out.ms.push_back(std::chrono::duration<double, std::milli>(returned - requested).count());
+        if (std::getenv("HBF_CANCEL_VERBOSE"))
+            std::printf("  seed %d, cancel at %d ms: %.1f ms\n", i + 1, at, out.ms.back());
     }
     return out;
 }
