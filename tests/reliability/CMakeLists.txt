@@ -104,3 +104,7 @@ foreach(scene ${HBF_DETERMINISM_SCENES})
   set_tests_properties(rel_determinism_${stem} PROPERTIES LABELS reliability TIMEOUT 300
                        ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
 endforeach()
+
+# A mesh that crashes assimp's reader (tests/data/mesh_crashers): the child process dies, the command
+# answers with one clear error and exit 2.
+rule(mesh_crashes_importer tests/data/mesh_crashers/ply_header/scene.json "scene\\.json:15:51: objects\\[2\\]\\.shape\\.path: cannot read mesh: .*bad\\.ply': the importer crashed reading this file \\(signal 11")

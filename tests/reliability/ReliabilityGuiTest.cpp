@@ -49,6 +49,9 @@ class ReliabilityGuiTest : public QObject {
         row("missing_mesh", "missing_mesh.json:15:51: objects[2].shape.path: ");
         row("mesh_escapes_folder", "leads outside the scene's folder");
         row("deep_nesting", "nesting deeper than 64 levels");
+        QTest::newRow("mesh_crashes_importer")
+            << source(QStringLiteral("tests/data/mesh_crashers/ply_header/scene.json"))
+            << QStringLiteral("the importer crashed reading this file");
         // Too big to commit: made here. 10,000 levels of nesting, and a 100 MB (sparse) file.
         const QString deep = scratch_.filePath(QStringLiteral("deep_nesting_10000.json"));
         QFile d(deep);
