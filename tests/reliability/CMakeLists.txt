@@ -108,3 +108,5 @@ endforeach()
 # A mesh that crashes assimp's reader (tests/data/mesh_crashers): the child process dies, the command
 # answers with one clear error and exit 2.
 rule(mesh_crashes_importer tests/data/mesh_crashers/ply_header/scene.json "scene\\.json:15:51: objects\\[2\\]\\.shape\\.path: cannot read mesh: .*bad\\.ply': the importer crashed reading this file \\(signal 11")
+rule(mesh_aborts_importer tests/data/mesh_crashers/ply_binary_abort/scene.json "scene\\.json:15:51: objects\\[2\\]\\.shape\\.path: cannot read mesh: .*bad\\.ply': the importer crashed reading this file \\(signal 6")
+rule(mesh_crashes_importer_binary tests/data/mesh_crashers/ply_binary_segv/scene.json "scene\\.json:15:51: objects\\[2\\]\\.shape\\.path: cannot read mesh: .*bad\\.ply': the importer crashed reading this file \\(signal 11")
