@@ -37,4 +37,16 @@ if(HBF_FUZZ)
     target_compile_definitions(${target} PRIVATE
       HBF_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenes/valid")
   endforeach()
+  # A short run for CI (docs/reliability.md): `ctest --test-dir build/fuzz -L fuzz`. The scene
+  # loader only: the mesh target finds crashes inside assimp 5.2 within minutes (contained by the
+  # child-process import, tests/data/mesh_crashers), which would make a mesh run fail at random.
+  # New inputs go to the first folder (build/fuzz/tests/fuzz/short-corpus), never to the seeds.
+  set(short ${CMAKE_CURRENT_BINARY_DIR}/short-corpus)
+  add_test(NAME fuzz_scene_loader_short
+           COMMAND sh -c "mkdir -p '${short}' && exec \"$0\" \"$@\""
+                   $<TARGET_FILE:fuzz_scene_loader> -max_total_time=30 -rss_limit_mb=2048
+                   -max_len=65536 -timeout=20 ${short} ${PROJECT_SOURCE_DIR}/scenes/examples
+                   ${PROJECT_SOURCE_DIR}/scenes/paper ${PROJECT_SOURCE_DIR}/tests/data/scenes/valid
+                   ${PROJECT_SOURCE_DIR}/tests/data/scenes/invalid)
+  set_tests_properties(fuzz_scene_loader_short PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
