@@ -4,11 +4,15 @@
 #include "Autosave.h"
 #include "EntityId.h"
 #include "MainWindow.h"
+#include "PlannerPanel.h"
+#include "PlannerRunner.h"
 #include "SceneDocument.h"
 #include "scene/SceneWriter.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFile>
+#include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -120,6 +124,31 @@ class ReliabilityGuiTest : public QObject {
                  QString::fromStdString(hbf::scene::serializeScene(expected.scene())));
         Autosave::discard(pending.front());
         QVERIFY(Autosave::pending().isEmpty());
+    }
+
+    // Closing the window while the planner runs on p6 (sampling, IK, motion planning): from
+    // close() to the window's destructor returning, the worker thread joined, within 1 s.
+    void closingMidRunReturnsWithinOneSecond() {
+        auto* window = new MainWindow;
+        MainWindow::Prompts prompts;
+        prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
+        prompts.error = [](const QString&, const QString& text) { qWarning() << text; };
+        window->setPrompts(prompts);
+        QSignalSpy opened(window, &MainWindow::documentOpened);
+        QVERIFY(window->openFile(source(QStringLiteral("scenes/paper/p6_separate.json"))));
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
+        QVERIFY(window->plannerPanel()->hasProblem());
+        window->plannerPanel()->run();
+        QTRY_VERIFY_WITH_TIMEOUT(window->plannerPanel()->runner()->isActive(), 5000);
+        QTest::qWait(1500);
+        QVERIFY2(window->plannerPanel()->runner()->isActive(), "the run ended before the close");
+        QElapsedTimer timer;
+        timer.start();
+        QVERIFY(window->close());
+        delete window;
+        const qint64 ms = timer.elapsed();
+        qInfo("closed mid-run in %lld ms", static_cast<long long>(ms));
+        QVERIFY2(ms < 1000, qPrintable(QStringLiteral("%1 ms").arg(ms)));
     }
 
   private:
