@@ -62,7 +62,7 @@ add_dependencies(reliability_tests hbf_save_helper)
 target_compile_definitions(reliability_tests PRIVATE HBF_SAVE_HELPER="$<TARGET_FILE:hbf_save_helper>")
 
 # --- Cancel latency (short version; the 100-instant measurement is in docs/reliability.md). ---
-hbf_add_core_test(cancel_latency_tests CancelLatencyTest.cpp)
+hbf_add_core_test(cancel_latency_tests CancelLatencyTest.cpp PauseResumeTest.cpp)
 
 # --- The window: the open dialog's errors, autosave recovery after SIGKILL (xvfb). ---
 if(HBF_BUILD_GUI)
