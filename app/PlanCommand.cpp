@@ -9,6 +9,7 @@
 #include "planner/Planner.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
+#include "scene/SceneLimits.h"
 #include "scene/SceneLoader.h"
 
 #include <QCommandLineParser>
@@ -19,6 +20,7 @@
 
 #include "io/FileIo.h"
 
+#include <filesystem>
 #include <memory>
 #include <string_view>
 #include <stdexcept>
@@ -30,6 +32,16 @@ using blocksworld::ProblemFileError;
 
 // The problem-kind dispatch: one entry per kind of problem file (blocksworld, tabletop).
 std::unique_ptr<planner::Problem> loadProblemFile(const std::string& path, std::string& kind) {
+    // Refuse a file too large to be a problem before reading a byte, as `hbf validate` does (a
+    // 100 MB file was read whole first; docs/reliability.md).
+    std::error_code sizeError;
+    const std::uintmax_t size = std::filesystem::file_size(path, sizeError);
+    if (!sizeError && size > scene::SceneLimits::kMaxFileBytes) {
+        throw ProblemFileError(path + ": file too large (" + std::to_string(size) +
+                                   " bytes; the limit is " +
+                                   std::to_string(scene::SceneLimits::kMaxFileBytes) + ")",
+                               path);
+    }
     const std::string text = blocksworld::BlocksWorldLoader::readFile(path);
     try {
         kind = blocksworld::BlocksWorldLoader::peekKind(text, path);

@@ -54,12 +54,7 @@ foreach(r deep_nesting_10000 huge_100mb mesh_link_escapes_folder)
 endforeach()
 
 # --- Crash-safe saving. ---
-add_executable(hbf_save_helper SaveHelper.cpp)
-target_link_libraries(hbf_save_helper PRIVATE hbf_core)
-hbf_set_warnings(hbf_save_helper)
 hbf_add_core_test(reliability_tests CrashSafeSaveTest.cpp)
-add_dependencies(reliability_tests hbf_save_helper)
-target_compile_definitions(reliability_tests PRIVATE HBF_SAVE_HELPER="$<TARGET_FILE:hbf_save_helper>")
 
 # --- Cancel latency (short version; the 100-instant measurement is in docs/reliability.md). ---
 hbf_add_core_test(cancel_latency_tests CancelLatencyTest.cpp PauseResumeTest.cpp)

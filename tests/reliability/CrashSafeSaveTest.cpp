@@ -38,8 +38,8 @@ std::string readAll(const fs::path& p) {
 
 class TempDir {
   public:
-    TempDir() {
-        std::string tmpl = (fs::temp_directory_path() / "hbf-save-XXXXXX").string();
+    explicit TempDir(const fs::path& under = fs::temp_directory_path()) {
+        std::string tmpl = (under / "hbf-save-XXXXXX").string();
         if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
         path_ = tmpl;
     }
@@ -93,27 +93,35 @@ int trySaveExpectingFailure(const fs::path& target, std::string& message) {
 
 }  // namespace
 
-// 1,000 saves or more by savers SIGKILLed at random instants (uniform over 0-50 ms after each
-// starts; one save, fsync included, takes about 5 ms on ext4, so the instants fall at every phase
-// of a save: writing, fsync, rename): after every kill the target is exactly one generation, never
-// an older one than before, never a mix.
+// 1,000 saves or more, and at least 200 SIGKILLs of the saver at random instants (uniform over the
+// first few saves after each starts, so that they fall at every phase of a save: writing, fsync,
+// rename): after every kill the target is exactly one generation, never an older one than before,
+// never a mix. On /dev/shm when there is one: what a killed process leaves does not depend on the
+// file system (the kernel keeps its writes; fsync matters for power loss, which SIGKILL cannot
+// show), and ext4's fsync under a parallel ctest made the test take 25-45 s.
 TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
-    TempDir dir;
+    std::error_code ec;
+    const bool shm = fs::is_directory("/dev/shm", ec);
+    TempDir dir(shm ? fs::path("/dev/shm") : fs::temp_directory_path());
     const fs::path target = dir.path() / "scene.json";
     hbf::io::writeFileAtomically(target, saveContent(0));
 
     std::mt19937 rng(7);
-    std::uniform_int_distribution<int> delayUs(0, 50000);
+    std::uniform_int_distribution<int> delayUs(0, shm ? 4000 : 30000);  // a save: ~0.2 / ~5 ms
     std::uint64_t generation = 0;
     int kills = 0, killsBeforeFirstSave = 0;
     const auto start = std::chrono::steady_clock::now();
-    while (generation < 1000 && kills < 2000) {
+    while ((generation < 1000 || kills < 200) && kills < 5000) {
         const pid_t pid = ::fork();
         if (pid == 0) {
-            const std::string first = std::to_string(generation + 1);
-            ::execl(HBF_SAVE_HELPER, HBF_SAVE_HELPER, target.c_str(), first.c_str(),
-                    static_cast<char*>(nullptr));
-            ::_exit(127);
+            // The saver: generation after generation until killed (a fork, not an exec: a
+            // helper's start-up took longer than the saves under load).
+            try {
+                for (std::uint64_t g = generation + 1;; ++g)
+                    hbf::io::writeFileAtomically(target, saveContent(g));
+            } catch (...) {
+            }
+            ::_exit(3);
         }
         ASSERT_GT(pid, 0);
         ::usleep(static_cast<useconds_t>(delayUs(rng)));
@@ -131,6 +139,7 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_GE(generation, 1000u);
+    EXPECT_GE(kills, 200);
     // Killed savers leave at most hidden temporaries (".scene.json.tmp-PID-N"), never another name.
     int leftovers = 0;
     for (const auto& e : fs::directory_iterator(dir.path())) {
@@ -140,10 +149,10 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
         ++leftovers;
     }
     std::printf(
-        "%llu saves, %d kills (%d before the first save completed), %d hidden temporaries "
-        "left, %.1f s\n",
-        static_cast<unsigned long long>(generation), kills, killsBeforeFirstSave, leftovers,
-        seconds);
+        "%s: %llu saves, %d kills (%d before the first save completed), %d hidden "
+        "temporaries left, %.1f s\n",
+        dir.path().c_str(), static_cast<unsigned long long>(generation), kills,
+        killsBeforeFirstSave, leftovers, seconds);
 }
 
 // A folder the user may not write to: a clear error, the original intact. Run as an unprivileged
