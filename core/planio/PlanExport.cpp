@@ -75,7 +75,6 @@ PlanFile exportPlan(const planner::Problem& problem, const planner::Result& resu
     f.settings.maxIterations = origin.maxIterations;
     f.settings.greedyGrowth = options.greedyGrowth;
     f.status = planner::toString(result.status);
-    f.timeS = result.stats.timeSeconds;
     f.cost = result.cost;
     const planner::SearchStatistics& s = result.stats;
     const auto d = [](std::int64_t x) { return static_cast<double>(x); };
@@ -91,7 +90,14 @@ PlanFile exportPlan(const planner::Problem& problem, const planner::Result& resu
                     {"graph_constraints", d(s.graphConstraints)},
                     {"graph_actions", d(s.graphActions)},
                     {"graph_edges", d(s.graphEdges)}};
-    for (const auto& kv : origin.extraStatistics) f.statistics.push_back(kv);
+    // Wall-clock quantities (names ending in "_s", e.g. motion_planning_s) stay out of the file:
+    // it is a function of the scene, the settings and the seed, so one seed gives the same bytes
+    // (docs/reliability.md). They are on `hbf plan --json`'s stdout.
+    for (const auto& kv : origin.extraStatistics) {
+        const std::string& k = kv.first;
+        if (k.size() >= 2 && k.compare(k.size() - 2, 2, "_s") == 0) continue;
+        f.statistics.push_back(kv);
+    }
 
     if (!result.solved()) return f;
     for (const planner::Action& a : result.plan) {

@@ -92,9 +92,9 @@ struct PlanFile {
 
     PlanSettings settings;
 
-    // The run's outcome (planner::PlanStatus as text) and counters, in a fixed order.
+    // The run's outcome (planner::PlanStatus as text) and counters, in a fixed order; no wall-clock
+    // time, so that one seed gives byte-identical files.
     std::string status;
-    double timeS = 0.0;
     double cost = 0.0;
     std::vector<std::pair<std::string, double>> statistics;  // counters and seconds
 

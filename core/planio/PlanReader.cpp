@@ -273,7 +273,7 @@ class Reader {
                  "not a plan file: expected \"" + std::string(PlanFile::kFormat) + "\", got \"" +
                      format.stringValue() + "\"");
         checkKeys(root, "",
-                  {"format", "version", "scene", "planner", "status", "length", "cost", "time_s",
+                  {"format", "version", "scene", "planner", "status", "length", "cost",
                    "statistics", "actions"},
                   {"format", "version"});
         if (string(format, "format") != PlanFile::kFormat)
@@ -287,7 +287,7 @@ class Reader {
                  "unsupported plan format version " + std::to_string(ver) +
                      " (this build reads version " + std::to_string(PlanFile::kVersion) + ")");
         for (const char* r :
-             {"scene", "planner", "status", "length", "cost", "time_s", "statistics", "actions"}) {
+             {"scene", "planner", "status", "length", "cost", "statistics", "actions"}) {
             if (!root.find(r))
                 fail(root.pos(), "", std::string("missing required field '") + r + "'");
         }
@@ -331,7 +331,6 @@ class Reader {
 
         p.status = oneOf(*root.find("status"), "status", kStatuses);
         p.cost = nonNegative(*root.find("cost"), "cost");
-        p.timeS = nonNegative(*root.find("time_s"), "time_s");
         const JsonValue& stats = *root.find("statistics");
         expectType(stats, JsonValue::Type::Object, "statistics", "an object");
         for (const JsonValue& m : stats.children())

@@ -97,7 +97,6 @@ std::string writePlan(const PlanFile& plan) {
     root.set("status", JsonValue::string(plan.status));
     root.set("length", JsonValue::integer(static_cast<std::int64_t>(plan.actions.size())));
     root.set("cost", JsonValue::number(plan.cost));
-    root.set("time_s", JsonValue::number(plan.timeS));
     JsonValue stats = JsonValue::object();
     for (const auto& [key, value] : plan.statistics) stats.set(key, JsonValue::number(value));
     root.set("statistics", std::move(stats));

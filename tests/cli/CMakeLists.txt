@@ -198,7 +198,7 @@ add_test(NAME cli_make_tampered_plan
 set_tests_properties(cli_plan_out_push_cabinet PROPERTIES FIXTURES_SETUP push_plan)
 set_tests_properties(cli_make_tampered_plan PROPERTIES LABELS cli FIXTURES_REQUIRED push_plan FIXTURES_SETUP tampered_plan)
 hbf_add_cli_test(validate_plan_valid EXIT 0
-  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 4 actions re-validated independently"
+  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 6 actions re-validated independently"
   ARGS validate scenes/examples/push_cabinet.json --plan ${HBF_CLI_PLAN})
 hbf_add_cli_test(validate_plan_invalid_step EXIT 1
   STDERR "^hbf validate: invalid plan: [^\n]*push-cabinet-tampered\\.json:[0-9]+:[0-9]+: actions\\[0\\]: step 1 \\("

@@ -39,7 +39,6 @@ PlanFile sampleTabletopPlan() {
     p.settings.maxIterations = 100;
     p.settings.greedyGrowth = true;
     p.status = "solved";
-    p.timeS = 0.123456789012345;
     p.cost = 3;
     p.statistics = {{"visited", 4}, {"expanded", 3}, {"motion_planning_s", 0.1 + 0.2}};
 
@@ -191,7 +190,7 @@ TEST(PlanFormat, EveryReaderErrorNamesLineAndField) {
          "must have 3 numbers"},
         {"ragged path", "[-0.1, 0.3333333333333333]", "[-0.1]", "actions[0].motion.path[1]",
          "as many joint values"},
-        {"NaN", "\"time_s\": 0.123456789012345", "\"time_s\": NaN", "time_s", "NaN"},
+        {"NaN", "\"cost\": 1.5", "\"cost\": NaN", "actions[1].cost", "NaN"},
         {"syntax error", "\"status\": \"solved\",", "\"status\": \"solved\"", "", "expected ','"},
     };
     for (const ReaderCase& c : cases) {
