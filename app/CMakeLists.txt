@@ -13,6 +13,7 @@ add_executable(hbf
 target_link_libraries(hbf PRIVATE hbf_core Qt6::Core)
 if(HBF_BUILD_GUI)
   target_sources(hbf PRIVATE GuiCommand.cpp)
+  target_sources(hbf PRIVATE RenderCommand.cpp)
   target_link_libraries(hbf PRIVATE hbf_widgets)
   target_compile_definitions(hbf PRIVATE HBF_WITH_GUI=1)
 endif()

@@ -25,6 +25,10 @@ add_library(hbf_widgets STATIC
   LogPanel.h
   MainWindow.cpp
   MainWindow.h
+  PlanAnimation.cpp
+  PlanAnimation.h
+  PlanPanel.cpp
+  PlanPanel.h
   PlannerPanel.cpp
   PlannerPanel.h
   PlannerRunner.cpp

@@ -8,6 +8,7 @@
 #include "ForwardSearchModel.h"
 #include "GoalsPanel.h"
 #include "EntityId.h"
+#include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
 #include "RecentFiles.h"
@@ -143,6 +144,8 @@ void MainWindow::setDocument(SceneDocument* document) {
     goals_->setDocument(document_);
     autosave_->setDocument(document_);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::rebuildView);
+    // Editing shows the document again, not the plan's playback of the run's scene.
+    connect(document_, &SceneDocument::sceneChanged, plan_, &PlanPanel::stopPlayback);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::updatePlannerProblem);
     connect(document_, &SceneDocument::structureChanged, tree_, &QTreeView::expandAll);
     connect(document_, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
@@ -161,6 +164,7 @@ void MainWindow::setDocument(SceneDocument* document) {
         if (!entity.isEmpty()) statusBar()->showMessage(tr("Selected %1").arg(entity), 4000);
     });
     view_->setSelectedEntity({});
+    plan_->stopPlayback();
     updatePlannerProblem();
     fitOnNextBuild_ = true;
     rebuildView();
@@ -491,20 +495,25 @@ void MainWindow::createDocks() {
     connect(planner_->runner(), &PlannerRunner::eventsReady, forwardModel, &ForwardSearchModel::addEvents);
     connect(planner_->runner(), &PlannerRunner::eventsReady, approximateModel,
             &ApproximatePlanModel::addEvents);
-    plan_ = new QListWidget(this);
-    plan_->setObjectName(QStringLiteral("planList"));
+    plan_ = new PlanPanel(view_, this);
     QDockWidget* plan = addDock(tr("Plan"), QStringLiteral("planDock"), plan_,
                                 Qt::BottomDockWidgetArea);
+    connect(plan_, &PlanPanel::message, this, [this](const QString& text) { log(LogPanel::Level::Info, text); });
+    connect(planner_->runner(), &PlannerRunner::started, this, [this] {
+        runScenePath_ = document_ ? document_->filePath() : QString();
+        runSceneUnmodified_ = document_ && !document_->isModified();
+        plan_->clear(tr("Planning…"));
+    });
     connect(planner_, &PlannerPanel::finished, this, [this](const planner::Result& r) {
-        plan_->clear();
-        if (!r.solved()) {
-            plan_->addItem(tr("No plan: %1").arg(QString::fromLatin1(planner::toString(r.status))));
-            return;
-        }
-        for (std::size_t i = 0; i < r.plan.size(); ++i) {
-            plan_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(QString::fromStdString(r.plan[i].name)));
-        }
-        dock(QStringLiteral("planDock"))->raise();
+        PlanSource source;
+        source.scenePath = runScenePath_;
+        source.sceneUnmodified = runSceneUnmodified_;
+        source.options = planner_->runOptions();
+        source.timeLimitSeconds = planner_->runTimeLimit();
+        source.iterationLimit = planner_->runIterationLimit();
+        source.factory = planner_->runFactory();
+        plan_->setResult(r, r.solved() ? planner_->runScene() : nullptr, source);
+        if (r.solved()) dock(QStringLiteral("planDock"))->raise();
     });
     QDockWidget* bench = addDock(
         tr("Benchmark"), QStringLiteral("benchmarkDock"),

@@ -29,6 +29,7 @@ class Autosave;
 class BackwardSearchPanel;
 class GhostController;
 class GoalsPanel;
+class PlanPanel;
 class PlannerPanel;
 class PropertiesPanel;
 class RecentFiles;
@@ -66,6 +67,7 @@ public:
     BackwardSearchPanel* backwardSearchPanel() const { return backward_; }
     GhostController* ghostController() const { return ghosts_; }
     GoalsPanel* goalsPanel() const { return goals_; }
+    PlanPanel* planPanel() const { return plan_; }
 
     // Reads a scene file in the background and shows it when read (documentOpened), or shows its
     // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
@@ -157,7 +159,10 @@ private:
     BackwardSearchPanel* backward_ = nullptr;
     GhostController* ghosts_ = nullptr;
     GoalsPanel* goals_ = nullptr;
-    QListWidget* plan_ = nullptr;
+    PlanPanel* plan_ = nullptr;
+    // The document's file and whether it was saved, when the current run started (plan export).
+    QString runScenePath_;
+    bool runSceneUnmodified_ = false;
     QUndoGroup* undoGroup_ = nullptr;
     Prompts prompts_;
     QFutureWatcher<SceneLoadResult>* loader_ = nullptr;

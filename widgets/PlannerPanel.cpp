@@ -33,19 +33,23 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     heuristic_->addItem(tr("H_add"), int(planner::HeuristicKind::Add));
     heuristic_->addItem(tr("H_max"), int(planner::HeuristicKind::Max));
     heuristic_->addItem(tr("H_0 (none)"), int(planner::HeuristicKind::Zero));
+    heuristic_->setObjectName(QStringLiteral("plannerHeuristic"));
     form->addRow(tr("Heuristic"), heuristic_);
     seed_ = new QSpinBox(settings);
     seed_->setRange(0, 1'000'000'000);
     seed_->setValue(1);
+    seed_->setObjectName(QStringLiteral("plannerSeed"));
     form->addRow(tr("Seed"), seed_);
     timeLimit_ = new QDoubleSpinBox(settings);
     timeLimit_->setRange(0, 3600);
     timeLimit_->setValue(60);
+    timeLimit_->setObjectName(QStringLiteral("plannerTimeLimit"));
     timeLimit_->setSuffix(tr(" s"));
     timeLimit_->setSpecialValueText(tr("none"));
     form->addRow(tr("Time limit"), timeLimit_);
     iterations_ = new QSpinBox(settings);
     iterations_->setRange(0, 100'000'000);
+    iterations_->setObjectName(QStringLiteral("plannerIterations"));
     iterations_->setSpecialValueText(tr("none"));
     form->addRow(tr("Expansion limit"), iterations_);
     layout->addWidget(settings);
@@ -59,7 +63,8 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     };
     run_ = make(tr("Run"), QStringLiteral("plannerRun"), tr("Plan in the background (F5)"));
     pause_ = make(tr("Pause"), QStringLiteral("plannerPause"), tr("Pause or resume the run (F6)"));
-    step_ = make(tr("Step"), QStringLiteral("plannerStep"), tr("One forward expansion while paused (F10)"));
+    step_ = make(tr("Step"), QStringLiteral("plannerStep"),
+                 tr("One forward expansion while paused (F10)"));
     stepSampler_ = make(tr("Step sampler"), QStringLiteral("plannerStepSampler"),
                         tr("One backward sampler call while paused (F11)"));
     cancel_ = make(tr("Cancel"), QStringLiteral("plannerCancel"), tr("Stop the run (Shift+F5)"));
@@ -127,6 +132,10 @@ void PlannerPanel::startRun(bool paused) {
     const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
     // Set before start(): its started() signal is where the views take the run's scene.
     runScene_ = scene_;
+    runFactory_ = factory_;
+    runOptions_ = options();
+    runTimeLimit_ = limit;
+    runIterations_ = iterations;
     runner_->start(factory_, options(), limit, iterations, paused);
 }
 
@@ -138,8 +147,10 @@ void PlannerPanel::run() {
 }
 
 void PlannerPanel::pauseOrResume() {
-    if (runner_->state() == PlannerRunner::RunState::Running) runner_->pause();
-    else if (runner_->state() == PlannerRunner::RunState::Paused) runner_->resume();
+    if (runner_->state() == PlannerRunner::RunState::Running)
+        runner_->pause();
+    else if (runner_->state() == PlannerRunner::RunState::Paused)
+        runner_->resume();
 }
 
 void PlannerPanel::step() {
@@ -155,7 +166,9 @@ void PlannerPanel::stepSampler() {
     runner_->stepSamplerCall();
 }
 
-void PlannerPanel::cancel() { runner_->cancel(); }
+void PlannerPanel::cancel() {
+    runner_->cancel();
+}
 
 void PlannerPanel::updateButtons() {
     const auto state = runner_->state();
@@ -166,12 +179,15 @@ void PlannerPanel::updateButtons() {
     step_->setEnabled(factory_ && (!active || state == PlannerRunner::RunState::Paused));
     stepSampler_->setEnabled(step_->isEnabled());
     cancel_->setEnabled(active);
-    for (QWidget* w : std::initializer_list<QWidget*>{search_, heuristic_, seed_, timeLimit_, iterations_}) {
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{search_, heuristic_, seed_, timeLimit_, iterations_}) {
         w->setEnabled(!active);
     }
 }
 
-QString PlannerPanel::statisticsText() const { return stats_->text(); }
+QString PlannerPanel::statisticsText() const {
+    return stats_->text();
+}
 
 void PlannerPanel::updateStatistics() {
     const planner::SearchStatistics& s = runner_->statistics();

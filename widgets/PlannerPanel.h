@@ -20,7 +20,7 @@ namespace hbf::gui {
 // happens in a PlannerRunner; the panel only reads its batched statistics.
 class PlannerPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit PlannerPanel(QWidget* parent = nullptr);
 
     PlannerRunner* runner() const { return runner_; }
@@ -33,24 +33,29 @@ public:
     // The scene of the current (or last) run, fixed when it started; null when it had none.
     std::shared_ptr<const scene::Scene> runScene() const { return runScene_; }
     bool hasProblem() const { return static_cast<bool>(factory_); }
+    // The factory and budgets of the current (or last) run, fixed when it started (plan export).
+    PlannerRunner::ProblemFactory runFactory() const { return runFactory_; }
+    planner::PlannerOptions runOptions() const { return runOptions_; }
+    double runTimeLimit() const { return runTimeLimit_; }              // seconds, <= 0 for none
+    std::int64_t runIterationLimit() const { return runIterations_; }  // <= 0 for none
 
     planner::PlannerOptions options() const;
     QPushButton* button(const QString& objectName) const;
     QString statisticsText() const;
 
-public slots:
+  public slots:
     void run();
     void pauseOrResume();
     void step();
     void stepSampler();
     void cancel();
 
-signals:
+  signals:
     // One line for the log / status bar.
     void message(const QString& text);
     void finished(const planner::Result& result);
 
-private:
+  private:
     void updateButtons();
     void startRun(bool paused);
     void updateStatistics();
@@ -58,6 +63,10 @@ private:
     PlannerRunner* runner_ = nullptr;
     PlannerRunner::ProblemFactory factory_;
     std::shared_ptr<const scene::Scene> scene_, runScene_;
+    PlannerRunner::ProblemFactory runFactory_;
+    planner::PlannerOptions runOptions_;
+    double runTimeLimit_ = 0;
+    std::int64_t runIterations_ = 0;
     QLabel* problem_ = nullptr;
     QComboBox* search_ = nullptr;
     QComboBox* heuristic_ = nullptr;

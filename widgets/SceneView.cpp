@@ -22,7 +22,7 @@ namespace {
 
 // Collects the nodes tagged with one entity id.
 class FindEntity : public osg::NodeVisitor {
-public:
+  public:
     explicit FindEntity(std::string id)
         : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), id_(std::move(id)) {}
     void apply(osg::Node& node) override {
@@ -34,7 +34,7 @@ public:
     }
     std::vector<osg::Node*> found;
 
-private:
+  private:
     std::string id_;
 };
 
@@ -91,7 +91,8 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
         material->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.28f, 0.24f, 0.04f, 1.f));
         highlight_ = material;
     }
-    root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel, osg::StateAttribute::ON);
+    root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel,
+                                                       osg::StateAttribute::ON);
 
     viewer_ = new osgViewer::Viewer;
     viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
@@ -118,6 +119,7 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
     clearHighlight();
     content_->removeChildren(0, content_->getNumChildren());
     if (node) content_->addChild(node);
+    applyHidden();
     refreshSelection();
     update();
 }
@@ -125,6 +127,43 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
 void SceneView::addLayer(osg::ref_ptr<osg::Node> node) {
     if (node) root_->insertChild(root_->getChildIndex(overlay_.get()), node);
     update();
+}
+
+void SceneView::removeLayer(osg::Node* node) {
+    if (node) root_->removeChild(node);
+    update();
+}
+
+void SceneView::setHiddenEntityPrefixes(const QStringList& prefixes) {
+    if (prefixes == hidden_) return;
+    hidden_ = prefixes;
+    applyHidden();
+    update();
+}
+
+void SceneView::applyHidden() {
+    class Apply : public osg::NodeVisitor {
+      public:
+        explicit Apply(const QStringList& prefixes)
+            : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), prefixes_(prefixes) {}
+        void apply(osg::Node& node) override {
+            const std::string id = hbf::gui::entityOf(&node);
+            if (!id.empty()) {
+                const QString entity = QString::fromStdString(id);
+                bool hide = false;
+                for (const QString& p : prefixes_) hide = hide || entity.startsWith(p);
+                node.setNodeMask(hide ? 0u : ~0u);
+                return;
+            }
+            traverse(node);
+        }
+
+      private:
+        const QStringList& prefixes_;
+    } visitor(hidden_);
+    // Node masks of 0 stop ordinary visitors, so this one must see every node.
+    visitor.setNodeMaskOverride(~0u);
+    content_->accept(visitor);
 }
 
 void SceneView::clearHighlight() {
@@ -223,8 +262,10 @@ void SceneView::fitToScene() {
     // Look from the front-right, above: the usual view of a tabletop.
     osg::Vec3d dir(1.0, -1.4, 0.9);
     dir.normalize();
-    orbit_->setTransformation(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre), osg::Vec3d(0, 0, 1));
-    orbit_->setHomePosition(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre), osg::Vec3d(0, 0, 1));
+    orbit_->setTransformation(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre),
+                              osg::Vec3d(0, 0, 1));
+    orbit_->setHomePosition(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre),
+                            osg::Vec3d(0, 0, 1));
     update();
 }
 
@@ -238,9 +279,13 @@ void SceneView::setAxesVisible(bool visible) {
     update();
 }
 
-double SceneView::scale() const { return devicePixelRatioF(); }
+double SceneView::scale() const {
+    return devicePixelRatioF();
+}
 
-osgGA::EventQueue* SceneView::eventQueue() const { return window_->getEventQueue(); }
+osgGA::EventQueue* SceneView::eventQueue() const {
+    return window_->getEventQueue();
+}
 
 void SceneView::initializeGL() {}
 
@@ -267,10 +312,14 @@ void SceneView::paintGL() {
 
 int SceneView::osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const {
     switch (button) {
-        case Qt::LeftButton: return (mods & Qt::ShiftModifier) ? 2 : 1;
-        case Qt::MiddleButton: return 2;
-        case Qt::RightButton: return 3;
-        default: return 0;
+        case Qt::LeftButton:
+            return (mods & Qt::ShiftModifier) ? 2 : 1;
+        case Qt::MiddleButton:
+            return 2;
+        case Qt::RightButton:
+            return 3;
+        default:
+            return 0;
     }
 }
 
@@ -305,14 +354,16 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* event) {
     const QPointF p = event->position() * scale();
-    eventQueue()->mouseDoubleButtonPress(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
+    eventQueue()->mouseDoubleButtonPress(p.x(), p.y(),
+                                         osgButton(event->button(), event->modifiers()));
     update();
 }
 
 void SceneView::wheelEvent(QWheelEvent* event) {
     const int dy = event->angleDelta().y();
     if (dy == 0) return;
-    eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP : osgGA::GUIEventAdapter::SCROLL_DOWN);
+    eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
+                                     : osgGA::GUIEventAdapter::SCROLL_DOWN);
     update();
 }
 
@@ -324,6 +375,8 @@ void SceneView::keyPressEvent(QKeyEvent* event) {
     QOpenGLWidget::keyPressEvent(event);
 }
 
-void SceneView::keyReleaseEvent(QKeyEvent* event) { QOpenGLWidget::keyReleaseEvent(event); }
+void SceneView::keyReleaseEvent(QKeyEvent* event) {
+    QOpenGLWidget::keyReleaseEvent(event);
+}
 
 }  // namespace hbf::gui

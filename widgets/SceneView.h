@@ -2,6 +2,7 @@
 
 #include <QOpenGLWidget>
 #include <QString>
+#include <QStringList>
 
 #include <vector>
 
@@ -23,7 +24,7 @@ namespace hbf::gui {
 // Frames are drawn on demand (update()), never in a busy loop.
 class SceneView : public QOpenGLWidget {
     Q_OBJECT
-public:
+  public:
     explicit SceneView(QWidget* parent = nullptr);
     ~SceneView() override;
 
@@ -33,6 +34,12 @@ public:
     // A layer drawn over the content that clicks do not pick and setContent() keeps (the search
     // ghosts, GhostLayer.h). Call update() after changing it.
     void addLayer(osg::ref_ptr<osg::Node> node);
+    void removeLayer(osg::Node* node);
+    // Content entities whose id starts with one of these prefixes ("robot", "object/") are not
+    // drawn nor picked, until the list changes; kept across setContent(). Plan playback uses it to
+    // replace the static robot and objects with its moving ones.
+    void setHiddenEntityPrefixes(const QStringList& prefixes);
+    QStringList hiddenEntityPrefixes() const { return hidden_; }
 
     // Aim the camera so that the whole content is in view.
     void fitToScene();
@@ -54,20 +61,20 @@ public:
 
     QString selectedEntity() const { return selected_; }
 
-public slots:
+  public slots:
     // Highlights the entity's nodes (and draws their bounds); "" clears. Emits selectionChanged
     // when the selection actually changes.
     void setSelectedEntity(const QString& entityId);
     // Re-applies the highlight after the content was rebuilt.
     void refreshSelection();
 
-signals:
+  signals:
     void frameRendered();
     // A left click (press and release without dragging) on the view; entityId is "" on empty space.
     void entityClicked(const QString& entityId, Qt::KeyboardModifiers modifiers);
     void selectionChanged(const QString& entityId);
 
-protected:
+  protected:
     void initializeGL() override;
     void resizeGL(int w, int h) override;
     void paintGL() override;
@@ -79,10 +86,11 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
 
-private:
+  private:
     osgGA::EventQueue* eventQueue() const;
     void syncCamera() const;
     void clearHighlight();
+    void applyHidden();
     int osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const;
     double scale() const;
 
@@ -97,6 +105,7 @@ private:
     osg::ref_ptr<osg::StateAttribute> highlight_;
     std::vector<osg::observer_ptr<osg::Node>> highlighted_;
     QString selected_;
+    QStringList hidden_;
     QPoint pressPos_;
     bool pressed_ = false;
     quint64 frames_ = 0;

@@ -1,0 +1,266 @@
+// The Plan dock: the plan's timeline (PlanAnimation), playing it in the 3D view, exporting it.
+#include "MainWindow.h"
+#include "PlanAnimation.h"
+#include "PlanPanel.h"
+#include "PlannerPanel.h"
+#include "SceneDocument.h"
+#include "SceneView.h"
+#include "SurfaceFormat.h"
+#include "manipulation/ManipulationPayload.h"
+#include "manipulation/TabletopProblem.h"
+#include "planio/PlanReader.h"
+#include "planner/Planner.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using hbf::gui::MainWindow;
+using hbf::gui::PlanAnimation;
+using hbf::manipulation::ManipulationActionKind;
+using hbf::manipulation::ManipulationPayload;
+
+namespace {
+const QString kPushCabinet = QStringLiteral(HBF_SOURCE_DIR "/scenes/examples/push_cabinet.json");
+
+// Share of sampled pixels that differ between two frames.
+double difference(const QImage& a, const QImage& b) {
+    if (a.size() != b.size()) return 1.0;
+    int n = 0, d = 0;
+    for (int y = 0; y < a.height(); y += 4) {
+        for (int x = 0; x < a.width(); x += 4) {
+            ++n;
+            d += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return n ? double(d) / n : 0.0;
+}
+}  // namespace
+
+class PlanPanelTest : public QObject {
+    Q_OBJECT
+    std::shared_ptr<const hbf::scene::Scene> scene_;
+    hbf::planner::Result result_;
+
+  private slots:
+    void initTestCase() {
+        scene_ = std::make_shared<const hbf::scene::Scene>(
+            hbf::gui::SceneDocument::readFile(kPushCabinet));
+        auto problem = hbf::manipulation::buildProblem(*scene_);
+        hbf::planner::Control control;
+        result_ = hbf::planner::Planner(hbf::planner::PlannerOptions{}).solve(*problem, control);
+        QVERIFY(result_.solved());
+    }
+
+    // Replays `file`'s headless plan through PlanAnimation; says whether it pushed and carried.
+    static void checkTimeline(const std::shared_ptr<const hbf::scene::Scene>& scene_,
+                              const hbf::planner::Result& result_, bool& sawPush, bool& sawHeld) {
+        std::vector<std::shared_ptr<const hbf::planner::ActionPayload>> payloads;
+        std::vector<std::string> names;
+        for (const auto& a : result_.plan) {
+            payloads.push_back(a.payload);
+            names.push_back(a.name);
+        }
+        const PlanAnimation anim(scene_, payloads, names);
+        QCOMPARE(anim.actionCount(), int(result_.plan.size()));
+        QVERIFY(anim.duration() > 0);
+        // Starts where the scene starts.
+        const auto first = anim.frameAt(0);
+        QCOMPARE(first.action, 0);
+        for (std::size_t i = 0; i < scene_->objects.size(); ++i)
+            QVERIFY(first.objects[i].isApprox(scene_->objects[i].pose.isometry(), 1e-9));
+        sawPush = sawHeld = false;
+        for (int i = 0; i < anim.actionCount(); ++i) {
+            const auto* p =
+                dynamic_cast<const ManipulationPayload*>(payloads[std::size_t(i)].get());
+            QVERIFY(p);
+            QCOMPARE(anim.actionAt(anim.actionStart(i) + 1e-6), i);
+            const double mid = anim.actionStart(i) + anim.actionDuration(i) / 2;
+            const auto f = anim.frameAt(mid);
+            const auto end = anim.frameAt(anim.actionStart(i) + anim.actionDuration(i) - 1e-6);
+            // The robot ends the action at its path's last configuration.
+            if (!p->path.empty()) QVERIFY((end.q - p->path.back()).norm() < 1e-3);
+            if (p->kind == ManipulationActionKind::Push) {
+                sawPush = true;
+                const auto& pose = f.objects[std::size_t(p->object)];
+                // The pushed object slides: between its poses before and after, at neither end.
+                const double total =
+                    (p->objectAfter.translation() - p->objectBefore.translation()).norm();
+                QVERIFY(total > 1e-3);
+                QVERIFY((pose.translation() - p->objectBefore.translation()).norm() > 1e-4);
+                QVERIFY((pose.translation() - p->objectAfter.translation()).norm() > 1e-4);
+                QVERIFY(end.objects[std::size_t(p->object)].translation().isApprox(
+                    p->objectAfter.translation(), 1e-2));
+            }
+            if (p->kind == ManipulationActionKind::MoveHolding && p->held) {
+                sawHeld = true;
+                // The held object is at the hand: tool pose * grasp.
+                QCOMPARE(f.held, p->held->object);
+                const auto tool = anim.robot().toolPose(f.q, scene_->robot.base.isometry());
+                QVERIFY(
+                    f.objects[std::size_t(p->held->object)].isApprox(tool * p->held->grasp, 1e-9));
+            }
+            if (p->kind == ManipulationActionKind::Pick) {
+                // Still on the table as the gripper closes, in the hand once it has.
+                const auto early = anim.frameAt(anim.actionStart(i) + 1e-6);
+                QCOMPARE(early.held, -1);
+                QVERIFY(early.objects[std::size_t(p->object)].isApprox(p->objectBefore, 1e-9));
+                QCOMPARE(end.held, p->object);
+            }
+            if (p->kind == ManipulationActionKind::Place) {
+                QCOMPARE(end.held, -1);
+                QVERIFY(end.objects[std::size_t(p->object)].isApprox(p->objectAfter, 1e-9));
+            }
+        }
+        // After the end: clamped to the final world.
+        QCOMPARE(anim.frameAt(anim.duration() + 5).time, anim.duration());
+    }
+
+    void timelineSlidesPushedObjects() {
+        bool push = false, held = false;
+        checkTimeline(scene_, result_, push, held);
+        QVERIFY2(push, "push_cabinet's plan pushes B aside");
+    }
+
+    void timelineCarriesHeldObjects() {
+        const auto scene =
+            std::make_shared<const hbf::scene::Scene>(hbf::gui::SceneDocument::readFile(
+                QStringLiteral(HBF_SOURCE_DIR "/scenes/examples/pick_place_gripper.json")));
+        auto problem = hbf::manipulation::buildProblem(*scene);
+        hbf::planner::Control control;
+        const auto result =
+            hbf::planner::Planner(hbf::planner::PlannerOptions{}).solve(*problem, control);
+        QVERIFY(result.solved());
+        bool push = false, held = false;
+        checkTimeline(scene, result, push, held);
+        QVERIFY2(held, "pick_place_gripper's plan carries A");
+    }
+
+    void aNonTabletopPlanIsRefusedWithAReason() {
+        std::vector<std::shared_ptr<const hbf::planner::ActionPayload>> payloads{nullptr};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, PlanAnimation(scene_, payloads, {"x"}));
+    }
+
+    void playsThePlanInTheViewAndExportsIt() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(kPushCabinet);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
+        hbf::gui::PlannerPanel* planner = window.plannerPanel();
+        QSignalSpy finished(planner, &hbf::gui::PlannerPanel::finished);
+        planner->run();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
+        hbf::gui::PlanPanel* panel = window.planPanel();
+        QVERIFY(panel->animation());
+        QCOMPARE(panel->list()->count(), int(result_.plan.size()));
+        QVERIFY(panel->button(QStringLiteral("planPlay"))->isEnabled());
+        QVERIFY(!panel->isShowing());
+
+        // Scrubbing to three moments: the robot and the objects move, so the frames differ.
+        auto* view = window.sceneView();
+        const double total = panel->animation()->duration();
+        panel->seek(0);
+        QVERIFY(panel->isShowing());
+        QVERIFY(view->hiddenEntityPrefixes().contains(QStringLiteral("robot")));
+        const QImage start = view->grabFramebuffer();
+        panel->seek(total / 2);
+        const QImage middle = view->grabFramebuffer();
+        panel->seek(total);
+        const QImage end = view->grabFramebuffer();
+        QVERIFY2(difference(start, middle) > 0.001,
+                 qPrintable(QString::number(difference(start, middle))));
+        QVERIFY2(difference(middle, end) > 0.001,
+                 qPrintable(QString::number(difference(middle, end))));
+        QVERIFY(difference(start, end) > 0.001);
+        // The list follows the timeline; a row click seeks to its action.
+        QCOMPARE(panel->list()->currentRow(), panel->animation()->actionCount() - 1);
+        panel->list()->setCurrentRow(1);
+        QCOMPARE(panel->time(), panel->animation()->actionStart(1));
+        // Step goes to the next action's start.
+        panel->stepForward();
+        QCOMPARE(panel->time(), panel->animation()->actionStart(2));
+
+        // Play advances time at the chosen speed, and the view draws new frames.
+        panel->seek(0);
+        panel->setSpeed(4.0);
+        QSignalSpy ticks(panel, &hbf::gui::PlanPanel::timeChanged);
+        const quint64 frames = view->framesRendered();
+        panel->play();
+        QVERIFY(panel->isPlaying());
+        QTRY_VERIFY_WITH_TIMEOUT(panel->time() > 0.5, 5000);
+        QVERIFY(ticks.count() >= 2);
+        QTRY_VERIFY(view->framesRendered() > frames + 1);
+        panel->pause();
+        QVERIFY(!panel->isPlaying());
+
+        // An edit returns the view to the document.
+        window.document()->addObject(hbf::geometry::ShapeKind::Box);
+        QVERIFY(!panel->isShowing());
+        QVERIFY(view->hiddenEntityPrefixes().isEmpty());
+
+        // Export: the plan file reads back with the same actions; frames are numbered PNGs.
+        QTemporaryDir dir;
+        const QString json = dir.filePath(QStringLiteral("plan.json"));
+        QCOMPARE(panel->exportJson(json), QString());
+        const auto file = hbf::planio::loadPlan(json.toStdString());
+        QCOMPARE(file.actions.size(), result_.plan.size());
+        QCOMPARE(file.status, std::string("solved"));
+        QVERIFY(!file.sceneHash.empty());  // the run planned the file's exact bytes
+        QVERIFY(file.actions.front().motion.has_value());
+        QVERIFY(
+            !panel->exportJson(dir.filePath(QStringLiteral("no/such/folder/plan.json"))).isEmpty());
+
+        QSignalSpy exported(panel, &hbf::gui::PlanPanel::framesExported);
+        const QString frames_dir = dir.filePath(QStringLiteral("frames"));
+        QString error;
+        QVERIFY2(panel->exportFrames(frames_dir, 2.0, &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 1, 20000);
+        QCOMPARE(exported.front().at(2).toString(), QString());
+        const int count = exported.front().at(0).toInt();
+        QCOMPARE(count, int(std::floor(total * 2.0)) + 1);
+        const QStringList pngs =
+            QDir(frames_dir).entryList({QStringLiteral("frame_*.png")}, QDir::Files, QDir::Name);
+        QCOMPARE(pngs.size(), count);
+        const QImage firstPng(QDir(frames_dir).filePath(pngs.front()));
+        const QImage lastPng(QDir(frames_dir).filePath(pngs.back()));
+        QVERIFY(!firstPng.isNull());
+        QVERIFY(difference(firstPng, lastPng) > 0.001);
+
+        MainWindow::Prompts prompts;
+        prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
+        window.setPrompts(prompts);
+    }
+
+    void noPlanMeansNothingToPlay() {
+        hbf::gui::SceneView view;
+        hbf::gui::PlanPanel panel(&view);
+        hbf::planner::Result failed;
+        failed.status = hbf::planner::PlanStatus::Timeout;
+        panel.setResult(failed, scene_, {});
+        QVERIFY(!panel.animation());
+        QVERIFY(
+            panel.list()->item(0)->text().contains(QStringLiteral("timeout"), Qt::CaseInsensitive));
+        QVERIFY(!panel.button(QStringLiteral("planPlay"))->isEnabled());
+        QVERIFY(!panel.button(QStringLiteral("planExportJson"))->isEnabled());
+        QString error;
+        QVERIFY(!panel.exportFrames(QDir::tempPath(), 10, &error));
+        QVERIFY(!error.isEmpty());
+        QVERIFY(!panel.exportJson(QDir::temp().filePath(QStringLiteral("x.json"))).isEmpty());
+    }
+};
+
+int main(int argc, char** argv) {
+    hbf::gui::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    PlanPanelTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "PlanPanelTest.moc"
