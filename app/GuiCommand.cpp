@@ -58,6 +58,13 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                        "e.g. backwardSearchDock,planDock)."),
         QStringLiteral("docks"));
     parser.addOption(raise);
+    const QCommandLineOption screenshotAt(
+        QStringList{QStringLiteral("screenshot-at")},
+        QStringLiteral(
+            "With --run and --screenshot: pause the run this many milliseconds in and take the "
+            "screenshot of the live search then (instead of at the end), then exit."),
+        QStringLiteral("ms"));
+    parser.addOption(screenshotAt);
     const QCommandLineOption exportPlan(
         QStringList{QStringLiteral("export-plan")},
         QStringLiteral("With --run: once solved, write the plan file (as the Plan dock's "
@@ -135,6 +142,16 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                    QStringLiteral("--exit-when-done, --play-at and --export-plan need --run"));
         return kExitBadInput;
     }
+    if (parser.isSet(screenshotAt)) {
+        bool ok = false;
+        const int ms = parser.value(screenshotAt).toInt(&ok);
+        if (!ok || ms < 0 || !parser.isSet(run) || !screenshotMode) {
+            printError(QStringLiteral("gui"),
+                       QStringLiteral(
+                           "--screenshot-at needs a time in milliseconds, --run and --screenshot"));
+            return kExitBadInput;
+        }
+    }
     double playTime = -1;
     if (parser.isSet(playAt)) {
         bool ok = false;
@@ -164,10 +181,12 @@ int runGui(int& argc, char** argv, const QStringList& args) {
         const bool runPlanner = parser.isSet(run);
         const bool quitAfterRun = parser.isSet(exitWhenDone);
         const QString planOut = parser.value(exportPlan);
+        const int screenshotMs =
+            parser.isSet(screenshotAt) ? parser.value(screenshotAt).toInt() : -1;
         QObject::connect(
             &window, &hbf::gui::MainWindow::documentOpened, &window,
             [&window, &status, entity, runPlanner, screenshotMode, takeScreenshot, quitAfterRun,
-             playTime, planOut] {
+             playTime, planOut, screenshotMs] {
                 if (!entity.isEmpty()) {
                     if (!window.document()->hasEntity(entity)) {
                         printError(
@@ -212,6 +231,25 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                             }
                         },
                         Qt::SingleShotConnection);
+                    if (screenshotMs >= 0) {
+                        // A picture of the search as it goes: pause, let the views catch up, shoot.
+                        QTimer::singleShot(
+                            screenshotMs, &window, [&window, planner, takeScreenshot] {
+                                if (planner->runner()->state() !=
+                                    hbf::gui::PlannerRunner::RunState::Running)
+                                    return;
+                                QObject::disconnect(planner, &hbf::gui::PlannerPanel::finished,
+                                                    &window, nullptr);
+                                planner->pauseOrResume();
+                                QTimer::singleShot(
+                                    2 * hbf::gui::PlannerRunner::kBatchIntervalMs + 50, &window,
+                                    [&window, planner, takeScreenshot] {
+                                        takeScreenshot();
+                                        (void)planner;
+                                        (void)window;
+                                    });
+                            });
+                    }
                     planner->run();
                 } else if (screenshotMode) {
                     takeScreenshot();

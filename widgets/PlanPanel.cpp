@@ -242,7 +242,7 @@ void PlanPanel::showPlayback(bool on) {
 }
 
 void PlanPanel::applyFrame() {
-    if (!animation_ || !layer_) return;
+    if (!animation_ || !layer_ || !view_) return;
     showPlayback(true);
     const PlanFrame f = animation_->frameAt(time_);
     layer_->apply(f);
@@ -372,7 +372,7 @@ bool PlanPanel::exportFrames(const QString& dir, double fps, QString* error) {
 }
 
 void PlanPanel::exportTick() {
-    if (!animation_ || exportFrame_ >= exportCount_) {
+    if (!view_ || !animation_ || exportFrame_ >= exportCount_) {
         exportTimer_.stop();
         updateControls();
         emit framesExported(exportFrame_, exportDir_,

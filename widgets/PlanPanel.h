@@ -2,12 +2,14 @@
 
 #include "PlanAnimation.h"
 #include "PlannerRunner.h"
+#include "SceneView.h"
 #include "planner/PlannerOptions.h"
 #include "planner/Result.h"
 #include "scene/Scene.h"
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QPointer>
 #include <QSize>
 #include <QTimer>
 #include <QWidget>
@@ -104,7 +106,7 @@ class PlanPanel : public QWidget {
     void updateControls();
     void fillList();
 
-    SceneView* view_;
+    QPointer<SceneView> view_;  // the window's view may go first when the window is destroyed
     QListWidget* list_ = nullptr;
     QPushButton* play_ = nullptr;
     QPushButton* step_ = nullptr;

@@ -6,3 +6,36 @@ hbf_add_gui_test(gui_planner_runner PlannerRunnerTest.cpp)
 hbf_add_gui_test(gui_goals_panel GoalsPanelTest.cpp)
 hbf_add_gui_test(gui_plan_panel PlanPanelTest.cpp)
 hbf_add_gui_test(gui_why_it_failed WhyItFailedTest.cpp)
+
+# hbf render: no display is exit 2 with a clear message; under a virtual X server, a scene image
+# and plan frames (tests/data/gui/push_cabinet.plan.json: exported by the Plan dock from
+# push_cabinet.json, seed 1).
+function(hbf_add_render_test name)
+  cmake_parse_arguments(T "NODISPLAY" "EXIT;STDOUT;STDERR" "ARGS" ${ARGN})
+  if(T_NODISPLAY)
+    set(runner $<TARGET_FILE:hbf>)
+    set(args ${T_ARGS})
+    set(env "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+  else()
+    set(runner ${HBF_XVFB_RUN})
+    set(args -a -s "-screen 0 1280x800x24" $<TARGET_FILE:hbf> ${T_ARGS})
+    set(env "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
+  endif()
+  add_test(NAME gui_render_${name}
+           COMMAND ${CMAKE_COMMAND} -DHBF=${runner} "-DARGS=${args}" -DEXPECT_EXIT=${T_EXIT}
+             "-DEXPECT_STDOUT=${T_STDOUT}" "-DEXPECT_STDERR=${T_STDERR}" -DWORKDIR=${PROJECT_SOURCE_DIR}
+             -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+  set_tests_properties(gui_render_${name} PROPERTIES LABELS gui TIMEOUT 120 ENVIRONMENT "${env}")
+endfunction()
+set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render_out)
+hbf_add_render_test(without_display NODISPLAY EXIT 2 STDERR "no display"
+                    ARGS render scenes/examples/push_cabinet.json --out ${render_out}/none)
+hbf_add_render_test(needs_out NODISPLAY EXIT 2 STDERR "--out DIR is required" ARGS render scenes/examples/push_cabinet.json)
+hbf_add_render_test(scene EXIT 0 STDOUT "scene.png"
+                    ARGS render scenes/examples/push_cabinet.json --out ${render_out}/scene --size 640x400)
+hbf_add_render_test(plan_frames EXIT 0 STDOUT "^[0-9]+ frames \\([0-9.]+ s of plan at 2 fps\\) written"
+                    ARGS render scenes/examples/push_cabinet.json --plan tests/data/gui/push_cabinet.plan.json
+                         --out ${render_out}/frames --fps 2 --size 480x300)
+hbf_add_render_test(plan_for_another_scene EXIT 2 STDERR "push_cabinet.plan.json: scene_hash: the plan was made for another scene"
+                    ARGS render scenes/examples/pick_place_gripper.json --plan tests/data/gui/push_cabinet.plan.json
+                         --out ${render_out}/wrong)
