@@ -10,6 +10,10 @@ add_library(hbf_widgets STATIC
   BackwardSearchModel.h
   BackwardSearchPanel.cpp
   BackwardSearchPanel.h
+  BenchmarkCharts.cpp
+  BenchmarkCharts.h
+  BenchmarkPanel.cpp
+  BenchmarkPanel.h
   EmptyState.cpp
   EmptyState.h
   EntityId.h
@@ -59,5 +63,5 @@ add_library(hbf_widgets STATIC
 add_library(hbf::widgets ALIAS hbf_widgets)
 target_include_directories(hbf_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbf_widgets
-  PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent hbf_dep_osg)
+  PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts hbf_dep_osg)
 hbf_set_warnings(hbf_widgets)

@@ -3,6 +3,7 @@
 #include "Autosave.h"
 #include "ApproximatePlanModel.h"
 #include "BackwardSearchPanel.h"
+#include "BenchmarkPanel.h"
 #include "GhostController.h"
 #include "EmptyState.h"
 #include "ForwardSearchModel.h"
@@ -194,6 +195,7 @@ void MainWindow::updatePlannerProblem() {
     if (const QString why = document_->goalIssues(); !why.isEmpty()) {
         // Refused here, with the reason, rather than by the domain builder on the planner thread.
         planner_->setProblem(tr("Cannot plan this scene: %1. Fix it in the Goals dock.").arg(why), {});
+        bench_->setProblem(tr("Cannot benchmark this scene: %1.").arg(why), {});
         return;
     }
     const QString name = QString::fromStdString(snapshot->name.empty() ? std::string("untitled")
@@ -202,6 +204,8 @@ void MainWindow::updatePlannerProblem() {
         tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr, int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
         [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
+    bench_->setProblem(tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()),
+                       [snapshot] { return manipulation::buildProblem(*snapshot); });
 }
 
 void MainWindow::updateTitle() {
@@ -290,6 +294,8 @@ void MainWindow::finishLoading() {
         planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
                                  .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
                              [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
+        bench_->setProblem(tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()),
+                           [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
         dock(QStringLiteral("plannerDock"))->show();
         dock(QStringLiteral("plannerDock"))->raise();
         if (!loadingAsCopy_) recent_->add(path);
@@ -391,9 +397,6 @@ QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName
 }
 
 void MainWindow::createDocks() {
-    auto empty = [this](const QString& title, const QString& text) {
-        return new EmptyState(title, text, this);
-    };
     treeModel_ = new SceneTreeModel(this);
     tree_ = new QTreeView(this);
     tree_->setObjectName(QStringLiteral("sceneTree"));
@@ -515,12 +518,10 @@ void MainWindow::createDocks() {
         plan_->setResult(r, r.solved() ? planner_->runScene() : nullptr, source);
         if (r.solved()) dock(QStringLiteral("planDock"))->raise();
     });
-    QDockWidget* bench = addDock(
-        tr("Benchmark"), QStringLiteral("benchmarkDock"),
-        empty(tr("No benchmark yet"),
-              tr("Trials of the open scene and their charts (success rate, runtimes, states "
-                 "visited) appear here.")),
-        Qt::BottomDockWidgetArea);
+    bench_ = new BenchmarkPanel(this);
+    QDockWidget* bench = addDock(tr("Benchmark"), QStringLiteral("benchmarkDock"), bench_,
+                                 Qt::BottomDockWidgetArea);
+    connect(bench_, &BenchmarkPanel::message, this, [this](const QString& text) { log(LogPanel::Level::Info, text); });
     log_ = new LogPanel(this);
     QDockWidget* logDock = addDock(tr("Log"), QStringLiteral("logDock"), log_,
                                    Qt::BottomDockWidgetArea);

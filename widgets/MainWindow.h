@@ -27,6 +27,7 @@ namespace hbf::gui {
 
 class Autosave;
 class BackwardSearchPanel;
+class BenchmarkPanel;
 class GhostController;
 class GoalsPanel;
 class PlanPanel;
@@ -68,6 +69,7 @@ public:
     GhostController* ghostController() const { return ghosts_; }
     GoalsPanel* goalsPanel() const { return goals_; }
     PlanPanel* planPanel() const { return plan_; }
+    BenchmarkPanel* benchmarkPanel() const { return bench_; }
 
     // Reads a scene file in the background and shows it when read (documentOpened), or shows its
     // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
@@ -160,6 +162,7 @@ private:
     GhostController* ghosts_ = nullptr;
     GoalsPanel* goals_ = nullptr;
     PlanPanel* plan_ = nullptr;
+    BenchmarkPanel* bench_ = nullptr;
     // The document's file and whether it was saved, when the current run started (plan export).
     QString runScenePath_;
     bool runSceneUnmodified_ = false;

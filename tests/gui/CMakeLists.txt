@@ -39,3 +39,5 @@ hbf_add_render_test(plan_frames EXIT 0 STDOUT "^[0-9]+ frames \\([0-9.]+ s of pl
 hbf_add_render_test(plan_for_another_scene EXIT 2 STDERR "push_cabinet.plan.json: scene_hash: the plan was made for another scene"
                     ARGS render scenes/examples/pick_place_gripper.json --plan tests/data/gui/push_cabinet.plan.json
                          --out ${render_out}/wrong)
+hbf_add_gui_test(gui_benchmark BenchmarkTest.cpp)
+target_link_libraries(gui_benchmark PRIVATE Qt6::Charts)
