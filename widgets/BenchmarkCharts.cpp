@@ -62,8 +62,9 @@ QChart* makeSuccessChart(const std::vector<TrialRow>& rows) {
     }
     auto* series = new QBarSeries;
     series->append(set);
-    return barChart(QObject::tr("Success rate per heuristic (%n trial(s))", nullptr, int(rows.size())),
-                    series, hs, QObject::tr("% solved"), 100);
+    return barChart(
+        QObject::tr("Success rate per heuristic (%n trial(s))", nullptr, int(rows.size())), series,
+        hs, QObject::tr("% solved"), 100);
 }
 
 QChart* makeRuntimeChart(const std::vector<TrialRow>& rows) {

@@ -16,10 +16,10 @@ struct TrialRow {
     QString heuristic;  // ff, add, max, zero (the charts' categories, in first-seen order)
     std::uint64_t seed = 0;
     bool solved = false;
-    double seconds = 0;          // wall time of the run
-    std::int64_t visited = 0;    // states visited
-    std::int64_t expanded = 0;   // states expanded
-    QString status;              // planner::PlanStatus as text
+    double seconds = 0;         // wall time of the run
+    std::int64_t visited = 0;   // states visited
+    std::int64_t expanded = 0;  // states expanded
+    QString status;             // planner::PlanStatus as text
 };
 
 // The three charts of the Benchmark dock (issue 6), as in the paper's slides:

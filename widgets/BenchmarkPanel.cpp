@@ -46,7 +46,8 @@ BenchmarkPanel::BenchmarkPanel(QWidget* parent) : QWidget(parent) {
     for (const char* h : {"ff", "add", "max", "zero"}) {
         auto* box = new QCheckBox(QString::fromLatin1(h), this);
         box->setObjectName(QStringLiteral("benchmarkHeuristic_%1").arg(QString::fromLatin1(h)));
-        box->setChecked(QLatin1String(h) == QLatin1String("ff") || QLatin1String(h) == QLatin1String("zero"));
+        box->setChecked(QLatin1String(h) == QLatin1String("ff") ||
+                        QLatin1String(h) == QLatin1String("zero"));
         heuristics_.push_back(box);
         bar->addWidget(box);
     }
@@ -65,7 +66,8 @@ BenchmarkPanel::BenchmarkPanel(QWidget* parent) : QWidget(parent) {
     summary_->setObjectName(QStringLiteral("benchmarkSummary"));
     layout->addWidget(summary_);
     tabs_ = new QTabWidget(this);
-    for (const QString& name : {tr("Success rate"), tr("Runtime histogram"), tr("States visited")}) {
+    for (const QString& name :
+         {tr("Success rate"), tr("Runtime histogram"), tr("States visited")}) {
         auto* view = new QChartView(this);
         view->setRenderHint(QPainter::Antialiasing);
         views_.push_back(view);
@@ -85,12 +87,15 @@ BenchmarkPanel::BenchmarkPanel(QWidget* parent) : QWidget(parent) {
     connect(run_, &QPushButton::clicked, this, &BenchmarkPanel::run);
     connect(cancel_, &QPushButton::clicked, this, &BenchmarkPanel::cancel);
     connect(save_, &QPushButton::clicked, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Save Charts To"), QDir::homePath());
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Save Charts To"), QDir::homePath());
         if (dir.isEmpty()) return;
         QString error;
         const QStringList files = writeBenchmarkCharts(rows(), dir, QSize(900, 560), &error);
-        if (!error.isEmpty()) QMessageBox::critical(this, tr("Cannot save the charts"), error);
-        else emit message(tr("charts written: %1").arg(files.join(QStringLiteral(", "))));
+        if (!error.isEmpty())
+            QMessageBox::critical(this, tr("Cannot save the charts"), error);
+        else
+            emit message(tr("charts written: %1").arg(files.join(QStringLiteral(", "))));
     });
     refresh();
     updateButtons();
@@ -144,7 +149,8 @@ bool BenchmarkPanel::start(int trials, const QStringList& heuristics, double tim
             for (int seed = 1; seed <= trials; ++seed) {
                 if (cancelled_) return;
                 planner::PlannerOptions options;
-                options.heuristic = planner::parseHeuristic(h.toStdString()).value_or(planner::HeuristicKind::Ff);
+                options.heuristic =
+                    planner::parseHeuristic(h.toStdString()).value_or(planner::HeuristicKind::Ff);
                 options.seed = std::uint64_t(seed);
                 auto control = std::make_shared<planner::Control>();
                 control->setTimeLimit(timeLimitSeconds);
@@ -176,7 +182,9 @@ bool BenchmarkPanel::start(int trials, const QStringList& heuristics, double tim
     }));
     refresh_.start();
     updateButtons();
-    emit message(tr("benchmark started: %1 trial(s) × %2").arg(trials).arg(heuristics.join(QStringLiteral(", "))));
+    emit message(tr("benchmark started: %1 trial(s) × %2")
+                     .arg(trials)
+                     .arg(heuristics.join(QStringLiteral(", "))));
     return true;
 }
 

@@ -29,7 +29,7 @@ namespace hbf::gui {
 // PNGs that `hbf bench --plot` writes.
 class BenchmarkPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     static constexpr int kRefreshMs = 250;  // charts redraw at most this often while trials run
 
     explicit BenchmarkPanel(QWidget* parent = nullptr);
@@ -47,15 +47,15 @@ public:
     QPushButton* button(const QString& objectName) const;
     QChart* chart(int index) const;  // 0 success, 1 runtime, 2 visited
 
-public slots:
+  public slots:
     void run();  // with the dock's settings
 
-signals:
+  signals:
     void trialFinished(int done, int total);
     void finished();
     void message(const QString& text);
 
-private:
+  private:
     void refresh();
     void updateButtons();
 

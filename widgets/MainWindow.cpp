@@ -1,14 +1,14 @@
 #include "MainWindow.h"
 
-#include "Autosave.h"
 #include "ApproximatePlanModel.h"
+#include "Autosave.h"
 #include "BackwardSearchPanel.h"
 #include "BenchmarkPanel.h"
-#include "GhostController.h"
 #include "EmptyState.h"
-#include "ForwardSearchModel.h"
-#include "GoalsPanel.h"
 #include "EntityId.h"
+#include "ForwardSearchModel.h"
+#include "GhostController.h"
+#include "GoalsPanel.h"
 #include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -23,8 +23,8 @@
 #include "blocksworld/BlocksWorldLoader.h"
 #include "manipulation/TabletopProblem.h"
 #include "robot/RobotModel.h"
-#include "scene/SceneLoader.h"
 #include "scene/SceneError.h"
+#include "scene/SceneLoader.h"
 #include "util/Version.h"
 
 #include <QAction>
@@ -38,14 +38,14 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QListView>
-#include <QTableView>
-#include <QVBoxLayout>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QStatusBar>
+#include <QTableView>
 #include <QToolBar>
 #include <QTreeView>
 #include <QUndoGroup>
+#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace hbf::gui {
@@ -88,8 +88,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     };
     prompts_.recover = [this](const QString& text) {
         return QMessageBox::question(this, tr("Recover unsaved changes"), text,
-                                     QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) ==
-               QMessageBox::Yes;
+                                     QMessageBox::Yes | QMessageBox::No,
+                                     QMessageBox::Yes) == QMessageBox::Yes;
     };
     prompts_.saveFileName = [this] {
         const QString start = document_ && !document_->filePath().isEmpty()
@@ -180,8 +180,8 @@ void MainWindow::setDocument(SceneDocument* document) {
 void MainWindow::rebuildView() {
     view_->setContent(renderer_->build(document_->scene()));
     if (!renderer_->robotError().empty()) {
-        log(LogPanel::Level::Warning,
-            tr("the robot cannot be drawn: %1").arg(QString::fromStdString(renderer_->robotError())));
+        log(LogPanel::Level::Warning, tr("the robot cannot be drawn: %1")
+                                          .arg(QString::fromStdString(renderer_->robotError())));
     }
     if (fitOnNextBuild_) {
         view_->fitToScene();
@@ -194,18 +194,21 @@ void MainWindow::updatePlannerProblem() {
     auto snapshot = std::make_shared<const scene::Scene>(document_->scene());
     if (const QString why = document_->goalIssues(); !why.isEmpty()) {
         // Refused here, with the reason, rather than by the domain builder on the planner thread.
-        planner_->setProblem(tr("Cannot plan this scene: %1. Fix it in the Goals dock.").arg(why), {});
+        planner_->setProblem(tr("Cannot plan this scene: %1. Fix it in the Goals dock.").arg(why),
+                             {});
         bench_->setProblem(tr("Cannot benchmark this scene: %1.").arg(why), {});
         return;
     }
-    const QString name = QString::fromStdString(snapshot->name.empty() ? std::string("untitled")
-                                                                       : snapshot->name);
+    const QString name =
+        QString::fromStdString(snapshot->name.empty() ? std::string("untitled") : snapshot->name);
     planner_->setProblem(
-        tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr, int(snapshot->goal.size()))
+        tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr,
+           int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
         [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
-    bench_->setProblem(tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()),
-                       [snapshot] { return manipulation::buildProblem(*snapshot); });
+    bench_->setProblem(
+        tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()),
+        [snapshot] { return manipulation::buildProblem(*snapshot); });
 }
 
 void MainWindow::updateTitle() {
@@ -217,7 +220,8 @@ void MainWindow::updateEditActions() {
     const EntityId e = EntityId::parse(document_ ? document_->selection() : QString());
     const bool body = e.kind == EntityId::Kind::Fixture || e.kind == EntityId::Kind::Object ||
                       e.kind == EntityId::Kind::Region;
-    if (QAction* a = action(QStringLiteral("editDelete"))) a->setEnabled(body || e.kind == EntityId::Kind::Goal);
+    if (QAction* a = action(QStringLiteral("editDelete")))
+        a->setEnabled(body || e.kind == EntityId::Kind::Goal);
     if (QAction* a = action(QStringLiteral("editDuplicate"))) a->setEnabled(body);
     if (QAction* a = action(QStringLiteral("editRename"))) a->setEnabled(body);
 }
@@ -225,9 +229,12 @@ void MainWindow::updateEditActions() {
 bool MainWindow::maybeSave() {
     if (!document_ || !document_->isModified()) return true;
     switch (prompts_.unsavedChanges(document_->displayName())) {
-        case QMessageBox::Save: return save();
-        case QMessageBox::Discard: return true;
-        default: return false;
+        case QMessageBox::Save:
+            return save();
+        case QMessageBox::Discard:
+            return true;
+        default:
+            return false;
     }
 }
 
@@ -253,7 +260,8 @@ bool MainWindow::openCopy(const QString& path) {
 
 void MainWindow::startLoading(const QString& path, bool asCopy) {
     if (loader_ && loader_->isRunning()) {
-        log(LogPanel::Level::Warning, tr("still opening %1; try again in a moment").arg(loadingPath_));
+        log(LogPanel::Level::Warning,
+            tr("still opening %1; try again in a moment").arg(loadingPath_));
         return;
     }
     if (!loader_) {
@@ -291,16 +299,19 @@ void MainWindow::finishLoading() {
         const blocksworld::BlocksWorldSpec spec = *result.blocks;
         std::size_t blocks = 0;
         for (const auto& stack : spec.initial) blocks += stack.size();
-        planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
-                                 .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
-                             [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
+        planner_->setProblem(
+            tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
+                .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
+            [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
         bench_->setProblem(tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()),
                            [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
         dock(QStringLiteral("plannerDock"))->show();
         dock(QStringLiteral("plannerDock"))->raise();
         if (!loadingAsCopy_) recent_->add(path);
-        log(LogPanel::Level::Info, tr("opened blocksworld problem %1 in the Planner dock").arg(path));
-        statusBar()->showMessage(tr("Opened %1 in the Planner dock").arg(QFileInfo(path).fileName()), 4000);
+        log(LogPanel::Level::Info,
+            tr("opened blocksworld problem %1 in the Planner dock").arg(path));
+        statusBar()->showMessage(
+            tr("Opened %1 in the Planner dock").arg(QFileInfo(path).fileName()), 4000);
         emit documentOpened(path);
         return;
     }
@@ -313,8 +324,8 @@ void MainWindow::finishLoading() {
     autosave_->clear();
     setDocument(new SceneDocument(*result.scene, loadingAsCopy_ ? QString() : path, this));
     if (!loadingAsCopy_) recent_->add(path);
-    log(LogPanel::Level::Info, loadingAsCopy_ ? tr("new scene from %1").arg(path)
-                                              : tr("opened %1").arg(path));
+    log(LogPanel::Level::Info,
+        loadingAsCopy_ ? tr("new scene from %1").arg(path) : tr("opened %1").arg(path));
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 4000);
     emit documentOpened(path);
 }
@@ -372,7 +383,9 @@ void MainWindow::adoptDocument(SceneDocument* document) {
     autosave_->saveNow();
 }
 
-QList<QDockWidget*> MainWindow::docks() const { return dockOrder_; }
+QList<QDockWidget*> MainWindow::docks() const {
+    return dockOrder_;
+}
 
 QAction* MainWindow::action(const QString& objectName) const {
     return findChild<QAction*>(objectName);
@@ -383,8 +396,8 @@ void MainWindow::log(LogPanel::Level level, const QString& message) {
     if (level != LogPanel::Level::Info) statusBar()->showMessage(message, 8000);
 }
 
-QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName,
-                                 QWidget* content, Qt::DockWidgetArea area) {
+QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName, QWidget* content,
+                                 Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(objectName);  // saveState()/restoreState() key the docks by object name
     dock->setWidget(content);
@@ -417,23 +430,24 @@ void MainWindow::createDocks() {
     });
     // A rebuilt tree shows the document's selection again.
     connect(treeModel_, &QAbstractItemModel::modelReset, this, [this] {
-        const QModelIndex index = document_ ? treeModel_->indexOf(document_->selection()) : QModelIndex();
+        const QModelIndex index =
+            document_ ? treeModel_->indexOf(document_->selection()) : QModelIndex();
         if (index.isValid()) {
             tree_->selectionModel()->setCurrentIndex(
                 index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         }
     });
-    QDockWidget* scene = addDock(tr("Scene"), QStringLiteral("sceneDock"), tree_,
-                                 Qt::LeftDockWidgetArea);
+    QDockWidget* scene =
+        addDock(tr("Scene"), QStringLiteral("sceneDock"), tree_, Qt::LeftDockWidgetArea);
     properties_ = new PropertiesPanel(this);
     QDockWidget* properties = addDock(tr("Properties"), QStringLiteral("propertiesDock"),
                                       properties_, Qt::LeftDockWidgetArea);
     goals_ = new GoalsPanel(this);
-    QDockWidget* goals = addDock(tr("Goals"), QStringLiteral("goalsDock"), goals_,
-                                 Qt::LeftDockWidgetArea);
+    QDockWidget* goals =
+        addDock(tr("Goals"), QStringLiteral("goalsDock"), goals_, Qt::LeftDockWidgetArea);
     planner_ = new PlannerPanel(this);
-    QDockWidget* plannerDock = addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_,
-                                   Qt::RightDockWidgetArea);
+    QDockWidget* plannerDock =
+        addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_, Qt::RightDockWidgetArea);
     connect(planner_, &PlannerPanel::message, this,
             [this](const QString& text) { log(LogPanel::Level::Info, text); });
     connect(planner_->runner(), &PlannerRunner::stateChanged, this,
@@ -444,12 +458,12 @@ void MainWindow::createDocks() {
     connect(planner_->runner(), &PlannerRunner::statisticsChanged, this, [this] {
         if (!planner_->runner()->isActive()) return;
         const auto& s = planner_->runner()->statistics();
-        plannerStatus_->setText(tr("Planner: %1 · %2 s · %3 expansions")
-                                    .arg(planner_->runner()->state() == PlannerRunner::RunState::Paused
-                                             ? tr("paused")
-                                             : tr("running"))
-                                    .arg(planner_->runner()->elapsedSeconds(), 0, 'f', 1)
-                                    .arg(s.expansions));
+        plannerStatus_->setText(
+            tr("Planner: %1 · %2 s · %3 expansions")
+                .arg(planner_->runner()->state() == PlannerRunner::RunState::Paused ? tr("paused")
+                                                                                    : tr("running"))
+                .arg(planner_->runner()->elapsedSeconds(), 0, 'f', 1)
+                .arg(s.expansions));
     });
     backward_ = new BackwardSearchPanel(this);
     backward_->attach(planner_->runner());
@@ -478,8 +492,9 @@ void MainWindow::createDocks() {
         layout->addWidget(caption);
         layout->addWidget(list);
     }
-    QDockWidget* approximate = addDock(tr("Approximate plan"), QStringLiteral("approximatePlanDock"),
-                                       approximateWidget, Qt::RightDockWidgetArea);
+    QDockWidget* approximate =
+        addDock(tr("Approximate plan"), QStringLiteral("approximatePlanDock"), approximateWidget,
+                Qt::RightDockWidgetArea);
     auto* forwardModel = new ForwardSearchModel(this);
     auto* forwardTable = new QTableView(this);
     forwardTable->setObjectName(QStringLiteral("forwardSearchTable"));
@@ -494,14 +509,17 @@ void MainWindow::createDocks() {
                                   findChild<QListView*>(QStringLiteral("approximatePlanList")),
                                   view_, this);
     connect(planner_->runner(), &PlannerRunner::started, forwardModel, &ForwardSearchModel::clear);
-    connect(planner_->runner(), &PlannerRunner::started, approximateModel, &ApproximatePlanModel::clear);
-    connect(planner_->runner(), &PlannerRunner::eventsReady, forwardModel, &ForwardSearchModel::addEvents);
+    connect(planner_->runner(), &PlannerRunner::started, approximateModel,
+            &ApproximatePlanModel::clear);
+    connect(planner_->runner(), &PlannerRunner::eventsReady, forwardModel,
+            &ForwardSearchModel::addEvents);
     connect(planner_->runner(), &PlannerRunner::eventsReady, approximateModel,
             &ApproximatePlanModel::addEvents);
     plan_ = new PlanPanel(view_, this);
-    QDockWidget* plan = addDock(tr("Plan"), QStringLiteral("planDock"), plan_,
-                                Qt::BottomDockWidgetArea);
-    connect(plan_, &PlanPanel::message, this, [this](const QString& text) { log(LogPanel::Level::Info, text); });
+    QDockWidget* plan =
+        addDock(tr("Plan"), QStringLiteral("planDock"), plan_, Qt::BottomDockWidgetArea);
+    connect(plan_, &PlanPanel::message, this,
+            [this](const QString& text) { log(LogPanel::Level::Info, text); });
     connect(planner_->runner(), &PlannerRunner::started, this, [this] {
         runScenePath_ = document_ ? document_->filePath() : QString();
         runSceneUnmodified_ = document_ && !document_->isModified();
@@ -519,12 +537,13 @@ void MainWindow::createDocks() {
         if (r.solved()) dock(QStringLiteral("planDock"))->raise();
     });
     bench_ = new BenchmarkPanel(this);
-    QDockWidget* bench = addDock(tr("Benchmark"), QStringLiteral("benchmarkDock"), bench_,
-                                 Qt::BottomDockWidgetArea);
-    connect(bench_, &BenchmarkPanel::message, this, [this](const QString& text) { log(LogPanel::Level::Info, text); });
+    QDockWidget* bench =
+        addDock(tr("Benchmark"), QStringLiteral("benchmarkDock"), bench_, Qt::BottomDockWidgetArea);
+    connect(bench_, &BenchmarkPanel::message, this,
+            [this](const QString& text) { log(LogPanel::Level::Info, text); });
     log_ = new LogPanel(this);
-    QDockWidget* logDock = addDock(tr("Log"), QStringLiteral("logDock"), log_,
-                                   Qt::BottomDockWidgetArea);
+    QDockWidget* logDock =
+        addDock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
 
     splitDockWidget(scene, properties, Qt::Vertical);
     tabifyDockWidget(properties, goals);
@@ -559,20 +578,23 @@ void MainWindow::createActions() {
         const QDir root(bundledScenesDirectory());
         for (const QString& sub : {QStringLiteral("examples"), QStringLiteral("paper")}) {
             const QDir dir(root.filePath(sub));
-            for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files,
-                                                           QDir::Name)) {
+            for (const QFileInfo& info :
+                 dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
                 const QString path = info.absoluteFilePath();
                 examples->addAction(sub + QLatin1Char('/') + info.fileName(), this,
                                     [this, path] { openCopy(path); });
             }
         }
-        if (examples->isEmpty()) examples->addAction(tr("No bundled scenes found"))->setEnabled(false);
+        if (examples->isEmpty())
+            examples->addAction(tr("No bundled scenes found"))->setEnabled(false);
     });
     QAction* open = make(tr("&Open…"), QStringLiteral("fileOpen"), QKeySequence::Open);
     connect(open, &QAction::triggered, this, [this] {
-        const QString start = document_->filePath().isEmpty() ? bundledScenesDirectory()
-                                                              : QFileInfo(document_->filePath()).absolutePath();
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), start, kSceneFilter);
+        const QString start = document_->filePath().isEmpty()
+                                  ? bundledScenesDirectory()
+                                  : QFileInfo(document_->filePath()).absolutePath();
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open Scene"), start, kSceneFilter);
         if (!path.isEmpty()) openFile(path);
     });
     file->addAction(open);
@@ -582,7 +604,8 @@ void MainWindow::createActions() {
         const QString path = a->data().toString();
         if (path.isEmpty()) return;
         if (!QFileInfo::exists(path)) {
-            showError(tr("Cannot open scene"), tr("%1: no such file (removed from the recent list)").arg(path));
+            showError(tr("Cannot open scene"),
+                      tr("%1: no such file (removed from the recent list)").arg(path));
             recent_->remove(path);
             return;
         }
@@ -594,7 +617,8 @@ void MainWindow::createActions() {
     QAction* saveAction = make(tr("&Save"), QStringLiteral("fileSave"), QKeySequence::Save);
     connect(saveAction, &QAction::triggered, this, &MainWindow::save);
     file->addAction(saveAction);
-    QAction* saveAsAction = make(tr("Save &As…"), QStringLiteral("fileSaveAs"), QKeySequence::SaveAs);
+    QAction* saveAsAction =
+        make(tr("Save &As…"), QStringLiteral("fileSaveAs"), QKeySequence::SaveAs);
     connect(saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
     file->addAction(saveAsAction);
     file->addSeparator();
@@ -619,9 +643,12 @@ void MainWindow::createActions() {
         QKeySequence key;
     };
     const AddKind adds[] = {
-        {"Add &Box", "editAddBox", geometry::ShapeKind::Box, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)},
-        {"Add &Cylinder", "editAddCylinder", geometry::ShapeKind::Cylinder, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C)},
-        {"Add S&phere", "editAddSphere", geometry::ShapeKind::Sphere, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P)},
+        {"Add &Box", "editAddBox", geometry::ShapeKind::Box,
+         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)},
+        {"Add &Cylinder", "editAddCylinder", geometry::ShapeKind::Cylinder,
+         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C)},
+        {"Add S&phere", "editAddSphere", geometry::ShapeKind::Sphere,
+         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P)},
     };
     QList<QAction*> addActions;
     for (const AddKind& a : adds) {
@@ -632,8 +659,8 @@ void MainWindow::createActions() {
         addActions << add;
     }
     edit->addSeparator();
-    QAction* duplicate = make(tr("D&uplicate"), QStringLiteral("editDuplicate"),
-                              QKeySequence(Qt::CTRL | Qt::Key_D));
+    QAction* duplicate =
+        make(tr("D&uplicate"), QStringLiteral("editDuplicate"), QKeySequence(Qt::CTRL | Qt::Key_D));
     connect(duplicate, &QAction::triggered, this,
             [this] { document_->duplicateEntity(document_->selection()); });
     edit->addAction(duplicate);
@@ -652,7 +679,8 @@ void MainWindow::createActions() {
     remove->setShortcutContext(Qt::WindowShortcut);
     connect(remove, &QAction::triggered, this, [this] {
         const QString entity = document_->selection();
-        if (document_->removeEntity(entity)) log(LogPanel::Level::Info, tr("deleted %1").arg(entity));
+        if (document_->removeEntity(entity))
+            log(LogPanel::Level::Info, tr("deleted %1").arg(entity));
     });
     edit->addAction(remove);
 
@@ -665,10 +693,13 @@ void MainWindow::createActions() {
     };
     const PlannerAction plannerActions[] = {
         {"&Run", "plannerRunAction", QKeySequence(Qt::Key_F5), &PlannerPanel::run},
-        {"&Pause / Resume", "plannerPauseAction", QKeySequence(Qt::Key_F6), &PlannerPanel::pauseOrResume},
+        {"&Pause / Resume", "plannerPauseAction", QKeySequence(Qt::Key_F6),
+         &PlannerPanel::pauseOrResume},
         {"&Step Expansion", "plannerStepAction", QKeySequence(Qt::Key_F10), &PlannerPanel::step},
-        {"Step S&ampler Call", "plannerStepSamplerAction", QKeySequence(Qt::Key_F11), &PlannerPanel::stepSampler},
-        {"&Cancel", "plannerCancelAction", QKeySequence(Qt::SHIFT | Qt::Key_F5), &PlannerPanel::cancel},
+        {"Step S&ampler Call", "plannerStepSamplerAction", QKeySequence(Qt::Key_F11),
+         &PlannerPanel::stepSampler},
+        {"&Cancel", "plannerCancelAction", QKeySequence(Qt::SHIFT | Qt::Key_F5),
+         &PlannerPanel::cancel},
     };
     for (const PlannerAction& p : plannerActions) {
         QAction* a = make(tr(p.text), QString::fromLatin1(p.name), p.key);

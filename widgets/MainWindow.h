@@ -45,7 +45,7 @@ struct SceneLoadResult;
 // to the settings on close and restored on construction (Settings.h).
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     // Bumped whenever the set of docks changes, so that an old saved layout is ignored.
     static constexpr int kLayoutVersion = 1;
 
@@ -118,14 +118,14 @@ public:
     // Puts every dock back where a fresh install has it.
     void resetLayout();
 
-signals:
+  signals:
     void documentOpened(const QString& path);
     void openFailed(const QString& path, const QString& message);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void createDocks();
     void createActions();
     void setDocument(SceneDocument* document);

@@ -19,8 +19,12 @@ using hbf::gui::TrialRow;
 namespace {
 std::vector<TrialRow> someRows() {
     std::vector<TrialRow> rows;
-    for (int i = 0; i < 4; ++i) rows.push_back({QStringLiteral("ff"), std::uint64_t(i + 1), true, 0.1 * (i + 1), 10 + i, 5, QStringLiteral("solved")});
-    for (int i = 0; i < 4; ++i) rows.push_back({QStringLiteral("zero"), std::uint64_t(i + 1), i < 1, 2.0, 400, 300, i < 1 ? QStringLiteral("solved") : QStringLiteral("timeout")});
+    for (int i = 0; i < 4; ++i)
+        rows.push_back({QStringLiteral("ff"), std::uint64_t(i + 1), true, 0.1 * (i + 1), 10 + i, 5,
+                        QStringLiteral("solved")});
+    for (int i = 0; i < 4; ++i)
+        rows.push_back({QStringLiteral("zero"), std::uint64_t(i + 1), i < 1, 2.0, 400, 300,
+                        i < 1 ? QStringLiteral("solved") : QStringLiteral("timeout")});
     return rows;
 }
 QBarSet* firstSet(QChart* chart) {
@@ -31,7 +35,7 @@ QBarSet* firstSet(QChart* chart) {
 
 class BenchmarkTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void chartsCountWhatTheRowsSay() {
         const auto rows = someRows();
         std::unique_ptr<QChart> success(hbf::gui::makeSuccessChart(rows));
@@ -44,19 +48,21 @@ private slots:
         auto* series = qobject_cast<QBarSeries*>(runtime->series().value(0));
         QCOMPARE(series->count(), 2);  // one bar set per heuristic
         double ffTrials = 0;
-        for (int b = 0; b < series->barSets()[0]->count(); ++b) ffTrials += series->barSets()[0]->at(b);
+        for (int b = 0; b < series->barSets()[0]->count(); ++b)
+            ffTrials += series->barSets()[0]->at(b);
         QCOMPARE(ffTrials, 4.0);  // every solved ff trial in some bin
         QCOMPARE(series->barSets()[0]->count(), hbf::gui::kRuntimeBins);
         std::unique_ptr<QChart> visited(hbf::gui::makeVisitedChart(rows));
         auto* v = qobject_cast<QBarSeries*>(visited->series().value(0));
-        QCOMPARE(v->barSets()[1]->at(0), 11.5);  // ff mean of 10..13
+        QCOMPARE(v->barSets()[1]->at(0), 11.5);   // ff mean of 10..13
         QCOMPARE(v->barSets()[2]->at(1), 400.0);  // zero max (solved only)
     }
 
     void writesThreePngs() {
         QTemporaryDir dir;
         QString error;
-        const QStringList files = hbf::gui::writeBenchmarkCharts(someRows(), dir.filePath(QStringLiteral("plots")), QSize(600, 400), &error);
+        const QStringList files = hbf::gui::writeBenchmarkCharts(
+            someRows(), dir.filePath(QStringLiteral("plots")), QSize(600, 400), &error);
         QCOMPARE(error, QString());
         QCOMPARE(files.size(), 3);
         for (const QString& f : files) {
@@ -68,8 +74,11 @@ private slots:
             QVERIFY2(colours.size() > 5, qPrintable(f));  // bars, axes, text: not a blank page
         }
         // An empty benchmark still draws (empty charts), never crashes.
-        QCOMPARE(hbf::gui::writeBenchmarkCharts({}, dir.filePath(QStringLiteral("empty"))).size(), 3);
-        QVERIFY(hbf::gui::writeBenchmarkCharts(someRows(), QStringLiteral("/proc/no/such"), QSize(10, 10), &error).isEmpty());
+        QCOMPARE(hbf::gui::writeBenchmarkCharts({}, dir.filePath(QStringLiteral("empty"))).size(),
+                 3);
+        QVERIFY(hbf::gui::writeBenchmarkCharts(someRows(), QStringLiteral("/proc/no/such"),
+                                               QSize(10, 10), &error)
+                    .isEmpty());
         QVERIFY(!error.isEmpty());
     }
 
