@@ -103,6 +103,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(view_, &SceneView::entityClicked, this, [this](const QString& entity) {
         if (document_) document_->setSelection(entity);
     });
+    // Drag the selected object along its surface, Ctrl+drag turns it: one undo step per drag.
+    view_->setObjectDragEnabled(true);
+    connect(
+        view_, &SceneView::objectDragged, this,
+        [this](const QString& entity, const Eigen::Isometry3d& pose) {
+            if (!document_) return;
+            if (!document_->setPose(entity, pose.translation(), SceneDocument::rpyOf(pose), false))
+                rebuildView();
+        });
     setDocument(new SceneDocument(SceneDocument::defaultScene(), {}, this));
     resize(1280, 800);
     plannerStatus_ = new QLabel(tr("Planner: idle"), this);

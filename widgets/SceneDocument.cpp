@@ -443,7 +443,7 @@ Eigen::Vector3d SceneDocument::rpyOf(const geometry::Pose& pose) {
 }
 
 bool SceneDocument::setPose(const QString& entity, const Eigen::Vector3d& xyz,
-                            const Eigen::Vector3d& rpy) {
+                            const Eigen::Vector3d& rpy, bool merge) {
     const EntityId e = EntityId::parse(entity);
     if (!xyz.allFinite() || !rpy.allFinite()) return false;
     return edit(
@@ -456,7 +456,7 @@ bool SceneDocument::setPose(const QString& entity, const Eigen::Vector3d& xyz,
             *pose = next;
             return true;
         },
-        selection_, QStringLiteral("pose:") + entity);
+        selection_, merge ? QStringLiteral("pose:") + entity : QString());
 }
 
 bool SceneDocument::setColor(const QString& entity, const scene::Color& color) {

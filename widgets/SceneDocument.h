@@ -56,7 +56,10 @@ public:
     // `error` receives why a name was refused (invalid or already used).
     bool renameEntity(const QString& entity, const QString& newId, QString* error = nullptr);
     // Position and roll-pitch-yaw (radians) of a fixture, an object or the robot base.
-    bool setPose(const QString& entity, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
+    // `merge`: consecutive edits of one pose merge into one undo step (typing into the Properties
+    // fields); a 3D drag passes false so that each drag is its own step.
+    bool setPose(const QString& entity, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy,
+                 bool merge = true);
     bool setColor(const QString& entity, const scene::Color& color);
     bool setShape(const QString& entity, const scene::ShapeSpec& shape);
     bool setRegionBounds(const QString& entity, const Eigen::Vector3d& min,

@@ -3,9 +3,11 @@
 #include "SceneGraph.h"
 
 #include <QElapsedTimer>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <cmath>
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geode>
@@ -323,7 +325,97 @@ int SceneView::osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) con
     }
 }
 
+bool SceneView::pointOnPlane(const QPointF& widgetPos, double planeZ, osg::Vec3d& out) const {
+    syncCamera();
+    auto* camera = viewer_->getCamera();
+    const double x = widgetPos.x() * scale();
+    const double y = (height() - widgetPos.y()) * scale();
+    const osg::Matrixd inverse =
+        osg::Matrixd::inverse(camera->getViewMatrix() * camera->getProjectionMatrix() *
+                              camera->getViewport()->computeWindowMatrix());
+    const osg::Vec3d a = osg::Vec3d(x, y, 0.0) * inverse;
+    const osg::Vec3d b = osg::Vec3d(x, y, 1.0) * inverse;
+    const double dz = b.z() - a.z();
+    if (std::abs(dz) < 1e-12) return false;  // looking along the plane
+    const double t = (planeZ - a.z()) / dz;
+    if (t < 0) return false;  // the plane is behind the camera
+    out = a + (b - a) * t;
+    return true;
+}
+
+bool SceneView::beginDrag(QMouseEvent* event) {
+    if (!dragEnabled_ || event->button() != Qt::LeftButton ||
+        (event->modifiers() & Qt::ShiftModifier))
+        return false;
+    if (selected_.isEmpty() || !selected_.startsWith(QStringLiteral("object/"))) return false;
+    if (entityAt(event->position().toPoint()) != selected_) return false;
+    FindEntity find(selected_.toStdString());
+    content_->accept(find);
+    osg::MatrixTransform* node = find.found.empty() ? nullptr
+                                 : find.found.front()->asTransform()
+                                     ? find.found.front()->asTransform()->asMatrixTransform()
+                                     : nullptr;
+    if (!node) return false;
+    dragNode_ = node;
+    dragStart_ = node->getMatrix();
+    dragEntity_ = selected_;
+    dragStartPos_ = event->position();
+    dragMoved_ = false;
+    drag_ = (event->modifiers() & Qt::ControlModifier) ? Drag::Turn : Drag::Move;
+    if (drag_ == Drag::Move &&
+        !pointOnPlane(event->position(), dragStart_.getTrans().z(), dragStartHit_)) {
+        drag_ = Drag::None;
+        return false;
+    }
+    return true;
+}
+
+void SceneView::continueDrag(QMouseEvent* event) {
+    osg::ref_ptr<osg::MatrixTransform> node;
+    if (!dragNode_.lock(node)) {
+        drag_ = Drag::None;
+        return;
+    }
+    if ((event->position() - dragStartPos_).manhattanLength() > 4) dragMoved_ = true;
+    if (!dragMoved_) return;
+    const osg::Vec3d origin = dragStart_.getTrans();
+    if (drag_ == Drag::Move) {
+        osg::Vec3d hit;
+        if (!pointOnPlane(event->position(), origin.z(), hit)) return;
+        const osg::Vec3d d = hit - dragStartHit_;
+        node->setMatrix(dragStart_ * osg::Matrixd::translate(d.x(), d.y(), 0.0));
+    } else {
+        // Half a degree per pixel, right turns counter-clockwise seen from above.
+        const double angle =
+            osg::DegreesToRadians(0.5 * (event->position().x() - dragStartPos_.x()));
+        node->setMatrix(dragStart_ * osg::Matrixd::translate(-origin) *
+                        osg::Matrixd::rotate(angle, osg::Vec3d(0, 0, 1)) *
+                        osg::Matrixd::translate(origin));
+    }
+    update();
+}
+
+void SceneView::endDrag(QMouseEvent* event) {
+    continueDrag(event);
+    const Drag was = drag_;
+    drag_ = Drag::None;
+    osg::ref_ptr<osg::MatrixTransform> node;
+    if (was == Drag::None || !dragMoved_ || !dragNode_.lock(node)) return;
+    const osg::Matrixd m = node->getMatrix();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    // OSG multiplies row vectors: its matrix is the transpose of Eigen's.
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) pose.linear()(r, c) = m(c, r);
+        pose.translation()(r) = m(3, r);
+    }
+    emit objectDragged(dragEntity_, pose);
+}
+
 void SceneView::mousePressEvent(QMouseEvent* event) {
+    if (beginDrag(event)) {
+        pressed_ = false;
+        return;  // the camera stays where it is
+    }
     if (event->button() == Qt::LeftButton) {
         pressed_ = true;
         pressPos_ = event->position().toPoint();
@@ -334,6 +426,11 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {
+    if (drag_ != Drag::None && event->button() == Qt::LeftButton) {
+        endDrag(event);
+        update();
+        return;
+    }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseButtonRelease(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
     if (event->button() == Qt::LeftButton && pressed_) {
@@ -347,6 +444,10 @@ void SceneView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void SceneView::mouseMoveEvent(QMouseEvent* event) {
+    if (drag_ != Drag::None) {
+        continueDrag(event);
+        return;
+    }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseMotion(p.x(), p.y());
     update();

@@ -6,7 +6,9 @@
 
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <osg/Group>
+#include <osg/MatrixTransform>
 #include <osg/observer_ptr>
 #include <osg/ref_ptr>
 #include <osgViewer/GraphicsWindow>
@@ -61,6 +63,13 @@ class SceneView : public QOpenGLWidget {
 
     QString selectedEntity() const { return selected_; }
 
+    // 3D editing: with it on, a left drag that starts on the selected object moves it along its
+    // supporting surface (its height stays), a Ctrl+left drag turns it about the vertical axis
+    // through its origin. The view moves the object's drawing while dragging and reports the
+    // final pose once, on release (objectDragged); the document makes it an undoable edit.
+    void setObjectDragEnabled(bool enabled) { dragEnabled_ = enabled; }
+    bool isDragging() const { return drag_ != Drag::None; }
+
   public slots:
     // Highlights the entity's nodes (and draws their bounds); "" clears. Emits selectionChanged
     // when the selection actually changes.
@@ -73,6 +82,8 @@ class SceneView : public QOpenGLWidget {
     // A left click (press and release without dragging) on the view; entityId is "" on empty space.
     void entityClicked(const QString& entityId, Qt::KeyboardModifiers modifiers);
     void selectionChanged(const QString& entityId);
+    // A drag of `entityId` ended with the object at `pose` (world, metres and radians).
+    void objectDragged(const QString& entityId, const Eigen::Isometry3d& pose);
 
   protected:
     void initializeGL() override;
@@ -93,6 +104,21 @@ class SceneView : public QOpenGLWidget {
     void applyHidden();
     int osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const;
     double scale() const;
+    // The world point under a widget position on the horizontal plane z = height.
+    bool pointOnPlane(const QPointF& widgetPos, double planeZ, osg::Vec3d& out) const;
+    bool beginDrag(QMouseEvent* event);
+    void continueDrag(QMouseEvent* event);
+    void endDrag(QMouseEvent* event);
+
+    enum class Drag { None, Move, Turn };
+    bool dragEnabled_ = false;
+    Drag drag_ = Drag::None;
+    QString dragEntity_;
+    osg::observer_ptr<osg::MatrixTransform> dragNode_;
+    osg::Matrixd dragStart_;
+    osg::Vec3d dragStartHit_;
+    QPointF dragStartPos_;
+    bool dragMoved_ = false;
 
     osg::ref_ptr<osgViewer::Viewer> viewer_;
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;

@@ -4,6 +4,7 @@ hbf_add_gui_test(gui_scene_view SceneViewTest.cpp)
 hbf_add_gui_test(gui_scene_document SceneDocumentTest.cpp)
 hbf_add_gui_test(gui_planner_runner PlannerRunnerTest.cpp)
 hbf_add_gui_test(gui_goals_panel GoalsPanelTest.cpp)
+hbf_add_gui_test(gui_drag DragTest.cpp)
 hbf_add_gui_test(gui_plan_panel PlanPanelTest.cpp)
 hbf_add_gui_test(gui_why_it_failed WhyItFailedTest.cpp)
 
