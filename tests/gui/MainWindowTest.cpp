@@ -1,37 +1,39 @@
+#include "EntityId.h"
 #include "MainWindow.h"
 #include "PlannerPanel.h"
-#include "SceneDocument.h"
-#include "manipulation/TabletopProblem.h"
-#include "planner/Planner.h"
 #include "RecentFiles.h"
+#include "SceneDocument.h"
 #include "SceneView.h"
 #include "Settings.h"
 #include "SurfaceFormat.h"
+#include "manipulation/TabletopProblem.h"
+#include "planner/Planner.h"
 
 #include <QAction>
 #include <QDockWidget>
 #include <QListView>
 #include <QListWidget>
-#include <QTableView>
 #include <QMenu>
 #include <QPushButton>
+#include <QTableView>
 
 #include <QApplication>
 #include <QDir>
-#include <functional>
-#include <tuple>
 #include <QElapsedTimer>
-#include <QTimer>
 #include <QImage>
 #include <QSet>
 #include <QSignalSpy>
+#include <QTimer>
+#include <QUndoStack>
 #include <QtTest>
+#include <functional>
+#include <tuple>
 
 using hbf::gui::MainWindow;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void rendersTheTableNotABlankFrame() {
         MainWindow window;
         window.show();
@@ -48,7 +50,8 @@ private slots:
             for (int x = 0; x < image.width(); x += 7) colours.insert(image.pixel(x, y));
         }
         // Background, grid, table top and legs at least: far more than one colour.
-        QVERIFY2(colours.size() > 10, qPrintable(QStringLiteral("only %1 colours").arg(colours.size())));
+        QVERIFY2(colours.size() > 10,
+                 qPrintable(QStringLiteral("only %1 colours").arg(colours.size())));
         // The table is drawn: some pixel is brownish (r > g > b).
         bool wood = false;
         for (int y = 0; y < image.height() && !wood; y += 3) {
@@ -81,10 +84,11 @@ private slots:
 
     void hasEveryDockAndTheyAreMovable() {
         MainWindow window;
-        const QStringList names{"sceneDock",         "propertiesDock",      "goalsDock",
-                                "plannerDock",       "backwardSearchDock",  "approximatePlanDock",
-                                "forwardSearchDock", "planDock",            "benchmarkDock",
-                                "logDock"};
+        const QStringList names{"sceneDock",          "propertiesDock",
+                                "goalsDock",          "plannerDock",
+                                "backwardSearchDock", "approximatePlanDock",
+                                "forwardSearchDock",  "planDock",
+                                "benchmarkDock",      "logDock"};
         QCOMPARE(window.docks().size(), names.size());
         for (const QString& name : names) {
             QDockWidget* dock = window.dock(name);
@@ -147,7 +151,8 @@ private slots:
 
     void actionsHaveShortcuts() {
         MainWindow window;
-        QCOMPARE(window.action(QStringLiteral("fileQuit"))->shortcut(), QKeySequence(QKeySequence::Quit));
+        QCOMPARE(window.action(QStringLiteral("fileQuit"))->shortcut(),
+                 QKeySequence(QKeySequence::Quit));
         QCOMPARE(window.action(QStringLiteral("viewFit"))->shortcut(), QKeySequence(Qt::Key_F));
     }
 
@@ -164,11 +169,14 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
         auto* plan = window.findChild<QListWidget*>(QStringLiteral("planList"));
         QVERIFY(plan && plan->count() > 0);
-        QVERIFY2(plan->item(0)->text().startsWith(QStringLiteral("1. ")), qPrintable(plan->item(0)->text()));
-        QVERIFY2(window.logPanel()->text().contains(QStringLiteral("solved after")), qPrintable(window.logPanel()->text()));
+        QVERIFY2(plan->item(0)->text().startsWith(QStringLiteral("1. ")),
+                 qPrintable(plan->item(0)->text()));
+        QVERIFY2(window.logPanel()->text().contains(QStringLiteral("solved after")),
+                 qPrintable(window.logPanel()->text()));
         auto* forward = window.findChild<QTableView*>(QStringLiteral("forwardSearchTable"));
         QVERIFY(forward && forward->model()->rowCount() > 0);
-        QCOMPARE(forward->model()->index(0, 6).data().toString(), QStringLiteral("(initial state)"));
+        QCOMPARE(forward->model()->index(0, 6).data().toString(),
+                 QStringLiteral("(initial state)"));
         auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
         QVERIFY(approximate);
     }
@@ -180,7 +188,8 @@ private slots:
         auto problem = hbf::manipulation::buildProblem(scene);
         hbf::planner::Control control;
         hbf::planner::PlannerOptions options;  // the panel's defaults: gbfs, H_FF, seed 1
-        const hbf::planner::Result headless = hbf::planner::Planner(options).solve(*problem, control);
+        const hbf::planner::Result headless =
+            hbf::planner::Planner(options).solve(*problem, control);
         QVERIFY(headless.solved());
 
         MainWindow window;
@@ -198,7 +207,8 @@ private slots:
         const auto result = finished.front().front().value<hbf::planner::Result>();
         QVERIFY(result.solved());
         QCOMPARE(result.plan.size(), headless.plan.size());
-        for (std::size_t i = 0; i < result.plan.size(); ++i) QCOMPARE(result.plan[i].name, headless.plan[i].name);
+        for (std::size_t i = 0; i < result.plan.size(); ++i)
+            QCOMPARE(result.plan[i].name, headless.plan[i].name);
         auto* plan = window.findChild<QListWidget*>(QStringLiteral("planList"));
         QCOMPARE(plan->count(), int(headless.plan.size()));
         MainWindow::Prompts prompts;
@@ -209,7 +219,7 @@ private slots:
     // Orbits and clicks in the view for `ms`, timing the event loop with a 10 ms timer; returns the
     // worst tick in ms and the frames drawn.
     std::tuple<double, quint64, double> exerciseView(hbf::gui::SceneView* view, int ms,
-                                            const std::function<bool()>& keepGoing) {
+                                                     const std::function<bool()>& keepGoing) {
         QElapsedTimer tick;
         tick.start();
         double worst = 0;
@@ -247,20 +257,37 @@ private slots:
         window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json"));
         QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
         hbf::gui::SceneView* view = window.sceneView();
+        // Orbiting and selecting, as before 3D dragging existed: a press on the selected object
+        // would drag it (an edit per press); gui_drag covers that.
+        view->setObjectDragEnabled(false);
+        {
+            // One edit of p6 (what a drag's release costs): rebuild of the view and the problem.
+            const auto& o = window.document()->scene().objects.front();
+            QElapsedTimer edit;
+            edit.start();
+            window.document()->setPose(
+                hbf::gui::EntityId::object(o.id),
+                o.pose.isometry().translation() + Eigen::Vector3d(0.001, 0, 0),
+                hbf::gui::SceneDocument::rpyOf(o.pose.isometry()), false);
+            qInfo("p6: one pose edit took %lld ms", static_cast<long long>(edit.elapsed()));
+            window.document()->undoStack()->undo();
+        }
         // Baseline: the same interaction with no run (the software GL of the test machine is slow).
-        const auto [idleWorst, idleFrames, idleFrameMs] = exerciseView(view, 1500, [] { return true; });
+        const auto [idleWorst, idleFrames, idleFrameMs] =
+            exerciseView(view, 1500, [] { return true; });
         hbf::gui::PlannerPanel* panel = window.plannerPanel();
         panel->run();
         QVERIFY(panel->runner()->isActive());
         const auto [runWorst, runFrames, runFrameMs] =
             exerciseView(view, 2000, [panel] { return panel->runner()->isActive(); });
-        qInfo("p6: worst event-loop tick, orbiting and selecting: idle %.1f ms (%llu frames, worst "
-              "frame %.1f ms), while planning %.1f ms (%llu frames, worst frame %.1f ms, %lld "
-              "expansions); worst batch gap %.1f ms",
-              idleWorst, static_cast<unsigned long long>(idleFrames), idleFrameMs, runWorst,
-              static_cast<unsigned long long>(runFrames), runFrameMs,
-              static_cast<long long>(panel->runner()->statistics().expansions),
-              panel->runner()->worstBatchGapMs());
+        qInfo(
+            "p6: worst event-loop tick, orbiting and selecting: idle %.1f ms (%llu frames, worst "
+            "frame %.1f ms), while planning %.1f ms (%llu frames, worst frame %.1f ms, %lld "
+            "expansions); worst batch gap %.1f ms",
+            idleWorst, static_cast<unsigned long long>(idleFrames), idleFrameMs, runWorst,
+            static_cast<unsigned long long>(runFrames), runFrameMs,
+            static_cast<long long>(panel->runner()->statistics().expansions),
+            panel->runner()->worstBatchGapMs());
         QVERIFY(runFrames > 0);
         // The goal is 50 ms (DESIGN.md §5). On the shared 2-core test machine the idle baseline
         // alone exceeds it (other processes' load), so the test only guards against freezes; the
@@ -277,7 +304,8 @@ private slots:
         MainWindow window;
         window.log(hbf::gui::LogPanel::Level::Error, QStringLiteral("scene.json:3: bad field"));
         QCOMPARE(window.logPanel()->lineCount(), 1);
-        QVERIFY(window.logPanel()->text().contains(QStringLiteral("error: scene.json:3: bad field")));
+        QVERIFY(
+            window.logPanel()->text().contains(QStringLiteral("error: scene.json:3: bad field")));
     }
 
     void orbitingChangesTheFrame() {
@@ -292,8 +320,9 @@ private slots:
         const QPoint c = view->rect().center();
         QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, c);
         for (int i = 1; i <= 10; ++i) {
-            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(i * 15, 0)), view->mapToGlobal(QPointF(c + QPoint(i * 15, 0))),
-                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(i * 15, 0)),
+                             view->mapToGlobal(QPointF(c + QPoint(i * 15, 0))), Qt::NoButton,
+                             Qt::LeftButton, Qt::NoModifier);
             QApplication::sendEvent(view, &move);
         }
         QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, c + QPoint(150, 0));
