@@ -255,6 +255,22 @@ bool MainWindow::newScene() {
     return true;
 }
 
+bool MainWindow::openPlan(const QString& path) {
+    try {
+        const QString sceneFile = document_->isModified() ? QString() : document_->filePath();
+        plan_->setAnimation(
+            loadPlanAnimation(std::make_shared<const scene::Scene>(document_->scene()),
+                              sceneFile.toStdString(), path.toStdString()));
+    } catch (const std::exception& e) {
+        showError(tr("Cannot open plan"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    dock(QStringLiteral("planDock"))->show();
+    dock(QStringLiteral("planDock"))->raise();
+    log(LogPanel::Level::Info, tr("opened plan %1").arg(path));
+    return true;
+}
+
 bool MainWindow::openFile(const QString& path) {
     if (!maybeSave()) return false;
     startLoading(path, false);
@@ -607,6 +623,16 @@ void MainWindow::createActions() {
         if (!path.isEmpty()) openFile(path);
     });
     file->addAction(open);
+    QAction* openPlanAction = make(tr("Open &Plan…"), QStringLiteral("fileOpenPlan"));
+    connect(openPlanAction, &QAction::triggered, this, [this] {
+        const QString start = document_->filePath().isEmpty()
+                                  ? QDir::homePath()
+                                  : QFileInfo(document_->filePath()).absolutePath();
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Plan"), start,
+                                                          tr("Plan files (*.json);;All files (*)"));
+        if (!path.isEmpty()) openPlan(path);
+    });
+    file->addAction(openPlanAction);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->menuAction()->setObjectName(QStringLiteral("fileRecent"));
     connect(recentMenu_, &QMenu::triggered, this, [this](QAction* a) {

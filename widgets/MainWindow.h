@@ -78,6 +78,10 @@ class MainWindow : public QMainWindow {
     // An untitled copy of a scene file (File > New From Example).
     bool openCopy(const QString& path);
     bool newScene();
+    // Reads a plan file of the open scene into the Plan dock (File > Open Plan), checked against
+    // the scene file's hash while the scene is unmodified. False, with the reason shown, when the
+    // plan does not fit.
+    bool openPlan(const QString& path);
     // Saves to the document's file, or asks for one. False when it failed or was cancelled.
     bool save();
     bool saveAs();

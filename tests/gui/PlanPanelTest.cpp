@@ -238,6 +238,31 @@ class PlanPanelTest : public QObject {
         window.setPrompts(prompts);
     }
 
+    void aPlanFileOpensInThePlanDock() {
+        MainWindow window;
+        window.show();
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(kPushCabinet);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
+        QString shown;
+        MainWindow::Prompts prompts;
+        prompts.error = [&shown](const QString&, const QString& text) { shown = text; };
+        prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
+        window.setPrompts(prompts);
+        QVERIFY(window.openPlan(
+            QStringLiteral(HBF_SOURCE_DIR "/tests/data/gui/push_cabinet.plan.json")));
+        QCOMPARE(window.planPanel()->animation()->actionCount(), 4);
+        QCOMPARE(window.planPanel()->list()->count(), 4);
+        window.planPanel()->seek(1.0);
+        QVERIFY(window.planPanel()->isShowing());
+        // A plan of another scene is refused with the reason; the dock keeps what it had.
+        window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/examples/pick_place_gripper.json"));
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, 10000);
+        QVERIFY(!window.openPlan(
+            QStringLiteral(HBF_SOURCE_DIR "/tests/data/gui/push_cabinet.plan.json")));
+        QVERIFY2(shown.contains(QStringLiteral("scene_hash")), qPrintable(shown));
+    }
+
     void noPlanMeansNothingToPlay() {
         hbf::gui::SceneView view;
         hbf::gui::PlanPanel panel(&view);
