@@ -27,8 +27,10 @@ namespace hbf::gui {
 
 class Autosave;
 class BackwardSearchPanel;
+class BenchmarkPanel;
 class GhostController;
 class GoalsPanel;
+class PlanPanel;
 class PlannerPanel;
 class PropertiesPanel;
 class RecentFiles;
@@ -43,7 +45,7 @@ struct SceneLoadResult;
 // to the settings on close and restored on construction (Settings.h).
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     // Bumped whenever the set of docks changes, so that an old saved layout is ignored.
     static constexpr int kLayoutVersion = 1;
 
@@ -66,6 +68,8 @@ public:
     BackwardSearchPanel* backwardSearchPanel() const { return backward_; }
     GhostController* ghostController() const { return ghosts_; }
     GoalsPanel* goalsPanel() const { return goals_; }
+    PlanPanel* planPanel() const { return plan_; }
+    BenchmarkPanel* benchmarkPanel() const { return bench_; }
 
     // Reads a scene file in the background and shows it when read (documentOpened), or shows its
     // error (file:line:column: field: message) and keeps the current scene (openFailed). Asks
@@ -74,6 +78,10 @@ public:
     // An untitled copy of a scene file (File > New From Example).
     bool openCopy(const QString& path);
     bool newScene();
+    // Reads a plan file of the open scene into the Plan dock (File > Open Plan), checked against
+    // the scene file's hash while the scene is unmodified. False, with the reason shown, when the
+    // plan does not fit.
+    bool openPlan(const QString& path);
     // Saves to the document's file, or asks for one. False when it failed or was cancelled.
     bool save();
     bool saveAs();
@@ -114,14 +122,14 @@ public:
     // Puts every dock back where a fresh install has it.
     void resetLayout();
 
-signals:
+  signals:
     void documentOpened(const QString& path);
     void openFailed(const QString& path, const QString& message);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void createDocks();
     void createActions();
     void setDocument(SceneDocument* document);
@@ -157,7 +165,11 @@ private:
     BackwardSearchPanel* backward_ = nullptr;
     GhostController* ghosts_ = nullptr;
     GoalsPanel* goals_ = nullptr;
-    QListWidget* plan_ = nullptr;
+    PlanPanel* plan_ = nullptr;
+    BenchmarkPanel* bench_ = nullptr;
+    // The document's file and whether it was saved, when the current run started (plan export).
+    QString runScenePath_;
+    bool runSceneUnmodified_ = false;
     QUndoGroup* undoGroup_ = nullptr;
     Prompts prompts_;
     QFutureWatcher<SceneLoadResult>* loader_ = nullptr;

@@ -3,9 +3,11 @@
 #include "SceneGraph.h"
 
 #include <QElapsedTimer>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <cmath>
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geode>
@@ -22,7 +24,7 @@ namespace {
 
 // Collects the nodes tagged with one entity id.
 class FindEntity : public osg::NodeVisitor {
-public:
+  public:
     explicit FindEntity(std::string id)
         : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), id_(std::move(id)) {}
     void apply(osg::Node& node) override {
@@ -34,7 +36,7 @@ public:
     }
     std::vector<osg::Node*> found;
 
-private:
+  private:
     std::string id_;
 };
 
@@ -91,7 +93,8 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
         material->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.28f, 0.24f, 0.04f, 1.f));
         highlight_ = material;
     }
-    root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel, osg::StateAttribute::ON);
+    root_->getOrCreateStateSet()->setAttributeAndModes(new osg::LightModel,
+                                                       osg::StateAttribute::ON);
 
     viewer_ = new osgViewer::Viewer;
     viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
@@ -118,6 +121,7 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
     clearHighlight();
     content_->removeChildren(0, content_->getNumChildren());
     if (node) content_->addChild(node);
+    applyHidden();
     refreshSelection();
     update();
 }
@@ -125,6 +129,43 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
 void SceneView::addLayer(osg::ref_ptr<osg::Node> node) {
     if (node) root_->insertChild(root_->getChildIndex(overlay_.get()), node);
     update();
+}
+
+void SceneView::removeLayer(osg::Node* node) {
+    if (node) root_->removeChild(node);
+    update();
+}
+
+void SceneView::setHiddenEntityPrefixes(const QStringList& prefixes) {
+    if (prefixes == hidden_) return;
+    hidden_ = prefixes;
+    applyHidden();
+    update();
+}
+
+void SceneView::applyHidden() {
+    class Apply : public osg::NodeVisitor {
+      public:
+        explicit Apply(const QStringList& prefixes)
+            : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), prefixes_(prefixes) {}
+        void apply(osg::Node& node) override {
+            const std::string id = hbf::gui::entityOf(&node);
+            if (!id.empty()) {
+                const QString entity = QString::fromStdString(id);
+                bool hide = false;
+                for (const QString& p : prefixes_) hide = hide || entity.startsWith(p);
+                node.setNodeMask(hide ? 0u : ~0u);
+                return;
+            }
+            traverse(node);
+        }
+
+      private:
+        const QStringList& prefixes_;
+    } visitor(hidden_);
+    // Node masks of 0 stop ordinary visitors, so this one must see every node.
+    visitor.setNodeMaskOverride(~0u);
+    content_->accept(visitor);
 }
 
 void SceneView::clearHighlight() {
@@ -223,8 +264,10 @@ void SceneView::fitToScene() {
     // Look from the front-right, above: the usual view of a tabletop.
     osg::Vec3d dir(1.0, -1.4, 0.9);
     dir.normalize();
-    orbit_->setTransformation(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre), osg::Vec3d(0, 0, 1));
-    orbit_->setHomePosition(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre), osg::Vec3d(0, 0, 1));
+    orbit_->setTransformation(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre),
+                              osg::Vec3d(0, 0, 1));
+    orbit_->setHomePosition(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre),
+                            osg::Vec3d(0, 0, 1));
     update();
 }
 
@@ -238,9 +281,13 @@ void SceneView::setAxesVisible(bool visible) {
     update();
 }
 
-double SceneView::scale() const { return devicePixelRatioF(); }
+double SceneView::scale() const {
+    return devicePixelRatioF();
+}
 
-osgGA::EventQueue* SceneView::eventQueue() const { return window_->getEventQueue(); }
+osgGA::EventQueue* SceneView::eventQueue() const {
+    return window_->getEventQueue();
+}
 
 void SceneView::initializeGL() {}
 
@@ -267,14 +314,108 @@ void SceneView::paintGL() {
 
 int SceneView::osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const {
     switch (button) {
-        case Qt::LeftButton: return (mods & Qt::ShiftModifier) ? 2 : 1;
-        case Qt::MiddleButton: return 2;
-        case Qt::RightButton: return 3;
-        default: return 0;
+        case Qt::LeftButton:
+            return (mods & Qt::ShiftModifier) ? 2 : 1;
+        case Qt::MiddleButton:
+            return 2;
+        case Qt::RightButton:
+            return 3;
+        default:
+            return 0;
     }
 }
 
+bool SceneView::pointOnPlane(const QPointF& widgetPos, double planeZ, osg::Vec3d& out) const {
+    syncCamera();
+    auto* camera = viewer_->getCamera();
+    const double x = widgetPos.x() * scale();
+    const double y = (height() - widgetPos.y()) * scale();
+    const osg::Matrixd inverse =
+        osg::Matrixd::inverse(camera->getViewMatrix() * camera->getProjectionMatrix() *
+                              camera->getViewport()->computeWindowMatrix());
+    const osg::Vec3d a = osg::Vec3d(x, y, 0.0) * inverse;
+    const osg::Vec3d b = osg::Vec3d(x, y, 1.0) * inverse;
+    const double dz = b.z() - a.z();
+    if (std::abs(dz) < 1e-12) return false;  // looking along the plane
+    const double t = (planeZ - a.z()) / dz;
+    if (t < 0) return false;  // the plane is behind the camera
+    out = a + (b - a) * t;
+    return true;
+}
+
+bool SceneView::beginDrag(QMouseEvent* event) {
+    if (!dragEnabled_ || event->button() != Qt::LeftButton ||
+        (event->modifiers() & Qt::ShiftModifier))
+        return false;
+    if (selected_.isEmpty() || !selected_.startsWith(QStringLiteral("object/"))) return false;
+    if (entityAt(event->position().toPoint()) != selected_) return false;
+    FindEntity find(selected_.toStdString());
+    content_->accept(find);
+    osg::MatrixTransform* node = find.found.empty() ? nullptr
+                                 : find.found.front()->asTransform()
+                                     ? find.found.front()->asTransform()->asMatrixTransform()
+                                     : nullptr;
+    if (!node) return false;
+    dragNode_ = node;
+    dragStart_ = node->getMatrix();
+    dragEntity_ = selected_;
+    dragStartPos_ = event->position();
+    dragMoved_ = false;
+    drag_ = (event->modifiers() & Qt::ControlModifier) ? Drag::Turn : Drag::Move;
+    if (drag_ == Drag::Move &&
+        !pointOnPlane(event->position(), dragStart_.getTrans().z(), dragStartHit_)) {
+        drag_ = Drag::None;
+        return false;
+    }
+    return true;
+}
+
+void SceneView::continueDrag(QMouseEvent* event) {
+    osg::ref_ptr<osg::MatrixTransform> node;
+    if (!dragNode_.lock(node)) {
+        drag_ = Drag::None;
+        return;
+    }
+    if ((event->position() - dragStartPos_).manhattanLength() > 4) dragMoved_ = true;
+    if (!dragMoved_) return;
+    const osg::Vec3d origin = dragStart_.getTrans();
+    if (drag_ == Drag::Move) {
+        osg::Vec3d hit;
+        if (!pointOnPlane(event->position(), origin.z(), hit)) return;
+        const osg::Vec3d d = hit - dragStartHit_;
+        node->setMatrix(dragStart_ * osg::Matrixd::translate(d.x(), d.y(), 0.0));
+    } else {
+        // Half a degree per pixel, right turns counter-clockwise seen from above.
+        const double angle =
+            osg::DegreesToRadians(0.5 * (event->position().x() - dragStartPos_.x()));
+        node->setMatrix(dragStart_ * osg::Matrixd::translate(-origin) *
+                        osg::Matrixd::rotate(angle, osg::Vec3d(0, 0, 1)) *
+                        osg::Matrixd::translate(origin));
+    }
+    update();
+}
+
+void SceneView::endDrag(QMouseEvent* event) {
+    continueDrag(event);
+    const Drag was = drag_;
+    drag_ = Drag::None;
+    osg::ref_ptr<osg::MatrixTransform> node;
+    if (was == Drag::None || !dragMoved_ || !dragNode_.lock(node)) return;
+    const osg::Matrixd m = node->getMatrix();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    // OSG multiplies row vectors: its matrix is the transpose of Eigen's.
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) pose.linear()(r, c) = m(c, r);
+        pose.translation()(r) = m(3, r);
+    }
+    emit objectDragged(dragEntity_, pose);
+}
+
 void SceneView::mousePressEvent(QMouseEvent* event) {
+    if (beginDrag(event)) {
+        pressed_ = false;
+        return;  // the camera stays where it is
+    }
     if (event->button() == Qt::LeftButton) {
         pressed_ = true;
         pressPos_ = event->position().toPoint();
@@ -285,6 +426,11 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {
+    if (drag_ != Drag::None && event->button() == Qt::LeftButton) {
+        endDrag(event);
+        update();
+        return;
+    }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseButtonRelease(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
     if (event->button() == Qt::LeftButton && pressed_) {
@@ -298,6 +444,10 @@ void SceneView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void SceneView::mouseMoveEvent(QMouseEvent* event) {
+    if (drag_ != Drag::None) {
+        continueDrag(event);
+        return;
+    }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseMotion(p.x(), p.y());
     update();
@@ -305,14 +455,16 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* event) {
     const QPointF p = event->position() * scale();
-    eventQueue()->mouseDoubleButtonPress(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
+    eventQueue()->mouseDoubleButtonPress(p.x(), p.y(),
+                                         osgButton(event->button(), event->modifiers()));
     update();
 }
 
 void SceneView::wheelEvent(QWheelEvent* event) {
     const int dy = event->angleDelta().y();
     if (dy == 0) return;
-    eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP : osgGA::GUIEventAdapter::SCROLL_DOWN);
+    eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
+                                     : osgGA::GUIEventAdapter::SCROLL_DOWN);
     update();
 }
 
@@ -324,6 +476,8 @@ void SceneView::keyPressEvent(QKeyEvent* event) {
     QOpenGLWidget::keyPressEvent(event);
 }
 
-void SceneView::keyReleaseEvent(QKeyEvent* event) { QOpenGLWidget::keyReleaseEvent(event); }
+void SceneView::keyReleaseEvent(QKeyEvent* event) {
+    QOpenGLWidget::keyReleaseEvent(event);
+}
 
 }  // namespace hbf::gui

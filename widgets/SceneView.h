@@ -2,10 +2,13 @@
 
 #include <QOpenGLWidget>
 #include <QString>
+#include <QStringList>
 
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <osg/Group>
+#include <osg/MatrixTransform>
 #include <osg/observer_ptr>
 #include <osg/ref_ptr>
 #include <osgViewer/GraphicsWindow>
@@ -23,7 +26,7 @@ namespace hbf::gui {
 // Frames are drawn on demand (update()), never in a busy loop.
 class SceneView : public QOpenGLWidget {
     Q_OBJECT
-public:
+  public:
     explicit SceneView(QWidget* parent = nullptr);
     ~SceneView() override;
 
@@ -33,6 +36,12 @@ public:
     // A layer drawn over the content that clicks do not pick and setContent() keeps (the search
     // ghosts, GhostLayer.h). Call update() after changing it.
     void addLayer(osg::ref_ptr<osg::Node> node);
+    void removeLayer(osg::Node* node);
+    // Content entities whose id starts with one of these prefixes ("robot", "object/") are not
+    // drawn nor picked, until the list changes; kept across setContent(). Plan playback uses it to
+    // replace the static robot and objects with its moving ones.
+    void setHiddenEntityPrefixes(const QStringList& prefixes);
+    QStringList hiddenEntityPrefixes() const { return hidden_; }
 
     // Aim the camera so that the whole content is in view.
     void fitToScene();
@@ -54,20 +63,29 @@ public:
 
     QString selectedEntity() const { return selected_; }
 
-public slots:
+    // 3D editing: with it on, a left drag that starts on the selected object moves it along its
+    // supporting surface (its height stays), a Ctrl+left drag turns it about the vertical axis
+    // through its origin. The view moves the object's drawing while dragging and reports the
+    // final pose once, on release (objectDragged); the document makes it an undoable edit.
+    void setObjectDragEnabled(bool enabled) { dragEnabled_ = enabled; }
+    bool isDragging() const { return drag_ != Drag::None; }
+
+  public slots:
     // Highlights the entity's nodes (and draws their bounds); "" clears. Emits selectionChanged
     // when the selection actually changes.
     void setSelectedEntity(const QString& entityId);
     // Re-applies the highlight after the content was rebuilt.
     void refreshSelection();
 
-signals:
+  signals:
     void frameRendered();
     // A left click (press and release without dragging) on the view; entityId is "" on empty space.
     void entityClicked(const QString& entityId, Qt::KeyboardModifiers modifiers);
     void selectionChanged(const QString& entityId);
+    // A drag of `entityId` ended with the object at `pose` (world, metres and radians).
+    void objectDragged(const QString& entityId, const Eigen::Isometry3d& pose);
 
-protected:
+  protected:
     void initializeGL() override;
     void resizeGL(int w, int h) override;
     void paintGL() override;
@@ -79,12 +97,28 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
 
-private:
+  private:
     osgGA::EventQueue* eventQueue() const;
     void syncCamera() const;
     void clearHighlight();
+    void applyHidden();
     int osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const;
     double scale() const;
+    // The world point under a widget position on the horizontal plane z = height.
+    bool pointOnPlane(const QPointF& widgetPos, double planeZ, osg::Vec3d& out) const;
+    bool beginDrag(QMouseEvent* event);
+    void continueDrag(QMouseEvent* event);
+    void endDrag(QMouseEvent* event);
+
+    enum class Drag { None, Move, Turn };
+    bool dragEnabled_ = false;
+    Drag drag_ = Drag::None;
+    QString dragEntity_;
+    osg::observer_ptr<osg::MatrixTransform> dragNode_;
+    osg::Matrixd dragStart_;
+    osg::Vec3d dragStartHit_;
+    QPointF dragStartPos_;
+    bool dragMoved_ = false;
 
     osg::ref_ptr<osgViewer::Viewer> viewer_;
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
@@ -97,6 +131,7 @@ private:
     osg::ref_ptr<osg::StateAttribute> highlight_;
     std::vector<osg::observer_ptr<osg::Node>> highlighted_;
     QString selected_;
+    QStringList hidden_;
     QPoint pressPos_;
     bool pressed_ = false;
     quint64 frames_ = 0;
