@@ -1,7 +1,7 @@
 // Pausing and resuming gives the same plan as an uninterrupted run (issue 7, docs/reliability.md):
 // a run is paused at random instants (sampling, IK, motion planning alike) for a while each time,
 // then resumed; the plan, action by action and path by path, equals the uninterrupted run's.
-// As a test on examples/kitchen.json (22 actions, about 1.5 s); HBF_PAUSE_SCENE=scenes/paper/...
+// As a test on examples/kitchen.json (about 0.1 s of planning under greedy growth); HBF_PAUSE_SCENE=scenes/paper/...
 // runs it on another scene (p5_crowded: about 8 s per run).
 #include "manipulation/ManipulationPayload.h"
 #include "manipulation/TabletopProblem.h"
@@ -41,7 +41,8 @@ PlanRun plan(const hbf::scene::Scene& scene, bool interrupt) {
     if (interrupt) {
         pauser = std::thread([&] {
             std::mt19937 rng(11);
-            std::uniform_int_distribution<int> gap(5, 100), hold(10, 60);
+            // Short gaps: the kitchen plans in about 0.1 s of CPU under greedy growth.
+            std::uniform_int_distribution<int> gap(1, 15), hold(5, 30);
             while (!done.load()) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(gap(rng)));
                 if (done.load()) break;
