@@ -835,7 +835,6 @@ class RelocateSampler final : public DomainSampler {
               SampleBatch& batch) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
-        const ManipulationLayout& l = dom.layout();
         Eigen::Vector3d delta = p2.translation() - p1.translation();
         delta.z() = 0;
         const double dist = delta.norm();
@@ -890,12 +889,25 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("push misses the pose");
             return false;
         }
-        const ValueId q1v = dom.addConfig(*q1, ConfigTag{});
-        const ValueId q2v = dom.addConfig(*q2, ConfigTag{});
+        pushAction(batch, {*q1, *qc, *q2}, att, p1v, endValue, {p1, p1, end});
+        return true;
+    }
+
+    // The Push action along `path`: its first segment approaches the object empty-handed, the rest
+    // moves it (attached by `att`); `objectPath` is the object's pose at each waypoint.
+    void pushAction(planner::SampleBatch& batch, const std::vector<Eigen::VectorXd>& path,
+                    const collision::Attachment& att, ValueId p1v, ValueId endValue,
+                    std::vector<geometry::Pose> objectPath) {
+        ManipulationDomain& dom = d();
+        const ManipulationWorld& wo = w();
+        const ManipulationLayout& l = dom.layout();
+        const ValueId q1v = dom.addConfig(path.front(), ConfigTag{});
+        const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
         MotionRecord rec;
-        rec.path = {*q1, *qc, *q2};
-        rec.sweeps.push_back(sweepOf(dom, {*q1, *qc}, std::nullopt));
-        rec.sweeps.push_back(sweepOf(dom, {*qc, *q2}, att));
+        rec.path = path;
+        rec.sweeps.push_back(sweepOf(dom, {path[0], path[1]}, std::nullopt));
+        rec.sweeps.push_back(
+            sweepOf(dom, std::vector<Eigen::VectorXd>(path.begin() + 1, path.end()), att));
         const int motion = dom.addMotion(rec);
         Action a;
         a.actionTemplate = l.push;
@@ -911,14 +923,13 @@ class RelocateSampler final : public DomainSampler {
         a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = ManipulationActionKind::Push;
-        payload->path = rec.path;
+        payload->path = path;
         payload->object = object_;
-        payload->objectBefore = p1;
-        payload->objectAfter = end;
-        payload->objectPath = {p1, p1, end};
+        payload->objectBefore = objectPath.front();
+        payload->objectAfter = objectPath.back();
+        payload->objectPath = std::move(objectPath);
         a.payload = std::move(payload);
         batch.actions.push_back(std::move(a));
-        return true;
     }
 
     bool pushes() const { return w().pushesObject(object_); }
@@ -947,7 +958,6 @@ class RelocateSampler final : public DomainSampler {
                   const geometry::Pose& p2, SampleBatch& batch) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
-        const ManipulationLayout& l = dom.layout();
         Eigen::Vector3d delta = p2.translation() - p1.translation();
         delta.z() = 0;
         const double dist = delta.norm();
@@ -1042,35 +1052,7 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("push misses the pose");
             return false;
         }
-        const ValueId q1v = dom.addConfig(path.front(), ConfigTag{});
-        const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
-        MotionRecord rec;
-        rec.path = path;
-        rec.sweeps.push_back(sweepOf(dom, {path[0], path[1]}, std::nullopt));
-        rec.sweeps.push_back(
-            sweepOf(dom, std::vector<Eigen::VectorXd>(path.begin() + 1, path.end()), att));
-        const int motion = dom.addMotion(rec);
-        Action a;
-        a.actionTemplate = l.push;
-        const auto& qt = dom.problem().variable(l.config).values;
-        const auto& pt = dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
-        a.name = callName("Push", {qt.label(q1v), qt.label(q2v), wo.object(object_).id,
-                                   pt.label(p1v), pt.label(endValue)});
-        a.args = {q1v, q2v, object_, p1v, endValue};
-        a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
-        for (int o = 0; o < wo.objectCount(); ++o) {
-            if (o != object_) a.preconditions.push_back(dom.collisionFree(o, motion));
-        }
-        a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
-        auto payload = std::make_shared<ManipulationPayload>();
-        payload->kind = ManipulationActionKind::Push;
-        payload->path = path;
-        payload->object = object_;
-        payload->objectBefore = p1;
-        payload->objectAfter = end;
-        payload->objectPath = std::move(objectPath);
-        a.payload = std::move(payload);
-        batch.actions.push_back(std::move(a));
+        pushAction(batch, path, att, p1v, endValue, std::move(objectPath));
         return true;
     }
 
