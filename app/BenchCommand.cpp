@@ -13,10 +13,12 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QTemporaryDir>
 
 #include <fcntl.h>
@@ -271,12 +273,24 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         QStringLiteral("Seconds a trial may run past --timeout before it is killed as hung "
                        "(default 10 + timeout/4)."),
         QStringLiteral("S"));
+    const QCommandLineOption plot(
+        QStringLiteral("plot"),
+        QStringLiteral("Write the rows to DIR/bench.csv and chart them as PNG in DIR/<problem>/ "
+                       "(success rate, runtime histogram, states visited; hbf plot)."),
+        QStringLiteral("DIR"));
     parser.addOptions(
-        {trials, timeout, heuristics, search, jobs, seedBase, csv, json, graceOption});
+        {trials, timeout, heuristics, search, jobs, seedBase, csv, json, graceOption, plot});
     if (!parser.parse(args)) {
         printError(cmd, parser.errorText());
         return kExitBadInput;
     }
+#ifndef HBF_WITH_GUI
+    if (parser.isSet(plot)) {
+        printError(cmd, QStringLiteral("--plot: this hbf was built without the GUI "
+                                       "(HBF_BUILD_GUI=OFF), which draws the charts"));
+        return kExitBadInput;
+    }
+#endif
     if (parser.isSet(QStringLiteral("help"))) {
         printOut(commandHelp(parser, cmd));
         return kExitOk;
@@ -537,7 +551,7 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
                 .arg(std::chrono::duration<double>(Clock::now() - batchStart).count(), 0, 'f', 1);
     printOut(text);
 
-    if (parser.isSet(csv)) {
+    auto writeCsv = [&](const std::string& target) -> bool {
         QString rows = QStringLiteral(
             "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,"
             "collision_checks,motion_share,wall_s\n");
@@ -561,11 +575,37 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         const QByteArray bytes = rows.toUtf8();
         try {
             io::writeFileAtomically(
-                parser.value(csv).toStdString(),
+                target,
                 std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
         } catch (const std::exception& e) {
             printError(cmd, QString::fromUtf8(e.what()));
+            return false;
+        }
+        return true;
+    };
+    if (parser.isSet(csv) && !writeCsv(parser.value(csv).toStdString())) return kExitBadInput;
+    if (parser.isSet(plot)) {
+        // The charts need a QApplication, this command has a QCoreApplication: `hbf plot` draws
+        // them in a child process (offscreen when there is no display).
+        const QString dir = parser.value(plot);
+        std::error_code ec;
+        std::filesystem::create_directories(dir.toStdString(), ec);
+        const QString rowsFile = QDir(dir).filePath(QStringLiteral("bench.csv"));
+        if (ec) {
+            printError(cmd, QStringLiteral("--plot: cannot create '%1': %2")
+                                .arg(dir, QString::fromStdString(ec.message())));
             return kExitBadInput;
+        }
+        if (!writeCsv(rowsFile.toStdString())) return kExitBadInput;
+        QProcess plotter;
+        plotter.setProcessChannelMode(QProcess::ForwardedChannels);
+        plotter.start(QCoreApplication::applicationFilePath(),
+                      {QStringLiteral("plot"), rowsFile, QStringLiteral("--out"), dir});
+        if (!plotter.waitForFinished(120000) || plotter.exitStatus() != QProcess::NormalExit ||
+            plotter.exitCode() != 0) {
+            printError(cmd,
+                       QStringLiteral("--plot: hbf plot failed (exit %1)").arg(plotter.exitCode()));
+            return kExitInternalError;
         }
     }
     if (parser.isSet(json)) {

@@ -9,6 +9,7 @@ const std::vector<Command>& commands() {
 #ifdef HBF_WITH_GUI
         {"gui", "Open the workbench window (the default), optionally on a scene file", true, &runGui},
         {"render", "Draw a scene, or a plan's animation frames, as PNG (needs a display)", true, &runRender},
+        {"plot", "Chart the rows of hbf bench --csv as PNG (no display needed)", true, &runPlot},
 #endif
         {"plan", "Plan with HBF on a problem file (headless) and print the outcome", false, &runPlan},
         {"validate", "Check scene or problem files and print a one-line summary of each", false, &runValidate},

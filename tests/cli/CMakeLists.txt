@@ -270,3 +270,13 @@ add_test(NAME cli_plan_out_deterministic
          COMMAND ${CMAKE_COMMAND} -DHBF=$<TARGET_FILE:hbf> -DWORKDIR=${PROJECT_SOURCE_DIR}
                  -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_deterministic.cmake)
 set_tests_properties(cli_plan_out_deterministic PROPERTIES LABELS cli ENVIRONMENT "${HBF_CLI_NO_DISPLAY}")
+
+# hbf bench --plot / hbf plot: the Benchmark dock's charts as PNG, without a display.
+if(HBF_BUILD_GUI)
+  hbf_add_cli_test(bench_plot EXIT 0 STDOUT "push_cabinet/benchmark-visited\\.png"
+    ARGS bench scenes/examples/push_cabinet.json --trials 2 --jobs 2 --timeout 20
+         --plot ${CMAKE_CURRENT_BINARY_DIR}/bench-plot)
+  hbf_add_cli_test(plot_not_bench_rows EXIT 2 STDERR "push_cabinet\\.json:1: header: not the rows of hbf bench --csv"
+    ARGS plot scenes/examples/push_cabinet.json --out ${CMAKE_CURRENT_BINARY_DIR}/plot-refused)
+  hbf_add_cli_test(plot_usage EXIT 2 STDERR "usage: hbf plot ROWS.csv --out DIR" ARGS plot)
+endif()
