@@ -56,6 +56,9 @@ endforeach()
 # --- Crash-safe saving. ---
 hbf_add_core_test(reliability_tests CrashSafeSaveTest.cpp)
 
+# --- Invariances: a moved world, renamed objects, a far obstacle keep problems solvable. ---
+hbf_add_core_test(invariance_tests InvarianceTest.cpp)
+
 # --- Cancel latency (short version; the 100-instant measurement is in docs/reliability.md). ---
 hbf_add_core_test(cancel_latency_tests CancelLatencyTest.cpp PauseResumeTest.cpp)
 
