@@ -878,7 +878,20 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("outside region");
             return false;
         }
+        return pushAction(batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
+    }
+
+    // The Push action along `path`, a sample that passed every check: its first segment approaches
+    // the object empty-handed, the rest moves it (attached by `att`) towards `p2`; `objectPath` is
+    // the object's pose at each waypoint. False (rejected) when an exact target pose was missed.
+    bool pushAction(planner::SampleBatch& batch, const std::vector<Eigen::VectorXd>& path,
+                    const collision::Attachment& att, ValueId p1v, const geometry::Pose& p2,
+                    std::vector<geometry::Pose> objectPath) {
+        ManipulationDomain& dom = d();
+        const ManipulationWorld& wo = w();
+        const ManipulationLayout& l = dom.layout();
         batch.stats.accept();
+        const geometry::Pose& end = objectPath.back();
         const ValueId endValue =
             target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
                 ? target_.pose
@@ -889,18 +902,6 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("push misses the pose");
             return false;
         }
-        pushAction(batch, {*q1, *qc, *q2}, att, p1v, endValue, {p1, p1, end});
-        return true;
-    }
-
-    // The Push action along `path`: its first segment approaches the object empty-handed, the rest
-    // moves it (attached by `att`); `objectPath` is the object's pose at each waypoint.
-    void pushAction(planner::SampleBatch& batch, const std::vector<Eigen::VectorXd>& path,
-                    const collision::Attachment& att, ValueId p1v, ValueId endValue,
-                    std::vector<geometry::Pose> objectPath) {
-        ManipulationDomain& dom = d();
-        const ManipulationWorld& wo = w();
-        const ManipulationLayout& l = dom.layout();
         const ValueId q1v = dom.addConfig(path.front(), ConfigTag{});
         const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
         MotionRecord rec;
@@ -930,6 +931,7 @@ class RelocateSampler final : public DomainSampler {
         payload->objectPath = std::move(objectPath);
         a.payload = std::move(payload);
         batch.actions.push_back(std::move(a));
+        return true;
     }
 
     bool pushes() const { return w().pushesObject(object_); }
@@ -1043,17 +1045,7 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("pushed off its support");
             return false;
         }
-        batch.stats.accept();
-        const ValueId endValue =
-            target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
-                ? target_.pose
-                : dom.addPose(object_, end);
-        if (target_.kind == Target::Kind::ExactPose && endValue != target_.pose) {
-            batch.stats.reject("push misses the pose");
-            return false;
-        }
-        pushAction(batch, path, att, p1v, endValue, std::move(objectPath));
-        return true;
+        return pushAction(batch, path, att, p1v, p2, std::move(objectPath));
     }
 
     double pusherRadius() const {
