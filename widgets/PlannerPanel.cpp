@@ -142,7 +142,6 @@ void PlannerPanel::startRun(bool paused) {
 void PlannerPanel::run() {
     if (!factory_ || runner_->isActive()) return;
     startRun(false);
-    status_->setText(tr("Running…"));
     emit message(tr("planner started (seed %1)").arg(seed_->value()));
 }
 
@@ -173,6 +172,13 @@ void PlannerPanel::cancel() {
 void PlannerPanel::updateButtons() {
     const auto state = runner_->state();
     const bool active = runner_->isActive();
+    // The status line follows the run's state while it is active (the result's line replaces it
+    // when the run ends).
+    if (state == PlannerRunner::RunState::Running) {
+        status_->setText(tr("Running…"));
+    } else if (state == PlannerRunner::RunState::Paused) {
+        status_->setText(tr("Paused: Step (F10), Step sampler (F11), Resume (F6) or Cancel."));
+    }
     run_->setEnabled(factory_ && !active);
     pause_->setEnabled(active);
     pause_->setText(state == PlannerRunner::RunState::Paused ? tr("Resume") : tr("Pause"));

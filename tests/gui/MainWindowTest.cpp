@@ -12,6 +12,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QListView>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -179,6 +180,27 @@ class MainWindowTest : public QObject {
                  QStringLiteral("(initial state)"));
         auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
         QVERIFY(approximate);
+    }
+
+    void statusLineFollowsPauseAndResume() {
+        MainWindow window;
+        window.show();
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json"));
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
+        hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        auto* status = panel->findChild<QLabel*>(QStringLiteral("plannerStatus"));
+        QVERIFY(status);
+        QSignalSpy finished(panel, &hbf::gui::PlannerPanel::finished);
+        QTest::mouseClick(panel->button(QStringLiteral("plannerRun")), Qt::LeftButton);
+        QCOMPARE(status->text(), QStringLiteral("Running…"));
+        QTest::mouseClick(panel->button(QStringLiteral("plannerPause")), Qt::LeftButton);
+        QTRY_VERIFY2(status->text().startsWith(QStringLiteral("Paused")), qPrintable(status->text()));
+        QTest::mouseClick(panel->button(QStringLiteral("plannerPause")), Qt::LeftButton);
+        QTRY_COMPARE(status->text(), QStringLiteral("Running…"));
+        QTest::mouseClick(panel->button(QStringLiteral("plannerCancel")), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
+        QVERIFY2(status->text().startsWith(QStringLiteral("cancelled")), qPrintable(status->text()));
     }
 
     void tabletopSceneIsPlannedFromTheWindowLikeHeadless() {
