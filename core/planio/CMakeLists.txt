@@ -2,7 +2,6 @@
 target_sources(hbf_core PRIVATE
   MotionFields.cpp
   PlanExport.cpp
-  PlanFileError.cpp
   PlanReader.cpp
   PlanReplay.cpp
   PlanWriter.cpp

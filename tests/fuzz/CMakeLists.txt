@@ -17,9 +17,9 @@ if(HBF_FUZZ)
   # would cost a quarter of an hour for code the fuzzers never reach.
   set(core ${PROJECT_SOURCE_DIR}/core)
   add_library(hbf_fuzz_loaders STATIC
-    ${core}/io/FileIo.cpp ${core}/io/JsonReader.cpp ${core}/io/JsonValue.cpp
+    ${core}/io/FileIo.cpp ${core}/io/LocatedError.cpp ${core}/io/JsonReader.cpp ${core}/io/JsonValue.cpp
     ${core}/io/JsonWriter.cpp ${core}/io/NumberFormat.cpp
-    ${core}/scene/Scene.cpp ${core}/scene/SceneError.cpp ${core}/scene/SceneLoader.cpp
+    ${core}/scene/Scene.cpp ${core}/scene/SceneLoader.cpp
     ${core}/scene/ScenePose.cpp ${core}/scene/SceneWriter.cpp ${core}/scene/Suggest.cpp
     ${core}/geometry/MeshBuffer.cpp ${core}/geometry/MeshLoader.cpp ${core}/geometry/Pose.cpp
     ${core}/geometry/Shape.cpp
