@@ -840,14 +840,7 @@ class RelocateSampler final : public DomainSampler {
         const double dist = delta.norm();
         if (dist < 1e-4) return false;
         const Eigen::Vector3d dir = delta / dist;
-        // How far the object reaches from its centre along -dir (its support in the local frame).
-        const Eigen::Vector3d local = p1.linear().transpose() * dir;
-        const Eigen::AlignedBox3d b = wo.objectShape(object_).localBounds();
-        const geometry::ShapeKind kind = wo.objectShape(object_).kind;
-        const double reach =
-            kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere
-                ? wo.objectShape(object_).radius
-                : std::abs(local.x()) * b.max().x() + std::abs(local.y()) * b.max().y();
+        const double reach = objectReach(p1, dir);
         const double contact = pusherRadius() + reach + kPushContactGap;
         const double toolZ = wo.toolPose(wo.homeConfiguration()).translation().z();
         auto toolAt = [&](const Eigen::Vector3d& c) {
