@@ -1,15 +1,23 @@
 # Command-line behaviour of the `hbf` executable: exit codes and messages (docs/cli.md).
-# hbf_add_cli_test(<name> EXIT <code> [STDOUT <regex>] [STDERR <regex>] ARGS <args...>)
+# hbf_add_cli_test(<name> EXIT <code> [STDOUT <regex>] [STDERR <regex>] ARGS <args...>
+#                  [PREFIX <p>] [LABELS <labels...>]): the test <p>_<name> (default cli_<name>).
 function(hbf_add_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR" "ARGS" ${ARGN})
-  add_test(NAME cli_${name}
+  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;PREFIX" "ARGS;LABELS" ${ARGN})
+  if(NOT T_PREFIX)
+    set(T_PREFIX cli)
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS cli)
+  endif()
+  add_test(NAME ${T_PREFIX}_${name}
            COMMAND ${CMAKE_COMMAND}
              -DHBF=$<TARGET_FILE:hbf> "-DARGS=${T_ARGS}" -DEXPECT_EXIT=${T_EXIT}
              "-DEXPECT_STDOUT=${T_STDOUT}" "-DEXPECT_STDERR=${T_STDERR}"
              -DWORKDIR=${PROJECT_SOURCE_DIR}
-             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+             -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_cli.cmake)
   # Headless commands never need a display: run them with none.
-  set_tests_properties(cli_${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+  set_tests_properties(${T_PREFIX}_${name} PROPERTIES LABELS "${T_LABELS}"
+                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
 endfunction()
 
 hbf_add_cli_test(help EXIT 0 STDOUT "Usage: hbf \\[COMMAND\\].*Exit codes" ARGS --help)

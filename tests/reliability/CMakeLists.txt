@@ -3,16 +3,9 @@
 
 # --- Invalid-input corpus: one file per rule, each its own error and exit 2 in both commands. ---
 # hbf_add_rel_cli_test(<name> EXIT <code> [STDOUT <re>] [STDERR <re>] ARGS <args...>)
+# (tests/cli's hbf_add_cli_test, named rel_<name> and labelled reliability and cli)
 function(hbf_add_rel_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR" "ARGS" ${ARGN})
-  add_test(NAME rel_${name}
-           COMMAND ${CMAKE_COMMAND}
-             -DHBF=$<TARGET_FILE:hbf> "-DARGS=${T_ARGS}" -DEXPECT_EXIT=${T_EXIT}
-             "-DEXPECT_STDOUT=${T_STDOUT}" "-DEXPECT_STDERR=${T_STDERR}"
-             -DWORKDIR=${PROJECT_SOURCE_DIR}
-             -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
-  set_tests_properties(rel_${name} PROPERTIES LABELS "reliability;cli"
-                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+  hbf_add_cli_test(${name} ${ARGN} PREFIX rel LABELS reliability cli)
 endfunction()
 
 # rule(<name> <file> <stderr regex>): `hbf validate FILE` and `hbf plan FILE` both exit 2 with it.
