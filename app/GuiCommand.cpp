@@ -124,7 +124,7 @@ int runGui(int& argc, char** argv, const QStringList& args) {
             window.sceneView(), &hbf::gui::SceneView::frameRendered, &window,
             [&window, out, &status] {
                 QTimer::singleShot(200, &window, [&window, out, &status] {
-                    if (!window.grab().save(out, "PNG")) {
+                    if (!window.screenshot().save(out, "PNG")) {
                         printError(QStringLiteral("gui"),
                                    QStringLiteral("%1: cannot write the screenshot").arg(out));
                         status = kExitBadInput;
@@ -134,7 +134,7 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                 });
             },
             Qt::SingleShotConnection);
-        window.sceneView()->update();
+        window.sceneView()->requestFrame();
     };
     if ((parser.isSet(exitWhenDone) || parser.isSet(playAt) || parser.isSet(exportPlan)) &&
         !parser.isSet(run)) {

@@ -40,6 +40,7 @@
 #include <QListView>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QPainter>
 #include <QStatusBar>
 #include <QTableView>
 #include <QToolBar>
@@ -105,6 +106,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     });
     // Drag the selected object along its surface, Ctrl+drag turns it: one undo step per drag.
     view_->setObjectDragEnabled(true);
+    // ... and keep it on the surface it rests on (it stops at the table's edge).
+    view_->setDragClamp([this](const QString& entity, const Eigen::Isometry3d& pose) {
+        return document_ ? document_->clampToSupport(entity, pose) : pose;
+    });
     connect(
         view_, &SceneView::objectDragged, this,
         [this](const QString& entity, const Eigen::Isometry3d& pose) {
@@ -122,6 +127,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+QImage MainWindow::screenshot() {
+    QImage image = grab().toImage();
+    const QImage view = view_->grabFramebuffer();
+    if (view.isNull()) return image;
+    // The painter works in the image's logical pixels (grab() sets its device pixel ratio).
+    QPainter painter(&image);
+    painter.drawImage(QRectF(QPointF(view_->mapTo(this, QPoint(0, 0))), QSizeF(view_->size())),
+                      view, QRectF(QPointF(0, 0), QSizeF(view.size())));
+    painter.end();
+    return image;
+}
 
 void MainWindow::setScenePath(const QString& path) {
     scenePath_ = path;

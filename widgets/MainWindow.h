@@ -4,6 +4,7 @@
 
 #include <QFutureWatcher>
 #include <QHash>
+#include <QImage>
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QString>
@@ -53,6 +54,9 @@ class MainWindow : public QMainWindow {
     ~MainWindow() override;
 
     SceneView* sceneView() const { return view_; }
+    // The window as it looks, the 3D view included (QWidget::grab() leaves out the view's native
+    // OpenGL window): --screenshot and tests.
+    QImage screenshot();
     // Shows the given scene file's name in the title (openFile() calls it; so can a caller that
     // names the window after a file without loading it).
     void setScenePath(const QString& path);

@@ -250,7 +250,7 @@ void PlanPanel::applyFrame() {
         const QSignalBlocker block(list_);
         list_->setCurrentRow(f.action);
     }
-    view_->update();
+    view_->requestFrame();
     updateControls();
     emit timeChanged(time_);
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace hbf::gui {
@@ -35,7 +36,8 @@ std::vector<std::string> structureOf(const scene::Scene& s) {
 
 scene::ScenePose* poseOf(scene::Scene& s, const EntityId& e) {
     switch (e.kind) {
-        case EntityId::Kind::Robot: return &s.robot.base;
+        case EntityId::Kind::Robot:
+            return &s.robot.base;
         case EntityId::Kind::Fixture: {
             auto* f = findIn(s.fixtures, e.id);
             return f ? &f->pose : nullptr;
@@ -44,7 +46,8 @@ scene::ScenePose* poseOf(scene::Scene& s, const EntityId& e) {
             auto* o = findIn(s.objects, e.id);
             return o ? &o->pose : nullptr;
         }
-        default: return nullptr;
+        default:
+            return nullptr;
     }
 }
 
@@ -62,7 +65,8 @@ scene::Color* colorOf(scene::Scene& s, const EntityId& e) {
             auto* o = findIn(s.objects, e.id);
             return o ? &o->color : nullptr;
         }
-        default: return nullptr;
+        default:
+            return nullptr;
     }
 }
 
@@ -79,8 +83,8 @@ scene::ShapeSpec* shapeOf(scene::Scene& s, const EntityId& e) {
 }
 
 // Colours given to new objects in turn: distinct under the view's lighting.
-const scene::Color kPalette[] = {{0.85, 0.2, 0.2, 1},  {0.2, 0.4, 0.9, 1},  {0.2, 0.75, 0.3, 1},
-                                 {0.95, 0.75, 0.1, 1}, {0.6, 0.3, 0.8, 1},  {0.1, 0.7, 0.75, 1}};
+const scene::Color kPalette[] = {{0.85, 0.2, 0.2, 1},  {0.2, 0.4, 0.9, 1}, {0.2, 0.75, 0.3, 1},
+                                 {0.95, 0.75, 0.1, 1}, {0.6, 0.3, 0.8, 1}, {0.1, 0.7, 0.75, 1}};
 
 bool goalUses(const scene::GoalConstraint& g, const std::string& id) {
     return g.object == id || g.region == id || g.base == id;
@@ -90,7 +94,8 @@ bool goalUses(const scene::GoalConstraint& g, const std::string& id) {
 
 SceneDocument::SceneDocument(scene::Scene scene, const QString& filePath, QObject* parent)
     : QObject(parent), scene_(std::move(scene)), filePath_(filePath) {
-    connect(&undo_, &QUndoStack::cleanChanged, this, [this] { emit modifiedChanged(isModified()); });
+    connect(&undo_, &QUndoStack::cleanChanged, this,
+            [this] { emit modifiedChanged(isModified()); });
 }
 
 SceneDocument::~SceneDocument() = default;
@@ -165,12 +170,18 @@ void SceneDocument::setSelection(const QString& entity) {
 bool SceneDocument::hasEntity(const QString& entity) const {
     const EntityId e = EntityId::parse(entity);
     switch (e.kind) {
-        case EntityId::Kind::Robot: return true;
-        case EntityId::Kind::Fixture: return scene_.findFixture(e.id) != nullptr;
-        case EntityId::Kind::Region: return scene_.findRegion(e.id) != nullptr;
-        case EntityId::Kind::Object: return scene_.findObject(e.id) != nullptr;
-        case EntityId::Kind::Goal: return e.goalIndex < static_cast<int>(scene_.goal.size());
-        case EntityId::Kind::None: return false;
+        case EntityId::Kind::Robot:
+            return true;
+        case EntityId::Kind::Fixture:
+            return scene_.findFixture(e.id) != nullptr;
+        case EntityId::Kind::Region:
+            return scene_.findRegion(e.id) != nullptr;
+        case EntityId::Kind::Object:
+            return scene_.findObject(e.id) != nullptr;
+        case EntityId::Kind::Goal:
+            return e.goalIndex < static_cast<int>(scene_.goal.size());
+        case EntityId::Kind::None:
+            return false;
     }
     return false;
 }
@@ -220,7 +231,9 @@ QString SceneDocument::addObject(geometry::ShapeKind kind) {
     scene::MovableObject o;
     double height = 0.1;
     switch (kind) {
-        case geometry::ShapeKind::Box: o.shape.shape = geometry::Shape::box(0.05, 0.05, 0.1); break;
+        case geometry::ShapeKind::Box:
+            o.shape.shape = geometry::Shape::box(0.05, 0.05, 0.1);
+            break;
         case geometry::ShapeKind::Cylinder:
             o.shape.shape = geometry::Shape::cylinder(0.03, 0.1);
             break;
@@ -231,7 +244,8 @@ QString SceneDocument::addObject(geometry::ShapeKind kind) {
         case geometry::ShapeKind::Capsule:
             o.shape.shape = geometry::Shape::capsule(0.025, 0.05);
             break;
-        case geometry::ShapeKind::Mesh: return {};
+        case geometry::ShapeKind::Mesh:
+            return {};
     }
     o.id = uniqueId(geometry::toString(kind)).toStdString();
     o.color = kPalette[scene_.objects.size() % std::size(kPalette)];
@@ -272,11 +286,13 @@ bool SceneDocument::removeEntity(const QString& entity) {
                                      s.fixtures.end());
                     // A region lies on its fixture: it goes with it.
                     for (const auto& r : s.regions) {
-                        if (r.kind == scene::Region::Kind::Area && r.fixture == e.id) gone.insert(r.id);
+                        if (r.kind == scene::Region::Kind::Area && r.fixture == e.id)
+                            gone.insert(r.id);
                     }
-                    s.regions.erase(std::remove_if(s.regions.begin(), s.regions.end(),
-                                                   [&](const auto& r) { return gone.count(r.id) > 0; }),
-                                    s.regions.end());
+                    s.regions.erase(
+                        std::remove_if(s.regions.begin(), s.regions.end(),
+                                       [&](const auto& r) { return gone.count(r.id) > 0; }),
+                        s.regions.end());
                     for (auto& r : s.regions) {
                         if (r.fixture == e.id) r.fixture.clear();
                     }
@@ -294,7 +310,8 @@ bool SceneDocument::removeEntity(const QString& entity) {
                 case EntityId::Kind::Goal:
                     s.goal.erase(s.goal.begin() + e.goalIndex);
                     return true;
-                default: return false;
+                default:
+                    return false;
             }
             // Goals naming what is gone stay, flagged in the Goals dock (goalIssue): the user
             // chooses to retarget, remove or undo; the planner and the saver refuse them.
@@ -323,10 +340,17 @@ QString SceneDocument::duplicateEntity(const QString& entity) {
     const QString newId = uniqueId(e.id + "_");
     QString newEntity;
     switch (e.kind) {
-        case EntityId::Kind::Object: newEntity = EntityId::object(newId.toStdString()); break;
-        case EntityId::Kind::Fixture: newEntity = EntityId::fixture(newId.toStdString()); break;
-        case EntityId::Kind::Region: newEntity = EntityId::region(newId.toStdString()); break;
-        default: return {};
+        case EntityId::Kind::Object:
+            newEntity = EntityId::object(newId.toStdString());
+            break;
+        case EntityId::Kind::Fixture:
+            newEntity = EntityId::fixture(newId.toStdString());
+            break;
+        case EntityId::Kind::Region:
+            newEntity = EntityId::region(newId.toStdString());
+            break;
+        default:
+            return {};
     }
     const bool done = edit(
         tr("Duplicate %1").arg(QString::fromStdString(e.id)),
@@ -373,7 +397,8 @@ bool SceneDocument::isValidId(const QString& id) {
     for (qsizetype i = 0; i < id.size(); ++i) {
         const QChar c = id[i];
         const bool alpha = (c >= QLatin1Char('a') && c <= QLatin1Char('z')) ||
-                           (c >= QLatin1Char('A') && c <= QLatin1Char('Z')) || c == QLatin1Char('_');
+                           (c >= QLatin1Char('A') && c <= QLatin1Char('Z')) ||
+                           c == QLatin1Char('_');
         const bool other = (c >= QLatin1Char('0') && c <= QLatin1Char('9')) ||
                            c == QLatin1Char('-') || c == QLatin1Char('.');
         if (!(alpha || (i > 0 && other))) return false;
@@ -402,9 +427,15 @@ bool SceneDocument::renameEntity(const QString& entity, const QString& newId, QS
     }
     QString renamed;
     switch (e.kind) {
-        case EntityId::Kind::Fixture: renamed = EntityId::fixture(id); break;
-        case EntityId::Kind::Region: renamed = EntityId::region(id); break;
-        default: renamed = EntityId::object(id); break;
+        case EntityId::Kind::Fixture:
+            renamed = EntityId::fixture(id);
+            break;
+        case EntityId::Kind::Region:
+            renamed = EntityId::region(id);
+            break;
+        default:
+            renamed = EntityId::object(id);
+            break;
     }
     const bool wasSelected = selection_ == entity;
     return edit(
@@ -447,16 +478,72 @@ bool SceneDocument::setPose(const QString& entity, const Eigen::Vector3d& xyz,
     const EntityId e = EntityId::parse(entity);
     if (!xyz.allFinite() || !rpy.allFinite()) return false;
     return edit(
-        tr("Move %1").arg(e.kind == EntityId::Kind::Robot ? tr("robot") : QString::fromStdString(e.id)),
+        tr("Move %1").arg(e.kind == EntityId::Kind::Robot ? tr("robot")
+                                                          : QString::fromStdString(e.id)),
         [&](scene::Scene& s) {
             scene::ScenePose* pose = poseOf(s, e);
             if (!pose) return false;
             const scene::ScenePose next = scene::ScenePose::fromRpy(xyz, rpy);
-            if (geometry::approxEqual(pose->isometry(), next.isometry(), 1e-12, 1e-12)) return false;
+            if (geometry::approxEqual(pose->isometry(), next.isometry(), 1e-12, 1e-12))
+                return false;
             *pose = next;
             return true;
         },
         selection_, merge ? QStringLiteral("pose:") + entity : QString());
+}
+
+Eigen::Isometry3d SceneDocument::clampToSupport(const QString& entity,
+                                                const Eigen::Isometry3d& pose) const {
+    const EntityId e = EntityId::parse(entity);
+    if (e.kind != EntityId::Kind::Object) return pose;
+    const scene::MovableObject* object = scene_.findObject(e.id);
+    if (!object) return pose;
+    // The support: a body whose top is at the object's bottom (within 1 cm) and whose footprint
+    // holds the object's centre, as the object is now; the highest such top if several.
+    const Eigen::Isometry3d now = object->pose.isometry();
+    const double bottom = object->shape.shape.worldBounds(now).min().z();
+    const Eigen::Vector3d centre = now.translation();
+    const geometry::Shape* supportShape = nullptr;
+    Eigen::Isometry3d supportPose = Eigen::Isometry3d::Identity();
+    double best = -std::numeric_limits<double>::infinity();
+    auto consider = [&](const geometry::Shape& shape, const Eigen::Isometry3d& at) {
+        const Eigen::AlignedBox3d world = shape.worldBounds(at);
+        const double top = world.max().z();
+        if (std::abs(top - bottom) > 0.01 || top <= best) return;
+        const Eigen::Vector3d local = at.inverse() * centre;
+        const Eigen::AlignedBox3d box = shape.localBounds();
+        if (local.x() < box.min().x() || local.x() > box.max().x() || local.y() < box.min().y() ||
+            local.y() > box.max().y())
+            return;
+        best = top;
+        supportShape = &shape;
+        supportPose = at;
+    };
+    for (const scene::Fixture& f : scene_.fixtures) consider(f.shape.shape, f.pose.isometry());
+    for (const scene::MovableObject& o : scene_.objects) {
+        if (o.id != object->id) consider(o.shape.shape, o.pose.isometry());
+    }
+    if (!supportShape) return pose;
+    // In the support's frame: shift the object's footprint back inside the support's bounds.
+    const Eigen::Isometry3d inSupport = supportPose.inverse() * pose;
+    const Eigen::AlignedBox3d footprint = object->shape.shape.worldBounds(inSupport);
+    const Eigen::AlignedBox3d surface = supportShape->localBounds();
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    for (int axis = 0; axis < 2; ++axis) {
+        const double lo = surface.min()(axis), hi = surface.max()(axis);
+        const double a = footprint.min()(axis), b = footprint.max()(axis);
+        if (b - a >= hi - lo)
+            shift(axis) = (lo + hi) / 2 - (a + b) / 2;
+        else if (a < lo)
+            shift(axis) = lo - a;
+        else if (b > hi)
+            shift(axis) = hi - b;
+    }
+    Eigen::Isometry3d clamped = pose;
+    Eigen::Vector3d worldShift = supportPose.linear() * shift;
+    worldShift.z() = 0;  // the drag keeps the height
+    clamped.translation() += worldShift;
+    return clamped;
 }
 
 bool SceneDocument::setColor(const QString& entity, const scene::Color& color) {
@@ -498,8 +585,10 @@ bool SceneDocument::setRegionBounds(const QString& entity, const Eigen::Vector3d
             scene::Region* r = findIn(s.regions, e.id);
             if (!r) return false;
             Eigen::Vector3d lo = min, hi = max;
-            if (r->kind == scene::Region::Kind::Area) lo.z() = hi.z() = 0;
-            else if (hi.z() <= lo.z()) return false;
+            if (r->kind == scene::Region::Kind::Area)
+                lo.z() = hi.z() = 0;
+            else if (hi.z() <= lo.z())
+                return false;
             if (r->min == lo && r->max == hi) return false;
             r->min = lo;
             r->max = hi;
@@ -512,13 +601,20 @@ QString SceneDocument::describeGoal(const scene::GoalConstraint& g) {
     using T = scene::GoalConstraint::Type;
     const QString object = QString::fromStdString(g.object);
     switch (g.type) {
-        case T::InRegion: return tr("%1 in region %2").arg(object, QString::fromStdString(g.region));
-        case T::On: return tr("%1 on %2").arg(object, QString::fromStdString(g.base));
-        case T::Holding: return tr("holding %1").arg(object);
-        case T::HandEmpty: return tr("hand empty");
-        case T::RobotAtHome: return tr("robot at home");
-        case T::Cleaned: return tr("%1 cleaned").arg(object);
-        case T::Cooked: return tr("%1 cooked").arg(object);
+        case T::InRegion:
+            return tr("%1 in region %2").arg(object, QString::fromStdString(g.region));
+        case T::On:
+            return tr("%1 on %2").arg(object, QString::fromStdString(g.base));
+        case T::Holding:
+            return tr("holding %1").arg(object);
+        case T::HandEmpty:
+            return tr("hand empty");
+        case T::RobotAtHome:
+            return tr("robot at home");
+        case T::Cleaned:
+            return tr("%1 cleaned").arg(object);
+        case T::Cooked:
+            return tr("%1 cooked").arg(object);
     }
     return {};
 }
@@ -535,7 +631,8 @@ QString SceneDocument::goalIssue(int index) const {
         return tr("region '%1' no longer exists").arg(QString::fromStdString(g.region));
     }
     if (g.type == T::On && !scene_.findObject(g.base) && !scene_.findFixture(g.base)) {
-        return tr("'%1' (what it should rest on) no longer exists").arg(QString::fromStdString(g.base));
+        return tr("'%1' (what it should rest on) no longer exists")
+            .arg(QString::fromStdString(g.base));
     }
     return {};
 }
@@ -560,12 +657,14 @@ bool SceneDocument::addGoal(const scene::GoalConstraint& g, QString* error) {
     using T = scene::GoalConstraint::Type;
     const bool needsObject = g.type != T::HandEmpty && g.type != T::RobotAtHome;
     if (needsObject && !scene_.findObject(g.object)) {
-        return fail(g.object.empty() ? tr("choose an object")
-                                     : tr("there is no object '%1'").arg(QString::fromStdString(g.object)));
+        return fail(g.object.empty()
+                        ? tr("choose an object")
+                        : tr("there is no object '%1'").arg(QString::fromStdString(g.object)));
     }
     if (g.type == T::InRegion && !scene_.findRegion(g.region)) {
-        return fail(g.region.empty() ? tr("choose a region (the scene has none: add one first)")
-                                     : tr("there is no region '%1'").arg(QString::fromStdString(g.region)));
+        return fail(g.region.empty()
+                        ? tr("choose a region (the scene has none: add one first)")
+                        : tr("there is no region '%1'").arg(QString::fromStdString(g.region)));
     }
     if (g.type == T::On) {
         if (!scene_.findObject(g.base) && !scene_.findFixture(g.base)) {
@@ -578,14 +677,16 @@ bool SceneDocument::addGoal(const scene::GoalConstraint& g, QString* error) {
                            [&](const scene::Region& r) { return r.role == role; });
     };
     if (g.type == T::Cleaned && !hasRole(scene::RegionRole::Sink)) {
-        return fail(tr("'cleaned' needs a region with role 'sink' to clean in; the scene has none"));
+        return fail(
+            tr("'cleaned' needs a region with role 'sink' to clean in; the scene has none"));
     }
     if (g.type == T::Cooked && !hasRole(scene::RegionRole::Stove)) {
         return fail(tr("'cooked' needs a region with role 'stove' to cook on; the scene has none"));
     }
     if (g.type == T::RobotAtHome && !scene_.robot.home) {
-        return fail(tr("'robot at home' needs the robot's home configuration (robot.home in the "
-                       "scene file); this scene has none"));
+        return fail(
+            tr("'robot at home' needs the robot's home configuration (robot.home in the "
+               "scene file); this scene has none"));
     }
     if (g.type == T::Holding && scene_.robot.model == "pusher") {
         return fail(tr("the pusher robot cannot hold objects"));
@@ -618,13 +719,12 @@ bool SceneDocument::removeGoal(int index) {
     if (index < 0 || index >= static_cast<int>(scene_.goal.size())) return false;
     const QString text =
         tr("Remove goal: %1").arg(describeGoal(scene_.goal[static_cast<std::size_t>(index)]));
-    return edit(
-        text,
-        [&](scene::Scene& s) {
-            s.goal.erase(s.goal.begin() + index);
-            return true;
-        },
-        {});
+    return edit(text,
+                [&](scene::Scene& s) {
+                    s.goal.erase(s.goal.begin() + index);
+                    return true;
+                },
+                {});
 }
 
 }  // namespace hbf::gui

@@ -18,7 +18,7 @@ namespace hbf::gui {
 // Entities are named by EntityId strings ("object/red", "robot", ...). Lives on the GUI thread.
 class SceneDocument : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit SceneDocument(scene::Scene scene, const QString& filePath = {},
                            QObject* parent = nullptr);
     ~SceneDocument() override;
@@ -51,7 +51,7 @@ public:
     // Edits. Each returns false (and pushes nothing) when the entity is unknown, the edit is not
     // allowed for its kind, or nothing would change.
     QString addObject(geometry::ShapeKind kind);  // the new entity, selected; "" for meshes
-    bool removeEntity(const QString& entity);      // also removes goals (and regions) that need it
+    bool removeEntity(const QString& entity);     // also removes goals (and regions) that need it
     QString duplicateEntity(const QString& entity);
     // `error` receives why a name was refused (invalid or already used).
     bool renameEntity(const QString& entity, const QString& newId, QString* error = nullptr);
@@ -60,6 +60,12 @@ public:
     // fields); a 3D drag passes false so that each drag is its own step.
     bool setPose(const QString& entity, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy,
                  bool merge = true);
+    // Where a drag may put object `entity` (an "object/<id>"), given the pose the mouse asks for:
+    // the pose moved horizontally just enough that the object's footprint stays on the surface it
+    // rests on now (a fixture's or another object's top whose height is the object's bottom and
+    // that holds its centre; bounds in the surface's own frame). Unchanged when it rests on
+    // nothing (the floor has no edge); centred on the surface when it is wider than it.
+    Eigen::Isometry3d clampToSupport(const QString& entity, const Eigen::Isometry3d& pose) const;
     bool setColor(const QString& entity, const scene::Color& color);
     bool setShape(const QString& entity, const scene::ShapeSpec& shape);
     bool setRegionBounds(const QString& entity, const Eigen::Vector3d& min,
@@ -87,7 +93,7 @@ public:
     // Used by SceneEditCommand only: installs a scene and a selection, emitting the signals.
     void replaceScene(const scene::Scene& scene, const QString& selection);
 
-signals:
+  signals:
     void sceneChanged();
     // Entities were added, removed or renamed (the tree must be rebuilt).
     void structureChanged();
@@ -95,7 +101,7 @@ signals:
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
 
-private:
+  private:
     template <typename Change>
     bool edit(const QString& text, Change&& change, const QString& selectionAfter,
               const QString& mergeKey = {});

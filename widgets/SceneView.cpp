@@ -3,10 +3,17 @@
 #include "SceneGraph.h"
 
 #include <QElapsedTimer>
-
+#include <QExposeEvent>
+#include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+#include <QResizeEvent>
 #include <QWheelEvent>
+#include <QWindow>
 #include <cmath>
 
 #include <osg/ComputeBoundsVisitor>
@@ -40,6 +47,25 @@ class FindEntity : public osg::NodeVisitor {
     std::string id_;
 };
 
+// OSG multiplies row vectors: its matrix is the transpose of Eigen's.
+Eigen::Isometry3d toEigen(const osg::Matrixd& m) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) pose.linear()(r, c) = m(c, r);
+        pose.translation()(r) = m(3, r);
+    }
+    return pose;
+}
+
+osg::Matrixd toOsg(const Eigen::Isometry3d& pose) {
+    osg::Matrixd m;  // identity
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m(c, r) = pose.linear()(r, c);
+        m(3, r) = pose.translation()(r);
+    }
+    return m;
+}
+
 osg::ref_ptr<osg::Node> makeBoundsOutline(const osg::BoundingBox& box, const osg::Vec4& colour) {
     osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
     const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
@@ -63,10 +89,44 @@ osg::ref_ptr<osg::Node> makeBoundsOutline(const osg::BoundingBox& box, const osg
 
 namespace hbf::gui {
 
-SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
+// The native OpenGL window the view draws in. It takes no input (the SceneView widget under it
+// gets the mouse and keys, so focus and shortcuts stay in the widget world) and draws on its
+// update requests and when it is exposed.
+class SceneView::Surface : public QWindow {
+  public:
+    Surface(SceneView* view, const QSurfaceFormat& format) : view_(view) {
+        setSurfaceType(QSurface::OpenGLSurface);
+        setFormat(format);
+        setFlag(Qt::WindowTransparentForInput, true);
+    }
+
+  protected:
+    void exposeEvent(QExposeEvent*) override {
+        if (isExposed()) view_->renderNow();
+    }
+    bool event(QEvent* event) override {
+        if (event->type() == QEvent::UpdateRequest) {
+            view_->renderNow();
+            return true;
+        }
+        return QWindow::event(event);
+    }
+
+  private:
+    SceneView* view_;
+};
+
+SceneView::SceneView(QWidget* parent) : QWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
     setMinimumSize(320, 240);
+    surface_ = new Surface(this, liveFormat());
+    container_ = QWidget::createWindowContainer(surface_, this);
+    container_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    container_->setFocusPolicy(Qt::NoFocus);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(container_);
 
     root_ = new osg::Group;
     content_ = new osg::Group;
@@ -115,7 +175,94 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
     fitToScene();
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView() {
+    // OSG releases its GL objects with the viewer: give it the context while it does.
+    if (context_ && makeCurrent()) {
+        viewer_ = nullptr;
+        context_->doneCurrent();
+    }
+}
+
+QSurfaceFormat SceneView::liveFormat() {
+    // A software rasterizer (Mesa's llvmpipe under Xvfb, a VM without a GPU) spends most of a
+    // multisampled frame on the samples: the live view then draws without them (measured in
+    // docs/gui.md); grabs (screenshots, frame export, hbf render) keep the default's.
+    static const QSurfaceFormat format = [] {
+        QSurfaceFormat f = QSurfaceFormat::defaultFormat();
+        QOpenGLContext probe;
+        probe.setFormat(f);
+        QOffscreenSurface surface;
+        surface.setFormat(f);
+        surface.create();
+        if (probe.create() && probe.makeCurrent(&surface)) {
+            const auto* text = probe.functions()->glGetString(GL_RENDERER);
+            const QString renderer =
+                text ? QString::fromLatin1(reinterpret_cast<const char*>(text)) : QString();
+            if (renderer.contains(QLatin1String("llvmpipe")) ||
+                renderer.contains(QLatin1String("softpipe")) ||
+                renderer.contains(QLatin1String("swrast")))
+                f.setSamples(0);
+            probe.doneCurrent();
+        }
+        return f;
+    }();
+    return format;
+}
+
+bool SceneView::makeCurrent() {
+    if (!context_) {
+        context_ = new QOpenGLContext(this);
+        context_->setFormat(surface_->format());
+        if (!context_->create()) return false;
+    }
+    if (surface_->handle()) return context_->makeCurrent(surface_);
+    if (!offscreen_) {
+        offscreen_ = new QOffscreenSurface(nullptr, this);
+        offscreen_->setFormat(context_->format());
+        offscreen_->create();
+    }
+    return context_->makeCurrent(offscreen_);
+}
+
+void SceneView::requestFrame() {
+    if (framePending_) return;
+    framePending_ = true;
+    surface_->requestUpdate();
+}
+
+void SceneView::drawFrame(unsigned fbo) {
+    window_->setDefaultFboId(fbo);
+    QElapsedTimer clock;
+    clock.start();
+    viewer_->frame();
+    worstFrameMs_ = std::max(worstFrameMs_, double(clock.nsecsElapsed()) / 1e6);
+    ++frames_;
+}
+
+void SceneView::renderNow() {
+    framePending_ = false;
+    if (!surface_->isExposed() || !makeCurrent()) return;
+    drawFrame(context_->defaultFramebufferObject());
+    context_->swapBuffers(surface_);
+    emit frameRendered();
+}
+
+QImage SceneView::grabFramebuffer() {
+    if (!makeCurrent()) return {};
+    const QSize size = (QSizeF(width(), height()) * scale()).toSize().expandedTo(QSize(1, 1));
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setSamples(std::max(0, QSurfaceFormat::defaultFormat().samples()));
+    QOpenGLFramebufferObject fbo(size, format);
+    if (!fbo.isValid()) return {};
+    fbo.bind();
+    drawFrame(fbo.handle());
+    QImage image = fbo.toImage();
+    fbo.release();
+    window_->setDefaultFboId(context_->defaultFramebufferObject());
+    emit frameRendered();
+    return image.convertToFormat(QImage::Format_RGB32);
+}
 
 void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
     clearHighlight();
@@ -123,24 +270,24 @@ void SceneView::setContent(osg::ref_ptr<osg::Node> node) {
     if (node) content_->addChild(node);
     applyHidden();
     refreshSelection();
-    update();
+    requestFrame();
 }
 
 void SceneView::addLayer(osg::ref_ptr<osg::Node> node) {
     if (node) root_->insertChild(root_->getChildIndex(overlay_.get()), node);
-    update();
+    requestFrame();
 }
 
 void SceneView::removeLayer(osg::Node* node) {
     if (node) root_->removeChild(node);
-    update();
+    requestFrame();
 }
 
 void SceneView::setHiddenEntityPrefixes(const QStringList& prefixes) {
     if (prefixes == hidden_) return;
     hidden_ = prefixes;
     applyHidden();
-    update();
+    requestFrame();
 }
 
 void SceneView::applyHidden() {
@@ -211,7 +358,7 @@ void SceneView::refreshSelection() {
             overlay_->addChild(makeBoundsOutline(world, osg::Vec4(1.f, 0.85f, 0.2f, 1.f)));
         }
     }
-    update();
+    requestFrame();
 }
 
 void SceneView::syncCamera() const {
@@ -268,17 +415,17 @@ void SceneView::fitToScene() {
                               osg::Vec3d(0, 0, 1));
     orbit_->setHomePosition(osg::Vec3d(centre) + dir * distance, osg::Vec3d(centre),
                             osg::Vec3d(0, 0, 1));
-    update();
+    requestFrame();
 }
 
 void SceneView::setGridVisible(bool visible) {
     grid_->setNodeMask(visible ? ~0u : 0u);
-    update();
+    requestFrame();
 }
 
 void SceneView::setAxesVisible(bool visible) {
     axes_->setNodeMask(visible ? ~0u : 0u);
-    update();
+    requestFrame();
 }
 
 double SceneView::scale() const {
@@ -289,27 +436,16 @@ osgGA::EventQueue* SceneView::eventQueue() const {
     return window_->getEventQueue();
 }
 
-void SceneView::initializeGL() {}
-
-void SceneView::resizeGL(int w, int h) {
-    const int pw = static_cast<int>(w * scale());
-    const int ph = static_cast<int>(h * scale());
+void SceneView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    const int pw = static_cast<int>(width() * scale());
+    const int ph = static_cast<int>(height() * scale());
     eventQueue()->windowResize(0, 0, pw, ph);
     window_->resized(0, 0, pw, ph);
     auto* camera = viewer_->getCamera();
     camera->setViewport(0, 0, pw, ph);
     camera->setProjectionMatrixAsPerspective(40.0, ph > 0 ? double(pw) / ph : 1.0, 0.01, 100.0);
-}
-
-void SceneView::paintGL() {
-    // Qt renders into its own framebuffer object, whose id changes on resize: tell OSG every frame.
-    window_->setDefaultFboId(defaultFramebufferObject());
-    QElapsedTimer clock;
-    clock.start();
-    viewer_->frame();
-    worstFrameMs_ = std::max(worstFrameMs_, double(clock.nsecsElapsed()) / 1e6);
-    ++frames_;
-    emit frameRendered();
+    requestFrame();
 }
 
 int SceneView::osgButton(Qt::MouseButton button, Qt::KeyboardModifiers mods) const {
@@ -383,7 +519,9 @@ void SceneView::continueDrag(QMouseEvent* event) {
         osg::Vec3d hit;
         if (!pointOnPlane(event->position(), origin.z(), hit)) return;
         const osg::Vec3d d = hit - dragStartHit_;
-        node->setMatrix(dragStart_ * osg::Matrixd::translate(d.x(), d.y(), 0.0));
+        osg::Matrixd m = dragStart_ * osg::Matrixd::translate(d.x(), d.y(), 0.0);
+        if (dragClamp_) m = toOsg(dragClamp_(dragEntity_, toEigen(m)));
+        node->setMatrix(m);
     } else {
         // Half a degree per pixel, right turns counter-clockwise seen from above.
         const double angle =
@@ -392,7 +530,7 @@ void SceneView::continueDrag(QMouseEvent* event) {
                         osg::Matrixd::rotate(angle, osg::Vec3d(0, 0, 1)) *
                         osg::Matrixd::translate(origin));
     }
-    update();
+    requestFrame();
 }
 
 void SceneView::endDrag(QMouseEvent* event) {
@@ -401,14 +539,7 @@ void SceneView::endDrag(QMouseEvent* event) {
     drag_ = Drag::None;
     osg::ref_ptr<osg::MatrixTransform> node;
     if (was == Drag::None || !dragMoved_ || !dragNode_.lock(node)) return;
-    const osg::Matrixd m = node->getMatrix();
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    // OSG multiplies row vectors: its matrix is the transpose of Eigen's.
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) pose.linear()(r, c) = m(c, r);
-        pose.translation()(r) = m(3, r);
-    }
-    emit objectDragged(dragEntity_, pose);
+    emit objectDragged(dragEntity_, toEigen(node->getMatrix()));
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event) {
@@ -422,13 +553,13 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
     }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseButtonPress(p.x(), p.y(), osgButton(event->button(), event->modifiers()));
-    update();
+    requestFrame();
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {
     if (drag_ != Drag::None && event->button() == Qt::LeftButton) {
         endDrag(event);
-        update();
+        requestFrame();
         return;
     }
     const QPointF p = event->position() * scale();
@@ -440,7 +571,7 @@ void SceneView::mouseReleaseEvent(QMouseEvent* event) {
             emit entityClicked(entityAt(event->position().toPoint()), event->modifiers());
         }
     }
-    update();
+    requestFrame();
 }
 
 void SceneView::mouseMoveEvent(QMouseEvent* event) {
@@ -450,14 +581,14 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
     }
     const QPointF p = event->position() * scale();
     eventQueue()->mouseMotion(p.x(), p.y());
-    update();
+    requestFrame();
 }
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* event) {
     const QPointF p = event->position() * scale();
     eventQueue()->mouseDoubleButtonPress(p.x(), p.y(),
                                          osgButton(event->button(), event->modifiers()));
-    update();
+    requestFrame();
 }
 
 void SceneView::wheelEvent(QWheelEvent* event) {
@@ -465,7 +596,7 @@ void SceneView::wheelEvent(QWheelEvent* event) {
     if (dy == 0) return;
     eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
                                      : osgGA::GUIEventAdapter::SCROLL_DOWN);
-    update();
+    requestFrame();
 }
 
 void SceneView::keyPressEvent(QKeyEvent* event) {
@@ -473,11 +604,11 @@ void SceneView::keyPressEvent(QKeyEvent* event) {
         fitToScene();
         return;
     }
-    QOpenGLWidget::keyPressEvent(event);
+    QWidget::keyPressEvent(event);
 }
 
 void SceneView::keyReleaseEvent(QKeyEvent* event) {
-    QOpenGLWidget::keyReleaseEvent(event);
+    QWidget::keyReleaseEvent(event);
 }
 
 }  // namespace hbf::gui

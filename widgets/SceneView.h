@@ -1,9 +1,12 @@
 #pragma once
 
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QString>
 #include <QStringList>
+#include <QSurfaceFormat>
+#include <QWidget>
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -14,17 +17,24 @@
 #include <osgViewer/GraphicsWindow>
 #include <osgViewer/Viewer>
 
+class QOffscreenSurface;
+class QOpenGLContext;
+
 namespace osgGA {
 class OrbitManipulator;
 }
 
 namespace hbf::gui {
 
-// The 3D view: an OpenSceneGraph viewer embedded in a QOpenGLWidget (single-threaded viewer,
-// osgViewer::GraphicsWindowEmbedded). Qt input is forwarded to OSG's event queue; an orbit camera
-// turns with the left button, pans with the middle (or shift+left), zooms with the wheel or right.
-// Frames are drawn on demand (update()), never in a busy loop.
-class SceneView : public QOpenGLWidget {
+// The 3D view: an OpenSceneGraph viewer (single-threaded, osgViewer::GraphicsWindowEmbedded)
+// drawing into its own native OpenGL window, embedded with QWidget::createWindowContainer — not a
+// QOpenGLWidget, which would make Qt composite the whole main window through OpenGL on every
+// repaint of any widget (docs/gui.md, "Measured responsiveness"). The GL window is transparent for
+// input, so mouse and keys reach this widget as usual and are forwarded to OSG's event queue; an
+// orbit camera turns with the left button, pans with the middle (or shift+left), zooms with the
+// wheel or right. Frames are drawn on demand (requestFrame()), at most one per window-system
+// update request, never in a busy loop.
+class SceneView : public QWidget {
     Q_OBJECT
   public:
     explicit SceneView(QWidget* parent = nullptr);
@@ -48,6 +58,12 @@ class SceneView : public QOpenGLWidget {
     void setGridVisible(bool visible);
     void setAxesVisible(bool visible);
 
+    // Schedules one frame (several requests before it is drawn make one frame).
+    void requestFrame();
+    // Draws a frame into an offscreen framebuffer of the view's size and returns it (tests, frame
+    // export, screenshots: the GL window is not part of QWidget::grab()).
+    QImage grabFramebuffer();
+
     // Number of frames rendered so far (tests and the frame-time monitor read it).
     quint64 framesRendered() const { return frames_; }
     // The longest time one frame took to draw since the last reset, in ms (software GL under Xvfb
@@ -68,6 +84,10 @@ class SceneView : public QOpenGLWidget {
     // through its origin. The view moves the object's drawing while dragging and reports the
     // final pose once, on release (objectDragged); the document makes it an undoable edit.
     void setObjectDragEnabled(bool enabled) { dragEnabled_ = enabled; }
+    // Where a drag may put the object (SceneDocument::clampToSupport: it stays on the surface it
+    // rests on); without one a drag goes wherever the mouse goes.
+    using DragClamp = std::function<Eigen::Isometry3d(const QString&, const Eigen::Isometry3d&)>;
+    void setDragClamp(DragClamp clamp) { dragClamp_ = std::move(clamp); }
     bool isDragging() const { return drag_ != Drag::None; }
 
   public slots:
@@ -86,9 +106,7 @@ class SceneView : public QOpenGLWidget {
     void objectDragged(const QString& entityId, const Eigen::Isometry3d& pose);
 
   protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
-    void paintGL() override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -98,6 +116,17 @@ class SceneView : public QOpenGLWidget {
     void keyReleaseEvent(QKeyEvent* event) override;
 
   private:
+    class Surface;
+    friend class Surface;
+    // Makes the GL context current on the window (or an offscreen surface before the window
+    // exists); false when there is no OpenGL.
+    bool makeCurrent();
+    // The format of the live view's window: the default one, without multisampling on a
+    // software rasterizer.
+    static QSurfaceFormat liveFormat();
+    // Draws the pending frame on the window and swaps (the window's update request).
+    void renderNow();
+    void drawFrame(unsigned fbo);
     osgGA::EventQueue* eventQueue() const;
     void syncCamera() const;
     void clearHighlight();
@@ -112,6 +141,7 @@ class SceneView : public QOpenGLWidget {
 
     enum class Drag { None, Move, Turn };
     bool dragEnabled_ = false;
+    DragClamp dragClamp_;
     Drag drag_ = Drag::None;
     QString dragEntity_;
     osg::observer_ptr<osg::MatrixTransform> dragNode_;
@@ -120,6 +150,11 @@ class SceneView : public QOpenGLWidget {
     QPointF dragStartPos_;
     bool dragMoved_ = false;
 
+    Surface* surface_ = nullptr;
+    QWidget* container_ = nullptr;
+    QOpenGLContext* context_ = nullptr;
+    QOffscreenSurface* offscreen_ = nullptr;
+    bool framePending_ = false;
     osg::ref_ptr<osgViewer::Viewer> viewer_;
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
     osg::ref_ptr<osg::Group> root_;

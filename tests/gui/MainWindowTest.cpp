@@ -1,4 +1,5 @@
 #include "EntityId.h"
+#include "EventProfiler.h"
 #include "MainWindow.h"
 #include "PlannerPanel.h"
 #include "RecentFiles.h"
@@ -11,8 +12,8 @@
 
 #include <QAction>
 #include <QDockWidget>
-#include <QListView>
 #include <QLabel>
+#include <QListView>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -27,10 +28,42 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
+#include <algorithm>
 #include <functional>
 #include <tuple>
+#include <vector>
 
 using hbf::gui::MainWindow;
+
+namespace {
+
+struct Ticks {
+    double worst = 0;
+    double p99 = 0;
+    double median = 0;
+    quint64 frames = 0;
+    double worstFrameMs = 0;
+};
+
+static Ticks summarise(std::vector<double> ticks) {
+    Ticks t;
+    if (ticks.empty()) return t;
+    std::sort(ticks.begin(), ticks.end());
+    t.worst = ticks.back();
+    t.p99 = ticks[std::min(ticks.size() - 1, std::size_t(double(ticks.size()) * 0.99))];
+    t.median = ticks[ticks.size() / 2];
+    return t;
+}
+
+static void logSlowest(const char* phase) {
+    auto* app = hbf::gui::test::ProfilingApplication::instance();
+    if (!app) return;
+    app->stopProfiling();
+    for (const auto& d : app->slowest(8))
+        qInfo("p6 %s: %.1f ms in %s", phase, d.ms, qPrintable(d.what));
+}
+
+}  // namespace
 
 class MainWindowTest : public QObject {
     Q_OBJECT
@@ -41,7 +74,7 @@ class MainWindowTest : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         auto* view = window.sceneView();
         QSignalSpy frames(view, &hbf::gui::SceneView::frameRendered);
-        view->update();
+        view->requestFrame();
         QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 1, 10000);
         const QImage image = view->grabFramebuffer();
         QVERIFY(!image.isNull());
@@ -195,12 +228,14 @@ class MainWindowTest : public QObject {
         QTest::mouseClick(panel->button(QStringLiteral("plannerRun")), Qt::LeftButton);
         QCOMPARE(status->text(), QStringLiteral("Running…"));
         QTest::mouseClick(panel->button(QStringLiteral("plannerPause")), Qt::LeftButton);
-        QTRY_VERIFY2(status->text().startsWith(QStringLiteral("Paused")), qPrintable(status->text()));
+        QTRY_VERIFY2(status->text().startsWith(QStringLiteral("Paused")),
+                     qPrintable(status->text()));
         QTest::mouseClick(panel->button(QStringLiteral("plannerPause")), Qt::LeftButton);
         QTRY_COMPARE(status->text(), QStringLiteral("Running…"));
         QTest::mouseClick(panel->button(QStringLiteral("plannerCancel")), Qt::LeftButton);
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
-        QVERIFY2(status->text().startsWith(QStringLiteral("cancelled")), qPrintable(status->text()));
+        QVERIFY2(status->text().startsWith(QStringLiteral("cancelled")),
+                 qPrintable(status->text()));
     }
 
     void tabletopSceneIsPlannedFromTheWindowLikeHeadless() {
@@ -238,19 +273,21 @@ class MainWindowTest : public QObject {
         window.setPrompts(prompts);
     }
 
-    // Orbits and clicks in the view for `ms`, timing the event loop with a 10 ms timer; returns the
-    // worst tick in ms and the frames drawn.
-    std::tuple<double, quint64, double> exerciseView(hbf::gui::SceneView* view, int ms,
-                                                     const std::function<bool()>& keepGoing) {
+    // Orbits and clicks in the view for `ms`, timing the event loop with a 10 ms timer. Each input
+    // event is its own turn of the event loop, as events from the window system are: a press, a
+    // move, a release, then a click (press and release), 30 ms apart.
+    Ticks exerciseView(hbf::gui::SceneView* view, int ms, const std::function<bool()>& keepGoing,
+                       const char* phase) {
         QElapsedTimer tick;
         tick.start();
-        double worst = 0;
+        std::vector<double> ticks;
         QTimer timer;
         timer.setInterval(10);
         connect(&timer, &QTimer::timeout, this, [&] {
-            worst = std::max(worst, double(tick.nsecsElapsed()) / 1e6);
+            ticks.push_back(double(tick.nsecsElapsed()) / 1e6);
             tick.restart();
         });
+        if (auto* app = hbf::gui::test::ProfilingApplication::instance()) app->startProfiling();
         timer.start();
         const QPoint c = view->rect().center();
         QElapsedTimer clock;
@@ -258,17 +295,25 @@ class MainWindowTest : public QObject {
         const quint64 framesBefore = view->framesRendered();
         view->resetFrameTimes();
         while (clock.elapsed() < ms && keepGoing()) {
+            const bool oneTurn = qEnvironmentVariableIsSet("HBF_TICKS_ONE_TURN");
             QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, c);
+            if (!oneTurn) QTest::qWait(5);
             QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(20, 0)),
                              view->mapToGlobal(QPointF(c + QPoint(20, 0))), Qt::NoButton,
                              Qt::LeftButton, Qt::NoModifier);
             QApplication::sendEvent(view, &move);
+            if (!oneTurn) QTest::qWait(5);
             QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, c + QPoint(20, 0));
+            if (!oneTurn) QTest::qWait(5);
             QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, c);
             QTest::qWait(30);
         }
         timer.stop();
-        return {worst, view->framesRendered() - framesBefore, view->worstFrameMs()};
+        logSlowest(phase);
+        Ticks t = summarise(ticks);
+        t.frames = view->framesRendered() - framesBefore;
+        t.worstFrameMs = view->worstFrameMs();
+        return t;
     }
 
     void windowStaysResponsiveWhileP6Plans() {
@@ -295,31 +340,63 @@ class MainWindowTest : public QObject {
             window.document()->undoStack()->undo();
         }
         // Baseline: the same interaction with no run (the software GL of the test machine is slow).
-        const auto [idleWorst, idleFrames, idleFrameMs] =
-            exerciseView(view, 1500, [] { return true; });
+        const Ticks idle = exerciseView(
+            view, 1500, [] { return true; }, "idle");
         hbf::gui::PlannerPanel* panel = window.plannerPanel();
         panel->run();
         QVERIFY(panel->runner()->isActive());
-        const auto [runWorst, runFrames, runFrameMs] =
-            exerciseView(view, 2000, [panel] { return panel->runner()->isActive(); });
+        const Ticks run = exerciseView(
+            view, 2000, [panel] { return panel->runner()->isActive(); }, "planning");
         qInfo(
-            "p6: worst event-loop tick, orbiting and selecting: idle %.1f ms (%llu frames, worst "
-            "frame %.1f ms), while planning %.1f ms (%llu frames, worst frame %.1f ms, %lld "
-            "expansions); worst batch gap %.1f ms",
-            idleWorst, static_cast<unsigned long long>(idleFrames), idleFrameMs, runWorst,
-            static_cast<unsigned long long>(runFrames), runFrameMs,
+            "p6: event-loop ticks, orbiting and selecting: idle worst %.1f ms, p99 %.1f ms, "
+            "median %.1f ms (%llu frames, worst frame %.1f ms); while planning worst %.1f ms, "
+            "p99 %.1f ms, median %.1f ms (%llu frames, worst frame %.1f ms, %lld expansions); "
+            "worst batch gap %.1f ms",
+            idle.worst, idle.p99, idle.median, static_cast<unsigned long long>(idle.frames),
+            idle.worstFrameMs, run.worst, run.p99, run.median,
+            static_cast<unsigned long long>(run.frames), run.worstFrameMs,
             static_cast<long long>(panel->runner()->statistics().expansions),
             panel->runner()->worstBatchGapMs());
-        QVERIFY(runFrames > 0);
-        // The goal is 50 ms (DESIGN.md §5). On the shared 2-core test machine the idle baseline
-        // alone exceeds it (other processes' load), so the test only guards against freezes; the
-        // numbers above are what docs/gui.md reports.
-        QVERIFY2(runWorst < 1000, qPrintable(QString::number(runWorst)));
+        QVERIFY(run.frames > 0);
+        // The goal is 50 ms (DESIGN.md §5). On the shared 2-core test machine the numbers depend
+        // on the other processes' load, so the test only guards against freezes; the numbers
+        // above are what docs/gui.md reports.
+        QVERIFY2(run.worst < 1000, qPrintable(QString::number(run.worst)));
         QElapsedTimer cancel;
         cancel.start();
         panel->cancel();
         QVERIFY(panel->runner()->waitForFinished(3000));
         qInfo("p6: cancel returned after %lld ms", static_cast<long long>(cancel.elapsed()));
+    }
+
+    // A dock's repaint must not go through OpenGL: with the 3D view a QOpenGLWidget, Qt composited
+    // the whole window with GL on every repaint of any widget (the planner's statistics, 20 times
+    // a second), 70 ms a time under load on the test machine; with the view in its own native GL
+    // window a label's repaint is a plain raster flush of its rectangle.
+    void repaintingADockDoesNotCompositeTheWindowWithOpenGL() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json"));
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
+        QTest::qWait(300);
+        auto* label = window.findChild<QLabel*>(QStringLiteral("plannerStatus"));
+        QVERIFY(label);
+        auto* app = hbf::gui::test::ProfilingApplication::instance();
+        QVERIFY(app);
+        const quint64 frames = window.sceneView()->framesRendered();
+        app->startProfiling();
+        for (int i = 0; i < 20; ++i) {
+            label->setText(QString::number(i));
+            QTest::qWait(50);
+        }
+        app->stopProfiling();
+        double total = 0;
+        for (const auto& d : app->slowest(1000)) total += d.ms;
+        qInfo("20 repaints of a label: %.1f ms in deliveries over 2 ms", total);
+        QCOMPARE(window.sceneView()->framesRendered(), frames);  // the 3D view did not redraw
+        QVERIFY2(total / 20 < 25, qPrintable(QString::number(total)));
     }
 
     void logKeepsMessages() {
@@ -336,7 +413,7 @@ class MainWindowTest : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         auto* view = window.sceneView();
         QSignalSpy frames(view, &hbf::gui::SceneView::frameRendered);
-        view->update();
+        view->requestFrame();
         QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 1, 10000);
         const QImage before = view->grabFramebuffer();
         const QPoint c = view->rect().center();
@@ -355,7 +432,7 @@ class MainWindowTest : public QObject {
 
 int main(int argc, char** argv) {
     hbf::gui::installDefaultSurfaceFormat();
-    QApplication app(argc, argv);
+    hbf::gui::test::ProfilingApplication app(argc, argv);
     MainWindowTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -303,7 +303,7 @@ private slots:
         // 3D view click -> document -> tree.
         hbf::gui::SceneView* view = window.sceneView();
         QSignalSpy frames(view, &hbf::gui::SceneView::frameRendered);
-        view->update();
+        view->requestFrame();
         QTRY_VERIFY(frames.count() >= 1);
         const auto* a = doc->scene().findObject("A");
         const Eigen::Vector3d p = a->pose.isometry().translation();

@@ -54,7 +54,7 @@ private:
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         QSignalSpy frames(&view, &SceneView::frameRendered);
-        view.update();
+        view.requestFrame();
         QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 1, 10000);
     }
 
@@ -170,7 +170,7 @@ private slots:
         q[0] += 1.0;
         q[1] += 0.5;
         robot.setConfiguration(q, geometry::Pose::Identity());
-        view.update();
+        view.requestFrame();
         QVERIFY(view.grabFramebuffer() != before);
     }
 
