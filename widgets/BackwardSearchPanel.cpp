@@ -35,6 +35,9 @@ BackwardSearchPanel::BackwardSearchPanel(QWidget* parent) : QWidget(parent) {
     proxy_ = new QSortFilterProxyModel(this);
     proxy_->setSourceModel(model_);
     proxy_->setRecursiveFilteringEnabled(true);  // a match keeps its ancestors visible
+    // Node texts never change once inserted: restyling (reachability, thousands of rows a batch)
+    // must not re-run the recursive filter on every changed row; inserted rows are still filtered.
+    proxy_->setDynamicSortFilter(false);
     proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
     proxy_->setFilterKeyColumn(BackwardSearchModel::Node);
     failure_ = new QStandardItemModel(this);

@@ -42,3 +42,4 @@ hbf_add_render_test(plan_for_another_scene EXIT 2 STDERR "push_cabinet.plan.json
                          --out ${render_out}/wrong)
 hbf_add_gui_test(gui_benchmark BenchmarkTest.cpp)
 target_link_libraries(gui_benchmark PRIVATE Qt6::Charts)
+hbf_add_gui_test(gui_backward_search_scale BackwardSearchScaleTest.cpp)
