@@ -43,3 +43,20 @@ hbf_add_render_test(plan_for_another_scene EXIT 2 STDERR "push_cabinet.plan.json
 hbf_add_gui_test(gui_benchmark BenchmarkTest.cpp)
 target_link_libraries(gui_benchmark PRIVATE Qt6::Charts)
 hbf_add_gui_test(gui_backward_search_scale BackwardSearchScaleTest.cpp)
+
+# Every bundled tabletop scene opens, draws, and (the small ones) plans and plays from the window:
+# one executable, one ctest test per scene (its QtTest data row), each well under 10 s.
+add_executable(gui_every_scene EverySceneTest.cpp)
+target_link_libraries(gui_every_scene PRIVATE hbf_widgets Qt6::Test)
+target_compile_definitions(gui_every_scene PRIVATE HBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hbf_set_warnings(gui_every_scene)
+file(GLOB hbf_every_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/examples/*.json
+     ${PROJECT_SOURCE_DIR}/scenes/paper/*.json)
+foreach(scene_file ${hbf_every_scene_files})
+  get_filename_component(scene_name ${scene_file} NAME_WE)
+  add_test(NAME gui_every_scene_${scene_name}
+           COMMAND ${HBF_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:gui_every_scene>
+                   opensDrawsPlansAndPlays:${scene_name})
+  set_tests_properties(gui_every_scene_${scene_name} PROPERTIES LABELS gui TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
+endforeach()
