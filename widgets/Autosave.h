@@ -6,17 +6,24 @@
 #include <QString>
 #include <QTimer>
 
+#include <string>
+
 namespace hbf::gui {
 
 class SceneDocument;
 
 // Keeps a copy of a modified document on disk so that a crash loses at most one interval of work.
-// The copy (the scene's canonical text) and a small ".origin" note (the file it belongs to and the
-// folder its relative paths resolve against) live in autosaveDirectory(); they are removed when the
-// document is saved or closed cleanly, so any left behind at start-up are from a session that died.
+// Each copy is one file in autosaveDirectory(), NAME-HASH.hbf-autosave, written in one atomic step
+// (io::writeFileAtomically): a short header naming the file it belongs to and the folder its
+// relative paths resolve against, then the scene's canonical text. A SIGKILL at any instant leaves
+// the previous copy or the new one, never a copy without its origin (docs/reliability.md). Copies
+// are removed when the document is saved or closed cleanly, so any left behind at start-up are from
+// a session that died. Copies of the older two-file format (NAME-HASH.json and
+// NAME-HASH.json.origin) are still offered for recovery; a .json whose .origin was never written is
+// offered as untitled.
 class Autosave : public QObject {
     Q_OBJECT
-public:
+  public:
     struct Recovery {
         QString autosaveFile;  // the copy
         QString originalFile;  // "" for an untitled scene
@@ -45,8 +52,16 @@ public:
     void clear();
     QString currentFile() const { return file_; }
 
-private:
+    // The one-file format: header and scene text. Exposed for the tests.
+    static QByteArray encode(const QString& originalFile, const QString& baseDir,
+                             const std::string& sceneText);
+    // Reads a header written by encode(); false when `bytes` is not one (then the copy is ignored).
+    static bool decodeHeader(const QByteArray& bytes, QString* originalFile, QString* baseDir,
+                             qsizetype* textOffset);
+
+  private:
     QString fileFor(const QString& documentPath) const;
+    void removeCopy(const QString& file);
 
     QPointer<SceneDocument> document_;
     QTimer timer_;

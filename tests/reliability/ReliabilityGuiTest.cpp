@@ -2,6 +2,7 @@
 // every file of the invalid-input corpus (and keeps the current scene); an autosaved edit survives
 // a SIGKILL of the process that made it and is recovered exactly.
 #include "Autosave.h"
+#include "AutosaveHelper.h"
 #include "EntityId.h"
 #include "MainWindow.h"
 #include "PlannerPanel.h"
@@ -10,6 +11,7 @@
 #include "scene/SceneWriter.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QMessageBox>
@@ -19,6 +21,9 @@
 #include <QtTest>
 
 #include <csignal>
+#include <map>
+#include <random>
+#include <thread>
 
 using namespace hbf::gui;
 
@@ -126,6 +131,167 @@ class ReliabilityGuiTest : public QObject {
         QVERIFY(Autosave::pending().isEmpty());
     }
 
+    // SIGKILL at random instants across a sequence of autosaves (hbf_autosave_helper --loop forks a
+    // saver child that saves generation after generation, and kills it when the test says):
+    // whatever the instant, what is left is no copy (killed before the first save completed) or
+    // exactly one copy naming the original file and holding exactly one generation's edit, never
+    // older than the last save that had returned; nothing else is left but hidden temporaries of
+    // the atomic write. HBF_AUTOSAVE_KILLS sets the count (default 60).
+    void autosaveSurvivesSigkillAtRandomInstants() {
+        const QString scenePath = source(QStringLiteral("scenes/examples/push_cabinet.json"));
+        const int kills = qEnvironmentVariableIntValue("HBF_AUTOSAVE_KILLS") > 0
+                              ? qEnvironmentVariableIntValue("HBF_AUTOSAVE_KILLS")
+                              : 60;
+        const auto clean = [] { QDir(Autosave::autosaveDirectory()).removeRecursively(); };
+        clean();
+        QProcess helper;
+        helper.setProgram(QStringLiteral(HBF_AUTOSAVE_HELPER));
+        helper.setArguments({scenePath, QStringLiteral("--loop")});
+        helper.start();
+        QVERIFY(helper.waitForStarted(5000));
+        const auto reply = [&helper](const QByteArray& command) {
+            if (!command.isEmpty()) {
+                helper.write(command + '\n');
+                helper.waitForBytesWritten(5000);
+            }
+            while (!helper.canReadLine()) {
+                if (!helper.waitForReadyRead(20000)) return QByteArray("(no answer)");
+            }
+            return helper.readLine().trimmed();
+        };
+        QCOMPARE(reply(QByteArray()), QByteArray("ready"));
+
+        // The pace of the sequence: the time from the fork until 5 saves have returned (the first
+        // one, in a fresh child, costs more than the later ones). Kill uniformly within that time
+        // (and 20 % more), so the instants fall before the first save and in every phase of the
+        // first few.
+        const QByteArray timed = reply("time 5");
+        QVERIFY2(timed.startsWith("timed "), timed.constData());
+        const double windowUs = 1.2 * timed.mid(6).toDouble() / 1e3;
+        clean();
+
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> instant(0, windowUs);
+        std::map<int, int> byCompleted;  // saves returned before the kill -> kills
+        int newerThanReported = 0;
+        QElapsedTimer total;
+        total.start();
+        for (int k = 0; k < kills; ++k) {
+            const QByteArray answer = reply("kill " + QByteArray::number(qint64(instant(rng))));
+            QVERIFY2(answer.startsWith("killed "), answer.constData());
+            const int reported = answer.mid(7).toInt();
+            ++byCompleted[std::min(reported, 5)];
+
+            const QList<Autosave::Recovery> pending = Autosave::pending();
+            QVERIFY2(pending.size() <= 1, qPrintable(QString::number(pending.size())));
+            if (reported > 0) QCOMPARE(pending.size(), 1);
+            for (const QString& entry :
+                 QDir(Autosave::autosaveDirectory()).entryList(QDir::Files | QDir::Hidden)) {
+                const bool copy = !pending.isEmpty() &&
+                                  entry == QFileInfo(pending.front().autosaveFile).fileName();
+                QVERIFY2(copy || (entry.startsWith(QLatin1Char('.')) && entry.contains(".tmp-")),
+                         qPrintable(entry));
+            }
+            if (!pending.isEmpty()) {
+                QCOMPARE(pending.front().originalFile, scenePath);
+                std::unique_ptr<SceneDocument> recovered(Autosave::recover(pending.front()));
+                QVERIFY(recovered->isModified());
+                const auto* a = recovered->scene().findObject("A");
+                QVERIFY(a != nullptr);
+                const int generation = hbf::test::generationOf(a->pose.xyz().x());
+                // The save in progress at the kill may have been renamed into place unreported.
+                QVERIFY2(generation == reported || generation == reported + 1,
+                         qPrintable(QStringLiteral("generation %1, reported %2")
+                                        .arg(generation)
+                                        .arg(reported)));
+                if (generation > reported) ++newerThanReported;
+                SceneDocument expected(SceneDocument::readFile(scenePath), scenePath);
+                QVERIFY(expected.renameEntity(EntityId::object("B"), QStringLiteral("B_moved")));
+                QVERIFY(expected.setPose(EntityId::object("A"),
+                                         hbf::test::generationPosition(generation),
+                                         Eigen::Vector3d(0, 0, 0.3)));
+                QCOMPARE(QString::fromStdString(hbf::scene::serializeScene(recovered->scene())),
+                         QString::fromStdString(hbf::scene::serializeScene(expected.scene())));
+            }
+            clean();
+        }
+        helper.closeWriteChannel();
+        QVERIFY(helper.waitForFinished(5000));
+        QString histogram;
+        for (const auto& [saves, count] : byCompleted) {
+            histogram +=
+                QStringLiteral(" %1%2:%3").arg(saves).arg(saves == 5 ? "+" : "").arg(count);
+        }
+        qInfo(
+            "%d SIGKILLs in %lld ms (instants uniform over %.2f ms after the fork); kills by saves "
+            "returned before the kill:%s; copy one newer than that: %d",
+            kills, static_cast<long long>(total.elapsed()), windowUs / 1e3, qPrintable(histogram),
+            newerThanReported);
+        QVERIFY2(kills < 20 || (byCompleted.count(0) > 0 && byCompleted.size() >= 3),
+                 "the instants did not spread over the sequence");
+    }
+
+    // Copies written by the older two-file format (NAME.json + NAME.json.origin) are still
+    // recovered; a NAME.json whose .origin was never written is offered as an untitled scene.
+    void autosaveRecoversOldFormatCopies() {
+        QDir(Autosave::autosaveDirectory()).removeRecursively();
+        QVERIFY(QDir().mkpath(Autosave::autosaveDirectory()));
+        const QString scenePath = source(QStringLiteral("scenes/examples/push_cabinet.json"));
+        SceneDocument document(SceneDocument::readFile(scenePath), scenePath);
+        QVERIFY(document.renameEntity(EntityId::object("B"), QStringLiteral("B_old")));
+        const QByteArray text =
+            QByteArray::fromStdString(hbf::scene::serializeScene(document.scene()));
+        const QString dir = Autosave::autosaveDirectory() + QLatin1Char('/');
+        const auto write = [](const QString& path, const QByteArray& bytes) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QCOMPARE(f.write(bytes), bytes.size());
+        };
+        write(dir + QStringLiteral("push_cabinet-0123456789ab.json"), text);
+        write(dir + QStringLiteral("push_cabinet-0123456789ab.json.origin"),
+              (scenePath + QLatin1Char('\n') +
+               QString::fromStdString(document.scene().baseDir.string()) + QLatin1Char('\n'))
+                  .toUtf8());
+        write(dir + QStringLiteral("untitled-ba9876543210.json"), text);
+        // A damaged new-format copy (no header) is ignored, not offered.
+        write(dir + QStringLiteral("damaged-000000000000.hbf-autosave"), text);
+        const QList<Autosave::Recovery> pending = Autosave::pending();
+        QCOMPARE(pending.size(), 2);
+        int withOrigin = 0;
+        for (const Autosave::Recovery& r : pending) {
+            std::unique_ptr<SceneDocument> recovered(Autosave::recover(r));
+            QVERIFY(recovered->scene() == document.scene());
+            if (r.originalFile == scenePath) {
+                ++withOrigin;
+                QCOMPARE(recovered->filePath(), scenePath);
+            } else {
+                QVERIFY(r.originalFile.isEmpty());
+                QVERIFY(recovered->filePath().isEmpty());
+            }
+            Autosave::discard(r);
+        }
+        QCOMPARE(withOrigin, 1);
+        QVERIFY(Autosave::pending().isEmpty());
+        QCOMPARE(QDir(Autosave::autosaveDirectory()).entryList(QDir::Files),
+                 QStringList{QStringLiteral("damaged-000000000000.hbf-autosave")});
+        QDir(Autosave::autosaveDirectory()).removeRecursively();
+    }
+
+    // The one-file format: header fields survive paths with spaces, newlines and non-ASCII.
+    void autosaveHeaderRoundTrips() {
+        const QString origin = QStringLiteral("/tmp/a b\nc/sc\u00e8ne %41.json");
+        const QString base = QStringLiteral("/tmp/a b\nc");
+        const QByteArray bytes = Autosave::encode(origin, base, "{\"version\": 1}\n");
+        QString o, b;
+        qsizetype offset = -1;
+        QVERIFY(Autosave::decodeHeader(bytes, &o, &b, &offset));
+        QCOMPARE(o, origin);
+        QCOMPARE(b, base);
+        QCOMPARE(bytes.mid(offset), QByteArray("{\"version\": 1}\n"));
+        QVERIFY(!Autosave::decodeHeader(bytes.left(offset - 1), &o, &b, &offset));
+        QVERIFY(!Autosave::decodeHeader(QByteArray("{}"), &o, &b, &offset));
+    }
+
     // Closing the window while the planner runs on p6 (sampling, IK, motion planning): from
     // close() to the window's destructor returning, the worker thread joined, within 1 s.
     void closingMidRunReturnsWithinOneSecond() {
@@ -158,7 +324,12 @@ class ReliabilityGuiTest : public QObject {
 int main(int argc, char** argv) {
     // Settings and autosaves in a folder of this run, shared with the helper process (the
     // per-process isolation of HBF_SETTINGS_ISOLATED would hide the helper's copy).
-    QTemporaryDir home;
+    // On /dev/shm when there is one (as CrashSafeSaveTest): what a killed process leaves does not
+    // depend on the file system, and ext4's fsyncs under a loaded machine would make the kill
+    // test slow and its pace erratic.
+    QTemporaryDir home(QDir(QStringLiteral("/dev/shm")).exists()
+                           ? QStringLiteral("/dev/shm/hbf-reliability-gui-XXXXXX")
+                           : QDir::tempPath() + QStringLiteral("/hbf-reliability-gui-XXXXXX"));
     qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
     qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
     qunsetenv("HBF_SETTINGS_ISOLATED");
