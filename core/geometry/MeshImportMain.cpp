@@ -32,13 +32,26 @@ bool writeAll(int fd, std::string_view bytes) {
 }
 
 int usage() {
-    std::fputs("usage: hbf-mesh-import [--max-bytes N] [--max-vertices N] [--memory-limit BYTES] "
-               "[--scale X Y Z] [--raw-units] -- FILE\n",
-               stderr);
+    std::fputs(
+        "usage: hbf-mesh-import [--max-bytes N] [--max-vertices N] [--memory-limit BYTES] "
+        "[--scale X Y Z] [--raw-units] -- FILE\n",
+        stderr);
     return 64;
 }
 
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
 
 int main(int argc, char** argv) {
     using hbf::geometry::MeshLoadOptions;
@@ -76,7 +89,9 @@ int main(int argc, char** argv) {
     // bound on memory so a hostile size field fails here rather than in the machine's swap.
     const rlimit noCore{0, 0};
     ::setrlimit(RLIMIT_CORE, &noCore);
-    if (memoryLimit > 0) {
+    // Not under AddressSanitizer or ThreadSanitizer: their shadow memory already takes terabytes of
+    // address space, so any limit makes every later allocation fail (docs/reliability.md).
+    if (memoryLimit > 0 && !kSanitized) {
         const rlimit as{memoryLimit, memoryLimit};
         ::setrlimit(RLIMIT_AS, &as);
     }

@@ -52,6 +52,9 @@ hbf_add_core_test(reliability_tests CrashSafeSaveTest.cpp)
 # --- Invariances: a moved world, renamed objects, a far obstacle keep problems solvable. ---
 hbf_add_core_test(invariance_tests InvarianceTest.cpp)
 
+# --- Plan soundness on generated random scenes (a few here; scripts/random-scenes runs hundreds). ---
+hbf_add_core_test(random_scene_tests RandomSceneTest.cpp RandomScene.cpp)
+
 # --- Cancel latency (short version; the 100-instant measurement is in docs/reliability.md). ---
 hbf_add_core_test(cancel_latency_tests CancelLatencyTest.cpp PauseResumeTest.cpp)
 
