@@ -107,7 +107,11 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
     hbf::io::writeFileAtomically(target, saveContent(0));
 
     std::mt19937 rng(7);
-    std::uniform_int_distribution<int> delayUs(0, shm ? 4000 : 30000);  // a save: ~0.2 / ~5 ms
+    // Instants uniform over [0, window]; a save takes ~0.2 ms on /dev/shm, ~5 ms on ext4. When 20
+    // kills in a row fell before the saver's first save (a slow fork, e.g. under AddressSanitizer),
+    // the window doubles, so that the test still reaches 1,000 saves.
+    double windowUs = shm ? 4000 : 30000;
+    int stalled = 0;
     std::uint64_t generation = 0;
     int kills = 0, killsBeforeFirstSave = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -124,7 +128,7 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
             ::_exit(3);
         }
         ASSERT_GT(pid, 0);
-        ::usleep(static_cast<useconds_t>(delayUs(rng)));
+        ::usleep(static_cast<useconds_t>(std::uniform_real_distribution<double>(0, windowUs)(rng)));
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
@@ -133,7 +137,15 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
         const auto now = saveGeneration(readAll(target));
         ASSERT_TRUE(now.has_value()) << "after kill " << kills << " the target is no version";
         ASSERT_GE(*now, generation) << "the target went back to an older version";
-        if (*now == generation) ++killsBeforeFirstSave;
+        if (*now == generation) {
+            ++killsBeforeFirstSave;
+            if (++stalled == 20 && windowUs < 2e6) {
+                windowUs *= 2;
+                stalled = 0;
+            }
+        } else {
+            stalled = 0;
+        }
         generation = *now;
     }
     const double seconds =
@@ -150,9 +162,9 @@ TEST(CrashSafeSave, SigkillAtRandomInstantsLeavesOldOrNewBytes) {
     }
     std::printf(
         "%s: %llu saves, %d kills (%d before the first save completed), %d hidden "
-        "temporaries left, %.1f s\n",
+        "temporaries left, %.1f s (instants over the last %.0f ms)\n",
         dir.path().c_str(), static_cast<unsigned long long>(generation), kills,
-        killsBeforeFirstSave, leftovers, seconds);
+        killsBeforeFirstSave, leftovers, seconds, windowUs / 1000);
 }
 
 // A folder the user may not write to: a clear error, the original intact. Run as an unprivileged
