@@ -9,10 +9,10 @@ namespace hbf::manipulation {
 // Atomic (relaxed) because samplers, the GUI and validators may query from several threads; the
 // counts are totals since the problem was built.
 struct DomainCounters {
-    std::atomic<std::int64_t> ikCalls{0};           // inverse-kinematics solves actually run
-    std::atomic<std::int64_t> motionQueries{0};     // motions searched (findMotion calls)
-    std::atomic<std::int64_t> rrtQueries{0};        // of those, that reached RRT-Connect
-    std::atomic<std::int64_t> motionNanoseconds{0}; // wall time spent searching motions
+    std::atomic<std::int64_t> ikCalls{0};            // inverse-kinematics solves actually run
+    std::atomic<std::int64_t> motionQueries{0};      // motions searched (findMotion calls)
+    std::atomic<std::int64_t> rrtQueries{0};         // of those, that reached RRT-Connect
+    std::atomic<std::int64_t> motionNanoseconds{0};  // wall time spent searching motions
 
     void add(std::atomic<std::int64_t>& counter, std::int64_t n = 1) {
         counter.fetch_add(n, std::memory_order_relaxed);

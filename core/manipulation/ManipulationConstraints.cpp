@@ -4,6 +4,8 @@
 #include "manipulation/ManipulationDomain.h"
 #include "manipulation/OnConstraint.h"
 
+#include <algorithm>
+
 namespace hbf::manipulation {
 namespace {
 
@@ -80,19 +82,14 @@ bool CollisionFreeConstraint::holds(const planner::State& state) const {
 }
 
 bool CollisionFreeConstraint::poseIsFree(planner::ValueId v) const {
-    std::int8_t& m = memoSlot(memo_, v);
-    if (m < 0) {
-        // A held object moves with the hand; it is not an obstacle to a motion that (by its other
-        // preconditions) cannot happen while it is held.
-        const auto p = domain_->pose(object_, v);
-        bool free = true;
-        if (p) {
-            for (const auto& sweep : domain_->motion(motion_).sweeps)
-                free = free && !sweep->collides(object_, *p);
-        }
-        m = free ? 1 : 0;
-    }
-    return m == 1;
+    // A blocker in the hand does not count as out of the way. Every action with a clearance
+    // condition has the hand empty or holds the motion's own object, so this never makes a real
+    // action inapplicable; but in the relaxation, where facts are never deleted, "pick it" would
+    // otherwise clear the way for good, and "put it back where it was" (in the way) would count as
+    // the Place that empties the hand (the paper's P5 stalled on exactly that plan).
+    // docs/manipulation.md, "Collision conditions".
+    if (v == domain_->layout().poseHeld[static_cast<size_t>(object_)]) return false;
+    return domain_->poseClearOf(motion_, object_, v);
 }
 
 std::string CollisionFreeConstraint::key() const {
@@ -101,6 +98,39 @@ std::string CollisionFreeConstraint::key() const {
 
 std::string CollisionFreeConstraint::describe(const planner::Problem&) const {
     return "CollisionFree(" + domain_->world().object(object_).id + ", τ" +
+           std::to_string(motion_) + ")";
+}
+
+SweepClearConstraint::SweepClearConstraint(std::shared_ptr<const ManipulationDomain> domain,
+                                           int motion)
+    : domain_(std::move(domain)), motion_(motion) {
+    const MotionRecord& m = domain_->motion(motion);
+    for (int o = 0; o < domain_->world().objectCount(); ++o) {
+        if (o == m.moved || std::find(m.blockers.begin(), m.blockers.end(), o) != m.blockers.end())
+            continue;
+        objects_.push_back(o);
+        vars_.push_back(domain_->layout().pose.at(static_cast<size_t>(o)));
+    }
+}
+
+bool SweepClearConstraint::holds(const planner::State& state) const {
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        if (!domain_->poseClearOf(motion_, objects_[i], state[vars_[i]])) return false;
+    }
+    return true;
+}
+
+std::vector<int> SweepClearConstraint::blockersIn(const planner::State& state) const {
+    std::vector<int> out;
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        if (!domain_->poseClearOf(motion_, objects_[i], state[vars_[i]]))
+            out.push_back(objects_[i]);
+    }
+    return out;
+}
+
+std::string SweepClearConstraint::describe(const planner::Problem&) const {
+    return "SweepClear(" + std::to_string(objects_.size()) + " objects, τ" +
            std::to_string(motion_) + ")";
 }
 

@@ -236,9 +236,51 @@ ConstraintId ManipulationDomain::collisionFree(int object, int motion) {
         std::make_unique<CollisionFreeConstraint>(shared_from_this(), object, motion));
 }
 
-int ManipulationDomain::addMotion(MotionRecord record) {
+ConstraintId ManipulationDomain::sweepClear(int motion) {
+    return problem_.constraints().intern(
+        std::make_unique<SweepClearConstraint>(shared_from_this(), motion));
+}
+
+std::vector<ConstraintId> ManipulationDomain::clearance(int motion) {
+    const MotionRecord& m = motions_.at(static_cast<size_t>(motion));
+    std::vector<ConstraintId> out;
+    for (int o : m.blockers) out.push_back(collisionFree(o, motion));
+    const int covered =
+        world_->objectCount() - static_cast<int>(m.blockers.size()) - (m.moved >= 0 ? 1 : 0);
+    if (covered > 0) out.push_back(sweepClear(motion));
+    return out;
+}
+
+int ManipulationDomain::addMotion(MotionRecord record, const planner::State& s) {
+    record.blockers.clear();
     motions_.push_back(std::move(record));
-    return static_cast<int>(motions_.size()) - 1;
+    const int id = static_cast<int>(motions_.size()) - 1;
+    const size_t n = static_cast<size_t>(world_->objectCount());
+    clearMemo_.resize(motions_.size() * n);
+    MotionRecord& m = motions_.back();
+    for (int o = 0; o < world_->objectCount(); ++o) {
+        if (o == m.moved) continue;
+        if (!poseClearOf(id, o, s[layout_.pose[static_cast<size_t>(o)]])) m.blockers.push_back(o);
+    }
+    return id;
+}
+
+bool ManipulationDomain::poseClearOf(int motion, int object, ValueId v) const {
+    auto& memo =
+        clearMemo_.at(static_cast<size_t>(motion) * static_cast<size_t>(world_->objectCount()) +
+                      static_cast<size_t>(object));
+    if (static_cast<size_t>(v) >= memo.size()) memo.resize(static_cast<size_t>(v) * 2 + 16, -1);
+    std::int8_t& slot = memo[static_cast<size_t>(v)];
+    if (slot < 0) {
+        const auto p = pose(object, v);
+        bool free = true;
+        if (p) {
+            for (const auto& sweep : motions_[static_cast<size_t>(motion)].sweeps)
+                free = free && !sweep->collides(object, *p);
+        }
+        slot = free ? 1 : 0;
+    }
+    return slot == 1;
 }
 
 const std::vector<int>& ManipulationDomain::motionsBetween(ValueId from, ValueId to,

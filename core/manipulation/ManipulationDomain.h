@@ -39,11 +39,19 @@ struct ConfigTag {
 };
 
 // A motion found for an action, with the volumes it sweeps (one per phase: a push first closes the
-// gap with the hand empty, then carries the object). CollisionFree(o, τ) constraints refer to it.
+// gap with the hand empty, then carries the object). CollisionFree(o, τ) and SweepClear(τ)
+// constraints refer to it.
 struct MotionRecord {
     std::vector<Eigen::VectorXd> path;
     std::optional<collision::Attachment> held;
     std::vector<std::shared_ptr<const LazySweep>> sweeps;
+    // The object the motion carries or pushes (never its own obstacle); -1 for none.
+    int moved = -1;
+    // Set by addMotion: the objects the motion sweeps through where they stand in the state it was
+    // sampled for. Each gets its own CollisionFree(o, τ) precondition (the backward search learns
+    // that o must move); every other object is covered by one SweepClear(τ) (docs/manipulation.md,
+    // "Collision conditions").
+    std::vector<int> blockers;
 };
 
 // The tabletop domain of one problem: it declares the variables and templates into a Problem,
@@ -95,12 +103,22 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     planner::ConstraintId onFixture(int object, int fixture);
     planner::ConstraintId onObject(int object, int base);
     planner::ConstraintId collisionFree(int object, int motion);
+    // Every object but the motion's moved one and its blockers is clear of the motion's sweep.
+    planner::ConstraintId sweepClear(int motion);
+    // The preconditions that make a motion collision-free: CollisionFree(o, τ) for each blocker,
+    // then SweepClear(τ) when any other object is left (none for a one-object world).
+    std::vector<planner::ConstraintId> clearance(int motion);
     planner::ConstraintId attribute(const std::vector<planner::VarId>& vars, int object) {
         return problem_.constraints().equality(vars.at(static_cast<size_t>(object)), layout_.yes);
     }
 
     // --- caches ---
-    int addMotion(MotionRecord record);
+    // Records a motion sampled for state s; its blockers are the objects (but `moved`) whose pose
+    // in s touches one of its sweeps.
+    int addMotion(MotionRecord record, const planner::State& s);
+    // Whether object o at pose value v is clear of motion m's sweeps (memoised; the "held" value
+    // is clear: a held object moves with the hand).
+    bool poseClearOf(int motion, int object, planner::ValueId v) const;
     const MotionRecord& motion(int id) const { return motions_.at(static_cast<size_t>(id)); }
     int motionCount() const { return static_cast<int>(motions_.size()); }
     // Motions already found between two configuration values in a hand context (reuse, §3).
@@ -123,6 +141,8 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     std::map<planner::ValueId, GraspInfo> grasps_;
     std::vector<std::vector<planner::ValueId>> graspsOf_;
     std::vector<MotionRecord> motions_;
+    // poseClearOf's answers, per motion * objectCount + object, per pose value: -1 unknown, 0, 1.
+    mutable std::vector<std::vector<std::int8_t>> clearMemo_;
     std::map<std::tuple<planner::ValueId, planner::ValueId, int, planner::ValueId>,
              std::vector<int>>
         motionIndex_;

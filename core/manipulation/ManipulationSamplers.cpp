@@ -262,8 +262,9 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     MotionRecord rec;
     rec.path = path;
     rec.held = held;
+    rec.moved = held ? held->object : -1;
     rec.sweeps.push_back(sweepOf(d, path, held));
-    return d.addMotion(std::move(rec));
+    return d.addMotion(std::move(rec), ctx.state);
 }
 
 // searchMotion, counted and timed for the domain statistics.
@@ -280,11 +281,15 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     return m;
 }
 
-bool motionFreeIn(ManipulationDomain& d, int motion, int exclude, const planner::State& s) {
+// Whether every object but the one the motion moves is clear of its sweeps in s (one held in s
+// counts as clear: the motion's condition on it asks for it to be put down out of the way, which
+// a new motion would ask too).
+bool motionFreeIn(const ManipulationDomain& d, int motion, const planner::State& s) {
+    const int moved = d.motion(motion).moved;
+    const int held = d.heldObject(s);
     for (int o = 0; o < d.world().objectCount(); ++o) {
-        if (o == exclude) continue;
-        const ConstraintId c = d.collisionFree(o, motion);
-        if (!d.problem().constraints().holds(c, s)) return false;
+        if (o == moved || o == held) continue;
+        if (!d.poseClearOf(motion, o, s[d.layout().pose[static_cast<size_t>(o)]])) return false;
     }
     return true;
 }
@@ -314,9 +319,7 @@ Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const C
         payload->kind = ManipulationActionKind::MoveHolding;
         payload->object = tag.held;
     }
-    for (int o = 0; o < w.objectCount(); ++o) {
-        if (o != tag.held) a.preconditions.push_back(d.collisionFree(o, motion));
-    }
+    for (ConstraintId c : d.clearance(motion)) a.preconditions.push_back(c);
     a.effects = {{l.config, to}};
     a.payload = std::move(payload);
     return a;
@@ -348,7 +351,7 @@ class MotionSampler final : public DomainSampler {
             const auto& known = dom.motionsBetween(from, target_, tag);
             int chosen = -1;
             for (int m : known) {
-                if (motionFreeIn(dom, m, tag.held, ctx.state)) {
+                if (motionFreeIn(dom, m, ctx.state)) {
                     chosen = m;
                     break;
                 }
@@ -517,13 +520,12 @@ class PickSampler final : public DomainSampler {
             MotionRecord lift;
             lift.path = {*q};
             lift.held = lifted;
+            lift.moved = object_;
             lift.sweeps.push_back(
                 std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
                                                   std::optional<collision::Attachment>(lifted)));
-            const int m = dom.addMotion(std::move(lift));
-            for (int o = 0; o < w().objectCount(); ++o) {
-                if (o != object_) a.preconditions.push_back(dom.collisionFree(o, m));
-            }
+            const int m = dom.addMotion(std::move(lift), ctx.state);
+            for (ConstraintId c : dom.clearance(m)) a.preconditions.push_back(c);
         }
         a.effects = {
             {l.holding, l.holdingObject[static_cast<size_t>(object_)]},
@@ -553,7 +555,7 @@ struct Target {
     int region = -1;
     int fixture = -1;
     ValueId pose = kNoId;
-    ConstraintId collisionFree = kNoId;
+    int motion = -1;  // OutOfSweep: clear of this motion's sweeps
     int base = -1;
 };
 
@@ -637,9 +639,7 @@ class RelocateSampler final : public DomainSampler {
             case Target::Kind::FixtureTop:
                 return w().supportUnder(object_, *p) == target_.fixture;
             case Target::Kind::OutOfSweep:
-                return static_cast<const CollisionFreeConstraint&>(
-                           d().problem().constraints().get(target_.collisionFree))
-                    .poseIsFree(v);
+                return d().poseClearOf(target_.motion, object_, v);
             default:
                 return false;
         }
@@ -742,9 +742,7 @@ class RelocateSampler final : public DomainSampler {
             return false;
         }
         if (target_.kind == Target::Kind::OutOfSweep) {
-            const auto& cf = static_cast<const CollisionFreeConstraint&>(
-                d().problem().constraints().get(target_.collisionFree));
-            for (const auto& sw : d().motion(cf.motion()).sweeps) {
+            for (const auto& sw : d().motion(target_.motion).sweeps) {
                 if (sw->collides(object_, p)) {
                     stats.reject("inside the swept volume");
                     return false;
@@ -871,15 +869,15 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("outside region");
             return false;
         }
-        return pushAction(batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
+        return pushAction(ctx.state, batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
     }
 
     // The Push action along `path`, a sample that passed every check: its first segment approaches
     // the object empty-handed, the rest moves it (attached by `att`) towards `p2`; `objectPath` is
     // the object's pose at each waypoint. False (rejected) when an exact target pose was missed.
-    bool pushAction(planner::SampleBatch& batch, const std::vector<Eigen::VectorXd>& path,
-                    const collision::Attachment& att, ValueId p1v, const geometry::Pose& p2,
-                    std::vector<geometry::Pose> objectPath) {
+    bool pushAction(const planner::State& s, planner::SampleBatch& batch,
+                    const std::vector<Eigen::VectorXd>& path, const collision::Attachment& att,
+                    ValueId p1v, const geometry::Pose& p2, std::vector<geometry::Pose> objectPath) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
         const ManipulationLayout& l = dom.layout();
@@ -899,10 +897,11 @@ class RelocateSampler final : public DomainSampler {
         const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
         MotionRecord rec;
         rec.path = path;
+        rec.moved = object_;
         rec.sweeps.push_back(sweepOf(dom, {path[0], path[1]}, std::nullopt));
         rec.sweeps.push_back(
             sweepOf(dom, std::vector<Eigen::VectorXd>(path.begin() + 1, path.end()), att));
-        const int motion = dom.addMotion(rec);
+        const int motion = dom.addMotion(rec, s);
         Action a;
         a.actionTemplate = l.push;
         const auto& qt = dom.problem().variable(l.config).values;
@@ -911,9 +910,7 @@ class RelocateSampler final : public DomainSampler {
                                    pt.label(p1v), pt.label(endValue)});
         a.args = {q1v, q2v, object_, p1v, endValue};
         a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
-        for (int o = 0; o < wo.objectCount(); ++o) {
-            if (o != object_) a.preconditions.push_back(dom.collisionFree(o, motion));
-        }
+        for (ConstraintId c : dom.clearance(motion)) a.preconditions.push_back(c);
         a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = ManipulationActionKind::Push;
@@ -1038,7 +1035,7 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("pushed off its support");
             return false;
         }
-        return pushAction(batch, path, att, p1v, p2, std::move(objectPath));
+        return pushAction(ctx.state, batch, path, att, p1v, p2, std::move(objectPath));
     }
 
     double pusherRadius() const {
@@ -1062,6 +1059,43 @@ class RelocateSampler final : public DomainSampler {
     Target target_;
     std::set<std::pair<ValueId, ValueId>> offered_;
     size_t rotation_ = 0;
+};
+
+// SweepClear(τ): moves the covered objects that stand in τ's sweep in the state out of it (each as
+// CollisionFree(o, τ)'s sampler would). In the relaxation one such relocation achieves the
+// condition (the samplers' achievers are linked to what they serve), like the per-object
+// conditions of the others.
+class SweepClearSampler final : public DomainSampler {
+  public:
+    SweepClearSampler(std::shared_ptr<ManipulationDomain> domain, int motion,
+                      std::vector<int> objects)
+        : DomainSampler(std::move(domain)), motion_(motion), objects_(std::move(objects)) {}
+    std::string name() const override { return "sweep-clear"; }
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch batch;
+        const ManipulationDomain& dom = d();
+        for (int o : objects_) {
+            if (ctx.control.shouldStop()) break;
+            if (dom.poseClearOf(motion_, o, ctx.state[dom.layout().pose[static_cast<size_t>(o)]]))
+                continue;
+            auto& sampler = perObject_[o];
+            if (!sampler) {
+                Target t;
+                t.kind = Target::Kind::OutOfSweep;
+                t.motion = motion_;
+                sampler = std::make_unique<RelocateSampler>(domain_, o, t);
+            }
+            SampleBatch b = sampler->next(ctx);
+            batch.stats.merge(b.stats);
+            for (Action& a : b.actions) batch.actions.push_back(std::move(a));
+        }
+        return batch;
+    }
+
+  private:
+    int motion_;
+    std::vector<int> objects_;
+    std::map<int, std::unique_ptr<RelocateSampler>> perObject_;
 };
 
 // holding = none: put down whatever the state holds, near the hand.
@@ -1198,14 +1232,21 @@ void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
                                return std::make_unique<RelocateSampler>(dom, k.object(), t);
                            });
     problem.samplers().add("CollisionFree",
-                           [owner](ConstraintId id, const planner::Constraint& c,
+                           [owner](ConstraintId, const planner::Constraint& c,
                                    const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
                                const std::shared_ptr<ManipulationDomain>& dom = owner;
                                const auto& k = static_cast<const CollisionFreeConstraint&>(c);
                                Target t;
                                t.kind = Target::Kind::OutOfSweep;
-                               t.collisionFree = id;
+                               t.motion = k.motion();
                                return std::make_unique<RelocateSampler>(dom, k.object(), t);
+                           });
+    problem.samplers().add("SweepClear",
+                           [owner](ConstraintId, const planner::Constraint& c,
+                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+                               const auto& k = static_cast<const SweepClearConstraint&>(c);
+                               return std::make_unique<SweepClearSampler>(owner, k.motion(),
+                                                                          k.objects());
                            });
 }
 

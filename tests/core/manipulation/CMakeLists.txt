@@ -2,4 +2,5 @@ hbf_add_core_test(manipulation_tests
   DomainStatisticsTest.cpp
   ManipulationPlanTest.cpp
   ManipulationSamplerTest.cpp
+  SearchTraceTest.cpp
 )

@@ -269,3 +269,94 @@ TEST(ManipulationSampler, ImpossibleGraspWhereTheObjectStandsOffersPicksElsewher
         EXPECT_NE(tp.problem->constraints().eqValue(at), s[d.layout().pose[0]]);
     }
 }
+
+TEST(ManipulationSampler, CrowdedMotionsCarryConditionsOnlyForTheirBlockers) {
+    // The paper's P5: 28 cylinders. A motion gets one CollisionFree(o, τ) per object it sweeps
+    // through where the objects stand (red's neighbours for the Move to a red grasp) and one
+    // SweepClear(τ) for all the others, not 28 conditions: the backward graph stays small.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p5_crowded.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    ASSERT_EQ(w.objectCount(), 28);
+    const planner::State s = tp.problem->initialState();
+    const int red = w.objectIndex("red");
+    const auto picks = sample(tp, d.holding(red), s, 1);
+    ASSERT_FALSE(picks.empty());
+    int blockedMoves = 0;
+    for (const planner::Action& pick : picks) {
+        const auto moves = sample(tp, pick.preconditions.front(), s, 1);
+        ASSERT_EQ(moves.size(), 1u) << pick.name;
+        const planner::Action& move = moves.front();
+        int collisionFree = 0, sweepClear = 0, unsatisfied = 0;
+        for (planner::ConstraintId c : move.preconditions) {
+            const planner::Constraint& k = tp.problem->constraints().get(c);
+            if (dynamic_cast<const CollisionFreeConstraint*>(&k)) {
+                ++collisionFree;
+                // A blocker: in the way where it stands, hence unsatisfied in s.
+                EXPECT_FALSE(k.holds(s)) << k.describe(*tp.problem);
+            }
+            if (const auto* sc = dynamic_cast<const SweepClearConstraint*>(&k)) {
+                ++sweepClear;
+                EXPECT_TRUE(k.holds(s));
+                // Every object (red included: the hand is empty) is covered by one or the other.
+                EXPECT_EQ(sc->objects().size() + collisionFree, 28u);
+            }
+            if (!k.holds(s)) ++unsatisfied;
+        }
+        EXPECT_EQ(sweepClear, 1) << move.name;
+        EXPECT_LE(collisionFree, 9) << move.name;  // at most the cluster's members
+        EXPECT_LE(move.preconditions.size(), 12u) << move.name;
+        EXPECT_EQ(unsatisfied, collisionFree);
+        blockedMoves += collisionFree > 0;
+    }
+    EXPECT_EQ(blockedMoves, static_cast<int>(picks.size())) << "every grasp of red is blocked";
+}
+
+TEST(ManipulationSampler, SweepClearFailsWhenACoveredObjectStandsInTheSweep) {
+    // Soundness of the one condition for all the others: put a covered object into the motion's
+    // sweep and SweepClear no longer holds (so the action is not applicable there); its sampler
+    // then moves that object out of the sweep.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p5_crowded.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    planner::State s = tp.problem->initialState();
+    const int red = w.objectIndex("red");
+    const auto picks = sample(tp, d.holding(red), s, 1);
+    ASSERT_FALSE(picks.empty());
+    const auto moves = sample(tp, picks.front().preconditions.front(), s, 1);
+    ASSERT_EQ(moves.size(), 1u);
+    const SweepClearConstraint* clear = nullptr;
+    planner::ConstraintId clearId = planner::kNoId;
+    for (planner::ConstraintId c : moves.front().preconditions) {
+        if (auto* k =
+                dynamic_cast<const SweepClearConstraint*>(&tp.problem->constraints().get(c))) {
+            clear = k;
+            clearId = c;
+        }
+    }
+    ASSERT_NE(clear, nullptr);
+    // Swap a blocker (in the way where it stands) with a covered cylinder: the covered one is now
+    // in the way, the blocker out of it (the cylinders have one shape).
+    int blocker = -1;
+    for (planner::ConstraintId c : moves.front().preconditions) {
+        if (auto* k =
+                dynamic_cast<const CollisionFreeConstraint*>(&tp.problem->constraints().get(c)))
+            blocker = k->object();
+    }
+    ASSERT_GE(blocker, 0);
+    const int far = clear->objects().back();
+    ASSERT_NE(far, blocker);
+    const auto pv = [&](int o) { return d.layout().pose[static_cast<size_t>(o)]; };
+    const planner::ValueId blockerPose = s[pv(blocker)], farPose = s[pv(far)];
+    EXPECT_TRUE(clear->holds(s));
+    s = s.apply({{pv(far), d.addPose(far, *d.pose(blocker, blockerPose))},
+                 {pv(blocker), d.addPose(blocker, *d.pose(far, farPose))}});
+    EXPECT_FALSE(clear->holds(s));
+    EXPECT_EQ(clear->blockersIn(s), std::vector<int>{far});
+    const auto away = sample(tp, clearId, s, 1);
+    ASSERT_FALSE(away.empty());
+    for (const planner::Action& a : away) {
+        EXPECT_EQ(payloadOf(a).object, far) << a.name;
+        EXPECT_TRUE(d.poseClearOf(clear->motion(), far, a.effects.back().value)) << a.name;
+    }
+}
