@@ -2,20 +2,34 @@
 
 #include "manipulation/ManipulationWorld.h"
 
+#include <algorithm>
+
 namespace hbf::manipulation {
 namespace {
 
-// A ball about a shape's bounding-box centre (in its link's frame) that contains it, plus 1 mm for
-// the collision margin and round-off.
+// A ball about the centre of a set of boxes (in one frame) that contains them, plus 1 mm for the
+// collision margin and round-off (and the float storage of the centres).
 struct Ball {
     int link;
     Eigen::Vector3d centre;
     double radius;
 };
 
-Ball ballOf(int link, const geometry::Shape& shape, const geometry::Pose& origin) {
+Ball ballAround(int link, const std::vector<Eigen::Vector3d>& corners) {
+    Eigen::AlignedBox3d box;
+    box.setEmpty();
+    for (const Eigen::Vector3d& c : corners) box.extend(c);
+    const Eigen::Vector3d centre = box.center();
+    double r = 0.0;
+    for (const Eigen::Vector3d& c : corners) r = std::max(r, (c - centre).norm());
+    return {link, centre, r + 1e-3};
+}
+
+void addCorners(const geometry::Shape& shape, const geometry::Pose& origin,
+                std::vector<Eigen::Vector3d>& out) {
     const Eigen::AlignedBox3d b = shape.localBounds();
-    return {link, origin * b.center(), 0.5 * b.diagonal().norm() + 1e-3};
+    for (int k = 0; k < 8; ++k)
+        out.push_back(origin * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
 }
 
 }  // namespace
@@ -28,14 +42,20 @@ LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
     const auto& links = robot.links();
     std::vector<Ball> balls;
     for (size_t l = 0; l < links.size(); ++l) {
+        std::vector<Eigen::Vector3d> corners;
         for (const robot::CollisionShape& c : links[l].collision)
-            balls.push_back(ballOf(static_cast<int>(l), c.shape, c.origin));
+            addCorners(c.shape, c.origin, corners);
+        if (!corners.empty()) balls.push_back(ballAround(static_cast<int>(l), corners));
     }
-    if (held_)
-        balls.push_back(ballOf(robot.toolLink(), world_->objectShape(held_->object), held_->grasp));
+    if (held_) {
+        std::vector<Eigen::Vector3d> corners;
+        addCorners(world_->objectShape(held_->object), held_->grasp, corners);
+        balls.push_back(ballAround(robot.toolLink(), corners));
+    }
+    for (const Ball& b : balls) radii_.push_back(static_cast<float>(b.radius));
     std::vector<geometry::Pose> poses(links.size());
     bounds_.setEmpty();
-    spheres_.reserve(balls.size() * samples_.size());
+    centres_.reserve(balls.size() * samples_.size());
     sampleBounds_.reserve(samples_.size());
     for (const Eigen::VectorXd& q : samples_) {
         robot.linkPoses(q, world_->base(), poses);
@@ -43,7 +63,7 @@ LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
         box.setEmpty();
         for (const Ball& b : balls) {
             const Eigen::Vector3d c = poses[static_cast<size_t>(b.link)] * b.centre;
-            spheres_.push_back({c, b.radius});
+            centres_.push_back(c.cast<float>());
             box.extend(c - Eigen::Vector3d::Constant(b.radius));
             box.extend(c + Eigen::Vector3d::Constant(b.radius));
         }
@@ -60,13 +80,15 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     // Conservative: the balls contain every shape at every sample, so an object that meets none of
     // them cannot touch the sweep; only the samples whose balls it meets get the exact test.
     if (bounds_.isEmpty() || bounds_.exteriorDistance(centre) > radius) return false;
-    const size_t perSample = samples_.empty() ? 0 : spheres_.size() / samples_.size();
+    const size_t perSample = radii_.size();
     const collision::ObjectPlacement placed{object, pose};
+    const Eigen::Vector3f c = centre.cast<float>();
+    const float r = static_cast<float>(radius) + 1e-4f;  // float round-off
     for (size_t k = 0; k < samples_.size(); ++k) {
         if (sampleBounds_[k].exteriorDistance(centre) > radius) continue;
         bool near = false;
-        for (size_t i = k * perSample; i < (k + 1) * perSample && !near; ++i) {
-            near = (spheres_[i].centre - centre).norm() <= spheres_[i].radius + radius;
+        for (size_t i = 0; i < perSample && !near; ++i) {
+            near = (centres_[k * perSample + i] - c).norm() <= radii_[i] + r;
         }
         if (near &&
             world_->collision().robotCollidesWithObjects(samples_[k], held_, std::span(&placed, 1)))

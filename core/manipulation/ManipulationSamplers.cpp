@@ -195,11 +195,12 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         }
     }
     if (path.empty() && !w.isPusher()) {
-        // Retreat and approach: back the tool out along its approach axis (and up) at both ends,
-        // the way a hand leaves and enters a grasp, then connect the two retreated configurations.
-        auto retreat = [&](const Eigen::VectorXd& q) -> std::optional<Eigen::VectorXd> {
-            geometry::Pose t = w.toolPose(q);
-            t.translation() += -0.08 * t.linear().col(2) + Eigen::Vector3d(0, 0, 0.05);
+        // Retreat and approach: back the tool out along its approach axis, then up, at both ends
+        // (the way a hand leaves and enters a grasp: a side grasp under a roof must slide out
+        // before it can rise), then connect the two raised configurations. Each step is an IK
+        // solution seeded from the one before.
+        auto solveNear = [&](const geometry::Pose& t,
+                             const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
             robot::IkOptions o = w.ik().options();
             o.maxAttempts = 1;
             o.positionTolerance = o.orientationTolerance = 1e-4;
@@ -207,21 +208,32 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
             d.counters().add(d.counters().ikCalls);
             const robot::IkResult r =
                 robot::InverseKinematics(w.robot(), o)
-                    .solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
+                    .solve(robot::IkTarget::fullPose(t), w.base(), seed, ctx.rng);
             if (!r.solved()) return std::nullopt;
             return r.q;
         };
+        // {backed out, backed out and raised}, or nothing.
+        auto retreat = [&](const Eigen::VectorXd& q) -> std::vector<Eigen::VectorXd> {
+            geometry::Pose t = w.toolPose(q);
+            t.translation() += -0.08 * t.linear().col(2);
+            const auto back = solveNear(t, q);
+            if (!back) return {};
+            t.translation() += Eigen::Vector3d(0, 0, 0.05);
+            const auto up = solveNear(t, *back);
+            if (!up) return {};
+            return {*back, *up};
+        };
         const auto r1 = retreat(from), r2 = retreat(to);
-        if (r1 && r2) {
-            std::vector<Eigen::VectorXd> cand{from, *r1, *r2, to};
+        if (!r1.empty() && !r2.empty()) {
+            const std::vector<Eigen::VectorXd> cand{from, r1[0], r1[1], r2[1], r2[0], to};
             if (pathFree(w, cand, held, objects)) path = cand;
             for (int k = 0; path.empty() && k < 2 && !ctx.control.shouldStop(); ++k) {
-                Eigen::VectorXd via = 0.5 * (*r1 + *r2);
+                Eigen::VectorXd via = 0.5 * (r1[1] + r2[1]);
                 const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
                 for (int i = 0; i < via.size(); ++i)
                     via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
                 via = w.robot().clampToLimits(via);
-                std::vector<Eigen::VectorXd> c2{from, *r1, via, *r2, to};
+                const std::vector<Eigen::VectorXd> c2{from, r1[0], r1[1], via, r2[1], r2[0], to};
                 if (pathFree(w, c2, held, objects)) path = c2;
             }
         }
@@ -359,6 +371,13 @@ class MotionSampler final : public DomainSampler {
             if (chosen < 0 && static_cast<int>(known.size()) < kMaxMotionsPerPair) {
                 std::optional<collision::Attachment> held;
                 if (tag.held >= 0) held = dom.grasp(tag.grasp).attachment();
+                // Holding v's object with v's grasp at the state's configuration may put the
+                // object inside a fixture (the configuration was sampled for another hand
+                // context): no motion can start there, so none is searched.
+                if (w().collision().robotCollidesWithFixtures(dom.config(from), held)) {
+                    batch.stats.reject("no motion found (start in collision)");
+                    continue;
+                }
                 std::string why;
                 chosen = findMotion(dom, ctx, dom.config(from), dom.config(target_), held, why);
                 if (chosen < 0) {

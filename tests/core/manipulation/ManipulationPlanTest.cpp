@@ -138,9 +138,11 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     // Motion queries stop on a collision-check budget, not the clock
     // (docs/collision-and-motion.md): two threads spinning beside the planner (on 2 cores) change
     // nothing in the plan.
-    // The kitchen (seed 1) runs some 55 RRT-Connect queries: the budget is exercised.
-    const scene::Scene scene = loadExample("scenes/examples/kitchen.json");
-    const std::uint64_t seed = 1;
+    // The regrasp under a roof (seed 2) runs some 9 RRT-Connect queries: the budget is exercised.
+    // (The kitchen needed 55 until the retreat-then-raise motion made RRT unnecessary there.)
+    const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
+                                                "/tests/core/manipulation/data/regrasp_panda.json");
+    const std::uint64_t seed = 2;
     const PlanRun quiet = planScene(scene, seed);
     std::atomic<bool> done{false};
     std::vector<std::thread> hogs;
