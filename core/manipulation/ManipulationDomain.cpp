@@ -169,7 +169,18 @@ ValueId ManipulationDomain::addConfig(const Eigen::VectorXd& q, const ConfigTag&
     const int before = t.size();
     std::ostringstream label;
     label << "q" << before;
-    const ValueId id = t.addSample(toData(q), label.str());
+    // A configuration sampled for holding an object (a Place's) is its own value, apart from the
+    // same joint values sampled with the hand empty (the Pick at the pose that Place makes): with
+    // one shared value, the relaxation (facts never deleted) reached a Place configuration by an
+    // empty-handed Move and then "placed" the object it had put down elsewhere, and the search
+    // stalled on that plan (p6). The tag follows the joint values in the value's data;
+    // config() reads the joint values only.
+    std::vector<double> data = toData(q);
+    if (tag.held >= 0) {
+        data.push_back(static_cast<double>(tag.held));
+        data.push_back(static_cast<double>(tag.grasp));
+    }
+    const ValueId id = t.addSample(std::move(data), label.str());
     auto& tags = tags_[id];
     if (std::find(tags.begin(), tags.end(), tag) == tags.end()) tags.push_back(tag);
     return id;
@@ -177,7 +188,7 @@ ValueId ManipulationDomain::addConfig(const Eigen::VectorXd& q, const ConfigTag&
 
 Eigen::VectorXd ManipulationDomain::config(ValueId q) const {
     const auto& d = problem_.variable(layout_.config).values.data(q);
-    return Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+    return Eigen::Map<const Eigen::VectorXd>(d.data(), world_->robot().dof());
 }
 
 const std::vector<ConfigTag>& ManipulationDomain::tagsOf(ValueId q) const {

@@ -353,7 +353,12 @@ class MotionSampler final : public DomainSampler {
         const ValueId from = ctx.state[l.config];
         if (from == target_) return batch;
         std::vector<ConfigTag> tags = dom.tagsOf(target_);
-        if (tags.empty() || (tags.size() == 1 && tags[0] == ConfigTag{})) {
+        // The initial and home configurations serve any hand context: the state's own. Every
+        // other configuration was sampled for its tags' contexts only (a Pick's for the empty
+        // hand): carrying another object there leads nowhere, and such motions, through the
+        // relaxation's never-deleted facts, made sampled configurations hubs (p6 stalled on them).
+        if (tags.empty() || target_ == l.homeConfig ||
+            target_ == dom.problem().initialState()[l.config]) {
             const int held = dom.heldObject(ctx.state);
             tags = {ConfigTag{held, held >= 0 ? ctx.state[l.grasp] : kNoId}};
         }
