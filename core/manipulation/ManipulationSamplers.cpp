@@ -429,6 +429,22 @@ class PickSampler final : public DomainSampler {
             if (const Action* a = pickAt(ctx, *p, pv, g, batch.stats)) {
                 batch.actions.push_back(*a);
                 pickedHere = true;
+                // The same joint values as a Place configuration of o with g (the one that put o
+                // here): pick from there too, without a Move between two values of one
+                // configuration (docs/manipulation.md, "Configuration values").
+                std::vector<double> twin = dom.problem().variable(l.config).values.data(a->args[0]);
+                twin.push_back(static_cast<double>(object_));
+                twin.push_back(static_cast<double>(g));
+                const ValueId tq = dom.problem().variable(l.config).values.findSample(twin);
+                if (tq != kNoId) {
+                    Action t = *a;
+                    t.args[0] = tq;
+                    t.preconditions[0] = dom.atConfig(tq);
+                    t.name = callName("Pick", {dom.problem().variable(l.config).values.label(tq),
+                                               w().object(object_).id,
+                                               dom.problem().variable(l.grasp).values.label(g)});
+                    batch.actions.push_back(std::move(t));
+                }
             }
         }
         // A grasp that does not work where the object stands may work elsewhere: offer picks from

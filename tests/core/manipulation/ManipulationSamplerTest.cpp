@@ -360,3 +360,33 @@ TEST(ManipulationSampler, SweepClearFailsWhenACoveredObjectStandsInTheSweep) {
         EXPECT_TRUE(d.poseClearOf(clear->motion(), far, a.effects.back().value)) << a.name;
     }
 }
+
+TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
+    // A Place configuration is not the value of the same joints with the hand empty (so no
+    // empty-handed Move reaches it), and the object it put down can be picked again from it.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_panda.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationLayout& l = d.layout();
+    const planner::State s = tp.problem->initialState();
+    const auto places = sample(tp, tp.problem->goal().front(), s, 3);
+    ASSERT_FALSE(places.empty());
+    const planner::Action& place = places.front();
+    ASSERT_EQ(place.actionTemplate, l.place);
+    const planner::ValueId q = place.args[0];
+    const int object = static_cast<int>(place.args[1]);
+    const planner::ValueId g = place.args[2];
+    ASSERT_EQ(d.tagsOf(q).size(), 1u);
+    EXPECT_EQ(d.tagsOf(q).front().held, object);
+    // After the Place, robot at q, hand empty, the object where the Place put it.
+    planner::State after = s.apply({{l.config, q}});
+    after = after.apply(place.effects);
+    bool fromThere = false, emptyHanded = false;
+    for (const planner::Action& pick : sample(tp, d.graspIs(g), after, 1)) {
+        EXPECT_EQ(pick.actionTemplate, l.pick);
+        fromThere = fromThere || pick.args[0] == q;
+        emptyHanded = emptyHanded ||
+                      (pick.args[0] != q && (d.config(pick.args[0]) - d.config(q)).norm() < 1e-12);
+    }
+    EXPECT_TRUE(fromThere);
+    EXPECT_TRUE(emptyHanded);  // the same joints, hand-empty value: reached by Move
+}
