@@ -390,3 +390,38 @@ TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
     EXPECT_TRUE(fromThere);
     EXPECT_TRUE(emptyHanded);  // the same joints, hand-empty value: reached by Move
 }
+
+TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
+    // scenes/paper/p3_regrasp.json: green under a roof (side grasps only), its goal a walled bin
+    // (top grasps only), blue in front of the slot. Each step of the regrasp has a sample.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    const planner::State s = tp.problem->initialState();
+    const int green = w.objectIndex("green");
+    const auto isTop = [&](planner::ValueId g) {
+        return d.grasp(g).toolInObject.linear().col(2).z() < -0.99;  // tool z points down
+    };
+    // 1. Where green stands only side grasps work, and blue blocks each of them (the Move there
+    //    has blue as a blocker, or the pick's hand touches it).
+    const auto picks = sample(tp, d.holding(green), s, 1);
+    ASSERT_FALSE(picks.empty());
+    for (const planner::Action& a : picks) EXPECT_FALSE(isTop(a.args[2])) << a.name;
+    // 2. Into the bin only top grasps place it.
+    planner::SamplerStats stats;
+    const auto places = sample(tp, tp.problem->goal().front(), s, 40, &stats);
+    ASSERT_FALSE(places.empty()) << "no place into the bin";
+    for (const planner::Action& a : places) EXPECT_TRUE(isTop(a.args[2])) << a.name;
+    // 3. A top grasp asked for where green stands yields picks from other poses (the regrasp's
+    //    intermediate placement), each reachable by a grasp that works where green stands.
+    planner::ValueId top = planner::kNoId;
+    for (planner::ValueId g : d.graspsOf(green))
+        if (isTop(g)) top = g;
+    ASSERT_NE(top, planner::kNoId);
+    const auto regrasps = sample(tp, d.graspIs(top), s, 3);
+    ASSERT_FALSE(regrasps.empty()) << "no regrasp placement";
+    for (const planner::Action& a : regrasps) {
+        EXPECT_EQ(a.args[2], top);
+        EXPECT_NE(a.args[3], s[d.layout().pose[static_cast<size_t>(green)]]) << a.name;
+    }
+}
