@@ -73,6 +73,7 @@ endif()
 # machine; p5_crowded needs 8 s for its first expansion, so it runs only in the full check
 # (scripts/check-determinism, docs/reliability.md).
 set(HBF_DETERMINISM_BUDGET_p2_distractors 1)
+set(HBF_DETERMINISM_BUDGET_p3_regrasp 20)
 set(HBF_DETERMINISM_BUDGET_p4_stacking 2)
 set(HBF_DETERMINISM_BUDGET_p6_separate 2)
 set(HBF_DETERMINISM_SKIP p5_crowded)
