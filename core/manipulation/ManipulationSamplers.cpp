@@ -60,6 +60,17 @@ double checkResolution(const ManipulationWorld& w) {
     return w.motionPlanner().certifiedResolution();
 }
 
+// Arms (not the pusher, not the floating gripper) reach poses close to their base only folded up,
+// and motions to and from such configurations mostly need RRT-Connect (100-300 ms each on p3, where
+// regrasp placements 0.2 m from the base were the costly ones). Free placements (out of a sweep,
+// put down, regrasp) keep this far from the base horizontally; goal regions are taken as given.
+constexpr double kArmMinPlacementReach = 0.3;
+
+bool tooCloseToTheBase(const ManipulationWorld& w, const geometry::Pose& p) {
+    if (w.isPusher() || w.topGraspsOnly()) return false;
+    return (p.translation() - w.base().translation()).head<2>().norm() < kArmMinPlacementReach;
+}
+
 // The movable objects at their poses in a state (the held one left out), for collision queries.
 std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d,
                                                   const planner::State& s, int exclude = -1) {
@@ -491,6 +502,10 @@ class PickSampler final : public DomainSampler {
                 geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
                                    box.max().z() + wo.restingOffset(object_),
                                    ctx.rng.uniform(-std::numbers::pi, std::numbers::pi));
+            if (tooCloseToTheBase(wo, p)) {
+                batch.stats.reject("too close to the robot's base");
+                continue;
+            }
             const auto hits = wo.collision().objectContacts(object_, p, {}, true);
             if (!hits.empty()) {
                 batch.stats.reject("in collision with " + wo.collision().bodyName(hits.front()));
@@ -770,6 +785,11 @@ class RelocateSampler final : public DomainSampler {
     bool checkPose(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose,
                    planner::SamplerStats& stats) {
         const ManipulationWorld& wo = w();
+        if ((target_.kind == Target::Kind::OutOfSweep || target_.kind == Target::Kind::PutDown) &&
+            tooCloseToTheBase(wo, p)) {
+            stats.reject("too close to the robot's base");
+            return false;
+        }
         std::vector<collision::ObjectPlacement> others;
         if (basePose) others.push_back({target_.base, *basePose});
         const auto hits = wo.collision().objectContacts(object_, p, others, true);

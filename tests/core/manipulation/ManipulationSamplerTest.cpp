@@ -423,5 +423,9 @@ TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
     for (const planner::Action& a : regrasps) {
         EXPECT_EQ(a.args[2], top);
         EXPECT_NE(a.args[3], s[d.layout().pose[static_cast<size_t>(green)]]) << a.name;
+        // Not folded up against the arm's base (docs/manipulation.md, "Samplers").
+        const auto p = d.pose(green, a.args[3]);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_GE((p->translation() - w.base().translation()).head<2>().norm(), 0.3) << a.name;
     }
 }
