@@ -182,7 +182,12 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     }
     std::vector<Eigen::VectorXd> path;
     std::string blocker;
-    if (segmentFree(w, from, to, held, objects, &blocker)) {
+    // An arm tries the retreat-and-approach path before the straight segment: a straight joint
+    // line out of a grasp swings the fingers sideways past the object just released, which can
+    // graze it between the certified samples; the validator (4x denser) then refuses the plan
+    // (p6 seed 6: Move right after a Place, the finger touching the placed block).
+    const bool arm = !w.isPusher() && !w.topGraspsOnly();
+    if (!arm && segmentFree(w, from, to, held, objects, &blocker)) {
         path = {from, to};
     }
     if (path.empty()) {
@@ -248,6 +253,9 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
                 if (pathFree(w, c2, held, objects)) path = c2;
             }
         }
+    }
+    if (path.empty() && arm && segmentFree(w, from, to, held, objects, &blocker)) {
+        path = {from, to};
     }
     for (int k = 0; path.empty() && k < 3 && !ctx.control.shouldStop(); ++k) {
         const Eigen::VectorXd mid = 0.5 * (from + to);
