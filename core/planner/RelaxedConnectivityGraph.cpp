@@ -354,8 +354,12 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
     using Entry = std::pair<double, ConstraintId>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     for (auto& b : buckets_) b.clear();
+    // h_add sums can grow far beyond any plan length on a deep graph (p5: a 13 s stall sweeping
+    // empty buckets, uncancellable): costs from kMaxBucket on go to the heap, which pops after
+    // every bucket (all of them hold smaller costs), so the order stays that of Dijkstra.
+    constexpr size_t kMaxBucket = size_t{1} << 14;
     auto push = [&](double k, ConstraintId c) {
-        if (integerCosts_) {
+        if (integerCosts_ && k < static_cast<double>(kMaxBucket)) {
             const auto i = static_cast<size_t>(k);
             if (buckets_.size() <= i) buckets_.resize(i + 1);
             buckets_[i].push_back(c);
@@ -408,12 +412,11 @@ void RelaxedConnectivityGraph::computeCosts(bool useMax) {
             for (size_t j = 0; j < buckets_[i].size(); ++j)
                 settle(static_cast<double>(i), buckets_[i][j]);
         }
-    } else {
-        while (!heap.empty()) {
-            const auto [k, c] = heap.top();
-            heap.pop();
-            settle(k, c);
-        }
+    }
+    while (!heap.empty()) {
+        const auto [k, c] = heap.top();
+        heap.pop();
+        settle(k, c);
     }
     goalCost_ = 0.0;
     for (ConstraintId g : goal_) {
