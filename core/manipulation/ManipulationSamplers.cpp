@@ -60,6 +60,17 @@ double checkResolution(const ManipulationWorld& w) {
     return w.motionPlanner().certifiedResolution();
 }
 
+// Arms (not the pusher, not the floating gripper) reach poses close to their base only folded up,
+// and motions to and from such configurations mostly need RRT-Connect (100-300 ms each on p3, where
+// regrasp placements 0.2 m from the base were the costly ones). Free placements (out of a sweep,
+// put down, regrasp) keep this far from the base horizontally; goal regions are taken as given.
+constexpr double kArmMinPlacementReach = 0.3;
+
+bool tooCloseToTheBase(const ManipulationWorld& w, const geometry::Pose& p) {
+    if (w.isPusher() || w.topGraspsOnly()) return false;
+    return (p.translation() - w.base().translation()).head<2>().norm() < kArmMinPlacementReach;
+}
+
 // The movable objects at their poses in a state (the held one left out), for collision queries.
 std::vector<collision::ObjectPlacement> objectsIn(const ManipulationDomain& d,
                                                   const planner::State& s, int exclude = -1) {
@@ -171,7 +182,12 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     }
     std::vector<Eigen::VectorXd> path;
     std::string blocker;
-    if (segmentFree(w, from, to, held, objects, &blocker)) {
+    // An arm tries the retreat-and-approach path before the straight segment: a straight joint
+    // line out of a grasp swings the fingers sideways past the object just released, which can
+    // graze it between the certified samples; the validator (4x denser) then refuses the plan
+    // (p6 seed 6: Move right after a Place, the finger touching the placed block).
+    const bool arm = !w.isPusher() && !w.topGraspsOnly();
+    if (!arm && segmentFree(w, from, to, held, objects, &blocker)) {
         path = {from, to};
     }
     if (path.empty()) {
@@ -195,11 +211,12 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         }
     }
     if (path.empty() && !w.isPusher()) {
-        // Retreat and approach: back the tool out along its approach axis (and up) at both ends,
-        // the way a hand leaves and enters a grasp, then connect the two retreated configurations.
-        auto retreat = [&](const Eigen::VectorXd& q) -> std::optional<Eigen::VectorXd> {
-            geometry::Pose t = w.toolPose(q);
-            t.translation() += -0.08 * t.linear().col(2) + Eigen::Vector3d(0, 0, 0.05);
+        // Retreat and approach: back the tool out along its approach axis, then up, at both ends
+        // (the way a hand leaves and enters a grasp: a side grasp under a roof must slide out
+        // before it can rise), then connect the two raised configurations. Each step is an IK
+        // solution seeded from the one before.
+        auto solveNear = [&](const geometry::Pose& t,
+                             const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
             robot::IkOptions o = w.ik().options();
             o.maxAttempts = 1;
             o.positionTolerance = o.orientationTolerance = 1e-4;
@@ -207,24 +224,38 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
             d.counters().add(d.counters().ikCalls);
             const robot::IkResult r =
                 robot::InverseKinematics(w.robot(), o)
-                    .solve(robot::IkTarget::fullPose(t), w.base(), q, ctx.rng);
+                    .solve(robot::IkTarget::fullPose(t), w.base(), seed, ctx.rng);
             if (!r.solved()) return std::nullopt;
             return r.q;
         };
+        // {backed out, backed out and raised}, or nothing.
+        auto retreat = [&](const Eigen::VectorXd& q) -> std::vector<Eigen::VectorXd> {
+            geometry::Pose t = w.toolPose(q);
+            t.translation() += -0.08 * t.linear().col(2);
+            const auto back = solveNear(t, q);
+            if (!back) return {};
+            t.translation() += Eigen::Vector3d(0, 0, 0.05);
+            const auto up = solveNear(t, *back);
+            if (!up) return {};
+            return {*back, *up};
+        };
         const auto r1 = retreat(from), r2 = retreat(to);
-        if (r1 && r2) {
-            std::vector<Eigen::VectorXd> cand{from, *r1, *r2, to};
+        if (!r1.empty() && !r2.empty()) {
+            const std::vector<Eigen::VectorXd> cand{from, r1[0], r1[1], r2[1], r2[0], to};
             if (pathFree(w, cand, held, objects)) path = cand;
             for (int k = 0; path.empty() && k < 2 && !ctx.control.shouldStop(); ++k) {
-                Eigen::VectorXd via = 0.5 * (*r1 + *r2);
+                Eigen::VectorXd via = 0.5 * (r1[1] + r2[1]);
                 const Eigen::VectorXd range = w.robot().upperLimits() - w.robot().lowerLimits();
                 for (int i = 0; i < via.size(); ++i)
                     via[i] += ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
                 via = w.robot().clampToLimits(via);
-                std::vector<Eigen::VectorXd> c2{from, *r1, via, *r2, to};
+                const std::vector<Eigen::VectorXd> c2{from, r1[0], r1[1], via, r2[1], r2[0], to};
                 if (pathFree(w, c2, held, objects)) path = c2;
             }
         }
+    }
+    if (path.empty() && arm && segmentFree(w, from, to, held, objects, &blocker)) {
+        path = {from, to};
     }
     for (int k = 0; path.empty() && k < 3 && !ctx.control.shouldStop(); ++k) {
         const Eigen::VectorXd mid = 0.5 * (from + to);
@@ -262,8 +293,9 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     MotionRecord rec;
     rec.path = path;
     rec.held = held;
+    rec.moved = held ? held->object : -1;
     rec.sweeps.push_back(sweepOf(d, path, held));
-    return d.addMotion(std::move(rec));
+    return d.addMotion(std::move(rec), ctx.state);
 }
 
 // searchMotion, counted and timed for the domain statistics.
@@ -280,11 +312,15 @@ int findMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::VectorXd
     return m;
 }
 
-bool motionFreeIn(ManipulationDomain& d, int motion, int exclude, const planner::State& s) {
+// Whether every object but the one the motion moves is clear of its sweeps in s (one held in s
+// counts as clear: the motion's condition on it asks for it to be put down out of the way, which
+// a new motion would ask too).
+bool motionFreeIn(const ManipulationDomain& d, int motion, const planner::State& s) {
+    const int moved = d.motion(motion).moved;
+    const int held = d.heldObject(s);
     for (int o = 0; o < d.world().objectCount(); ++o) {
-        if (o == exclude) continue;
-        const ConstraintId c = d.collisionFree(o, motion);
-        if (!d.problem().constraints().holds(c, s)) return false;
+        if (o == moved || o == held) continue;
+        if (!d.poseClearOf(motion, o, s[d.layout().pose[static_cast<size_t>(o)]])) return false;
     }
     return true;
 }
@@ -314,9 +350,7 @@ Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const C
         payload->kind = ManipulationActionKind::MoveHolding;
         payload->object = tag.held;
     }
-    for (int o = 0; o < w.objectCount(); ++o) {
-        if (o != tag.held) a.preconditions.push_back(d.collisionFree(o, motion));
-    }
+    for (ConstraintId c : d.clearance(motion)) a.preconditions.push_back(c);
     a.effects = {{l.config, to}};
     a.payload = std::move(payload);
     return a;
@@ -338,7 +372,12 @@ class MotionSampler final : public DomainSampler {
         const ValueId from = ctx.state[l.config];
         if (from == target_) return batch;
         std::vector<ConfigTag> tags = dom.tagsOf(target_);
-        if (tags.empty() || (tags.size() == 1 && tags[0] == ConfigTag{})) {
+        // The initial and home configurations serve any hand context: the state's own. Every
+        // other configuration was sampled for its tags' contexts only (a Pick's for the empty
+        // hand): carrying another object there leads nowhere, and such motions, through the
+        // relaxation's never-deleted facts, made sampled configurations hubs (p6 stalled on them).
+        if (tags.empty() || target_ == l.homeConfig ||
+            target_ == dom.problem().initialState()[l.config]) {
             const int held = dom.heldObject(ctx.state);
             tags = {ConfigTag{held, held >= 0 ? ctx.state[l.grasp] : kNoId}};
         }
@@ -348,7 +387,7 @@ class MotionSampler final : public DomainSampler {
             const auto& known = dom.motionsBetween(from, target_, tag);
             int chosen = -1;
             for (int m : known) {
-                if (motionFreeIn(dom, m, tag.held, ctx.state)) {
+                if (motionFreeIn(dom, m, ctx.state)) {
                     chosen = m;
                     break;
                 }
@@ -356,6 +395,13 @@ class MotionSampler final : public DomainSampler {
             if (chosen < 0 && static_cast<int>(known.size()) < kMaxMotionsPerPair) {
                 std::optional<collision::Attachment> held;
                 if (tag.held >= 0) held = dom.grasp(tag.grasp).attachment();
+                // Holding v's object with v's grasp at the state's configuration may put the
+                // object inside a fixture (the configuration was sampled for another hand
+                // context): no motion can start there, so none is searched.
+                if (w().collision().robotCollidesWithFixtures(dom.config(from), held)) {
+                    batch.stats.reject("no motion found (start in collision)");
+                    continue;
+                }
                 std::string why;
                 chosen = findMotion(dom, ctx, dom.config(from), dom.config(target_), held, why);
                 if (chosen < 0) {
@@ -402,6 +448,22 @@ class PickSampler final : public DomainSampler {
             if (const Action* a = pickAt(ctx, *p, pv, g, batch.stats)) {
                 batch.actions.push_back(*a);
                 pickedHere = true;
+                // The same joint values as a Place configuration of o with g (the one that put o
+                // here): pick from there too, without a Move between two values of one
+                // configuration (docs/manipulation.md, "Configuration values").
+                std::vector<double> twin = dom.problem().variable(l.config).values.data(a->args[0]);
+                twin.push_back(static_cast<double>(object_));
+                twin.push_back(static_cast<double>(g));
+                const ValueId tq = dom.problem().variable(l.config).values.findSample(twin);
+                if (tq != kNoId) {
+                    Action t = *a;
+                    t.args[0] = tq;
+                    t.preconditions[0] = dom.atConfig(tq);
+                    t.name = callName("Pick", {dom.problem().variable(l.config).values.label(tq),
+                                               w().object(object_).id,
+                                               dom.problem().variable(l.grasp).values.label(g)});
+                    batch.actions.push_back(std::move(t));
+                }
             }
         }
         // A grasp that does not work where the object stands may work elsewhere: offer picks from
@@ -448,6 +510,10 @@ class PickSampler final : public DomainSampler {
                 geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
                                    box.max().z() + wo.restingOffset(object_),
                                    ctx.rng.uniform(-std::numbers::pi, std::numbers::pi));
+            if (tooCloseToTheBase(wo, p)) {
+                batch.stats.reject("too close to the robot's base");
+                continue;
+            }
             const auto hits = wo.collision().objectContacts(object_, p, {}, true);
             if (!hits.empty()) {
                 batch.stats.reject("in collision with " + wo.collision().bodyName(hits.front()));
@@ -517,13 +583,12 @@ class PickSampler final : public DomainSampler {
             MotionRecord lift;
             lift.path = {*q};
             lift.held = lifted;
+            lift.moved = object_;
             lift.sweeps.push_back(
                 std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
                                                   std::optional<collision::Attachment>(lifted)));
-            const int m = dom.addMotion(std::move(lift));
-            for (int o = 0; o < w().objectCount(); ++o) {
-                if (o != object_) a.preconditions.push_back(dom.collisionFree(o, m));
-            }
+            const int m = dom.addMotion(std::move(lift), ctx.state);
+            for (ConstraintId c : dom.clearance(m)) a.preconditions.push_back(c);
         }
         a.effects = {
             {l.holding, l.holdingObject[static_cast<size_t>(object_)]},
@@ -553,7 +618,7 @@ struct Target {
     int region = -1;
     int fixture = -1;
     ValueId pose = kNoId;
-    ConstraintId collisionFree = kNoId;
+    int motion = -1;  // OutOfSweep: clear of this motion's sweeps
     int base = -1;
 };
 
@@ -637,9 +702,7 @@ class RelocateSampler final : public DomainSampler {
             case Target::Kind::FixtureTop:
                 return w().supportUnder(object_, *p) == target_.fixture;
             case Target::Kind::OutOfSweep:
-                return static_cast<const CollisionFreeConstraint&>(
-                           d().problem().constraints().get(target_.collisionFree))
-                    .poseIsFree(v);
+                return d().poseClearOf(target_.motion, object_, v);
             default:
                 return false;
         }
@@ -730,6 +793,11 @@ class RelocateSampler final : public DomainSampler {
     bool checkPose(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose,
                    planner::SamplerStats& stats) {
         const ManipulationWorld& wo = w();
+        if ((target_.kind == Target::Kind::OutOfSweep || target_.kind == Target::Kind::PutDown) &&
+            tooCloseToTheBase(wo, p)) {
+            stats.reject("too close to the robot's base");
+            return false;
+        }
         std::vector<collision::ObjectPlacement> others;
         if (basePose) others.push_back({target_.base, *basePose});
         const auto hits = wo.collision().objectContacts(object_, p, others, true);
@@ -742,9 +810,7 @@ class RelocateSampler final : public DomainSampler {
             return false;
         }
         if (target_.kind == Target::Kind::OutOfSweep) {
-            const auto& cf = static_cast<const CollisionFreeConstraint&>(
-                d().problem().constraints().get(target_.collisionFree));
-            for (const auto& sw : d().motion(cf.motion()).sweeps) {
+            for (const auto& sw : d().motion(target_.motion).sweeps) {
                 if (sw->collides(object_, p)) {
                     stats.reject("inside the swept volume");
                     return false;
@@ -871,15 +937,15 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("outside region");
             return false;
         }
-        return pushAction(batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
+        return pushAction(ctx.state, batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
     }
 
     // The Push action along `path`, a sample that passed every check: its first segment approaches
     // the object empty-handed, the rest moves it (attached by `att`) towards `p2`; `objectPath` is
     // the object's pose at each waypoint. False (rejected) when an exact target pose was missed.
-    bool pushAction(planner::SampleBatch& batch, const std::vector<Eigen::VectorXd>& path,
-                    const collision::Attachment& att, ValueId p1v, const geometry::Pose& p2,
-                    std::vector<geometry::Pose> objectPath) {
+    bool pushAction(const planner::State& s, planner::SampleBatch& batch,
+                    const std::vector<Eigen::VectorXd>& path, const collision::Attachment& att,
+                    ValueId p1v, const geometry::Pose& p2, std::vector<geometry::Pose> objectPath) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
         const ManipulationLayout& l = dom.layout();
@@ -899,10 +965,11 @@ class RelocateSampler final : public DomainSampler {
         const ValueId q2v = dom.addConfig(path.back(), ConfigTag{});
         MotionRecord rec;
         rec.path = path;
+        rec.moved = object_;
         rec.sweeps.push_back(sweepOf(dom, {path[0], path[1]}, std::nullopt));
         rec.sweeps.push_back(
             sweepOf(dom, std::vector<Eigen::VectorXd>(path.begin() + 1, path.end()), att));
-        const int motion = dom.addMotion(rec);
+        const int motion = dom.addMotion(rec, s);
         Action a;
         a.actionTemplate = l.push;
         const auto& qt = dom.problem().variable(l.config).values;
@@ -911,9 +978,7 @@ class RelocateSampler final : public DomainSampler {
                                    pt.label(p1v), pt.label(endValue)});
         a.args = {q1v, q2v, object_, p1v, endValue};
         a.preconditions = {dom.atConfig(q1v), dom.handEmpty(), dom.poseIs(object_, p1v)};
-        for (int o = 0; o < wo.objectCount(); ++o) {
-            if (o != object_) a.preconditions.push_back(dom.collisionFree(o, motion));
-        }
+        for (ConstraintId c : dom.clearance(motion)) a.preconditions.push_back(c);
         a.effects = {{l.config, q2v}, {l.pose[static_cast<size_t>(object_)], endValue}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = ManipulationActionKind::Push;
@@ -1038,7 +1103,7 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("pushed off its support");
             return false;
         }
-        return pushAction(batch, path, att, p1v, p2, std::move(objectPath));
+        return pushAction(ctx.state, batch, path, att, p1v, p2, std::move(objectPath));
     }
 
     double pusherRadius() const {
@@ -1062,6 +1127,43 @@ class RelocateSampler final : public DomainSampler {
     Target target_;
     std::set<std::pair<ValueId, ValueId>> offered_;
     size_t rotation_ = 0;
+};
+
+// SweepClear(τ): moves the covered objects that stand in τ's sweep in the state out of it (each as
+// CollisionFree(o, τ)'s sampler would). In the relaxation one such relocation achieves the
+// condition (the samplers' achievers are linked to what they serve), like the per-object
+// conditions of the others.
+class SweepClearSampler final : public DomainSampler {
+  public:
+    SweepClearSampler(std::shared_ptr<ManipulationDomain> domain, int motion,
+                      std::vector<int> objects)
+        : DomainSampler(std::move(domain)), motion_(motion), objects_(std::move(objects)) {}
+    std::string name() const override { return "sweep-clear"; }
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch batch;
+        const ManipulationDomain& dom = d();
+        for (int o : objects_) {
+            if (ctx.control.shouldStop()) break;
+            if (dom.poseClearOf(motion_, o, ctx.state[dom.layout().pose[static_cast<size_t>(o)]]))
+                continue;
+            auto& sampler = perObject_[o];
+            if (!sampler) {
+                Target t;
+                t.kind = Target::Kind::OutOfSweep;
+                t.motion = motion_;
+                sampler = std::make_unique<RelocateSampler>(domain_, o, t);
+            }
+            SampleBatch b = sampler->next(ctx);
+            batch.stats.merge(b.stats);
+            for (Action& a : b.actions) batch.actions.push_back(std::move(a));
+        }
+        return batch;
+    }
+
+  private:
+    int motion_;
+    std::vector<int> objects_;
+    std::map<int, std::unique_ptr<RelocateSampler>> perObject_;
 };
 
 // holding = none: put down whatever the state holds, near the hand.
@@ -1198,14 +1300,21 @@ void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
                                return std::make_unique<RelocateSampler>(dom, k.object(), t);
                            });
     problem.samplers().add("CollisionFree",
-                           [owner](ConstraintId id, const planner::Constraint& c,
+                           [owner](ConstraintId, const planner::Constraint& c,
                                    const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
                                const std::shared_ptr<ManipulationDomain>& dom = owner;
                                const auto& k = static_cast<const CollisionFreeConstraint&>(c);
                                Target t;
                                t.kind = Target::Kind::OutOfSweep;
-                               t.collisionFree = id;
+                               t.motion = k.motion();
                                return std::make_unique<RelocateSampler>(dom, k.object(), t);
+                           });
+    problem.samplers().add("SweepClear",
+                           [owner](ConstraintId, const planner::Constraint& c,
+                                   const planner::Problem&) -> std::unique_ptr<planner::Sampler> {
+                               const auto& k = static_cast<const SweepClearConstraint&>(c);
+                               return std::make_unique<SweepClearSampler>(owner, k.motion(),
+                                                                          k.objects());
                            });
 }
 

@@ -269,3 +269,163 @@ TEST(ManipulationSampler, ImpossibleGraspWhereTheObjectStandsOffersPicksElsewher
         EXPECT_NE(tp.problem->constraints().eqValue(at), s[d.layout().pose[0]]);
     }
 }
+
+TEST(ManipulationSampler, CrowdedMotionsCarryConditionsOnlyForTheirBlockers) {
+    // The paper's P5: 28 cylinders. A motion gets one CollisionFree(o, τ) per object it sweeps
+    // through where the objects stand (red's neighbours for the Move to a red grasp) and one
+    // SweepClear(τ) for all the others, not 28 conditions: the backward graph stays small.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p5_crowded.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    ASSERT_EQ(w.objectCount(), 28);
+    const planner::State s = tp.problem->initialState();
+    const int red = w.objectIndex("red");
+    const auto picks = sample(tp, d.holding(red), s, 1);
+    ASSERT_FALSE(picks.empty());
+    int blockedMoves = 0;
+    for (const planner::Action& pick : picks) {
+        const auto moves = sample(tp, pick.preconditions.front(), s, 1);
+        ASSERT_EQ(moves.size(), 1u) << pick.name;
+        const planner::Action& move = moves.front();
+        int collisionFree = 0, sweepClear = 0, unsatisfied = 0;
+        for (planner::ConstraintId c : move.preconditions) {
+            const planner::Constraint& k = tp.problem->constraints().get(c);
+            if (dynamic_cast<const CollisionFreeConstraint*>(&k)) {
+                ++collisionFree;
+                // A blocker: in the way where it stands, hence unsatisfied in s.
+                EXPECT_FALSE(k.holds(s)) << k.describe(*tp.problem);
+            }
+            if (const auto* sc = dynamic_cast<const SweepClearConstraint*>(&k)) {
+                ++sweepClear;
+                EXPECT_TRUE(k.holds(s));
+                // Every object (red included: the hand is empty) is covered by one or the other.
+                EXPECT_EQ(sc->objects().size() + collisionFree, 28u);
+            }
+            if (!k.holds(s)) ++unsatisfied;
+        }
+        EXPECT_EQ(sweepClear, 1) << move.name;
+        EXPECT_LE(collisionFree, 9) << move.name;  // at most the cluster's members
+        EXPECT_LE(move.preconditions.size(), 12u) << move.name;
+        EXPECT_EQ(unsatisfied, collisionFree);
+        blockedMoves += collisionFree > 0;
+    }
+    EXPECT_EQ(blockedMoves, static_cast<int>(picks.size())) << "every grasp of red is blocked";
+}
+
+TEST(ManipulationSampler, SweepClearFailsWhenACoveredObjectStandsInTheSweep) {
+    // Soundness of the one condition for all the others: put a covered object into the motion's
+    // sweep and SweepClear no longer holds (so the action is not applicable there); its sampler
+    // then moves that object out of the sweep.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p5_crowded.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    planner::State s = tp.problem->initialState();
+    const int red = w.objectIndex("red");
+    const auto picks = sample(tp, d.holding(red), s, 1);
+    ASSERT_FALSE(picks.empty());
+    const auto moves = sample(tp, picks.front().preconditions.front(), s, 1);
+    ASSERT_EQ(moves.size(), 1u);
+    const SweepClearConstraint* clear = nullptr;
+    planner::ConstraintId clearId = planner::kNoId;
+    for (planner::ConstraintId c : moves.front().preconditions) {
+        if (auto* k =
+                dynamic_cast<const SweepClearConstraint*>(&tp.problem->constraints().get(c))) {
+            clear = k;
+            clearId = c;
+        }
+    }
+    ASSERT_NE(clear, nullptr);
+    // Swap a blocker (in the way where it stands) with a covered cylinder: the covered one is now
+    // in the way, the blocker out of it (the cylinders have one shape).
+    int blocker = -1;
+    for (planner::ConstraintId c : moves.front().preconditions) {
+        if (auto* k =
+                dynamic_cast<const CollisionFreeConstraint*>(&tp.problem->constraints().get(c)))
+            blocker = k->object();
+    }
+    ASSERT_GE(blocker, 0);
+    const int far = clear->objects().back();
+    ASSERT_NE(far, blocker);
+    const auto pv = [&](int o) { return d.layout().pose[static_cast<size_t>(o)]; };
+    const planner::ValueId blockerPose = s[pv(blocker)], farPose = s[pv(far)];
+    EXPECT_TRUE(clear->holds(s));
+    s = s.apply({{pv(far), d.addPose(far, *d.pose(blocker, blockerPose))},
+                 {pv(blocker), d.addPose(blocker, *d.pose(far, farPose))}});
+    EXPECT_FALSE(clear->holds(s));
+    EXPECT_EQ(clear->blockersIn(s), std::vector<int>{far});
+    const auto away = sample(tp, clearId, s, 1);
+    ASSERT_FALSE(away.empty());
+    for (const planner::Action& a : away) {
+        EXPECT_EQ(payloadOf(a).object, far) << a.name;
+        EXPECT_TRUE(d.poseClearOf(clear->motion(), far, a.effects.back().value)) << a.name;
+    }
+}
+
+TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
+    // A Place configuration is not the value of the same joints with the hand empty (so no
+    // empty-handed Move reaches it), and the object it put down can be picked again from it.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_panda.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationLayout& l = d.layout();
+    const planner::State s = tp.problem->initialState();
+    const auto places = sample(tp, tp.problem->goal().front(), s, 3);
+    ASSERT_FALSE(places.empty());
+    const planner::Action& place = places.front();
+    ASSERT_EQ(place.actionTemplate, l.place);
+    const planner::ValueId q = place.args[0];
+    const int object = static_cast<int>(place.args[1]);
+    const planner::ValueId g = place.args[2];
+    ASSERT_EQ(d.tagsOf(q).size(), 1u);
+    EXPECT_EQ(d.tagsOf(q).front().held, object);
+    // After the Place, robot at q, hand empty, the object where the Place put it.
+    planner::State after = s.apply({{l.config, q}});
+    after = after.apply(place.effects);
+    bool fromThere = false, emptyHanded = false;
+    for (const planner::Action& pick : sample(tp, d.graspIs(g), after, 1)) {
+        EXPECT_EQ(pick.actionTemplate, l.pick);
+        fromThere = fromThere || pick.args[0] == q;
+        emptyHanded = emptyHanded ||
+                      (pick.args[0] != q && (d.config(pick.args[0]) - d.config(q)).norm() < 1e-12);
+    }
+    EXPECT_TRUE(fromThere);
+    EXPECT_TRUE(emptyHanded);  // the same joints, hand-empty value: reached by Move
+}
+
+TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
+    // scenes/paper/p3_regrasp.json: green under a roof (side grasps only), its goal a walled bin
+    // (top grasps only), blue in front of the slot. Each step of the regrasp has a sample.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationWorld& w = d.world();
+    const planner::State s = tp.problem->initialState();
+    const int green = w.objectIndex("green");
+    const auto isTop = [&](planner::ValueId g) {
+        return d.grasp(g).toolInObject.linear().col(2).z() < -0.99;  // tool z points down
+    };
+    // 1. Where green stands only side grasps work, and blue blocks each of them (the Move there
+    //    has blue as a blocker, or the pick's hand touches it).
+    const auto picks = sample(tp, d.holding(green), s, 1);
+    ASSERT_FALSE(picks.empty());
+    for (const planner::Action& a : picks) EXPECT_FALSE(isTop(a.args[2])) << a.name;
+    // 2. Into the bin only top grasps place it.
+    planner::SamplerStats stats;
+    const auto places = sample(tp, tp.problem->goal().front(), s, 40, &stats);
+    ASSERT_FALSE(places.empty()) << "no place into the bin";
+    for (const planner::Action& a : places) EXPECT_TRUE(isTop(a.args[2])) << a.name;
+    // 3. A top grasp asked for where green stands yields picks from other poses (the regrasp's
+    //    intermediate placement), each reachable by a grasp that works where green stands.
+    planner::ValueId top = planner::kNoId;
+    for (planner::ValueId g : d.graspsOf(green))
+        if (isTop(g)) top = g;
+    ASSERT_NE(top, planner::kNoId);
+    const auto regrasps = sample(tp, d.graspIs(top), s, 3);
+    ASSERT_FALSE(regrasps.empty()) << "no regrasp placement";
+    for (const planner::Action& a : regrasps) {
+        EXPECT_EQ(a.args[2], top);
+        EXPECT_NE(a.args[3], s[d.layout().pose[static_cast<size_t>(green)]]) << a.name;
+        // Not folded up against the arm's base (docs/manipulation.md, "Samplers").
+        const auto p = d.pose(green, a.args[3]);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_GE((p->translation() - w.base().translation()).head<2>().norm(), 0.3) << a.name;
+    }
+}
