@@ -60,9 +60,17 @@ SearchRun GreedyBestFirstSearch::run(SearchCore& core) {
         const ExpansionResult r = core.expand(id);
         if (r.stopped) return {*stoppedOutcome(core), kNoId};
         if (r.deadEnd) continue;
-        const double priority = r.goalReachable ? r.h : kInfinity;
-        for (StateId next : r.newSuccessors) open.emplace(priority, order++, next);
-        if (core.worthRegenerating(id)) open.emplace(priority, order++, id);
+        // Regeneration is exploration, not progress: the k-th expansion re-queues the state with
+        // h + k, and the non-helpful successors a regeneration proposes (choice 4) with the
+        // priority the state was popped at (docs/algorithm.md, choice 15). Helpful successors get
+        // the parent's h (deferred evaluation).
+        const double h = r.goalReachable ? r.h : kInfinity;
+        const double penalty = core.options().regenerationPenalty;
+        for (size_t i = 0; i < r.newSuccessors.size(); ++i) {
+            const double p = i < r.helpfulSuccessors ? h : h + penalty * (r.generation - 1);
+            open.emplace(p, order++, r.newSuccessors[i]);
+        }
+        if (core.worthRegenerating(id)) open.emplace(h + penalty * r.generation, order++, id);
     }
     return {SearchOutcome::Exhausted, kNoId};
 }

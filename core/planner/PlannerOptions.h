@@ -16,10 +16,10 @@ struct PlannerOptions {
     std::uint64_t seed = 1;
     // Stop growing the relaxed graph as soon as the goal is reachable from the state (the author's
     // `greedy=True`) in a state's first expansion; its regenerations grow the whole backward cone
-    // with `regrowthCallsPerExpansion`. Unset: the problem's preference (Problem::prefersGreedyGrowth:
-    // off for the discrete domains, as in the author's released configuration, where the graph is
-    // grown until the constraint queue empties or the per-expansion budget below is used; on for
-    // the tabletop, docs/algorithm.md choice 6).
+    // with `regrowthCallsPerExpansion`. Unset: the problem's preference
+    // (Problem::prefersGreedyGrowth: off for the discrete domains, as in the author's released
+    // configuration, where the graph is grown until the constraint queue empties or the
+    // per-expansion budget below is used; on for the tabletop, docs/algorithm.md choice 6).
     std::optional<bool> greedyGrowth;
     // Resampling schedule: the k-th expansion of a state may make up to k *
     // samplerCallsPerExpansion sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers
@@ -29,6 +29,11 @@ struct PlannerOptions {
     // regrowthCallsPerExpansion sampler calls over the whole cone (reached constraints included),
     // so that a regeneration draws new samples although the goal is already reachable.
     std::int64_t regrowthCallsPerExpansion = 10;
+    // Greedy best-first only: after its k-th expansion a state is queued again with priority
+    // h + k * regenerationPenalty, and the non-helpful successors of that regeneration with
+    // h + (k - 1) * regenerationPenalty (docs/algorithm.md, choice 15). 0: the author's plain
+    // re-push with h.
+    double regenerationPenalty = 1.0;
     // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
     bool macroActions = true;
 };

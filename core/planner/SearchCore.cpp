@@ -70,11 +70,13 @@ ExpansionResult SearchCore::expand(StateId id) {
     r.goalReachable = growth.goalReachable;
     r.exhausted = growth.exhausted;
     std::vector<MacroAction> successors;
+    size_t helpfulCount = 0;
     if (growth.goalReachable) {
         RelaxedPlan plan;
         r.h = heuristic_.evaluate(graph, plan);
         if (observer_) observer_->onEvent(ApproximatePlan{id, plan.actions, r.h});
         successors = helpful_.compute(plan, s, options_.macroActions);
+        helpfulCount = successors.size();
         if (generation >= 2) {
             // Regeneration also proposes every applicable action of the (grown) graph: the helpful
             // actions prune, and a search that is asked again must be able to reach what they cut.
@@ -90,7 +92,9 @@ ExpansionResult SearchCore::expand(StateId id) {
         ++stats_.deadEnds;
     }
     const double g = space_.info(id).g;
-    for (const MacroAction& m : successors) {
+    r.generation = generation;
+    for (size_t i = 0; i < successors.size(); ++i) {
+        const MacroAction& m = successors[i];
         ++stats_.successors;
         const auto [sid, isNew] = space_.insert(m.result);
         if (!isNew) continue;
@@ -103,6 +107,7 @@ ExpansionResult SearchCore::expand(StateId id) {
         ++stats_.statesGenerated;
         if (observer_) observer_->onEvent(StateGenerated{sid, id, m.actions, si.g});
         r.newSuccessors.push_back(sid);
+        if (i < helpfulCount) ++r.helpfulSuccessors;
     }
     StateInfo& info = space_.info(id);
     info.h = r.h;

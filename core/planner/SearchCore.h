@@ -22,6 +22,10 @@ struct ExpansionResult {
         false;  // goal unreachable and every relevant sampler exhausted: never regenerate
     double h = kInfinity;
     std::vector<StateId> newSuccessors;  // states generated for the first time, in proposal order
+    // The first `helpfulSuccessors` of newSuccessors come from helpful actions (the relaxed plan);
+    // the rest from the other applicable actions a regeneration also proposes (choice 4).
+    size_t helpfulSuccessors = 0;
+    int generation = 0;  // this was the state's generation-th expansion
 };
 
 // What both forward searches share: the state space, the backward search with its graph, the

@@ -186,9 +186,9 @@ hbf_add_cli_test(validate_huge_file EXIT 2 STDERR "huge_scene\\.json: file too l
   ARGS validate ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
 set_tests_properties(cli_validate_huge_file PROPERTIES FIXTURES_REQUIRED huge_scene)
 hbf_add_cli_test(plan_out_file EXIT 0 STDOUT "^solved: 4 actions" ARGS plan scenes/blocksworld/example.json --out ${CMAKE_CURRENT_BINARY_DIR}/example-plan.json)
-# The tabletop kind: the default scene plans, and the plan passes the independent validator (6 actions
-# for seed 1 with the tabletop default, greedy growth: B is pushed aside first).
-hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":6.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
+# The tabletop kind: the default scene plans, and the plan passes the independent validator (7 actions
+# for seed 1 with the tabletop default, greedy growth: B is pushed aside, twice).
+hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":7.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
 # A scene file without "kind" is a tabletop scene (docs/scene-format.md), for hbf plan as for the loader.
 hbf_add_cli_test(plan_scene_without_kind EXIT 0 STDOUT "^solved: [0-9]+ actions" ARGS plan tests/data/scenes/valid/minimal.json --seed 1)
 # --out is written atomically; a folder that does not exist is a clear error (exit 2).
@@ -198,7 +198,7 @@ hbf_add_cli_test(plan_out_missing_folder EXIT 2 STDERR "no-such-folder/plan\\.js
 # it independently: valid (0), invalid with the step (1), bad plan file (2), another scene (2).
 set(HBF_CLI_PLAN ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-plan.json)
 set(HBF_CLI_TAMPERED ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-tampered.json)
-hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 6 actions"
+hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 7 actions"
   ARGS plan scenes/examples/push_cabinet.json --seed 1 --out ${HBF_CLI_PLAN})
 add_test(NAME cli_make_tampered_plan
          COMMAND ${CMAKE_COMMAND} -DIN=${HBF_CLI_PLAN} -DOUT=${HBF_CLI_TAMPERED}
@@ -206,7 +206,7 @@ add_test(NAME cli_make_tampered_plan
 set_tests_properties(cli_plan_out_push_cabinet PROPERTIES FIXTURES_SETUP push_plan)
 set_tests_properties(cli_make_tampered_plan PROPERTIES LABELS cli FIXTURES_REQUIRED push_plan FIXTURES_SETUP tampered_plan)
 hbf_add_cli_test(validate_plan_valid EXIT 0
-  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 6 actions re-validated independently"
+  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 7 actions re-validated independently"
   ARGS validate scenes/examples/push_cabinet.json --plan ${HBF_CLI_PLAN})
 hbf_add_cli_test(validate_plan_invalid_step EXIT 1
   STDERR "^hbf validate: invalid plan: [^\n]*push-cabinet-tampered\\.json:[0-9]+:[0-9]+: actions\\[0\\]: step 1 \\("

@@ -104,7 +104,148 @@ class RegionSampler final : public Sampler {
     int draws_, delay_;
 };
 
+// a != v: holds when the variable's value is not v; achieved by any action that writes another
+// value.
+class NotEqual final : public TestConstraint {
+  public:
+    NotEqual(VarId var, ValueId value, std::string text)
+        : var_(var), value_(value), vars_{var}, text_(std::move(text)) {}
+    bool holds(const State& s) const override { return s[var_] != value_; }
+    const std::vector<VarId>& variables() const override { return vars_; }
+    std::string type() const override { return "NotEqual"; }
+    std::string key() const override { return std::to_string(var_) + ":" + std::to_string(value_); }
+    std::string describe(const Problem&) const override { return text_; }
+
+  private:
+    VarId var_;
+    ValueId value_;
+    std::vector<VarId> vars_;
+    std::string text_;
+};
+
+// Yields, in one batch, every listed action that writes var to another value than v.
+class OtherValueSampler final : public Sampler {
+  public:
+    OtherValueSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value)
+        : actions_(std::move(actions)), var_(var), value_(value) {}
+    std::string name() const override { return "other-value"; }
+    SampleBatch next(SamplerContext&) override {
+        SampleBatch b;
+        b.exhausted = true;
+        for (const Action& a : *actions_) {
+            for (const Effect& e : a.effects) {
+                if (e.var == var_ && e.value != value_) {
+                    b.actions.push_back(a);
+                    b.stats.accept();
+                    break;
+                }
+            }
+        }
+        return b;
+    }
+
+  private:
+    std::shared_ptr<const std::vector<Action>> actions_;
+    VarId var_;
+    ValueId value_;
+};
+
+// The ListSampler, and for robot = target also a move to target from a new, unreachable place on
+// every call: never exhausted.
+class WanderSampler final : public Sampler {
+  public:
+    WanderSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value,
+                  TemplateId move)
+        : list_(std::move(actions), var, value), var_(var), value_(value), move_(move) {}
+    std::string name() const override { return "wander"; }
+    SampleBatch next(SamplerContext& ctx) override {
+        SampleBatch b;
+        if (first_) b = list_.next(ctx);
+        first_ = false;
+        b.exhausted = false;
+        const std::string place = "far" + std::to_string(++count_);
+        const ValueId from = ctx.problem.values(var_).addDiscrete(place);
+        Action a;
+        a.actionTemplate = move_;
+        a.name = "move(" + place + ",r1)";
+        a.args = {from, value_};
+        a.preconditions = {ctx.problem.constraints().equality(var_, from)};
+        a.effects = {{var_, value_}};
+        b.actions.push_back(std::move(a));
+        b.stats.accept();
+        return b;
+    }
+
+  private:
+    ListSampler list_;
+    VarId var_;
+    ValueId value_;
+    TemplateId move_;
+    bool first_ = true;
+    int count_ = 0;
+};
+
 }  // namespace
+
+std::unique_ptr<Problem> plateauProblem() {
+    auto p = std::make_unique<Problem>();
+    p->name = "plateau";
+    const VarId robot = p->addVariable("robot");
+    const ValueId r0 = p->values(robot).addDiscrete("r0");
+    const ValueId r1 = p->values(robot).addDiscrete("r1");
+    const VarId hand = p->addVariable("hand");
+    const ValueId empty = p->values(hand).addDiscrete("empty");
+    const ValueId holdsA = p->values(hand).addDiscrete("A");
+    const VarId a = p->addVariable("a");
+    const ValueId onB = p->values(a).addDiscrete("on-b");
+    const ValueId held = p->values(a).addDiscrete("held");
+    const ValueId away = p->values(a).addDiscrete("away");
+    const VarId b = p->addVariable("b");
+    const ValueId start = p->values(b).addDiscrete("start");
+    const ValueId goal = p->values(b).addDiscrete("goal");
+    const TemplateId move = p->addTemplate({"move", {"from", "to"}, ""});
+    const TemplateId pick = p->addTemplate({"pick-a", {}, ""});
+    const TemplateId place = p->addTemplate({"place-a", {}, ""});
+    const TemplateId push = p->addTemplate({"push-b", {}, ""});
+    ConstraintRegistry& c = p->constraints();
+    const ConstraintId aOffB = c.intern(std::make_unique<NotEqual>(a, onB, "a off b"));
+    auto actions = std::make_shared<std::vector<Action>>();
+    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
+                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
+        Action x;
+        x.actionTemplate = t;
+        x.name = std::move(name);
+        x.args = std::move(args);
+        x.preconditions = std::move(pre);
+        x.effects = std::move(eff);
+        actions->push_back(std::move(x));
+    };
+    add(move, "move(r0,r1)", {r0, r1}, {c.equality(robot, r0)}, {{robot, r1}});
+    add(move, "move(r1,r0)", {r1, r0}, {c.equality(robot, r1)}, {{robot, r0}});
+    add(pick, "pick-a", {}, {c.equality(robot, r0), c.equality(hand, empty), c.equality(a, onB)},
+        {{hand, holdsA}, {a, held}});
+    add(place, "place-a", {}, {c.equality(robot, r1), c.equality(hand, holdsA)},
+        {{hand, empty}, {a, away}});
+    add(push, "push-b", {}, {c.equality(hand, empty), aOffB}, {{b, goal}});
+    p->setInitialState(State({r0, empty, onB, start}));
+    p->addGoal(c.equality(b, goal));
+    std::shared_ptr<const std::vector<Action>> list = actions;
+    p->samplers().add("equality",
+                      [list, robot, r1, move](ConstraintId, const Constraint& k,
+                                              const Problem&) -> std::unique_ptr<Sampler> {
+                          const auto& eq = static_cast<const EqualityConstraint&>(k);
+                          if (eq.var() == robot && eq.value() == r1)
+                              return std::make_unique<WanderSampler>(list, eq.var(), eq.value(),
+                                                                     move);
+                          return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+                      });
+    p->samplers().add("NotEqual",
+                      [list, a, onB](ConstraintId, const Constraint&,
+                                     const Problem&) -> std::unique_ptr<Sampler> {
+                          return std::make_unique<OtherValueSampler>(list, a, onB);
+                      });
+    return p;
+}
 
 std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
     auto p = std::make_unique<Problem>();

@@ -16,6 +16,16 @@ namespace hbf::planner::testing {
 // Without `withKey` there is no pick-key: infeasible, and every sampler exhausts.
 std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = true);
 
+// A heuristic plateau with a never-exhausting sampler (the shape of the paper's P4, unstack then
+// stack). Block A rests on B; B must be pushed (goal b = goal). push-b needs the hand empty and A
+// off B (a test constraint, achieved by anything that moves A); pick-a works at r0 (the start), and
+// A can only be put down at r1. H_FF = 2 at the start (pick-a, push-b: the relaxation keeps the
+// hand empty) but 3 after pick-a (move, place-a, push-b): the only way forward goes uphill. The
+// sampler of robot = r1 also yields, on every call, a move to r1 from a new place nobody can reach,
+// so the start state never stops being worth regenerating. Plan: pick-a, move(r0,r1), place-a,
+// push-b.
+std::unique_ptr<Problem> plateauProblem();
+
 // A continuous mock: one continuous variable `x` (the pose of an object), initially 0, and a test
 // goal InRegion(x, [lo, hi]). Its sampler draws x uniformly in [0, 10) from its Rng, rejects draws
 // outside the region ("outside region") and yields move-to(x) actions for the accepted ones; it

@@ -14,6 +14,7 @@
 
 using namespace hbf::planner;
 using hbf::planner::testing::keyDoorProblem;
+using hbf::planner::testing::plateauProblem;
 using hbf::planner::testing::regionProblem;
 
 namespace {
@@ -183,6 +184,29 @@ TEST(Planner, ResamplingGrowsWithRegeneration) {
     o.samplerCallsPerExpansion = 2;
     const Result r = Planner(o).solve(*p, control);
     EXPECT_EQ(r.stats.samplerCalls, 2 + 4 + 6);
+}
+
+TEST(Planner, RegenerationWaitsBehindAnUphillStep) {
+    // The start's H_FF (2) is below that of the only way forward (3, after pick-a), and its
+    // sampler never exhausts. Re-queued with its own h, the start would be regenerated forever
+    // ahead of the uphill step; with the regeneration penalty (h + k after the k-th expansion,
+    // docs/algorithm.md choice 15) the step is taken after one regeneration.
+    auto solve = [](double penalty) {
+        auto p = plateauProblem();
+        PlannerOptions o;
+        o.samplerCallsPerExpansion = 2;
+        o.regenerationPenalty = penalty;
+        Control control;
+        control.setIterationLimit(40);
+        return Planner(o).solve(*p, control);
+    };
+    const Result r = solve(1.0);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(names(r.plan),
+              (std::vector<std::string>{"pick-a", "move(r0,r1)", "place-a", "push-b"}));
+    EXPECT_LE(r.stats.expansions, 6);
+    const Result plain = solve(0.0);  // the author's plain re-push
+    EXPECT_FALSE(plain.solved()) << plain.stats.expansions;
 }
 
 TEST(Planner, SamplerBugBecomesErrorResult) {
