@@ -124,17 +124,24 @@ std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d,
     return std::make_shared<const LazySweep>(d.worldPtr(), std::move(samples), held);
 }
 
-// Samplers share this: the domain, and the back-off schedule that decides which calls draw new
-// samples (docs/manipulation.md): the backward search calls every unexhausted sampler round-robin
-// until its per-expansion budget is spent, so a sampler draws fresh values on its 1st, 16th, 256th,
-// ... call for one forward state and answers the others from what it already has (nothing new).
+// Samplers share this: the domain, and the schedule that decides which calls draw new samples
+// (docs/algorithm.md, item 14): in a search, once per growth of the backward search
+// (SamplerContext::growth) -- a later call of the same growth is idle, and the search drops the
+// sampler until its next growth; the growth's budget counts the draws, not the calls. Outside a
+// search (growth 0: tests, plan replay) the calls for one state back off: fresh values on the 1st,
+// 16th, 256th, ... call, nothing new on the others.
 class DomainSampler : public planner::Sampler {
   protected:
     explicit DomainSampler(std::shared_ptr<ManipulationDomain> domain)
         : domain_(std::move(domain)) {}
 
-    bool freshCall(StateId s) {
-        int& n = calls_[s];
+    bool freshCall(const SamplerContext& ctx) {
+        if (ctx.growth > 0) {
+            if (ctx.growth == lastGrowth_) return false;
+            lastGrowth_ = ctx.growth;
+            return true;
+        }
+        int& n = calls_[ctx.stateId];
         ++n;
         // n is a power of 16.
         return (n & (n - 1)) == 0 && (n & 0x11111111) != 0;
@@ -146,6 +153,7 @@ class DomainSampler : public planner::Sampler {
 
   private:
     std::map<StateId, int> calls_;
+    std::int64_t lastGrowth_ = 0;
 };
 
 // --- motions -------------------------------------------------------------------------------------
@@ -332,7 +340,7 @@ class MotionSampler final : public DomainSampler {
 
     SampleBatch next(SamplerContext& ctx) override {
         SampleBatch batch;
-        if (!freshCall(ctx.stateId)) return batch;
+        if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const ValueId from = ctx.state[l.config];
@@ -388,7 +396,7 @@ class PickSampler final : public DomainSampler {
 
     SampleBatch next(SamplerContext& ctx) override {
         SampleBatch batch;
-        if (!freshCall(ctx.stateId)) return batch;
+        if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const ValueId pv = ctx.state[l.pose[static_cast<size_t>(object_)]];
@@ -572,7 +580,7 @@ class RelocateSampler final : public DomainSampler {
 
     SampleBatch next(SamplerContext& ctx) override {
         SampleBatch batch;
-        if (!freshCall(ctx.stateId)) return batch;
+        if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const planner::State& s = ctx.state;

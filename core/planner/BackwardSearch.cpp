@@ -1,5 +1,6 @@
 #include "planner/BackwardSearch.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hbf::planner {
@@ -116,6 +117,7 @@ void BackwardSearch::drainActivation() {
 
 GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     ++stamp_;
+    ++growths_;
     graph_.setState(s);
     queue_.clear();
     // Greedy growth (the author's greedy=True) walks only the unreached part of the backward cone
@@ -131,6 +133,14 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     greedyCut_ = false;
     for (ConstraintId g : graph_.goal()) activateConstraint(g);
     drainActivation();
+    if (regrowth) {
+        // A regrowth's small budget goes to the samplers that have waited longest (the least
+        // recently working first), so successive regrowths cover the whole cone (item 14).
+        std::stable_sort(queue_.begin(), queue_.end(), [&](int a, int b) {
+            return samplers_[static_cast<size_t>(a)].lastWork <
+                   samplers_[static_cast<size_t>(b)].lastWork;
+        });
+    }
 
     const std::int64_t perExpansion =
         regrowth ? options_.regrowthCallsPerExpansion : options_.samplerCallsPerExpansion;
@@ -139,6 +149,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     GrowthResult result;
     bool budgetHit = false;
     bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
+    bool droppedIdle = false;  // a live sampler answered idle and was dropped for this growth
     for (;;) {
         if (queue_.empty()) {
             if (!greedyWalk_ || !greedyCut_ || graph_.goalReached()) break;
@@ -159,7 +170,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
             skippedLive = true;
             break;
         }
-        if (budget >= 0 && result.samplerCalls >= budget) {
+        if (budget >= 0 && result.workingCalls >= budget) {
             budgetHit = true;
             break;
         }
@@ -176,8 +187,13 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
             result.stopped = true;
             break;
         }
-        SamplerContext ctx{problem_, s, id, rec.rng, control_};
+        SamplerContext ctx{problem_, s, id, rec.rng, control_, growths_};
         SampleBatch batch = rec.sampler->next(ctx);
+        const bool idle = batch.actions.empty() && batch.stats.tried == 0 && !batch.exhausted;
+        if (!idle) {
+            ++result.workingCalls;
+            rec.lastWork = growths_;
+        }
         ++result.samplerCalls;
         ++samplerCalls_;
         ++rec.calls;
@@ -214,7 +230,11 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
             observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats,
                                              yielded, newActions, after.exhausted});
         }
-        if (!after.exhausted && after.queuedStamp != stamp_) {
+        if (idle) {
+            // Nothing to do for this state in this growth (e.g. it drew once already): calling it
+            // again would give nothing, so it waits for the next growth.
+            droppedIdle = true;
+        } else if (!after.exhausted && after.queuedStamp != stamp_) {
             after.queuedStamp = stamp_;
             queue_.push_back(index);
         }
@@ -226,7 +246,7 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     // unreached ones (e.g. a pose sampled for one constraint that satisfies a test of another):
     // it is never exhausted, so "infeasible" is only reported after a full walk.
     result.exhausted = queue_.empty() && !budgetHit && !result.stopped && !skippedLive &&
-                       !greedyCut_;
+                       !greedyCut_ && !droppedIdle;
     return result;
 }
 

@@ -26,6 +26,7 @@ struct SamplerRecord {
     std::int64_t calls = 0;
     SamplerStats total;
     std::int64_t queuedStamp = -1;
+    std::int64_t lastWork = 0;  // the last growth in which a call did work (tried or yielded)
 };
 
 struct GrowthResult {
@@ -33,6 +34,7 @@ struct GrowthResult {
     bool exhausted = false;  // the queue emptied: no sampler relevant from this state can add more
     bool stopped = false;    // cancelled or out of time mid-growth
     std::int64_t samplerCalls = 0;
+    std::int64_t workingCalls = 0;  // calls that tried or yielded something (the budget counts these)
 };
 
 // The backward search of HBF (§3), called once per forward expansion: it grows the shared relaxed
@@ -81,6 +83,7 @@ class BackwardSearch {
     std::vector<std::uint8_t> samplersCreated_;
     std::deque<int> queue_;
     std::int64_t stamp_ = 0;
+    std::int64_t growths_ = 0;
     std::vector<std::int64_t> activeC_, activeA_;
     // Activation worklist, FIFO: a constraint c is stored as c, an action a as ~a.
     std::vector<std::int32_t> work_;

@@ -22,13 +22,14 @@ struct PlannerOptions {
     // per-expansion budget below is used; on for the tabletop, docs/algorithm.md choice 6).
     std::optional<bool> greedyGrowth;
     // Resampling schedule: the k-th expansion of a state may make up to k *
-    // samplerCallsPerExpansion sampler calls (docs/algorithm.md). <= 0: no limit (only for samplers
+    // samplerCallsPerExpansion working sampler calls (docs/algorithm.md, choice 3 and item 14). <= 0: no limit (only for samplers
     // that exhaust).
     std::int64_t samplerCallsPerExpansion = 1000;
     // Greedy growth only: the k-th expansion (k >= 2) of a state makes up to (k - 1) *
-    // regrowthCallsPerExpansion sampler calls over the whole cone (reached constraints included),
-    // so that a regeneration draws new samples although the goal is already reachable.
-    std::int64_t regrowthCallsPerExpansion = 10;
+    // regrowthCallsPerExpansion working sampler calls (idle calls do not count, docs/algorithm.md
+    // item 14) over the whole cone (reached constraints included, the longest-waiting samplers
+    // first), so that a regeneration draws new samples although the goal is already reachable.
+    std::int64_t regrowthCallsPerExpansion = 3;
     // Greedy best-first only: after its k-th expansion a state is queued again with priority
     // h + k * regenerationPenalty, and the non-helpful successors of that regeneration with
     // h + (k - 1) * regenerationPenalty (docs/algorithm.md, choice 15). 0: the author's plain

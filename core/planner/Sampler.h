@@ -5,6 +5,7 @@
 #include "planner/SamplerStats.h"
 #include "planner/State.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct SamplerContext {
     StateId stateId;
     Rng& rng;
     const Control& control;
+    // The backward search's growth this call belongs to (1, 2, ... over a run: one per
+    // BackwardSearch::grow), 0 outside a search. A sampler whose draws are expensive may draw fresh
+    // values once per growth and answer that growth's later calls with an idle batch (nothing
+    // tried, nothing yielded, not exhausted): the search then drops it for the rest of the growth
+    // and does not count the idle call against the growth's budget (docs/algorithm.md, item 14).
+    std::int64_t growth = 0;
 };
 
 // A generator of achievers for one constraint (the paper's "samplers", the author's code's
