@@ -34,7 +34,8 @@ struct GrowthResult {
     bool exhausted = false;  // the queue emptied: no sampler relevant from this state can add more
     bool stopped = false;    // cancelled or out of time mid-growth
     std::int64_t samplerCalls = 0;
-    std::int64_t workingCalls = 0;  // calls that tried or yielded something (the budget counts these)
+    // Calls that tried or yielded something (the budget counts these, docs/algorithm.md item 14).
+    std::int64_t workingCalls = 0;
 };
 
 // The backward search of HBF (§3), called once per forward expansion: it grows the shared relaxed

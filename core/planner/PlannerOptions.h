@@ -22,8 +22,8 @@ struct PlannerOptions {
     // per-expansion budget below is used; on for the tabletop, docs/algorithm.md choice 6).
     std::optional<bool> greedyGrowth;
     // Resampling schedule: the k-th expansion of a state may make up to k *
-    // samplerCallsPerExpansion working sampler calls (docs/algorithm.md, choice 3 and item 14). <= 0: no limit (only for samplers
-    // that exhaust).
+    // samplerCallsPerExpansion working sampler calls (docs/algorithm.md, choice 3 and item 14).
+    // <= 0: no limit (only for samplers that exhaust).
     std::int64_t samplerCallsPerExpansion = 1000;
     // Greedy growth only: the k-th expansion (k >= 2) of a state makes up to (k - 1) *
     // regrowthCallsPerExpansion working sampler calls (idle calls do not count, docs/algorithm.md
