@@ -945,6 +945,12 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("outside region");
             return false;
         }
+        // As the hand push: a target drawn from a region that overhangs the support's top (or one
+        // the disk's IK reaches only approximately) must not leave the object in the air.
+        if (wo.supportUnder(object_, end) < 0) {
+            batch.stats.reject("pushed off its support");
+            return false;
+        }
         return pushAction(ctx.state, batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
     }
 

@@ -39,6 +39,14 @@ double mm(double v) {
     return std::round(v * 1000.0) / 1000.0;
 }
 
+// Even millimetres, for heights whose half is a centre's z: the half is then a whole millimetre
+// too, so an object's bottom lies exactly on the table top (with odd heights the written centre was
+// rounded 0.5 mm up, the object floated above the rest tolerance and a push, which keeps z, "left
+// its support").
+double evenMm(double v) {
+    return 2.0 * std::round(v * 500.0) / 1000.0;
+}
+
 struct Footprint {
     double x, y, r;  // a circle around the object's footprint
 };
@@ -117,7 +125,7 @@ s::Scene generateRandomScene(std::uint64_t seed, const RandomSceneOptions& optio
         scene.fixtures.push_back(stand);
     } else {
         const double sx = mm(rng.uniform(0.9, 1.6)), sy = mm(rng.uniform(0.7, 1.1));
-        const double h = mm(rng.uniform(0.6, 0.9));
+        const double h = evenMm(rng.uniform(0.6, 0.9));
         const double cx = mm(rng.uniform(-0.1, 0.1)), cy = mm(rng.uniform(-0.1, 0.1));
         layout = {cx - sx / 2, cx + sx / 2, cy - sy / 2, cy + sy / 2, h};
         table.shape.shape = geometry::Shape::box(sx, sy, h);
@@ -208,12 +216,12 @@ s::Scene generateRandomScene(std::uint64_t seed, const RandomSceneOptions& optio
             if (rng.chance(0.6)) {
                 const double sx = mm(rng.uniform(0.03, robot == "pusher" ? 0.1 : 0.07));
                 const double sy = rng.chance(0.5) ? sx : mm(rng.uniform(0.03, 0.07));
-                height = mm(rng.uniform(0.03, 0.08));
+                height = evenMm(rng.uniform(0.03, 0.08));
                 o.shape.shape = geometry::Shape::box(sx, sy, height);
                 footprint = std::hypot(sx, sy) / 2;
             } else {
                 const double r = mm(rng.uniform(0.015, 0.035));
-                height = mm(rng.uniform(0.03, 0.1));
+                height = evenMm(rng.uniform(0.03, 0.1));
                 o.shape.shape = geometry::Shape::cylinder(r, height);
                 footprint = r;
             }
