@@ -126,7 +126,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreLayout();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The document is a child and is destroyed after this body, by ~QObject: its signals (a
+    // modified-state change as the undo stack goes) must not reach the half-destroyed window
+    // (UBSan: member call on a MainWindow that is already being destroyed).
+    if (document_) document_->disconnect(this);
+}
 
 QImage MainWindow::screenshot() {
     QImage image = grab().toImage();

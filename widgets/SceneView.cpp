@@ -57,15 +57,6 @@ Eigen::Isometry3d toEigen(const osg::Matrixd& m) {
     return pose;
 }
 
-osg::Matrixd toOsg(const Eigen::Isometry3d& pose) {
-    osg::Matrixd m;  // identity
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) m(c, r) = pose.linear()(r, c);
-        m(3, r) = pose.translation()(r);
-    }
-    return m;
-}
-
 osg::ref_ptr<osg::Node> makeBoundsOutline(const osg::BoundingBox& box, const osg::Vec4& colour) {
     osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
     const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},

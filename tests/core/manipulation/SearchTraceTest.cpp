@@ -1,6 +1,6 @@
 // Not part of the suite: a trace of the forward search on one scene, for diagnosis.
-//   HBF_SCENE=scenes/paper/p5_crowded.json HBF_SEED=1 HBF_TIME=10 \
-//     manipulation_tests --gtest_also_run_disabled_tests --gtest_filter='*TraceScene*'
+//   HBF_SCENE=scenes/paper/p5_crowded.json HBF_SEED=1 HBF_TIME=10 manipulation_tests
+//      --gtest_also_run_disabled_tests --gtest_filter='*TraceScene*'
 // prints every expanded state (h, creating actions) and its approximate (relaxed) plan.
 #include "PlanHelpers.h"
 
