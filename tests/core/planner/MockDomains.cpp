@@ -11,18 +11,21 @@
 namespace hbf::planner::testing {
 namespace {
 
-// Yields, in one batch, every listed action whose effects achieve the equality constraint.
+// Yields, in one batch, every listed action that writes var: to the value v (Match::Value, the
+// achievers of the equality constraint var = v), or to any other value (Match::OtherValue).
 class ListSampler final : public Sampler {
   public:
-    ListSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value)
-        : actions_(std::move(actions)), var_(var), value_(value) {}
-    std::string name() const override { return "list"; }
+    enum class Match { Value, OtherValue };
+    ListSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value,
+                Match match = Match::Value)
+        : actions_(std::move(actions)), var_(var), value_(value), match_(match) {}
+    std::string name() const override { return match_ == Match::Value ? "list" : "other-value"; }
     SampleBatch next(SamplerContext&) override {
         SampleBatch b;
         b.exhausted = true;
         for (const Action& a : *actions_) {
             for (const Effect& e : a.effects) {
-                if (e.var == var_ && e.value == value_) {
+                if (e.var == var_ && (e.value == value_) == (match_ == Match::Value)) {
                     b.actions.push_back(a);
                     b.stats.accept();
                     break;
@@ -36,6 +39,7 @@ class ListSampler final : public Sampler {
     std::shared_ptr<const std::vector<Action>> actions_;
     VarId var_;
     ValueId value_;
+    Match match_;
 };
 
 class InRegion final : public TestConstraint {
@@ -121,33 +125,6 @@ class NotEqual final : public TestConstraint {
     ValueId value_;
     std::vector<VarId> vars_;
     std::string text_;
-};
-
-// Yields, in one batch, every listed action that writes var to another value than v.
-class OtherValueSampler final : public Sampler {
-  public:
-    OtherValueSampler(std::shared_ptr<const std::vector<Action>> actions, VarId var, ValueId value)
-        : actions_(std::move(actions)), var_(var), value_(value) {}
-    std::string name() const override { return "other-value"; }
-    SampleBatch next(SamplerContext&) override {
-        SampleBatch b;
-        b.exhausted = true;
-        for (const Action& a : *actions_) {
-            for (const Effect& e : a.effects) {
-                if (e.var == var_ && e.value != value_) {
-                    b.actions.push_back(a);
-                    b.stats.accept();
-                    break;
-                }
-            }
-        }
-        return b;
-    }
-
-  private:
-    std::shared_ptr<const std::vector<Action>> actions_;
-    VarId var_;
-    ValueId value_;
 };
 
 // The ListSampler, and for robot = target also a move to target from a new, unreachable place on
@@ -242,7 +219,8 @@ std::unique_ptr<Problem> plateauProblem() {
     p->samplers().add("NotEqual",
                       [list, a, onB](ConstraintId, const Constraint&,
                                      const Problem&) -> std::unique_ptr<Sampler> {
-                          return std::make_unique<OtherValueSampler>(list, a, onB);
+                          return std::make_unique<ListSampler>(list, a, onB,
+                                                               ListSampler::Match::OtherValue);
                       });
     return p;
 }
