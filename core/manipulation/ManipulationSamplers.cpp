@@ -941,30 +941,32 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("in collision with " + blocker);
             return false;
         }
-        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, end, target_.region)) {
-            batch.stats.reject("outside region");
-            return false;
-        }
-        // As the hand push: a target drawn from a region that overhangs the support's top (or one
-        // the disk's IK reaches only approximately) must not leave the object in the air.
-        if (wo.supportUnder(object_, end) < 0) {
-            batch.stats.reject("pushed off its support");
-            return false;
-        }
         return pushAction(ctx.state, batch, {*q1, *qc, *q2}, att, p1v, p2, {p1, p1, end});
     }
 
-    // The Push action along `path`, a sample that passed every check: its first segment approaches
-    // the object empty-handed, the rest moves it (attached by `att`) towards `p2`; `objectPath` is
-    // the object's pose at each waypoint. False (rejected) when an exact target pose was missed.
+    // The Push action along `path`, a sample whose segments are collision-free: its first segment
+    // approaches the object empty-handed, the rest moves it (attached by `att`) towards `p2`;
+    // `objectPath` is the object's pose at each waypoint. False (rejected) when the end pose is
+    // outside the target region, off every support (a target in a region that overhangs the
+    // support's top, or one the IK reaches only approximately, must not leave the object in the
+    // air: the validator refuses it), or misses an exact target pose. Both pushes, the disk's and
+    // the hand's, end here, so both check the same things.
     bool pushAction(const planner::State& s, planner::SampleBatch& batch,
                     const std::vector<Eigen::VectorXd>& path, const collision::Attachment& att,
                     ValueId p1v, const geometry::Pose& p2, std::vector<geometry::Pose> objectPath) {
         ManipulationDomain& dom = d();
         const ManipulationWorld& wo = w();
         const ManipulationLayout& l = dom.layout();
-        batch.stats.accept();
         const geometry::Pose& end = objectPath.back();
+        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, end, target_.region)) {
+            batch.stats.reject("outside region");
+            return false;
+        }
+        if (wo.supportUnder(object_, end) < 0) {
+            batch.stats.reject("pushed off its support");
+            return false;
+        }
+        batch.stats.accept();
         const ValueId endValue =
             target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
                 ? target_.pose
@@ -1097,7 +1099,6 @@ class RelocateSampler final : public DomainSampler {
         std::vector<geometry::Pose> objectPath{p1, p1};
         for (size_t k = 2; k < path.size(); ++k)
             objectPath.push_back(wo.toolPose(path[k]) * att.grasp);
-        const geometry::Pose end = objectPath.back();
         std::string blocker;
         if (!segmentFree(wo, path[0], path[1], std::nullopt, {}, &blocker)) {
             batch.stats.reject("in collision with " + blocker);
@@ -1108,14 +1109,6 @@ class RelocateSampler final : public DomainSampler {
                 batch.stats.reject("in collision with " + blocker);
                 return false;
             }
-        }
-        if (target_.kind == Target::Kind::Region && !wo.inRegion(object_, end, target_.region)) {
-            batch.stats.reject("outside region");
-            return false;
-        }
-        if (wo.supportUnder(object_, end) < 0) {
-            batch.stats.reject("pushed off its support");
-            return false;
         }
         return pushAction(ctx.state, batch, path, att, p1v, p2, std::move(objectPath));
     }
