@@ -300,42 +300,32 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         printError(cmd, QStringLiteral("expected a FILE (see hbf bench --help)"));
         return kExitBadInput;
     }
-    bool ok = false;
-    const int nTrials = parser.value(trials).toInt(&ok);
-    if (!ok || nTrials < 1) {
-        printError(
-            cmd,
-            QStringLiteral("--trials: '%1' is not a positive integer").arg(parser.value(trials)));
-        return kExitBadInput;
-    }
-    const double seconds = parser.value(timeout).toDouble(&ok);
-    if (!ok || !(seconds > 0) || seconds > 1e6) {
-        printError(cmd, QStringLiteral("--timeout: '%1' is not a positive number of seconds")
-                            .arg(parser.value(timeout)));
-        return kExitBadInput;
-    }
-    const int nJobs = parser.value(jobs).toInt(&ok);
-    if (!ok || nJobs < 1 || nJobs > 256) {
-        printError(
-            cmd,
-            QStringLiteral("--jobs: '%1' is not an integer from 1 to 256").arg(parser.value(jobs)));
-        return kExitBadInput;
-    }
+    const auto nTrialsArg = numberOption<int>(
+        parser, trials, cmd, QStringLiteral("a positive integer"), [](int n) { return n >= 1; });
+    if (!nTrialsArg) return kExitBadInput;
+    const int nTrials = *nTrialsArg;
+    const auto secondsArg =
+        numberOption<double>(parser, timeout, cmd, QStringLiteral("a positive number of seconds"),
+                             [](double s) { return s > 0 && s <= 1e6; });
+    if (!secondsArg) return kExitBadInput;
+    const double seconds = *secondsArg;
+    const auto nJobsArg =
+        numberOption<int>(parser, jobs, cmd, QStringLiteral("an integer from 1 to 256"),
+                          [](int n) { return n >= 1 && n <= 256; });
+    if (!nJobsArg) return kExitBadInput;
+    const int nJobs = *nJobsArg;
     double grace = 10.0 + 0.25 * seconds;  // loading, writing the plan, a slow machine
     if (parser.isSet(graceOption)) {
-        grace = parser.value(graceOption).toDouble(&ok);
-        if (!ok || !(grace >= 0) || grace > 1e6) {
-            printError(cmd, QStringLiteral("--grace: '%1' is not a non-negative number of seconds")
-                                .arg(parser.value(graceOption)));
-            return kExitBadInput;
-        }
+        const auto g = numberOption<double>(parser, graceOption, cmd,
+                                            QStringLiteral("a non-negative number of seconds"),
+                                            [](double s) { return s >= 0 && s <= 1e6; });
+        if (!g) return kExitBadInput;
+        grace = *g;
     }
-    const std::uint64_t base = parser.value(seedBase).toULongLong(&ok);
-    if (!ok) {
-        printError(cmd, QStringLiteral("--seed-base: '%1' is not a non-negative integer")
-                            .arg(parser.value(seedBase)));
-        return kExitBadInput;
-    }
+    const auto baseArg = numberOption<std::uint64_t>(parser, seedBase, cmd,
+                                                     QStringLiteral("a non-negative integer"));
+    if (!baseArg) return kExitBadInput;
+    const std::uint64_t base = *baseArg;
     if (!planner::parseSearch(parser.value(search).toStdString())) {
         printError(
             cmd,

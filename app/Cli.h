@@ -4,7 +4,10 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <type_traits>
 
 namespace hbf::cli {
 
@@ -20,8 +23,40 @@ enum ExitCode : int {
 void printError(const QString& command, const QString& message);
 void printOut(const QString& text);  // stdout, no newline added
 
-// The parser's help text with its usage line naming the sub-command ("Usage: hbf plan [options] ...")
-// rather than the executable's path, and without Qt's --help-all line.
+// The parser's help text with its usage line naming the sub-command ("Usage: hbf plan [options]
+// ...") rather than the executable's path, and without Qt's --help-all line.
 QString commandHelp(const QCommandLineParser& parser, const QString& command);
+
+// The value of a numeric option read as T (int, std::int64_t, std::uint64_t or double) and accepted
+// by `valid`; otherwise prints "--NAME: 'VALUE' is not WHAT" for `command` and returns nullopt (the
+// caller returns kExitBadInput).
+template <typename T, typename Valid>
+std::optional<T> numberOption(const QCommandLineParser& parser, const QCommandLineOption& option,
+                              const QString& command, const QString& what, Valid valid) {
+    const QString text = parser.value(option);
+    bool ok = false;
+    T v{};
+    if constexpr (std::is_same_v<T, int>)
+        v = text.toInt(&ok);
+    else if constexpr (std::is_same_v<T, std::int64_t>)
+        v = text.toLongLong(&ok);
+    else if constexpr (std::is_same_v<T, std::uint64_t>)
+        v = text.toULongLong(&ok);
+    else if constexpr (std::is_same_v<T, double>)
+        v = text.toDouble(&ok);
+    else
+        static_assert(!sizeof(T), "numberOption: int, std::int64_t, std::uint64_t or double");
+    if (ok && valid(v)) return v;
+    printError(command,
+               QStringLiteral("--%1: '%2' is not %3").arg(option.names().constFirst(), text, what));
+    return std::nullopt;
+}
+
+// numberOption with no condition beyond being a number of type T.
+template <typename T>
+std::optional<T> numberOption(const QCommandLineParser& parser, const QCommandLineOption& option,
+                              const QString& command, const QString& what) {
+    return numberOption<T>(parser, option, command, what, [](T) { return true; });
+}
 
 }  // namespace hbf::cli

@@ -154,14 +154,11 @@ int runGui(int& argc, char** argv, const QStringList& args) {
     }
     double playTime = -1;
     if (parser.isSet(playAt)) {
-        bool ok = false;
-        playTime = parser.value(playAt).toDouble(&ok);
-        if (!ok || playTime < 0) {
-            printError(QStringLiteral("gui"),
-                       QStringLiteral("--play-at: '%1' is not a time in seconds")
-                           .arg(parser.value(playAt)));
-            return kExitBadInput;
-        }
+        const auto t = numberOption<double>(parser, playAt, QStringLiteral("gui"),
+                                            QStringLiteral("a time in seconds"),
+                                            [](double s) { return !(s < 0); });
+        if (!t) return kExitBadInput;
+        playTime = *t;
     }
     for (const QString& name : parser.value(raise).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         QDockWidget* d = window.dock(name.trimmed());

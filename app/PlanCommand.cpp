@@ -128,28 +128,22 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         return kExitBadInput;
     }
     options.search = *s;
-    bool ok = false;
-    options.seed = parser.value(seed).toULongLong(&ok);
-    if (!ok) {
-        printError(
-            cmd,
-            QStringLiteral("--seed: '%1' is not a non-negative integer").arg(parser.value(seed)));
-        return kExitBadInput;
-    }
-    const double seconds = parser.value(timeout).toDouble(&ok);
-    if (!ok || !(seconds > 0)) {
-        printError(cmd, QStringLiteral("--timeout: '%1' is not a positive number of seconds")
-                            .arg(parser.value(timeout)));
-        return kExitBadInput;
-    }
+    const auto seedArg =
+        numberOption<std::uint64_t>(parser, seed, cmd, QStringLiteral("a non-negative integer"));
+    if (!seedArg) return kExitBadInput;
+    options.seed = *seedArg;
+    const auto secondsArg =
+        numberOption<double>(parser, timeout, cmd, QStringLiteral("a positive number of seconds"),
+                             [](double s) { return s > 0; });
+    if (!secondsArg) return kExitBadInput;
+    const double seconds = *secondsArg;
     qint64 iterations = -1;
     if (parser.isSet(maxIterations)) {
-        iterations = parser.value(maxIterations).toLongLong(&ok);
-        if (!ok || iterations < 0) {
-            printError(cmd, QStringLiteral("--max-iterations: '%1' is not a non-negative integer")
-                                .arg(parser.value(maxIterations)));
-            return kExitBadInput;
-        }
+        const auto n = numberOption<std::int64_t>(parser, maxIterations, cmd,
+                                                  QStringLiteral("a non-negative integer"),
+                                                  [](std::int64_t v) { return v >= 0; });
+        if (!n) return kExitBadInput;
+        iterations = *n;
     }
     if (parser.isSet(greedy)) options.greedyGrowth = true;  // unset: the problem's preference
     if (parser.isSet(fullGrowth)) options.greedyGrowth = false;

@@ -86,22 +86,17 @@ int runRender(int& argc, char** argv, const QStringList& args) {
         printError(cmd, QStringLiteral("%1: no such file").arg(parser.value(plan)));
         return kExitBadInput;
     }
-    bool ok = false;
-    const double rate = parser.value(fps).toDouble(&ok);
-    if (!ok || !(rate > 0) || rate > 120) {
-        printError(
-            cmd,
-            QStringLiteral("--fps: '%1' is not a frame rate in (0, 120]").arg(parser.value(fps)));
-        return kExitBadInput;
-    }
+    const auto rateArg =
+        numberOption<double>(parser, fps, cmd, QStringLiteral("a frame rate in (0, 120]"),
+                             [](double f) { return f > 0 && f <= 120; });
+    if (!rateArg) return kExitBadInput;
+    const double rate = *rateArg;
     double atTime = -1;
     if (parser.isSet(at)) {
-        atTime = parser.value(at).toDouble(&ok);
-        if (!ok || atTime < 0) {
-            printError(cmd,
-                       QStringLiteral("--at: '%1' is not a time in seconds").arg(parser.value(at)));
-            return kExitBadInput;
-        }
+        const auto t = numberOption<double>(parser, at, cmd, QStringLiteral("a time in seconds"),
+                                            [](double s) { return !(s < 0); });
+        if (!t) return kExitBadInput;
+        atTime = *t;
         if (!parser.isSet(plan)) {
             printError(cmd, QStringLiteral("--at needs --plan"));
             return kExitBadInput;

@@ -36,6 +36,12 @@ hbf_add_cli_test(plan_blocksworld_summary EXIT 0 STDOUT "^solved: 8 actions" ARG
 hbf_add_cli_test(plan_blocksworld_hill_zero EXIT 0 STDOUT "^solved: 10 actions" ARGS plan scenes/blocksworld/restack-10-5.json --search hill --heuristic zero)
 hbf_add_cli_test(plan_iteration_budget EXIT 1 STDOUT "^timeout: 0 actions" ARGS plan scenes/blocksworld/restack-10-5.json --max-iterations 2)
 hbf_add_cli_test(plan_missing_file EXIT 2 STDERR "no-such-problem\\.json: cannot open: no such file" ARGS plan no-such-problem.json)
+# Numeric options (cli::numberOption): one message form, "--NAME: 'VALUE' is not WHAT", exit 2.
+hbf_add_cli_test(plan_bad_seed EXIT 2 STDERR "hbf plan: --seed: 'x' is not a non-negative integer" ARGS plan scenes/blocksworld/sussman.json --seed x)
+hbf_add_cli_test(plan_bad_timeout EXIT 2 STDERR "hbf plan: --timeout: '0' is not a positive number of seconds" ARGS plan scenes/blocksworld/sussman.json --timeout 0)
+hbf_add_cli_test(plan_bad_max_iterations EXIT 2 STDERR "hbf plan: --max-iterations: '-3' is not a non-negative integer" ARGS plan scenes/blocksworld/sussman.json --max-iterations -3)
+hbf_add_cli_test(bench_bad_trials EXIT 2 STDERR "hbf bench: --trials: '0' is not a positive integer" ARGS bench scenes/blocksworld/sussman.json --trials 0)
+hbf_add_cli_test(bench_bad_jobs EXIT 2 STDERR "hbf bench: --jobs: '999' is not an integer from 1 to 256" ARGS bench scenes/blocksworld/sussman.json --jobs 999)
 hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error\\.json:4:3: initial\\[0\\]: malformed JSON: expected ','" ARGS plan tests/data/blocksworld/syntax-error.json)
 hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "field 'initial\\[1\\]\\[1\\]': a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
 hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown-kind\\.json:1:10: kind: unknown kind 'warehouse' \\(expected 'tabletop' or 'blocksworld'\\)" ARGS plan tests/data/blocksworld/unknown-kind.json)
