@@ -14,6 +14,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "ImageChecks.h"
+
 using hbf::gui::TrialRow;
 
 namespace {
@@ -68,10 +70,8 @@ class BenchmarkTest : public QObject {
         for (const QString& f : files) {
             const QImage image(f);
             QCOMPARE(image.size(), QSize(600, 400));
-            QSet<QRgb> colours;
-            for (int y = 0; y < image.height(); y += 5)
-                for (int x = 0; x < image.width(); x += 5) colours.insert(image.pixel(x, y));
-            QVERIFY2(colours.size() > 5, qPrintable(f));  // bars, axes, text: not a blank page
+            // Bars, axes, text: not a blank page.
+            QVERIFY2(hbf::gui::test::colourStats(image, 5).first > 5, qPrintable(f));
         }
         // An empty benchmark still draws (empty charts), never crashes.
         QCOMPARE(hbf::gui::writeBenchmarkCharts({}, dir.filePath(QStringLiteral("empty"))).size(),

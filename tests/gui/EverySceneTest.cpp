@@ -18,39 +18,11 @@
 #include <QSignalSpy>
 #include <QtTest>
 
+#include "ImageChecks.h"
+
 using hbf::gui::MainWindow;
-
-namespace {
-
-double difference(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) return 1.0;
-    int n = 0, d = 0;
-    for (int y = 0; y < a.height(); y += 4) {
-        for (int x = 0; x < a.width(); x += 4) {
-            ++n;
-            d += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return n ? double(d) / n : 0.0;
-}
-
-// Colours seen on a coarse grid, and the share of samples that differ from the top-left corner
-// (the background).
-std::pair<int, double> colourStats(const QImage& image) {
-    QSet<QRgb> colours;
-    int n = 0, notBackground = 0;
-    const QRgb background = image.pixel(0, 0);
-    for (int y = 0; y < image.height(); y += 5) {
-        for (int x = 0; x < image.width(); x += 5) {
-            colours.insert(image.pixel(x, y));
-            ++n;
-            notBackground += image.pixel(x, y) != background;
-        }
-    }
-    return {int(colours.size()), n ? double(notBackground) / n : 0.0};
-}
-
-}  // namespace
+using hbf::gui::test::colourStats;
+using hbf::gui::test::frameDifference;
 
 class EverySceneTest : public QObject {
     Q_OBJECT
@@ -93,7 +65,7 @@ class EverySceneTest : public QObject {
         auto* view = window.sceneView();
         const QImage scene = view->grabFramebuffer();
         QVERIFY(!scene.isNull());
-        const auto [colours, covered] = colourStats(scene);
+        const auto [colours, covered] = colourStats(scene, 5);
         // Background, grid, table, objects, robot: many colours, and a good part of the view.
         QVERIFY2(colours > 20, qPrintable(QString::number(colours)));
         QVERIFY2(covered > 0.1, qPrintable(QString::number(covered)));
@@ -121,10 +93,10 @@ class EverySceneTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(panel->time() > std::min(0.5, total / 2), 5000);
         panel->pause();
         const QImage playing = view->grabFramebuffer();
-        QVERIFY2(difference(start, playing) > 0.0005,
-                 qPrintable(QString::number(difference(start, playing))));
+        QVERIFY2(frameDifference(start, playing) > 0.0005,
+                 qPrintable(QString::number(frameDifference(start, playing))));
         panel->seek(total);
-        QVERIFY(difference(start, view->grabFramebuffer()) > 0.0005);
+        QVERIFY(frameDifference(start, view->grabFramebuffer()) > 0.0005);
     }
 };
 

@@ -33,6 +33,8 @@
 #include <tuple>
 #include <vector>
 
+#include "ImageChecks.h"
+
 using hbf::gui::MainWindow;
 
 namespace {
@@ -79,13 +81,9 @@ class MainWindowTest : public QObject {
         const QImage image = view->grabFramebuffer();
         QVERIFY(!image.isNull());
         QVERIFY(image.width() > 100 && image.height() > 100);
-        QSet<QRgb> colours;
-        for (int y = 0; y < image.height(); y += 7) {
-            for (int x = 0; x < image.width(); x += 7) colours.insert(image.pixel(x, y));
-        }
+        const int colours = hbf::gui::test::colourStats(image, 7).first;
         // Background, grid, table top and legs at least: far more than one colour.
-        QVERIFY2(colours.size() > 10,
-                 qPrintable(QStringLiteral("only %1 colours").arg(colours.size())));
+        QVERIFY2(colours > 10, qPrintable(QStringLiteral("only %1 colours").arg(colours)));
         // The table is drawn: some pixel is brownish (r > g > b).
         bool wood = false;
         for (int y = 0; y < image.height() && !wood; y += 3) {

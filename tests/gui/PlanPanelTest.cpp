@@ -20,26 +20,17 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "ImageChecks.h"
+
 using hbf::gui::MainWindow;
 using hbf::gui::PlanAnimation;
+using hbf::gui::test::frameDifference;
 using hbf::manipulation::ManipulationActionKind;
 using hbf::manipulation::ManipulationPayload;
 
 namespace {
 const QString kPushCabinet = QStringLiteral(HBF_SOURCE_DIR "/scenes/examples/push_cabinet.json");
 
-// Share of sampled pixels that differ between two frames.
-double difference(const QImage& a, const QImage& b) {
-    if (a.size() != b.size()) return 1.0;
-    int n = 0, d = 0;
-    for (int y = 0; y < a.height(); y += 4) {
-        for (int x = 0; x < a.width(); x += 4) {
-            ++n;
-            d += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-        }
-    }
-    return n ? double(d) / n : 0.0;
-}
 }  // namespace
 
 class PlanPanelTest : public QObject {
@@ -174,11 +165,11 @@ class PlanPanelTest : public QObject {
         const QImage middle = view->grabFramebuffer();
         panel->seek(total);
         const QImage end = view->grabFramebuffer();
-        QVERIFY2(difference(start, middle) > 0.001,
-                 qPrintable(QString::number(difference(start, middle))));
-        QVERIFY2(difference(middle, end) > 0.001,
-                 qPrintable(QString::number(difference(middle, end))));
-        QVERIFY(difference(start, end) > 0.001);
+        QVERIFY2(frameDifference(start, middle) > 0.001,
+                 qPrintable(QString::number(frameDifference(start, middle))));
+        QVERIFY2(frameDifference(middle, end) > 0.001,
+                 qPrintable(QString::number(frameDifference(middle, end))));
+        QVERIFY(frameDifference(start, end) > 0.001);
         // The list follows the timeline; a row click seeks to its action.
         QCOMPARE(panel->list()->currentRow(), panel->animation()->actionCount() - 1);
         panel->list()->setCurrentRow(1);
@@ -231,7 +222,7 @@ class PlanPanelTest : public QObject {
         const QImage firstPng(QDir(frames_dir).filePath(pngs.front()));
         const QImage lastPng(QDir(frames_dir).filePath(pngs.back()));
         QVERIFY(!firstPng.isNull());
-        QVERIFY(difference(firstPng, lastPng) > 0.001);
+        QVERIFY(frameDifference(firstPng, lastPng) > 0.001);
 
         MainWindow::Prompts prompts;
         prompts.unsavedChanges = [](const QString&) { return QMessageBox::Discard; };
