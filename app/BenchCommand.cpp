@@ -280,10 +280,7 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         QStringLiteral("DIR"));
     parser.addOptions(
         {trials, timeout, heuristics, search, jobs, seedBase, csv, json, graceOption, plot});
-    if (!parser.parse(args)) {
-        printError(cmd, parser.errorText());
-        return kExitBadInput;
-    }
+    if (const auto done = parseArguments(parser, args, cmd)) return *done;
 #ifndef HBF_WITH_GUI
     if (parser.isSet(plot)) {
         printError(cmd, QStringLiteral("--plot: this hbf was built without the GUI "
@@ -291,10 +288,6 @@ int runBench(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         return kExitBadInput;
     }
 #endif
-    if (parser.isSet(QStringLiteral("help"))) {
-        printOut(commandHelp(parser, cmd));
-        return kExitOk;
-    }
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty()) {
         printError(cmd, QStringLiteral("expected a FILE (see hbf bench --help)"));

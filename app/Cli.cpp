@@ -6,7 +6,8 @@
 namespace hbf::cli {
 
 void printError(const QString& command, const QString& message) {
-    const QString prefix = command.isEmpty() ? QStringLiteral("hbf: ") : QStringLiteral("hbf %1: ").arg(command);
+    const QString prefix =
+        command.isEmpty() ? QStringLiteral("hbf: ") : QStringLiteral("hbf %1: ").arg(command);
     const QByteArray bytes = (prefix + message + QLatin1Char('\n')).toUtf8();
     std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stderr);
     std::fflush(stderr);
@@ -28,6 +29,19 @@ QString commandHelp(const QCommandLineParser& parser, const QString& command) {
     }
     text.remove(QRegularExpression(QStringLiteral("\n *--help-all +[^\n]*")));
     return text;
+}
+
+std::optional<int> parseArguments(QCommandLineParser& parser, const QStringList& args,
+                                  const QString& command) {
+    if (!parser.parse(args)) {
+        printError(command, parser.errorText());
+        return kExitBadInput;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        printOut(commandHelp(parser, command));
+        return kExitOk;
+    }
+    return std::nullopt;
 }
 
 }  // namespace hbf::cli

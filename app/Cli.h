@@ -27,6 +27,11 @@ void printOut(const QString& text);  // stdout, no newline added
 // ...") rather than the executable's path, and without Qt's --help-all line.
 QString commandHelp(const QCommandLineParser& parser, const QString& command);
 
+// Parses a sub-command's arguments. A parse error is printed and gives kExitBadInput; --help prints
+// commandHelp and gives kExitOk; otherwise nullopt: the command goes on.
+std::optional<int> parseArguments(QCommandLineParser& parser, const QStringList& args,
+                                  const QString& command);
+
 // The value of a numeric option read as T (int, std::int64_t, std::uint64_t or double) and accepted
 // by `valid`; otherwise prints "--NAME: 'VALUE' is not WHAT" for `command` and returns nullopt (the
 // caller returns kExitBadInput).

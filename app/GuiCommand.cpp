@@ -71,14 +71,7 @@ int runGui(int& argc, char** argv, const QStringList& args) {
                        "Export Plan does)."),
         QStringLiteral("plan.json"));
     parser.addOption(exportPlan);
-    if (!parser.parse(args)) {
-        printError(QStringLiteral("gui"), parser.errorText());
-        return kExitBadInput;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        printOut(commandHelp(parser, QStringLiteral("gui")));
-        return kExitOk;
-    }
+    if (const auto done = parseArguments(parser, args, QStringLiteral("gui"))) return *done;
     const QStringList files = parser.positionalArguments();
     if (files.size() > 1) {
         printError(QStringLiteral("gui"),

@@ -96,14 +96,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
                        "when stderr is a terminal; silent otherwise."));
     parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth, json,
                        out, printPlan, progress});
-    if (!parser.parse(args)) {
-        printError(cmd, parser.errorText());
-        return kExitBadInput;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        printOut(commandHelp(parser, QStringLiteral("plan")));
-        return kExitOk;
-    }
+    if (const auto done = parseArguments(parser, args, cmd)) return *done;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
         printError(

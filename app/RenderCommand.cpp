@@ -58,14 +58,7 @@ int runRender(int& argc, char** argv, const QStringList& args) {
     parser.addOption(fps);
     parser.addOption(at);
     parser.addOption(size);
-    if (!parser.parse(args)) {
-        printError(cmd, parser.errorText());
-        return kExitBadInput;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        printOut(commandHelp(parser, cmd));
-        return kExitOk;
-    }
+    if (const auto done = parseArguments(parser, args, cmd)) return *done;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
         printError(

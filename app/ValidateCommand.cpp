@@ -106,14 +106,7 @@ int runValidate(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         QStringLiteral("Re-validate this plan file (docs/plan-format.md) against FILE."),
         QStringLiteral("plan.json"));
     parser.addOption(plan);
-    if (!parser.parse(args)) {
-        printError(QStringLiteral("validate"), parser.errorText());
-        return kExitBadInput;
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        printOut(commandHelp(parser, QStringLiteral("validate")));
-        return kExitOk;
-    }
+    if (const auto done = parseArguments(parser, args, QStringLiteral("validate"))) return *done;
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty()) {
         printError(QStringLiteral("validate"),
