@@ -6,6 +6,8 @@
 #include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hbf::collision {
@@ -125,6 +127,29 @@ void CollisionWorld::setRobot(RobotGeometry robot) {
     for (std::size_t i = 0; i < elements.size(); ++i)
         isStatic[i] = std::find(robot.staticLinks.begin(), robot.staticLinks.end(), elements[i].link) !=
                       robot.staticLinks.end();
+    std::vector<std::uint64_t> movedBy;
+    std::vector<double> rates;
+    if (robot.hasMotionBounds()) {
+        const auto dof = std::size_t(robot.dof());
+        for (std::size_t i = 0; i < elements.size(); ++i) {
+            const auto& ls = robot.shapes[i];
+            // The farthest point of the shape (its local box) from the link's origin.
+            const Eigen::AlignedBox3d box = ls.shape.localBounds();
+            double extent = 0.0;
+            for (int k = 0; k < 8; ++k)
+                extent = std::max(extent,
+                                  (ls.origin * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k))).norm());
+            extent += options_.margin;
+            const auto link = std::size_t(ls.link);
+            movedBy.push_back(robot.movedBy[link]);
+            for (std::size_t j = 0; j < dof; ++j) {
+                const bool moves = (robot.movedBy[link] >> j) & 1;
+                rates.push_back(!moves ? 0.0 : robot.prismatic[j] ? 1.0 : robot.axisReach[link][j] + extent);
+            }
+        }
+    }
+    elementMovedBy_ = std::move(movedBy);
+    elementRates_ = std::move(rates);
     elementIsStatic_ = std::move(isStatic);
     robotElements_ = std::move(elements);
     selfPairs_ = std::move(pairs);
@@ -188,7 +213,10 @@ void CollisionWorld::placeRobot(const Eigen::VectorXd& q, const std::optional<At
     s.robotHi.setValue(-BT_LARGE_FLOAT, -BT_LARGE_FLOAT, -BT_LARGE_FLOAT);
     for (std::size_t i = 0; i < n; ++i) {
         const RobotElement& e = robotElements_[i];
-        s.elements[i] = PlacedShape(*e.shape, s.linkPoses[std::size_t(e.link)] * e.origin);
+        PlacedShape& placed = s.elements[i];
+        placed.shape = e.shape.get();
+        geometry::compose(s.linkPoses[std::size_t(e.link)], e.origin, placed.pose);
+        placed.transform = toBullet(placed.pose);
         e.shape->aabb(s.elements[i].transform, s.elementLo[i], s.elementHi[i]);
         s.robotLo.setMin(s.elementLo[i]);
         s.robotHi.setMax(s.elementHi[i]);
@@ -386,6 +414,231 @@ std::vector<BodyRef> CollisionWorld::objectContacts(int object, const geometry::
     std::sort(hits.begin(), hits.end());
     hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
     return hits;
+}
+
+// --- segment checks with a clearance bound ---------------------------------------------------------
+
+struct CollisionWorld::SegmentScratch {
+    struct Placed {
+        int object;
+        PlacedShape placed;
+        btVector3 lo, hi;
+    };
+    std::vector<Placed> objects;
+    std::vector<double> elementSpeed;    // per element: bound on its points' speed along the segment (per unit t)
+    std::vector<double> pairSpeed;       // per self pair: bound on the speed of one relative to the other
+    std::vector<double> heldPairSpeed;   // per element: relative to the held object
+    std::vector<double> heldRates;       // per joint, for the held object
+    double heldSpeed = 0.0;
+    double useful = 0.0;         // a span below this (one sample) skips nothing
+    double fastestMoving = 0.0;  // of the elements tested against fixtures, and the held object
+    double fastest = 0.0;        // of all elements and the held object
+    bool bounded = false;
+};
+
+namespace {
+
+// Squared distance between two boxes (0 when they overlap).
+double boxDistance2(const btVector3& lo1, const btVector3& hi1, const btVector3& lo2, const btVector3& hi2) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double gap = std::max(double(lo1[k] - hi2[k]), double(lo2[k] - hi1[k]));
+        if (gap > 0.0) d2 += gap * gap;
+    }
+    return d2;
+}
+
+// A lower bound on the distance between two shapes known not to penetrate: their convex cores'
+// distance less the rounding, less a safety for the rounded box corners (the box–box verdict is
+// Bullet's, on the exact boxes) and round-off; 0 for a triangle mesh.
+double coreClearance(const PlacedShape& a, const PlacedShape& b, double safety) {
+    if (a.shape->kind() == BulletShapeKind::Concave || b.shape->kind() == BulletShapeKind::Concave) return 0.0;
+    const ConvexCore& ca = a.shape->core();
+    const ConvexCore& cb = b.shape->core();
+    const double d = coreDistance({&ca, &a.pose}, {&cb, &b.pose}) - ca.rounding - cb.rounding - safety;
+    return std::max(0.0, d);
+}
+
+}  // namespace
+
+bool CollisionWorld::collidesWithin(Scratch& s, SegmentScratch& g, bool withFixtures, double& span) const {
+    PairTestOptions opt;
+    opt.tolerance = options_.tolerance;
+    // Box distances are of float boxes: take off a micrometre for their round-off.
+    constexpr double kRound = 1e-6;
+    const double safety = 2.0 * options_.margin + kRound;
+    span = std::numeric_limits<double>::infinity();
+    const bool bounded = g.bounded;
+    // Tightens the span to what `clearance` allows at `speed`.
+    auto limit = [&](double clearance, double speed) {
+        if (speed > 0.0) span = std::min(span, std::max(0.0, clearance - kRound) / speed);
+    };
+    // The same from a squared box distance, taking the root only when it tightens the span.
+    auto limit2 = [&](double d2, double speed) {
+        if (speed <= 0.0) return;
+        const double enough = span * speed + kRound;
+        if (d2 < enough * enough) limit(std::sqrt(d2), speed);
+    };
+    const std::size_t n = robotElements_.size();
+    // One pair: true when it penetrates; otherwise tightens the span.
+    auto pair = [&](const PlacedShape& a, const btVector3& alo, const btVector3& ahi, const PlacedShape& b,
+                    const btVector3& blo, const btVector3& bhi, double speed) {
+        const double d2 = boxDistance2(alo, ahi, blo, bhi);
+        if (d2 > 0.0) {
+            if (bounded) limit2(d2, speed);
+            return false;
+        }
+        if (shapesPenetrate(a, b, opt)) return true;
+        if (bounded && speed > 0.0 && span >= g.useful) limit(coreClearance(a, b, safety) + kRound, speed);
+        return false;
+    };
+    auto versus = [&](const PlacedShape& other, const btVector3& lo, const btVector3& hi, bool fixture) {
+        const double whole2 = boxDistance2(s.robotLo, s.robotHi, lo, hi);
+        if (whole2 > 0.0) {
+            if (bounded) limit2(whole2, fixture ? g.fastestMoving : g.fastest);
+            return false;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (fixture && elementIsStatic_[i]) continue;
+            if (pair(s.elements[i], s.elementLo[i], s.elementHi[i], other, lo, hi, bounded ? g.elementSpeed[i] : 0.0))
+                return true;
+        }
+        return s.heldShape && pair(s.held, s.heldLo, s.heldHi, other, lo, hi, g.heldSpeed);
+    };
+    if (withFixtures) {
+        for (const Fixture& fx : fixtures_)
+            if (versus(fx.placed, fx.lo, fx.hi, true)) return true;
+        for (std::size_t p = 0; p < selfPairs_.size(); ++p) {
+            const auto a = std::size_t(selfPairs_[p].first), b = std::size_t(selfPairs_[p].second);
+            if (pair(s.elements[a], s.elementLo[a], s.elementHi[a], s.elements[b], s.elementLo[b], s.elementHi[b],
+                     bounded ? g.pairSpeed[p] : 0.0))
+                return true;
+        }
+        if (s.heldShape)
+            for (std::size_t i = 0; i < n; ++i) {
+                if (elementTouchesHeld_[i]) continue;
+                if (pair(s.elements[i], s.elementLo[i], s.elementHi[i], s.held, s.heldLo, s.heldHi,
+                         bounded ? g.heldPairSpeed[i] : 0.0))
+                    return true;
+            }
+    }
+    for (const auto& o : g.objects)
+        if (versus(o.placed, o.lo, o.hi, false)) return true;
+    return false;
+}
+
+SegmentCheck CollisionWorld::checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                          const std::optional<Attachment>& held,
+                                          std::span<const ObjectPlacement> objects, double resolution,
+                                          bool withFixtures, bool interiorOnly) const {
+    requireRobot("checkSegment");
+    if (!(resolution > 0.0))
+        throw std::invalid_argument("CollisionWorld::checkSegment: resolution must be positive, got " +
+                                    std::to_string(resolution));
+    if (a.size() != robot_->dof() || b.size() != robot_->dof())
+        throw std::invalid_argument("CollisionWorld::checkSegment: configurations have " + std::to_string(a.size()) +
+                                    " and " + std::to_string(b.size()) + " entries, robot '" + robot_->name +
+                                    "' has " + std::to_string(robot_->dof()) + " joints");
+    thread_local SegmentScratch g;
+    Scratch& s = threadScratch();
+    const int heldObject = held ? held->object : -1;
+    g.objects.clear();
+    for (const ObjectPlacement& p : objects) {
+        requireObject(p.object, "checkSegment");
+        if (p.object == heldObject) continue;
+        SegmentScratch::Placed placed{p.object, PlacedShape(*objects_[std::size_t(p.object)].shape, p.pose), {}, {}};
+        placed.placed.shape->aabb(placed.placed.transform, placed.lo, placed.hi);
+        g.objects.push_back(placed);
+    }
+    const int steps = std::max(1, int(std::ceil((b - a).norm() / resolution)));
+    SegmentCheck out;
+    const int first = interiorOnly ? 1 : 0, last = interiorOnly ? steps - 1 : steps;
+    out.samples = std::max(0, last - first + 1);
+    if (out.samples == 0) return out;
+
+    // Speed bounds along this segment (per unit of t in [0, 1]).
+    const std::size_t n = robotElements_.size();
+    const auto dof = std::size_t(robot_->dof());
+    g.bounded = !elementMovedBy_.empty();
+    g.useful = 1.0 / steps;
+    if (g.bounded) {
+        const Eigen::VectorXd dq = (b - a).cwiseAbs();
+        auto speedOver = [&](const double* rates, std::uint64_t mask) {
+            double v = 0.0;
+            for (std::size_t j = 0; j < dof; ++j)
+                if ((mask >> j) & 1) v += rates[j] * dq[Eigen::Index(j)];
+            return v;
+        };
+        g.elementSpeed.resize(n);
+        g.fastestMoving = g.fastest = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            g.elementSpeed[i] = speedOver(&elementRates_[i * dof], ~std::uint64_t(0));
+            g.fastest = std::max(g.fastest, g.elementSpeed[i]);
+            if (!elementIsStatic_[i]) g.fastestMoving = std::max(g.fastestMoving, g.elementSpeed[i]);
+        }
+        g.pairSpeed.resize(selfPairs_.size());
+        for (std::size_t p = 0; p < selfPairs_.size(); ++p) {
+            const auto i = std::size_t(selfPairs_[p].first), k = std::size_t(selfPairs_[p].second);
+            // Joints that move both move them rigidly together.
+            const std::uint64_t own = elementMovedBy_[i] ^ elementMovedBy_[k];
+            g.pairSpeed[p] = speedOver(&elementRates_[i * dof], own & elementMovedBy_[i]) +
+                             speedOver(&elementRates_[k * dof], own & elementMovedBy_[k]);
+        }
+        g.heldSpeed = 0.0;
+        g.heldPairSpeed.assign(n, 0.0);
+        if (held) {
+            requireObject(held->object, "held object");
+            if (robot_->toolLink < 0)
+                throw std::logic_error("robot '" + robot_->name + "' has no tool link to hold an object");
+            // The held object's farthest point from the tool link's origin.
+            btVector3 lo, hi;
+            btTransform identity;
+            identity.setIdentity();
+            objects_[std::size_t(held->object)].shape->aabb(identity, lo, hi);
+            double extent = 0.0;
+            for (int k = 0; k < 8; ++k) {
+                const Eigen::Vector3d c((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z());
+                extent = std::max(extent, (held->grasp * c).norm());
+            }
+            extent += 1e-6;
+            const auto tool = std::size_t(robot_->toolLink);
+            const std::uint64_t mask = robot_->movedBy[tool];
+            std::vector<double>& rates = g.heldRates;
+            rates.assign(dof, 0.0);
+            for (std::size_t j = 0; j < dof; ++j)
+                if ((mask >> j) & 1) rates[j] = robot_->prismatic[j] ? 1.0 : robot_->axisReach[tool][j] + extent;
+            g.heldSpeed = speedOver(rates.data(), mask);
+            g.fastestMoving = std::max(g.fastestMoving, g.heldSpeed);
+            g.fastest = std::max(g.fastest, g.heldSpeed);
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::uint64_t own = elementMovedBy_[i] ^ mask;
+                g.heldPairSpeed[i] = speedOver(&elementRates_[i * dof], own & elementMovedBy_[i]) +
+                                     speedOver(rates.data(), own & mask);
+            }
+        }
+    }
+
+    Eigen::VectorXd q(a.size());
+    for (int k = first; k <= last;) {
+        if (k == 0) q = a;
+        else if (k == steps) q = b;
+        else q = a + (b - a) * (double(k) / steps);
+        queries_->fetch_add(1, std::memory_order_relaxed);
+        ++out.tested;
+        placeRobot(q, held, s);
+        double span = 0.0;
+        if (collidesWithin(s, g, withFixtures, span)) {
+            out.free = false;
+            out.hitSample = k;
+            return out;
+        }
+        // The samples k + 1 .. k + m with m / steps < span are proven free.
+        const double reach = g.bounded ? span * steps * (1.0 - 1e-9) : 0.0;
+        const double next = double(k) + std::max(1.0, std::ceil(reach));
+        if (!(next <= double(last))) break;
+        k = int(next);
+    }
+    return out;
 }
 
 std::vector<geometry::Pose> CollisionWorld::linkPoses(const Eigen::VectorXd& q) const {

@@ -50,6 +50,14 @@ struct Attachment {
     geometry::Pose grasp = geometry::Pose::Identity();
 };
 
+// What CollisionWorld::checkSegment found on one straight joint-space segment.
+struct SegmentCheck {
+    bool free = true;
+    int hitSample = -1;  // the first colliding sample (index in Trajectory::densify's order), if any
+    int samples = 0;     // samples of the segment in the range asked for
+    int tested = 0;      // samples tested exactly; the others were proven free by the clearance bound
+};
+
 struct CollisionOptions {
     // Collision margin of every shape, metres (at most 1 mm; more than twice the tolerance). Boxes,
     // cylinders and hulls are rounded by it at their edges and corners (inside their true
@@ -101,6 +109,23 @@ public:
     std::vector<Contact> robotContacts(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                        std::span<const ObjectPlacement> objects) const;
 
+    // The straight segment a-b at the samples Trajectory({a, b}).densify(resolution) gives
+    // (a + (b - a) * k / n, k = 0..n; with interiorOnly, k = 1..n-1), against the fixtures and
+    // the robot itself (withFixtures) and the given objects; the first colliding sample in order
+    // is reported. Same verdict as testing every sample with robotCollides (or
+    // robotCollidesWithFixtures), but a sample is skipped when a clearance bound proves it free:
+    // at a tested sample, every pair of bodies is at least d apart (their bounding boxes', or for
+    // boxes that overlap their exact convex cores' distance, less the rounding), and along the
+    // segment no point of a link moves faster than the robot's motion bounds allow
+    // (RobotGeometry::movedBy / axisReach: the distance to each joint's axis times that joint's
+    // change), so the samples within d / speed of it cannot collide. Pairs moved by the same
+    // joints move rigidly together and only count the joints they do not share. Without motion
+    // bounds every sample is tested. Each tested sample counts as one query.
+    SegmentCheck checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                              const std::optional<Attachment>& held,
+                              std::span<const ObjectPlacement> objects, double resolution,
+                              bool withFixtures, bool interiorOnly = false) const;
+
     // --- object queries (placement sampling) ---
 
     // Object `object` at `pose` against the fixtures (when withFixtures) and the other objects
@@ -145,6 +170,8 @@ private:
     bool robotVsSelf(Scratch& s, std::vector<Contact>* contacts) const;
     bool robotVsObjects(Scratch& s, std::span<const ObjectPlacement> objects, int heldObject,
                         std::vector<Contact>* contacts) const;
+    struct SegmentScratch;
+    bool collidesWithin(Scratch& s, SegmentScratch& g, bool withFixtures, double& span) const;
 
     CollisionOptions options_;
     std::vector<Fixture> fixtures_;
@@ -154,6 +181,10 @@ private:
     std::vector<std::pair<int, int>> selfPairs_;  // element index pairs checked for self-collision
     std::vector<char> elementTouchesHeld_;        // per element: 1 = a hand link, may touch the held object
     std::vector<char> elementIsStatic_;           // per element: 1 = on a static link, skips fixtures
+    // Motion bounds per element (empty without RobotGeometry motion bounds): the joints that move
+    // it, and per joint the speed bound of its points per unit of that joint (dof entries each).
+    std::vector<std::uint64_t> elementMovedBy_;
+    std::vector<double> elementRates_;
     std::unique_ptr<std::atomic<std::int64_t>> queries_ =
         std::make_unique<std::atomic<std::int64_t>>(0);
 };

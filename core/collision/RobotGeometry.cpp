@@ -3,6 +3,7 @@
 #include "robot/RobotModel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,17 @@ void RobotGeometry::validate() const {
         if (h < 0 || h >= links) throw std::invalid_argument(who + "hand link " + std::to_string(h) + " out of range");
     for (int h : staticLinks)
         if (h < 0 || h >= links) throw std::invalid_argument(who + "static link " + std::to_string(h) + " out of range");
+    if (hasMotionBounds()) {
+        if (dof() > 64) throw std::invalid_argument(who + "motion bounds support at most 64 joints");
+        if (int(movedBy.size()) != links || int(axisReach.size()) != links || int(prismatic.size()) != dof())
+            throw std::invalid_argument(who + "motion bounds do not match the links and joints");
+        for (const auto& r : axisReach) {
+            if (int(r.size()) != dof()) throw std::invalid_argument(who + "motion bounds do not match the joints");
+            for (double v : r)
+                if (!(v >= 0.0) || !std::isfinite(v))
+                    throw std::invalid_argument(who + "a motion bound is negative or not finite");
+        }
+    }
 }
 
 }  // namespace hbf::collision
@@ -71,6 +83,31 @@ RobotGeometry RobotGeometry::fromModel(std::shared_ptr<const robot::RobotModel> 
         while (at > 0 && joints[std::size_t(links[std::size_t(at)].parentJoint)].type == robot::JointType::Fixed)
             at = links[std::size_t(at)].parent;
         if (at == 0) g.staticLinks.push_back(int(l));
+    }
+    // Motion bounds: walk each link's chain up to the root. A revolute joint J moves link l's origin
+    // on a circle about J's axis, whose radius is at most the summed offsets of the joints below J
+    // on the way to l (each joint frame sits at its parent link's frame plus `origin`; a child link
+    // frame is on its joint's axis), plus the full travel of the prismatic joints among them.
+    const int dof = model->dof();
+    if (dof <= 64) {
+        g.movedBy.assign(links.size(), 0);
+        g.axisReach.assign(links.size(), std::vector<double>(std::size_t(dof), 0.0));
+        g.prismatic.assign(std::size_t(dof), 0);
+        for (const auto& j : joints)
+            if (j.qIndex >= 0) g.prismatic[std::size_t(j.qIndex)] = j.type == robot::JointType::Prismatic;
+        for (std::size_t l = 0; l < links.size(); ++l) {
+            double below = 0.0;  // offsets from the current joint's frame down to l's origin
+            for (int at = int(l); at > 0; at = links[std::size_t(at)].parent) {
+                const robot::Joint& j = joints[std::size_t(links[std::size_t(at)].parentJoint)];
+                if (j.qIndex >= 0) {
+                    g.movedBy[l] |= std::uint64_t(1) << j.qIndex;
+                    g.axisReach[l][std::size_t(j.qIndex)] = below;
+                    if (j.type == robot::JointType::Prismatic)
+                        below += std::max(std::abs(j.lower), std::abs(j.upper));
+                }
+                below += j.origin.translation().norm();
+            }
+        }
     }
     g.linkPoses = [model, base](const Eigen::VectorXd& q, std::vector<geometry::Pose>& out) {
         if (out.size() != model->links().size()) out.resize(model->links().size());

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -45,6 +46,18 @@ struct RobotGeometry {
     // bolted to the table touches it at every configuration. Still tested against movable objects
     // and part of swept volumes.
     std::vector<int> staticLinks;
+
+    // Kinematic bounds for conservative checks of straight joint-space segments
+    // (CollisionWorld::checkSegment), filled by fromModel; left empty, every sample is tested.
+    // movedBy[l]: bit j set when joint j (configuration index) moves link l.
+    // axisReach[l][j]: for a revolute joint j that moves link l, a bound on the distance from j's
+    //   axis to l's origin over all configurations (the lengths of the joint offsets between them,
+    //   plus the full travel of the prismatic joints between them).
+    // prismatic[j]: joint j slides; every point it moves moves |dq_j|.
+    std::vector<std::uint64_t> movedBy;
+    std::vector<std::vector<double>> axisReach;
+    std::vector<char> prismatic;
+    bool hasMotionBounds() const { return !movedBy.empty(); }
 
     int linkCount() const { return static_cast<int>(linkNames.size()); }
     int dof() const { return static_cast<int>(lower.size()); }

@@ -97,26 +97,28 @@ std::string blockerAt(const ManipulationWorld& w, const Eigen::VectorXd& q,
 }
 
 // Whether the straight segment a-b is free of fixtures, self-collision and the given objects, at
-// the certified (validator's) resolution.
+// the certified (validator's) resolution: every sample of Trajectory::densify, tested or proven
+// free by CollisionWorld::checkSegment's clearance bound. Within the joint limits when both ends
+// are (the limits are a box).
 bool segmentFree(const ManipulationWorld& w, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                  const std::optional<collision::Attachment>& held,
                  std::span<const collision::ObjectPlacement> objects,
                  std::string* blocker = nullptr) {
-    const motion::Trajectory t({a, b});
-    // Coarse pass first (the search resolution): most blocked segments fail there, 4x cheaper.
-    for (const Eigen::VectorXd& q : t.densify(w.motionPlanner().options().resolution)) {
-        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollides(q, held, objects)) {
-            if (blocker) *blocker = blockerAt(w, q, held, objects);
+    for (const Eigen::VectorXd* end : {&a, &b}) {
+        if (!w.robot().withinLimits(*end, 1e-9)) {
+            if (blocker) *blocker = blockerAt(w, *end, held, objects);
             return false;
         }
     }
-    for (const Eigen::VectorXd& q : t.densify(checkResolution(w))) {
-        if (!w.robot().withinLimits(q, 1e-9) || w.collision().robotCollides(q, held, objects)) {
-            if (blocker) *blocker = blockerAt(w, q, held, objects);
-            return false;
-        }
+    const double res = checkResolution(w);
+    const collision::SegmentCheck r = w.collision().checkSegment(a, b, held, objects, res, true);
+    if (r.free) return true;
+    if (blocker) {
+        const int steps = std::max(1, int(std::ceil((b - a).norm() / res)));
+        const Eigen::VectorXd q = r.hitSample >= steps ? b : a + (b - a) * (double(r.hitSample) / steps);
+        *blocker = blockerAt(w, q, held, objects);
     }
-    return true;
+    return false;
 }
 
 bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& path,

@@ -118,15 +118,12 @@ struct SegmentChecker {
     std::int64_t& checks;
 
     // Interior points only: both endpoints are known valid.
+    // Every interior sample at `resolution`, skipping those a clearance bound proves free
+    // (CollisionWorld::checkSegment); each tested sample counts as a check.
     bool interiorValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-        const int steps = int(std::ceil((b - a).norm() / resolution));
-        Eigen::VectorXd q(a.size());
-        for (int k = 1; k < steps; ++k) {
-            q = a + (b - a) * (double(k) / steps);
-            ++checks;
-            if (world.robotCollidesWithFixtures(q, held)) return false;
-        }
-        return true;
+        const collision::SegmentCheck r = world.checkSegment(a, b, held, {}, resolution, true, true);
+        checks += r.tested;
+        return r.free;
     }
 };
 

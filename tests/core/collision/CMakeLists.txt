@@ -1,6 +1,7 @@
 hbf_add_core_test(collision_tests
   CollisionAccuracyTest.cpp
   CollisionWorldTest.cpp
+  SegmentCheckTest.cpp
   SweptVolumeTest.cpp
 )
 # The accuracy tests reach the internal Bullet pair tests.
