@@ -549,7 +549,7 @@ void RobotModel::linkPoses(const Eigen::VectorXd& q, const geometry::Pose& base,
         const Link& link = links_[l];
         const Joint& j = joints_[static_cast<std::size_t>(link.parentJoint)];
         geometry::Pose& t = out[l];
-        t = out[static_cast<std::size_t>(link.parent)] * j.origin;
+        geometry::compose(out[static_cast<std::size_t>(link.parent)], j.origin, t);
         applyJoint(t, j, j.qIndex >= 0 ? q[j.qIndex] : 0.0);
     }
 }
