@@ -3,6 +3,8 @@
 #include "manipulation/ManipulationWorld.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace hbf::manipulation {
 namespace {
@@ -37,7 +39,40 @@ void addCorners(const geometry::Shape& shape, const geometry::Pose& origin,
 LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
                      std::vector<Eigen::VectorXd> samples,
                      std::optional<collision::Attachment> held)
-    : world_(std::move(world)), samples_(std::move(samples)), held_(held) {
+    : world_(std::move(world)), path_(std::move(samples)), held_(held) {
+    for (int i = 0; i < static_cast<int>(path_.size()); ++i) offsets_.push_back(i);
+    sampleCount_ = static_cast<int>(path_.size());
+}
+
+LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
+                     std::vector<Eigen::VectorXd> path, double resolution,
+                     std::optional<collision::Attachment> held)
+    : world_(std::move(world)), path_(std::move(path)), held_(held) {
+    if (!(resolution > 0.0))
+        throw std::invalid_argument("LazySweep: resolution must be positive");
+    if (path_.empty()) return;
+    offsets_.push_back(0);
+    for (size_t i = 1; i < path_.size(); ++i) {
+        const int steps =
+            std::max(1, static_cast<int>(std::ceil((path_[i] - path_[i - 1]).norm() / resolution)));
+        offsets_.push_back(offsets_.back() + steps);
+    }
+    sampleCount_ = offsets_.back() + 1;
+}
+
+void LazySweep::sample(int k, Eigen::VectorXd& q) const {
+    // The waypoint at or before k.
+    const auto it = std::upper_bound(offsets_.begin(), offsets_.end(), k) - 1;
+    const auto i = static_cast<size_t>(it - offsets_.begin());
+    if (*it == k || i + 1 == path_.size()) {
+        q = path_[i];
+        return;
+    }
+    const int steps = offsets_[i + 1] - offsets_[i];
+    q = path_[i] + (path_[i + 1] - path_[i]) * (double(k - offsets_[i]) / steps);
+}
+
+void LazySweep::build() const {
     const robot::RobotModel& robot = world_->robot();
     const auto& links = robot.links();
     std::vector<Ball> balls;
@@ -55,9 +90,11 @@ LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
     for (const Ball& b : balls) radii_.push_back(static_cast<float>(b.radius));
     std::vector<geometry::Pose> poses(links.size());
     bounds_.setEmpty();
-    centres_.reserve(balls.size() * samples_.size());
-    sampleBounds_.reserve(samples_.size());
-    for (const Eigen::VectorXd& q : samples_) {
+    centres_.reserve(balls.size() * static_cast<size_t>(sampleCount_));
+    sampleBounds_.reserve(static_cast<size_t>(sampleCount_));
+    Eigen::VectorXd q;
+    for (int k = 0; k < sampleCount_; ++k) {
+        sample(k, q);
         robot.linkPoses(q, world_->base(), poses);
         Eigen::AlignedBox3d box;
         box.setEmpty();
@@ -74,6 +111,7 @@ LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
 
 bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     if (held_ && held_->object == object) return false;
+    std::call_once(built_, [this] { build(); });
     const Eigen::AlignedBox3d local = world_->objectShape(object).localBounds();
     const Eigen::Vector3d centre = pose * local.center();
     const double radius = 0.5 * local.diagonal().norm();
@@ -84,15 +122,16 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     const collision::ObjectPlacement placed{object, pose};
     const Eigen::Vector3f c = centre.cast<float>();
     const float r = static_cast<float>(radius) + 1e-4f;  // float round-off
-    for (size_t k = 0; k < samples_.size(); ++k) {
+    Eigen::VectorXd q;
+    for (size_t k = 0; k < static_cast<size_t>(sampleCount_); ++k) {
         if (sampleBounds_[k].exteriorDistance(centre) > radius) continue;
         bool near = false;
         for (size_t i = 0; i < perSample && !near; ++i) {
             near = (centres_[k * perSample + i] - c).norm() <= radii_[i] + r;
         }
-        if (near &&
-            world_->collision().robotCollidesWithObjects(samples_[k], held_, std::span(&placed, 1)))
-            return true;
+        if (!near) continue;
+        sample(static_cast<int>(k), q);
+        if (world_->collision().robotCollidesWithObjects(q, held_, std::span(&placed, 1))) return true;
     }
     return false;
 }

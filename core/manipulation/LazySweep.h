@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -19,24 +20,40 @@ class ManipulationWorld;
 // collision::SweptVolume for every motion dominated planning time: 45-70 %, measured with perf.
 // One ball per shape, 45 for the Panda, made a motion's sweep ~0.9 MB and its construction a
 // quarter of p3's run time, mostly page faults: one ball per link now.)
+//
+// A sweep keeps its path and the sampling step, not the samples (a motion has hundreds), and
+// computes its balls on the first test: many motions are never tested against any pose but the
+// ones their search already checked (ManipulationDomain::addMotion's clearIn).
 class LazySweep {
   public:
+    // The given configurations are the samples.
     LazySweep(std::shared_ptr<const ManipulationWorld> world, std::vector<Eigen::VectorXd> samples,
               std::optional<collision::Attachment> held);
+    // The samples of Trajectory(path).densify(resolution), in that order.
+    LazySweep(std::shared_ptr<const ManipulationWorld> world, std::vector<Eigen::VectorXd> path,
+              double resolution, std::optional<collision::Attachment> held);
 
     bool collides(int object, const geometry::Pose& pose) const;
-    int sampleCount() const { return static_cast<int>(samples_.size()); }
+    int sampleCount() const { return sampleCount_; }
+    // Sample k (0 <= k < sampleCount()), exactly as densify computes it.
+    void sample(int k, Eigen::VectorXd& q) const;
 
   private:
+    void build() const;
+
     std::shared_ptr<const ManipulationWorld> world_;
-    std::vector<Eigen::VectorXd> samples_;
+    std::vector<Eigen::VectorXd> path_;
+    std::vector<int> offsets_;  // sample index of each waypoint; steps of segment i = offsets_[i+1] - offsets_[i]
+    int sampleCount_ = 0;
     std::optional<collision::Attachment> held_;
     // One ball per link (containing all of its collision shapes) and one for the held object: a
-    // radius each, and their centres at every sample (floats: a motion keeps thousands).
-    std::vector<float> radii_;
-    std::vector<Eigen::Vector3f> centres_;
-    std::vector<Eigen::AlignedBox3d> sampleBounds_;  // of each sample's balls
-    Eigen::AlignedBox3d bounds_;
+    // radius each, and their centres at every sample (floats: a motion keeps thousands). Built
+    // on the first collides().
+    mutable std::once_flag built_;
+    mutable std::vector<float> radii_;
+    mutable std::vector<Eigen::Vector3f> centres_;
+    mutable std::vector<Eigen::AlignedBox3d> sampleBounds_;  // of each sample's balls
+    mutable Eigen::AlignedBox3d bounds_;
 };
 
 }  // namespace hbf::manipulation

@@ -133,8 +133,7 @@ bool pathFree(const ManipulationWorld& w, const std::vector<Eigen::VectorXd>& pa
 std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d,
                                          const std::vector<Eigen::VectorXd>& path,
                                          const std::optional<collision::Attachment>& held) {
-    auto samples = motion::Trajectory(path).densify(checkResolution(d.world()));
-    return std::make_shared<const LazySweep>(d.worldPtr(), std::move(samples), held);
+    return std::make_shared<const LazySweep>(d.worldPtr(), path, checkResolution(d.world()), held);
 }
 
 // Samplers share this: the domain, and the schedule that decides which calls draw new samples

@@ -233,6 +233,20 @@ TEST(ManipulationSampler, LazySweepAgreesWithTheExactSweptVolume) {
     for (const std::optional<collision::Attachment>& h :
          {std::optional<collision::Attachment>{}, std::optional(held)}) {
         const LazySweep lazy(tp.domain->worldPtr(), samples, h);
+        // The same sweep from its path: the samples are computed, not stored.
+        const Eigen::VectorXd mid = 0.5 * (a + b) + Eigen::VectorXd::Constant(a.size(), 0.1);
+        const std::vector<Eigen::VectorXd> path{a, mid, b};
+        const LazySweep fromPath(tp.domain->worldPtr(), path,
+                                 w.motionPlanner().certifiedResolution(), h);
+        const auto pathSamples =
+            motion::Trajectory(path).densify(w.motionPlanner().certifiedResolution());
+        ASSERT_EQ(fromPath.sampleCount(), static_cast<int>(pathSamples.size()));
+        Eigen::VectorXd q;
+        for (int k = 0; k < fromPath.sampleCount(); ++k) {
+            fromPath.sample(k, q);
+            ASSERT_EQ(q, pathSamples[static_cast<size_t>(k)]) << "sample " << k;
+        }
+        const LazySweep lazyPath(tp.domain->worldPtr(), pathSamples, h);
         const collision::SweptVolume exact(w.collision(), samples, h);
         Rng rng(3);
         int hits = 0;
@@ -244,6 +258,7 @@ TEST(ManipulationSampler, LazySweepAgreesWithTheExactSweptVolume) {
             const bool e = exact.collides(object, p);
             hits += e;
             ASSERT_EQ(lazy.collides(object, p), e) << "pose " << p.translation().transpose();
+            ASSERT_EQ(fromPath.collides(object, p), lazyPath.collides(object, p));
         }
         EXPECT_GT(hits, 50);
     }
