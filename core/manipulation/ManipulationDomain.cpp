@@ -262,12 +262,19 @@ std::vector<ConstraintId> ManipulationDomain::clearance(int motion) {
     return out;
 }
 
-int ManipulationDomain::addMotion(MotionRecord record, const planner::State& s) {
+int ManipulationDomain::addMotion(MotionRecord record, const planner::State& s,
+                                  std::span<const int> clearIn) {
     record.blockers.clear();
     motions_.push_back(std::move(record));
     const int id = static_cast<int>(motions_.size()) - 1;
     const size_t n = static_cast<size_t>(world_->objectCount());
     clearMemo_.resize(motions_.size() * n);
+    for (int o : clearIn) {
+        auto& memo = clearMemo_[static_cast<size_t>(id) * n + static_cast<size_t>(o)];
+        const auto v = static_cast<size_t>(s[layout_.pose[static_cast<size_t>(o)]]);
+        if (v >= memo.size()) memo.resize(v * 2 + 16, -1);
+        memo[v] = 1;
+    }
     MotionRecord& m = motions_.back();
     for (int o = 0; o < world_->objectCount(); ++o) {
         if (o == m.moved) continue;

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace hbf {
@@ -115,7 +116,9 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     // --- caches ---
     // Records a motion sampled for state s; its blockers are the objects (but `moved`) whose pose
     // in s touches one of its sweeps.
-    int addMotion(MotionRecord record, const planner::State& s);
+    // `clearIn`: objects the motion's path was already checked free of where they stand in s, at
+    // the sweep's samples (searchMotion's candidates), recorded as clear without testing again.
+    int addMotion(MotionRecord record, const planner::State& s, std::span<const int> clearIn = {});
     // Whether object o at pose value v is clear of motion m's sweeps (memoised; the "held" value
     // is clear: a held object moves with the hand).
     bool poseClearOf(int motion, int object, planner::ValueId v) const;

@@ -190,6 +190,7 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         }
     }
     std::vector<Eigen::VectorXd> path;
+    bool avoided = true;  // path is free of `objects` (false: planned against the fixtures only)
     std::string blocker;
     // An arm tries the retreat-and-approach path before the straight segment: a straight joint
     // line out of a grasp swings the fingers sideways past the object just released, which can
@@ -276,8 +277,12 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         std::vector<Eigen::VectorXd> cand{from, via, to};
         if (pathFree(w, cand, held, objects)) path = cand;
     }
-    if (path.empty() && w.motionPlanner().isSegmentValid(from, to, held)) path = {from, to};
+    if (path.empty() && w.motionPlanner().isSegmentValid(from, to, held)) {
+        path = {from, to};
+        avoided = false;
+    }
     if (path.empty() && !ctx.control.shouldStop()) {
+        avoided = false;
         d.counters().add(d.counters().rrtQueries);
         motion::MotionRequest req{from, to, held};
         const motion::MotionResult r =
@@ -304,7 +309,10 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     rec.held = held;
     rec.moved = held ? held->object : -1;
     rec.sweeps.push_back(sweepOf(d, path, held));
-    return d.addMotion(std::move(rec), ctx.state);
+    std::vector<int> clear;
+    if (avoided)
+        for (const auto& o : objects) clear.push_back(o.object);
+    return d.addMotion(std::move(rec), ctx.state, clear);
 }
 
 // searchMotion, counted and timed for the domain statistics.
