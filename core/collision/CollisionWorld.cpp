@@ -417,23 +417,36 @@ std::vector<BodyRef> CollisionWorld::objectContacts(int object, const geometry::
 }
 
 // --- segment checks with a clearance bound ---------------------------------------------------------
+//
+// Every pair of bodies that could collide along the segment (robot shape or held object against a
+// fixture, an object, or another robot shape) keeps the segment parameter up to which it is proven
+// apart: at a tested sample t with clearance c (a lower bound on their distance) and a bound v on
+// how fast they approach, they cannot meet before t + c / v. A pair is only looked at again once a
+// tested sample reaches that time, and the next sample tested is the earliest such time over all
+// pairs. Pairs are grouped by the body they test against, so a group whose pairs are all asleep
+// costs one comparison per tested sample. Shapes are placed only when a pair needs them.
 
 struct CollisionWorld::SegmentScratch {
-    struct Placed {
-        int object;
-        PlacedShape placed;
-        btVector3 lo, hi;
+    // A side of a pair: robot element index, or -1 for the held object.
+    struct Pair {
+        int robot;  // element index, or -1: the held object
+        int other;  // Fixture/Object: index into bodies; Self: element index (-1: the held object)
+        double speed = 0.0;
+        double awake = 0.0;  // proven apart for t < awake
     };
-    std::vector<Placed> objects;
-    std::vector<double> elementSpeed;    // per element: bound on its points' speed along the segment (per unit t)
-    std::vector<double> pairSpeed;       // per self pair: bound on the speed of one relative to the other
-    std::vector<double> heldPairSpeed;   // per element: relative to the held object
-    std::vector<double> heldRates;       // per joint, for the held object
-    double heldSpeed = 0.0;
-    double useful = 0.0;         // a span below this (one sample) skips nothing
-    double fastestMoving = 0.0;  // of the elements tested against fixtures, and the held object
-    double fastest = 0.0;        // of all elements and the held object
-    bool bounded = false;
+    struct Group {
+        bool self = false;
+        const PlacedShape* body = nullptr;  // fixture or object (not for the self group)
+        btVector3 lo, hi;
+        int begin = 0, end = 0;  // its pairs
+        double awake = 0.0;      // min over its pairs
+        int object = -1;         // the object's index (objects only)
+    };
+    std::vector<PlacedShape> objectShapes;
+    std::vector<Group> groups;
+    std::vector<Pair> pairs;
+    std::vector<char> placed;    // per element at the current sample
+    std::vector<double> rates;   // per joint, for the held object
 };
 
 namespace {
@@ -461,72 +474,6 @@ double coreClearance(const PlacedShape& a, const PlacedShape& b, double safety) 
 
 }  // namespace
 
-bool CollisionWorld::collidesWithin(Scratch& s, SegmentScratch& g, bool withFixtures, double& span) const {
-    PairTestOptions opt;
-    opt.tolerance = options_.tolerance;
-    // Box distances are of float boxes: take off a micrometre for their round-off.
-    constexpr double kRound = 1e-6;
-    const double safety = 2.0 * options_.margin + kRound;
-    span = std::numeric_limits<double>::infinity();
-    const bool bounded = g.bounded;
-    // Tightens the span to what `clearance` allows at `speed`.
-    auto limit = [&](double clearance, double speed) {
-        if (speed > 0.0) span = std::min(span, std::max(0.0, clearance - kRound) / speed);
-    };
-    // The same from a squared box distance, taking the root only when it tightens the span.
-    auto limit2 = [&](double d2, double speed) {
-        if (speed <= 0.0) return;
-        const double enough = span * speed + kRound;
-        if (d2 < enough * enough) limit(std::sqrt(d2), speed);
-    };
-    const std::size_t n = robotElements_.size();
-    // One pair: true when it penetrates; otherwise tightens the span.
-    auto pair = [&](const PlacedShape& a, const btVector3& alo, const btVector3& ahi, const PlacedShape& b,
-                    const btVector3& blo, const btVector3& bhi, double speed) {
-        const double d2 = boxDistance2(alo, ahi, blo, bhi);
-        if (d2 > 0.0) {
-            if (bounded) limit2(d2, speed);
-            return false;
-        }
-        if (shapesPenetrate(a, b, opt)) return true;
-        if (bounded && speed > 0.0 && span >= g.useful) limit(coreClearance(a, b, safety) + kRound, speed);
-        return false;
-    };
-    auto versus = [&](const PlacedShape& other, const btVector3& lo, const btVector3& hi, bool fixture) {
-        const double whole2 = boxDistance2(s.robotLo, s.robotHi, lo, hi);
-        if (whole2 > 0.0) {
-            if (bounded) limit2(whole2, fixture ? g.fastestMoving : g.fastest);
-            return false;
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            if (fixture && elementIsStatic_[i]) continue;
-            if (pair(s.elements[i], s.elementLo[i], s.elementHi[i], other, lo, hi, bounded ? g.elementSpeed[i] : 0.0))
-                return true;
-        }
-        return s.heldShape && pair(s.held, s.heldLo, s.heldHi, other, lo, hi, g.heldSpeed);
-    };
-    if (withFixtures) {
-        for (const Fixture& fx : fixtures_)
-            if (versus(fx.placed, fx.lo, fx.hi, true)) return true;
-        for (std::size_t p = 0; p < selfPairs_.size(); ++p) {
-            const auto a = std::size_t(selfPairs_[p].first), b = std::size_t(selfPairs_[p].second);
-            if (pair(s.elements[a], s.elementLo[a], s.elementHi[a], s.elements[b], s.elementLo[b], s.elementHi[b],
-                     bounded ? g.pairSpeed[p] : 0.0))
-                return true;
-        }
-        if (s.heldShape)
-            for (std::size_t i = 0; i < n; ++i) {
-                if (elementTouchesHeld_[i]) continue;
-                if (pair(s.elements[i], s.elementLo[i], s.elementHi[i], s.held, s.heldLo, s.heldHi,
-                         bounded ? g.heldPairSpeed[i] : 0.0))
-                    return true;
-            }
-    }
-    for (const auto& o : g.objects)
-        if (versus(o.placed, o.lo, o.hi, false)) return true;
-    return false;
-}
-
 SegmentCheck CollisionWorld::checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                           const std::optional<Attachment>& held,
                                           std::span<const ObjectPlacement> objects, double resolution,
@@ -539,104 +486,217 @@ SegmentCheck CollisionWorld::checkSegment(const Eigen::VectorXd& a, const Eigen:
         throw std::invalid_argument("CollisionWorld::checkSegment: configurations have " + std::to_string(a.size()) +
                                     " and " + std::to_string(b.size()) + " entries, robot '" + robot_->name +
                                     "' has " + std::to_string(robot_->dof()) + " joints");
-    thread_local SegmentScratch g;
-    Scratch& s = threadScratch();
-    const int heldObject = held ? held->object : -1;
-    g.objects.clear();
-    for (const ObjectPlacement& p : objects) {
-        requireObject(p.object, "checkSegment");
-        if (p.object == heldObject) continue;
-        SegmentScratch::Placed placed{p.object, PlacedShape(*objects_[std::size_t(p.object)].shape, p.pose), {}, {}};
-        placed.placed.shape->aabb(placed.placed.transform, placed.lo, placed.hi);
-        g.objects.push_back(placed);
+    if (held) {
+        requireObject(held->object, "held object");
+        if (robot_->toolLink < 0)
+            throw std::logic_error("robot '" + robot_->name + "' has no tool link to hold an object");
     }
+    for (const ObjectPlacement& p : objects) requireObject(p.object, "checkSegment");
     const int steps = std::max(1, int(std::ceil((b - a).norm() / resolution)));
     SegmentCheck out;
     const int first = interiorOnly ? 1 : 0, last = interiorOnly ? steps - 1 : steps;
     out.samples = std::max(0, last - first + 1);
     if (out.samples == 0) return out;
 
-    // Speed bounds along this segment (per unit of t in [0, 1]).
+    thread_local SegmentScratch g;
+    Scratch& s = threadScratch();
     const std::size_t n = robotElements_.size();
     const auto dof = std::size_t(robot_->dof());
-    g.bounded = !elementMovedBy_.empty();
-    g.useful = 1.0 / steps;
-    if (g.bounded) {
-        const Eigen::VectorXd dq = (b - a).cwiseAbs();
-        auto speedOver = [&](const double* rates, std::uint64_t mask) {
-            double v = 0.0;
-            for (std::size_t j = 0; j < dof; ++j)
-                if ((mask >> j) & 1) v += rates[j] * dq[Eigen::Index(j)];
-            return v;
-        };
-        g.elementSpeed.resize(n);
-        g.fastestMoving = g.fastest = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            g.elementSpeed[i] = speedOver(&elementRates_[i * dof], ~std::uint64_t(0));
-            g.fastest = std::max(g.fastest, g.elementSpeed[i]);
-            if (!elementIsStatic_[i]) g.fastestMoving = std::max(g.fastestMoving, g.elementSpeed[i]);
+    const bool bounded = !elementMovedBy_.empty();
+    const int heldObject = held ? held->object : -1;
+
+    // Speed bounds along this segment, per unit of its parameter t in [0, 1].
+    const Eigen::VectorXd dq = (b - a).cwiseAbs();
+    auto speedOver = [&](const double* rates, std::uint64_t mask) {
+        double v = 0.0;
+        for (std::size_t j = 0; j < dof; ++j)
+            if ((mask >> j) & 1) v += rates[j] * dq[Eigen::Index(j)];
+        return v;
+    };
+    std::uint64_t heldMask = 0;
+    if (held && bounded) {
+        // The held object's farthest point from the tool link's origin.
+        btVector3 lo, hi;
+        btTransform identity;
+        identity.setIdentity();
+        objects_[std::size_t(held->object)].shape->aabb(identity, lo, hi);
+        double extent = 0.0;
+        for (int k = 0; k < 8; ++k) {
+            const Eigen::Vector3d c((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z());
+            extent = std::max(extent, (held->grasp * c).norm());
         }
-        g.pairSpeed.resize(selfPairs_.size());
-        for (std::size_t p = 0; p < selfPairs_.size(); ++p) {
-            const auto i = std::size_t(selfPairs_[p].first), k = std::size_t(selfPairs_[p].second);
-            // Joints that move both move them rigidly together.
-            const std::uint64_t own = elementMovedBy_[i] ^ elementMovedBy_[k];
-            g.pairSpeed[p] = speedOver(&elementRates_[i * dof], own & elementMovedBy_[i]) +
-                             speedOver(&elementRates_[k * dof], own & elementMovedBy_[k]);
-        }
-        g.heldSpeed = 0.0;
-        g.heldPairSpeed.assign(n, 0.0);
-        if (held) {
-            requireObject(held->object, "held object");
-            if (robot_->toolLink < 0)
-                throw std::logic_error("robot '" + robot_->name + "' has no tool link to hold an object");
-            // The held object's farthest point from the tool link's origin.
-            btVector3 lo, hi;
-            btTransform identity;
-            identity.setIdentity();
-            objects_[std::size_t(held->object)].shape->aabb(identity, lo, hi);
-            double extent = 0.0;
-            for (int k = 0; k < 8; ++k) {
-                const Eigen::Vector3d c((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z());
-                extent = std::max(extent, (held->grasp * c).norm());
-            }
-            extent += 1e-6;
-            const auto tool = std::size_t(robot_->toolLink);
-            const std::uint64_t mask = robot_->movedBy[tool];
-            std::vector<double>& rates = g.heldRates;
-            rates.assign(dof, 0.0);
-            for (std::size_t j = 0; j < dof; ++j)
-                if ((mask >> j) & 1) rates[j] = robot_->prismatic[j] ? 1.0 : robot_->axisReach[tool][j] + extent;
-            g.heldSpeed = speedOver(rates.data(), mask);
-            g.fastestMoving = std::max(g.fastestMoving, g.heldSpeed);
-            g.fastest = std::max(g.fastest, g.heldSpeed);
-            for (std::size_t i = 0; i < n; ++i) {
-                const std::uint64_t own = elementMovedBy_[i] ^ mask;
-                g.heldPairSpeed[i] = speedOver(&elementRates_[i * dof], own & elementMovedBy_[i]) +
-                                     speedOver(rates.data(), own & mask);
-            }
-        }
+        extent += 1e-6;
+        const auto tool = std::size_t(robot_->toolLink);
+        heldMask = robot_->movedBy[tool];
+        g.rates.assign(dof, 0.0);
+        for (std::size_t j = 0; j < dof; ++j)
+            if ((heldMask >> j) & 1) g.rates[j] = robot_->prismatic[j] ? 1.0 : robot_->axisReach[tool][j] + extent;
+    }
+    auto rateOf = [&](int robot) { return robot >= 0 ? &elementRates_[std::size_t(robot) * dof] : g.rates.data(); };
+    auto maskOf = [&](int robot) { return robot >= 0 ? elementMovedBy_[std::size_t(robot)] : heldMask; };
+    // Against a fixed body: every joint that moves the robot side counts.
+    auto absoluteSpeed = [&](int robot) { return bounded ? speedOver(rateOf(robot), maskOf(robot)) : 0.0; };
+    // Two robot sides: joints that move both move them rigidly together.
+    auto relativeSpeed = [&](int r1, int r2) {
+        if (!bounded) return 0.0;
+        const std::uint64_t own = maskOf(r1) ^ maskOf(r2);
+        return speedOver(rateOf(r1), own & maskOf(r1)) + speedOver(rateOf(r2), own & maskOf(r2));
+    };
+
+    // The pairs, grouped by the body on the other side.
+    g.groups.clear();
+    g.pairs.clear();
+    g.objectShapes.clear();
+    g.objectShapes.reserve(objects.size());
+    auto addBodyGroup = [&](const PlacedShape* body, const btVector3& lo, const btVector3& hi, bool fixture,
+                            int object) {
+        SegmentScratch::Group grp;
+        grp.body = body;
+        grp.lo = lo;
+        grp.hi = hi;
+        grp.object = object;
+        grp.begin = int(g.pairs.size());
+        for (std::size_t i = 0; i < n; ++i)
+            if (!fixture || !elementIsStatic_[i]) g.pairs.push_back({int(i), -1, absoluteSpeed(int(i)), 0.0});
+        if (held) g.pairs.push_back({-1, -1, absoluteSpeed(-1), 0.0});
+        grp.end = int(g.pairs.size());
+        g.groups.push_back(grp);
+    };
+    if (withFixtures) {
+        for (const Fixture& fx : fixtures_) addBodyGroup(&fx.placed, fx.lo, fx.hi, true, -1);
+        SegmentScratch::Group self;
+        self.self = true;
+        self.begin = int(g.pairs.size());
+        for (const auto& [i, k] : selfPairs_) g.pairs.push_back({i, k, relativeSpeed(i, k), 0.0});
+        if (held)
+            for (std::size_t i = 0; i < n; ++i)
+                if (!elementTouchesHeld_[i]) g.pairs.push_back({-1, int(i), relativeSpeed(-1, int(i)), 0.0});
+        self.end = int(g.pairs.size());
+        g.groups.push_back(self);
+    }
+    for (const ObjectPlacement& p : objects) {
+        if (p.object == heldObject) continue;
+        g.objectShapes.emplace_back(*objects_[std::size_t(p.object)].shape, p.pose);
+        const PlacedShape& placed = g.objectShapes.back();
+        btVector3 lo, hi;
+        placed.shape->aabb(placed.transform, lo, hi);
+        addBodyGroup(&placed, lo, hi, false, p.object);
+    }
+    if (g.groups.empty()) {
+        // Nothing to test against.
+        return out;
     }
 
+    PairTestOptions opt;
+    opt.tolerance = options_.tolerance;
+    // Box distances are of float boxes: take off a micrometre for their round-off.
+    constexpr double kRound = 1e-6;
+    const double safety = 2.0 * options_.margin + kRound;
+    constexpr double kNever = std::numeric_limits<double>::infinity();
+    // How far ahead (in samples) a pair's wake-up counts as due at a tested sample; 8 tested the
+    // fewest samples on p5 (0: 1.78 M robot queries, 4: 1.12 M, 8: 1.07 M, 16 and 32: the same).
+    constexpr int kHorizon = 8;
+
+    g.placed.assign(n, 0);
+    bool heldPlaced = false;
+    auto element = [&](int robot) -> const PlacedShape& {
+        if (robot < 0) {
+            if (!heldPlaced) {
+                geometry::compose(s.linkPoses[std::size_t(robot_->toolLink)], held->grasp, s.held.pose);
+                s.held.shape = s.heldShape;
+                s.held.transform = toBullet(s.held.pose);
+                s.heldShape->aabb(s.held.transform, s.heldLo, s.heldHi);
+                heldPlaced = true;
+            }
+            return s.held;
+        }
+        const auto i = std::size_t(robot);
+        if (!g.placed[i]) {
+            const RobotElement& e = robotElements_[i];
+            PlacedShape& placed = s.elements[i];
+            placed.shape = e.shape.get();
+            geometry::compose(s.linkPoses[std::size_t(e.link)], e.origin, placed.pose);
+            placed.transform = toBullet(placed.pose);
+            e.shape->aabb(placed.transform, s.elementLo[i], s.elementHi[i]);
+            g.placed[i] = 1;
+        }
+        return s.elements[i];
+    };
+    auto lo = [&](int robot) -> const btVector3& { return robot < 0 ? s.heldLo : s.elementLo[std::size_t(robot)]; };
+    auto hi = [&](int robot) -> const btVector3& { return robot < 0 ? s.heldHi : s.elementHi[std::size_t(robot)]; };
+    s.elements.resize(n);
+    s.elementLo.resize(n);
+    s.elementHi.resize(n);
+    s.heldShape = held ? objects_[std::size_t(held->object)].shape.get() : nullptr;
+    s.heldObject = heldObject;
+
+    // Tests one pair at t: true when it penetrates; otherwise sets when it next needs a look.
+    auto test = [&](SegmentScratch::Pair& p, const PlacedShape& a2, const btVector3& alo, const btVector3& ahi,
+                    double t) {
+        const PlacedShape& r = element(p.robot);
+        const double d2 = boxDistance2(lo(p.robot), hi(p.robot), alo, ahi);
+        double clearance = 0.0;
+        if (d2 > 0.0) {
+            clearance = std::sqrt(d2);
+        } else {
+            if (shapesPenetrate(r, a2, opt)) return true;
+            if (bounded && p.speed > 0.0) clearance = coreClearance(r, a2, safety) + kRound;
+        }
+        if (!bounded) p.awake = t;  // look again at the next sample
+        else if (p.speed <= 0.0) p.awake = kNever;
+        else p.awake = t + std::max(0.0, clearance - kRound) / p.speed;
+        return false;
+    };
+
+    const double horizon = double(kHorizon) / steps;
     Eigen::VectorXd q(a.size());
     for (int k = first; k <= last;) {
+        const double t = double(k) / steps;
         if (k == 0) q = a;
         else if (k == steps) q = b;
-        else q = a + (b - a) * (double(k) / steps);
+        else q = a + (b - a) * t;
         queries_->fetch_add(1, std::memory_order_relaxed);
         ++out.tested;
-        placeRobot(q, held, s);
-        double span = 0.0;
-        if (collidesWithin(s, g, withFixtures, span)) {
-            out.free = false;
-            out.hitSample = k;
-            return out;
+        robot_->linkPoses(q, s.linkPoses);
+        std::fill(g.placed.begin(), g.placed.end(), 0);
+        heldPlaced = false;
+        // Pairs due within the horizon are looked at again now, while the robot is placed here:
+        // a fresh clearance usually lets them sleep longer than the one they were given earlier.
+        const double due = t + horizon;
+        double next = kNever;
+        for (SegmentScratch::Group& grp : g.groups) {
+            if (due < grp.awake) {
+                next = std::min(next, grp.awake);
+                continue;
+            }
+            double awake = kNever;
+            for (int pi = grp.begin; pi < grp.end; ++pi) {
+                SegmentScratch::Pair& p = g.pairs[std::size_t(pi)];
+                if (due < p.awake) {
+                    awake = std::min(awake, p.awake);
+                    continue;
+                }
+                bool hit;
+                if (grp.self) {
+                    const PlacedShape& other = element(p.other);
+                    hit = test(p, other, lo(p.other), hi(p.other), t);
+                } else {
+                    hit = test(p, *grp.body, grp.lo, grp.hi, t);
+                }
+                if (hit) {
+                    out.free = false;
+                    out.hitSample = k;
+                    return out;
+                }
+                awake = std::min(awake, p.awake);
+            }
+            grp.awake = awake;
+            next = std::min(next, awake);
         }
-        // The samples k + 1 .. k + m with m / steps < span are proven free.
-        const double reach = g.bounded ? span * steps * (1.0 - 1e-9) : 0.0;
-        const double next = double(k) + std::max(1.0, std::ceil(reach));
-        if (!(next <= double(last))) break;
-        k = int(next);
+        // Samples before `next` are proven free: test the first one at or after it.
+        const double after = std::ceil(next * steps * (1.0 - 1e-12));
+        if (!(after <= double(last))) break;
+        k = std::max(k + 1, int(after));
     }
     return out;
 }

@@ -171,7 +171,6 @@ private:
     bool robotVsObjects(Scratch& s, std::span<const ObjectPlacement> objects, int heldObject,
                         std::vector<Contact>* contacts) const;
     struct SegmentScratch;
-    bool collidesWithin(Scratch& s, SegmentScratch& g, bool withFixtures, double& span) const;
 
     CollisionOptions options_;
     std::vector<Fixture> fixtures_;
