@@ -337,6 +337,46 @@ bool CollisionWorld::robotCollidesWithObjects(const Eigen::VectorXd& q, const st
     return robotVsObjects(s, objects, s.heldObject, nullptr);
 }
 
+bool CollisionWorld::robotPartCollidesWithObject(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
+                                                 const ObjectPlacement& object, std::uint64_t linkMask,
+                                                 bool withHeld) const {
+    requireRobot("robotPartCollidesWithObject");
+    requireObject(object.object, "robotPartCollidesWithObject");
+    if (q.size() != robot_->dof())
+        throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " entries, robot '" +
+                                    robot_->name + "' has " + std::to_string(robot_->dof()) + " joints");
+    queries_->fetch_add(1, std::memory_order_relaxed);
+    if (held && held->object == object.object) return false;
+    Scratch& s = threadScratch();
+    robot_->linkPoses(q, s.linkPoses);
+    PairTestOptions opt;
+    opt.tolerance = options_.tolerance;
+    const PlacedShape other(*objects_[std::size_t(object.object)].shape, object.pose);
+    btVector3 lo, hi, elo, ehi;
+    other.shape->aabb(other.transform, lo, hi);
+    PlacedShape placed;
+    for (const RobotElement& e : robotElements_) {
+        if (e.link < 64 && !((linkMask >> e.link) & 1)) continue;
+        placed.shape = e.shape.get();
+        geometry::compose(s.linkPoses[std::size_t(e.link)], e.origin, placed.pose);
+        placed.transform = toBullet(placed.pose);
+        e.shape->aabb(placed.transform, elo, ehi);
+        if (overlaps(elo, ehi, lo, hi) && shapesPenetrate(placed, other, opt)) return true;
+    }
+    if (held && withHeld) {
+        requireObject(held->object, "held object");
+        if (robot_->toolLink < 0)
+            throw std::logic_error("robot '" + robot_->name + "' has no tool link to hold an object");
+        const BulletShape& shape = *objects_[std::size_t(held->object)].shape;
+        placed.shape = &shape;
+        geometry::compose(s.linkPoses[std::size_t(robot_->toolLink)], held->grasp, placed.pose);
+        placed.transform = toBullet(placed.pose);
+        shape.aabb(placed.transform, elo, ehi);
+        if (overlaps(elo, ehi, lo, hi) && shapesPenetrate(placed, other, opt)) return true;
+    }
+    return false;
+}
+
 bool CollisionWorld::robotCollides(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                    std::span<const ObjectPlacement> objects) const {
     requireRobot("robotCollides");

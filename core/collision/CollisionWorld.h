@@ -102,6 +102,11 @@ public:
     // The robot and held object against the given movable objects only (the held one is skipped).
     bool robotCollidesWithObjects(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                                   std::span<const ObjectPlacement> objects) const;
+    // The robot's shapes on the links in `linkMask` (bit l: link l; links 64 and up are always
+    // tested) and, when `withHeld`, the held object, against one object: robotCollidesWithObjects
+    // for a caller that knows the other links are too far to touch it (LazySweep's ball filter).
+    bool robotPartCollidesWithObject(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
+                                     const ObjectPlacement& object, std::uint64_t linkMask, bool withHeld) const;
     // Both of the above.
     bool robotCollides(const Eigen::VectorXd& q, const std::optional<Attachment>& held,
                        std::span<const ObjectPlacement> objects) const;

@@ -88,6 +88,8 @@ void LazySweep::build() const {
         balls.push_back(ballAround(robot.toolLink(), corners));
     }
     for (const Ball& b : balls) radii_.push_back(static_cast<float>(b.radius));
+    for (size_t i = 0; i < balls.size(); ++i)
+        ballLinks_.push_back(held_ && i + 1 == balls.size() ? -1 : balls[i].link);
     std::vector<geometry::Pose> poses(links.size());
     bounds_.setEmpty();
     centres_.reserve(balls.size() * static_cast<size_t>(sampleCount_));
@@ -125,13 +127,20 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     Eigen::VectorXd q;
     for (size_t k = 0; k < static_cast<size_t>(sampleCount_); ++k) {
         if (sampleBounds_[k].exteriorDistance(centre) > radius) continue;
-        bool near = false;
-        for (size_t i = 0; i < perSample && !near; ++i) {
-            near = (centres_[k * perSample + i] - c).norm() <= radii_[i] + r;
+        // Only the links (and the held object) whose ball the object meets can touch it.
+        std::uint64_t links = 0;
+        bool heldNear = false, near = false;
+        for (size_t i = 0; i < perSample; ++i) {
+            if ((centres_[k * perSample + i] - c).norm() > radii_[i] + r) continue;
+            near = true;
+            const int link = ballLinks_[i];
+            if (link < 0) heldNear = true;
+            else if (link < 64) links |= std::uint64_t(1) << link;
+            else links = ~std::uint64_t(0);
         }
         if (!near) continue;
         sample(static_cast<int>(k), q);
-        if (world_->collision().robotCollidesWithObjects(q, held_, std::span(&placed, 1))) return true;
+        if (world_->collision().robotPartCollidesWithObject(q, held_, placed, links, heldNear)) return true;
     }
     return false;
 }

@@ -51,6 +51,7 @@ class LazySweep {
     // on the first collides().
     mutable std::once_flag built_;
     mutable std::vector<float> radii_;
+    mutable std::vector<int> ballLinks_;  // the link of each ball; the held object's is -1
     mutable std::vector<Eigen::Vector3f> centres_;
     mutable std::vector<Eigen::AlignedBox3d> sampleBounds_;  // of each sample's balls
     mutable Eigen::AlignedBox3d bounds_;
