@@ -74,6 +74,7 @@ void LazySweep::sample(int k, Eigen::VectorXd& q) const {
 
 void LazySweep::build() const {
     const robot::RobotModel& robot = world_->robot();
+    const collision::RobotGeometry& geometry = world_->collision().robot();
     const auto& links = robot.links();
     std::vector<Ball> balls;
     for (size_t l = 0; l < links.size(); ++l) {
@@ -87,27 +88,67 @@ void LazySweep::build() const {
         addCorners(world_->objectShape(held_->object), held_->grasp, corners);
         balls.push_back(ballAround(robot.toolLink(), corners));
     }
-    for (const Ball& b : balls) radii_.push_back(static_cast<float>(b.radius));
     for (size_t i = 0; i < balls.size(); ++i)
         ballLinks_.push_back(held_ && i + 1 == balls.size() ? -1 : balls[i].link);
+    const size_t perGroup = balls.size();
+    const bool bounded = geometry.hasMotionBounds();
+    const int dof = robot.dof();
+    // Per ball: how fast its points can move per unit of each joint (RobotGeometry's bounds).
+    std::vector<double> rates(perGroup * static_cast<size_t>(dof), 0.0);
+    if (bounded) {
+        for (size_t b = 0; b < perGroup; ++b) {
+            const auto link = static_cast<size_t>(balls[b].link);
+            const double extent = balls[b].centre.norm() + balls[b].radius;
+            for (int j = 0; j < dof; ++j) {
+                if (!((geometry.movedBy[link] >> j) & 1)) continue;
+                rates[b * static_cast<size_t>(dof) + static_cast<size_t>(j)] =
+                    geometry.prismatic[static_cast<size_t>(j)] ? 1.0
+                                                               : geometry.axisReach[link][static_cast<size_t>(j)] + extent;
+            }
+        }
+    }
     std::vector<geometry::Pose> poses(links.size());
     bounds_.setEmpty();
-    centres_.reserve(balls.size() * static_cast<size_t>(sampleCount_));
-    sampleBounds_.reserve(static_cast<size_t>(sampleCount_));
     Eigen::VectorXd q;
-    for (int k = 0; k < sampleCount_; ++k) {
-        sample(k, q);
-        robot.linkPoses(q, world_->base(), poses);
-        Eigen::AlignedBox3d box;
-        box.setEmpty();
-        for (const Ball& b : balls) {
-            const Eigen::Vector3d c = poses[static_cast<size_t>(b.link)] * b.centre;
-            centres_.push_back(c.cast<float>());
-            box.extend(c - Eigen::Vector3d::Constant(b.radius));
-            box.extend(c + Eigen::Vector3d::Constant(b.radius));
+    std::vector<double> perStep(perGroup, 0.0);
+    // Samples first..last of one segment whose step (joint change per sample) is `step`.
+    auto addRange = [&](int first, int last, const Eigen::VectorXd& step) {
+        for (size_t b = 0; b < perGroup; ++b) {
+            double v = 0.0;
+            for (int j = 0; j < dof; ++j) v += rates[b * static_cast<size_t>(dof) + static_cast<size_t>(j)] * std::abs(step[j]);
+            perStep[b] = v;
         }
-        sampleBounds_.push_back(box);
-        bounds_.extend(box);
+        const int size = bounded ? kGroup : 1;
+        for (int g0 = first; g0 <= last; g0 += size) {
+            Group g;
+            g.first = g0;
+            g.last = std::min(last, g0 + size - 1);
+            const int mid = (g.first + g.last) / 2;
+            const int reach = std::max(mid - g.first, g.last - mid);
+            sample(mid, q);
+            robot.linkPoses(q, world_->base(), poses);
+            g.bounds.setEmpty();
+            for (size_t b = 0; b < perGroup; ++b) {
+                const Eigen::Vector3d c = poses[static_cast<size_t>(balls[b].link)] * balls[b].centre;
+                const double r = balls[b].radius + perStep[b] * reach + (reach > 0 ? 1e-6 : 0.0);
+                centres_.push_back(c.cast<float>());
+                radii_.push_back(static_cast<float>(r));
+                g.bounds.extend(c - Eigen::Vector3d::Constant(r));
+                g.bounds.extend(c + Eigen::Vector3d::Constant(r));
+            }
+            groups_.push_back(g);
+            bounds_.extend(g.bounds);
+        }
+    };
+    if (path_.size() == 1 || offsets_.size() < 2) {
+        if (sampleCount_ > 0) addRange(0, sampleCount_ - 1, Eigen::VectorXd::Zero(dof));
+        return;
+    }
+    for (size_t i = 0; i + 1 < path_.size(); ++i) {
+        const int steps = offsets_[i + 1] - offsets_[i];
+        const Eigen::VectorXd step = (path_[i + 1] - path_[i]) / steps;
+        // Segment i owns its samples after its first waypoint (the first segment also owns sample 0).
+        addRange(i == 0 ? 0 : offsets_[i] + 1, offsets_[i + 1], step);
     }
 }
 
@@ -117,21 +158,21 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     const Eigen::AlignedBox3d local = world_->objectShape(object).localBounds();
     const Eigen::Vector3d centre = pose * local.center();
     const double radius = 0.5 * local.diagonal().norm();
-    // Conservative: the balls contain every shape at every sample, so an object that meets none of
-    // them cannot touch the sweep; only the samples whose balls it meets get the exact test.
+    // Conservative: the balls contain every shape at every sample of their group, so an object
+    // that meets none of them cannot touch the sweep there; only the groups whose balls it meets
+    // get the exact test, of the links whose balls it meets.
     if (bounds_.isEmpty() || bounds_.exteriorDistance(centre) > radius) return false;
-    const size_t perSample = radii_.size();
+    const size_t perGroup = ballLinks_.size();
     const collision::ObjectPlacement placed{object, pose};
     const Eigen::Vector3f c = centre.cast<float>();
     const float r = static_cast<float>(radius) + 1e-4f;  // float round-off
     Eigen::VectorXd q;
-    for (size_t k = 0; k < static_cast<size_t>(sampleCount_); ++k) {
-        if (sampleBounds_[k].exteriorDistance(centre) > radius) continue;
-        // Only the links (and the held object) whose ball the object meets can touch it.
+    for (size_t g = 0; g < groups_.size(); ++g) {
+        if (groups_[g].bounds.exteriorDistance(centre) > radius) continue;
         std::uint64_t links = 0;
         bool heldNear = false, near = false;
-        for (size_t i = 0; i < perSample; ++i) {
-            if ((centres_[k * perSample + i] - c).norm() > radii_[i] + r) continue;
+        for (size_t i = 0; i < perGroup; ++i) {
+            if ((centres_[g * perGroup + i] - c).norm() > radii_[g * perGroup + i] + r) continue;
             near = true;
             const int link = ballLinks_[i];
             if (link < 0) heldNear = true;
@@ -139,8 +180,11 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
             else links = ~std::uint64_t(0);
         }
         if (!near) continue;
-        sample(static_cast<int>(k), q);
-        if (world_->collision().robotPartCollidesWithObject(q, held_, placed, links, heldNear)) return true;
+        for (int k = groups_[g].first; k <= groups_[g].last; ++k) {
+            sample(k, q);
+            if (world_->collision().robotPartCollidesWithObject(q, held_, placed, links, heldNear))
+                return true;
+        }
     }
     return false;
 }

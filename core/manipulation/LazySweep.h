@@ -46,14 +46,21 @@ class LazySweep {
     std::vector<int> offsets_;  // sample index of each waypoint; steps of segment i = offsets_[i+1] - offsets_[i]
     int sampleCount_ = 0;
     std::optional<collision::Attachment> held_;
-    // One ball per link (containing all of its collision shapes) and one for the held object: a
-    // radius each, and their centres at every sample (floats: a motion keeps thousands). Built
-    // on the first collides().
+    // One ball per link (containing all of its collision shapes) and one for the held object, per
+    // group of up to kGroup consecutive samples of one segment: placed at the group's middle
+    // sample, and grown by how far the robot's motion bounds let any point of the ball move to the
+    // group's other samples, so each contains its shapes at every sample of the group (floats: a
+    // motion has hundreds of samples). Built on the first collides().
+    static constexpr int kGroup = 8;
+    struct Group {
+        int first = 0, last = 0;  // samples
+        Eigen::AlignedBox3d bounds;
+    };
     mutable std::once_flag built_;
-    mutable std::vector<float> radii_;
     mutable std::vector<int> ballLinks_;  // the link of each ball; the held object's is -1
-    mutable std::vector<Eigen::Vector3f> centres_;
-    mutable std::vector<Eigen::AlignedBox3d> sampleBounds_;  // of each sample's balls
+    mutable std::vector<Group> groups_;
+    mutable std::vector<Eigen::Vector3f> centres_;  // per group, per ball
+    mutable std::vector<float> radii_;              // per group, per ball
     mutable Eigen::AlignedBox3d bounds_;
 };
 
