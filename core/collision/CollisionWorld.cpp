@@ -518,6 +518,17 @@ SegmentCheck CollisionWorld::checkSegment(const Eigen::VectorXd& a, const Eigen:
                                           const std::optional<Attachment>& held,
                                           std::span<const ObjectPlacement> objects, double resolution,
                                           bool withFixtures, bool interiorOnly) const {
+    if (!interiorOnly)
+        return checkSegmentSamples(a, b, held, objects, resolution, withFixtures, 0,
+                                   std::numeric_limits<int>::max());
+    return checkSegmentSamples(a, b, held, objects, resolution, withFixtures, 1, -1);
+}
+
+SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                                 const std::optional<Attachment>& held,
+                                                 std::span<const ObjectPlacement> objects,
+                                                 double resolution, bool withFixtures, int firstSample,
+                                                 int lastSample) const {
     requireRobot("checkSegment");
     if (!(resolution > 0.0))
         throw std::invalid_argument("CollisionWorld::checkSegment: resolution must be positive, got " +
@@ -534,7 +545,9 @@ SegmentCheck CollisionWorld::checkSegment(const Eigen::VectorXd& a, const Eigen:
     for (const ObjectPlacement& p : objects) requireObject(p.object, "checkSegment");
     const int steps = std::max(1, int(std::ceil((b - a).norm() / resolution)));
     SegmentCheck out;
-    const int first = interiorOnly ? 1 : 0, last = interiorOnly ? steps - 1 : steps;
+    // lastSample -1: up to the last interior sample.
+    const int first = std::max(0, firstSample);
+    const int last = lastSample < 0 ? steps - 1 : std::min(steps, lastSample);
     out.samples = std::max(0, last - first + 1);
     if (out.samples == 0) return out;
 

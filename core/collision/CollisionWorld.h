@@ -130,6 +130,11 @@ public:
                               const std::optional<Attachment>& held,
                               std::span<const ObjectPlacement> objects, double resolution,
                               bool withFixtures, bool interiorOnly = false) const;
+    // The same for the samples first..last only (clamped to 0..n).
+    SegmentCheck checkSegmentSamples(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                     const std::optional<Attachment>& held,
+                                     std::span<const ObjectPlacement> objects, double resolution,
+                                     bool withFixtures, int first, int last) const;
 
     // --- object queries (placement sampling) ---
 

@@ -47,7 +47,7 @@ LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
 LazySweep::LazySweep(std::shared_ptr<const ManipulationWorld> world,
                      std::vector<Eigen::VectorXd> path, double resolution,
                      std::optional<collision::Attachment> held)
-    : world_(std::move(world)), path_(std::move(path)), held_(held) {
+    : world_(std::move(world)), path_(std::move(path)), resolution_(resolution), held_(held) {
     if (!(resolution > 0.0))
         throw std::invalid_argument("LazySweep: resolution must be positive");
     if (path_.empty()) return;
@@ -112,7 +112,7 @@ void LazySweep::build() const {
     Eigen::VectorXd q;
     std::vector<double> perStep(perGroup, 0.0);
     // Samples first..last of one segment whose step (joint change per sample) is `step`.
-    auto addRange = [&](int first, int last, const Eigen::VectorXd& step) {
+    auto addRange = [&](int segment, int first, int last, const Eigen::VectorXd& step) {
         for (size_t b = 0; b < perGroup; ++b) {
             double v = 0.0;
             for (int j = 0; j < dof; ++j) v += rates[b * static_cast<size_t>(dof) + static_cast<size_t>(j)] * std::abs(step[j]);
@@ -121,6 +121,7 @@ void LazySweep::build() const {
         const int size = bounded ? kGroup : 1;
         for (int g0 = first; g0 <= last; g0 += size) {
             Group g;
+            g.segment = segment;
             g.first = g0;
             g.last = std::min(last, g0 + size - 1);
             const int mid = (g.first + g.last) / 2;
@@ -141,14 +142,14 @@ void LazySweep::build() const {
         }
     };
     if (path_.size() == 1 || offsets_.size() < 2) {
-        if (sampleCount_ > 0) addRange(0, sampleCount_ - 1, Eigen::VectorXd::Zero(dof));
+        if (sampleCount_ > 0) addRange(-1, 0, sampleCount_ - 1, Eigen::VectorXd::Zero(dof));
         return;
     }
     for (size_t i = 0; i + 1 < path_.size(); ++i) {
         const int steps = offsets_[i + 1] - offsets_[i];
         const Eigen::VectorXd step = (path_[i + 1] - path_[i]) / steps;
         // Segment i owns its samples after its first waypoint (the first segment also owns sample 0).
-        addRange(i == 0 ? 0 : offsets_[i] + 1, offsets_[i + 1], step);
+        addRange(resolution_ > 0.0 ? static_cast<int>(i) : -1, i == 0 ? 0 : offsets_[i] + 1, offsets_[i + 1], step);
     }
 }
 
@@ -180,7 +181,25 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
             else links = ~std::uint64_t(0);
         }
         if (!near) continue;
-        for (int k = groups_[g].first; k <= groups_[g].last; ++k) {
+        const Group& grp = groups_[g];
+        if (grp.segment >= 0) {
+            // The group's samples, and those of the next groups of the segment the object also
+            // comes near, with the segment check's clearance bound (it skips samples the object
+            // cannot reach).
+            size_t end = g;
+            while (end + 1 < groups_.size() && groups_[end + 1].segment == grp.segment &&
+                   groups_[end + 1].bounds.exteriorDistance(centre) <= radius)
+                ++end;
+            const auto seg = static_cast<size_t>(grp.segment);
+            const int base = offsets_[seg];
+            const collision::SegmentCheck r = world_->collision().checkSegmentSamples(
+                path_[seg], path_[seg + 1], held_, std::span(&placed, 1), resolution_, false,
+                grp.first - base, groups_[end].last - base);
+            if (!r.free) return true;
+            g = end;
+            continue;
+        }
+        for (int k = grp.first; k <= grp.last; ++k) {
             sample(k, q);
             if (world_->collision().robotPartCollidesWithObject(q, held_, placed, links, heldNear))
                 return true;

@@ -44,6 +44,7 @@ class LazySweep {
     std::shared_ptr<const ManipulationWorld> world_;
     std::vector<Eigen::VectorXd> path_;
     std::vector<int> offsets_;  // sample index of each waypoint; steps of segment i = offsets_[i+1] - offsets_[i]
+    double resolution_ = 0.0;   // 0: the samples were given
     int sampleCount_ = 0;
     std::optional<collision::Attachment> held_;
     // One ball per link (containing all of its collision shapes) and one for the held object, per
@@ -53,6 +54,7 @@ class LazySweep {
     // motion has hundreds of samples). Built on the first collides().
     static constexpr int kGroup = 8;
     struct Group {
+        int segment = -1;         // the path segment of its samples (-1: a one-configuration sweep)
         int first = 0, last = 0;  // samples
         Eigen::AlignedBox3d bounds;
     };
