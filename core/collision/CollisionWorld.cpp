@@ -504,12 +504,29 @@ double boxDistance2(const btVector3& lo1, const btVector3& hi1, const btVector3&
 // A lower bound on the distance between two shapes known not to penetrate: their convex cores'
 // distance less the rounding, less a safety for the rounded box corners (the box–box verdict is
 // Bullet's, on the exact boxes) and round-off; 0 for a triangle mesh.
+// A point or segment core's ends in the world, when it is one.
+bool segmentCore(const ConvexCore& c, const Eigen::Isometry3d& pose, Eigen::Vector3d& p, Eigen::Vector3d& q) {
+    if (c.kind == ConvexCore::Kind::Point) {
+        p = q = pose.translation();
+        return true;
+    }
+    if (c.kind != ConvexCore::Kind::Segment) return false;
+    const Eigen::Vector3d axis = pose.linear().col(2) * c.half.z();
+    p = pose.translation() - axis;
+    q = pose.translation() + axis;
+    return true;
+}
+
 double coreClearance(const PlacedShape& a, const PlacedShape& b, double safety) {
     if (a.shape->kind() == BulletShapeKind::Concave || b.shape->kind() == BulletShapeKind::Concave) return 0.0;
     const ConvexCore& ca = a.shape->core();
     const ConvexCore& cb = b.shape->core();
-    const double d = coreDistance({&ca, &a.pose}, {&cb, &b.pose}) - ca.rounding - cb.rounding - safety;
-    return std::max(0.0, d);
+    // Spheres and capsules (most robot shapes): their cores' distance in closed form.
+    Eigen::Vector3d p1, q1, p2, q2;
+    const double cores = segmentCore(ca, a.pose, p1, q1) && segmentCore(cb, b.pose, p2, q2)
+                             ? segmentDistance(p1, q1, p2, q2)
+                             : coreDistance({&ca, &a.pose}, {&cb, &b.pose});
+    return std::max(0.0, cores - ca.rounding - cb.rounding - safety);
 }
 
 }  // namespace

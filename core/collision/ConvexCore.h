@@ -48,6 +48,11 @@ struct PlacedCore {
 // returned value is only meaningful relative to the threshold.
 double coreDistance(const PlacedCore& a, const PlacedCore& b, double threshold = -1.0);
 
+// Distance between the segments p1-q1 and p2-q2 (a point when its ends coincide), in closed form:
+// what coreDistance computes for two point or segment cores, without iterating.
+double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                       const Eigen::Vector3d& q2);
+
 // True when the shapes (cores plus rounding) interpenetrate by more than `tolerance`.
 bool coresPenetrate(const PlacedCore& a, const PlacedCore& b, double tolerance);
 

@@ -9,6 +9,7 @@
 
 #include "collision/BulletShape.h"
 #include "collision/CollisionWorld.h"
+#include "collision/ConvexCore.h"
 #include "collision/PairTest.h"
 #include "geometry/Shape.h"
 #include "util/Random.h"
@@ -166,6 +167,31 @@ TEST(CollisionAccuracy, CapsuleCapsuleAgreesWithSegmentDistance) {
         tally.add(capsuleCapsuleDistance(ra, la, pa, rb, lb, pb), penetrate(a, pa, b, pb));
     }
     tally.expectGood("capsule-capsule");
+}
+
+TEST(CollisionAccuracy, ClosedFormSegmentDistanceAgreesWithGjk) {
+    // checkSegment's clearance bound uses it for sphere and capsule pairs instead of coreDistance.
+    Rng rng(17);
+    ConvexCore seg;
+    seg.kind = ConvexCore::Kind::Segment;
+    ConvexCore seg2 = seg;
+    for (int i = 0; i < 20000; ++i) {
+        seg.half.z() = i % 5 == 0 ? 0.0 : rng.uniform(0.0, 0.3);
+        seg2.half.z() = i % 7 == 0 ? 0.0 : rng.uniform(0.0, 0.3);
+        const geometry::Pose pa = randomPose(rng, Eigen::Vector3d::Zero(), 0.0);
+        geometry::Pose pb = nearPose(rng, 0.5);
+        if (i % 11 == 0) pb.linear() = pa.linear();  // parallel segments
+        auto ends = [](const ConvexCore& c, const geometry::Pose& p, Eigen::Vector3d& a, Eigen::Vector3d& b) {
+            a = p * Eigen::Vector3d(0, 0, -c.half.z());
+            b = p * Eigen::Vector3d(0, 0, c.half.z());
+        };
+        Eigen::Vector3d a1, b1, a2, b2;
+        ends(seg, pa, a1, b1);
+        ends(seg2, pb, a2, b2);
+        const double closed = hbf::collision::segmentDistance(a1, b1, a2, b2);
+        const double gjk = coreDistance({&seg, &pa}, {&seg2, &pb});
+        ASSERT_NEAR(closed, gjk, 1e-6) << "pair " << i;
+    }
 }
 
 namespace {
