@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -108,6 +109,64 @@ class FixtureValidityChecker : public ob::StateValidityChecker {
     const std::optional<collision::Attachment>& held_;
     std::int64_t* checks_;
     mutable Eigen::VectorXd q_;
+};
+
+// RRT-Connect's tree edges: every sample at the search resolution after the edge's first state
+// (the samples OMPL's DiscreteMotionValidator tests: ceil(distance / resolution) steps), through
+// CollisionWorld::checkSegmentSamples, which skips the samples its clearance bound proves free.
+class SegmentMotionValidator : public ob::MotionValidator {
+  public:
+    SegmentMotionValidator(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
+                           const std::optional<collision::Attachment>& held, double resolution,
+                           std::int64_t* checks)
+        : ob::MotionValidator(si),
+          world_(world),
+          held_(held),
+          resolution_(resolution),
+          checks_(checks),
+          a_(world.robot().dof()),
+          b_(world.robot().dof()) {}
+
+    bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+        const collision::SegmentCheck r = check(s1, s2);
+        (r.free ? valid_ : invalid_)++;
+        return r.free;
+    }
+
+    bool checkMotion(const ob::State* s1, const ob::State* s2,
+                     std::pair<ob::State*, double>& lastValid) const override {
+        const collision::SegmentCheck r = check(s1, s2);
+        if (r.free) {
+            ++valid_;
+            return true;
+        }
+        ++invalid_;
+        // Every sample before the first hit is free.
+        const int steps = std::max(1, int(std::ceil((b_ - a_).norm() / resolution_)));
+        lastValid.second = double(r.hitSample - 1) / steps;
+        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        return false;
+    }
+
+  private:
+    collision::SegmentCheck check(const ob::State* s1, const ob::State* s2) const {
+        const double* v1 = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+        const double* v2 = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (Eigen::Index i = 0; i < a_.size(); ++i) {
+            a_[i] = v1[i];
+            b_[i] = v2[i];
+        }
+        const collision::SegmentCheck r = world_.checkSegmentSamples(
+            a_, b_, held_, {}, resolution_, true, 1, std::numeric_limits<int>::max());
+        *checks_ += r.tested;
+        return r;
+    }
+
+    const collision::CollisionWorld& world_;
+    const std::optional<collision::Attachment>& held_;
+    double resolution_;
+    std::int64_t* checks_;
+    mutable Eigen::VectorXd a_, b_;
 };
 
 // The planner's own segment checks (shortcutting), counting checks and polling the stop condition.
@@ -339,6 +398,8 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng,
     // OMPL's resolution is a fraction of the space's extent; ours is a joint-space distance.
     si->setStateValidityCheckingResolution(
         std::min(1.0, options_.resolution / space->getMaximumExtent()));
+    si->setMotionValidator(std::make_shared<SegmentMotionValidator>(
+        si, world_, request.held, options_.resolution, &result.stats.collisionChecks));
     si->setup();
     ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
     for (int i = 0; i < dof; ++i) {
