@@ -4,6 +4,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -51,6 +52,8 @@ std::optional<T> numberOption(const QCommandLineParser& parser, const QCommandLi
         v = text.toDouble(&ok);
     else
         static_assert(!sizeof(T), "numberOption: int, std::int64_t, std::uint64_t or double");
+    // A number means a finite one: "nan", "inf" and "1e999" are refused by every option.
+    if constexpr (std::is_same_v<T, double>) ok = ok && std::isfinite(v);
     if (ok && valid(v)) return v;
     printError(command,
                QStringLiteral("--%1: '%2' is not %3").arg(option.names().constFirst(), text, what));

@@ -38,6 +38,11 @@ hbf_add_cli_test(plan_iteration_budget EXIT 1 STDOUT "^timeout: 0 actions" ARGS 
 hbf_add_cli_test(plan_missing_file EXIT 2 STDERR "no-such-problem\\.json: cannot open: no such file" ARGS plan no-such-problem.json)
 # Numeric options (cli::numberOption): one message form, "--NAME: 'VALUE' is not WHAT", exit 2.
 hbf_add_cli_test(plan_bad_seed EXIT 2 STDERR "hbf plan: --seed: 'x' is not a non-negative integer" ARGS plan scenes/blocksworld/sussman.json --seed x)
+hbf_add_cli_test(plan_nan_timeout EXIT 2 STDERR "hbf plan: --timeout: 'nan' is not a positive number of seconds" ARGS plan scenes/blocksworld/sussman.json --timeout nan)
+hbf_add_cli_test(plan_inf_timeout EXIT 2 STDERR "hbf plan: --timeout: 'inf' is not a positive number of seconds" ARGS plan scenes/blocksworld/sussman.json --timeout inf)
+if(HBF_BUILD_GUI)
+  hbf_add_cli_test(render_nan_at EXIT 2 STDERR "hbf render: --at: 'nan' is not a time in seconds" ARGS render scenes/examples/push_cabinet.json --out render-nan --at nan)
+endif()
 hbf_add_cli_test(plan_bad_timeout EXIT 2 STDERR "hbf plan: --timeout: '0' is not a positive number of seconds" ARGS plan scenes/blocksworld/sussman.json --timeout 0)
 hbf_add_cli_test(plan_bad_max_iterations EXIT 2 STDERR "hbf plan: --max-iterations: '-3' is not a non-negative integer" ARGS plan scenes/blocksworld/sussman.json --max-iterations -3)
 hbf_add_cli_test(bench_bad_trials EXIT 2 STDERR "hbf bench: --trials: '0' is not a positive integer" ARGS bench scenes/blocksworld/sussman.json --trials 0)
