@@ -26,11 +26,19 @@ class RelaxedPlanHeuristic {
 
   private:
     void extract(const RelaxedConnectivityGraph& graph, ConstraintId c, RelaxedPlan& plan);
+    bool inPlan(ActionId a) const;   // finished in the plan being extracted
+    bool onStack(ActionId a) const;  // selected, its preconditions being extracted
+    ActionId chooseSupporter(const RelaxedConnectivityGraph& graph, ConstraintId c) const;
+    void hintSupporters(const RelaxedConnectivityGraph& graph, ActionId consumer);
 
     const Problem& problem_;
     HeuristicKind kind_;
     std::vector<std::int64_t> markC_, markA_;
     std::vector<std::int32_t> indexA_;
+    std::vector<std::int64_t> hintStamp_;
+    std::vector<ActionId> hint_;
+    std::vector<ConstraintId> open_;
+    std::vector<ActionId> candidates_;
     std::int64_t stamp_ = 0;
 };
 
