@@ -164,6 +164,52 @@ class WanderSampler final : public Sampler {
 
 }  // namespace
 
+std::unique_ptr<Problem> twoGraspProblem() {
+    auto p = std::make_unique<Problem>();
+    p->name = "two-grasp";
+    const VarId hand = p->addVariable("hand");
+    const ValueId empty = p->values(hand).addDiscrete("empty");
+    const ValueId holdsA = p->values(hand).addDiscrete("A");
+    const VarId grasp = p->addVariable("grasp");
+    const ValueId none = p->values(grasp).addDiscrete("none");
+    const ValueId g0 = p->values(grasp).addDiscrete("g0");
+    const ValueId g1 = p->values(grasp).addDiscrete("g1");
+    const VarId a = p->addVariable("a");
+    const ValueId table = p->values(a).addDiscrete("table");
+    const ValueId held = p->values(a).addDiscrete("held");
+    const ValueId goal = p->values(a).addDiscrete("goal");
+    const TemplateId pick = p->addTemplate({"pick", {"g"}, ""});
+    const TemplateId place = p->addTemplate({"place", {"g"}, ""});
+    ConstraintRegistry& c = p->constraints();
+    auto actions = std::make_shared<std::vector<Action>>();
+    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
+                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
+        Action x;
+        x.actionTemplate = t;
+        x.name = std::move(name);
+        x.args = std::move(args);
+        x.preconditions = std::move(pre);
+        x.effects = std::move(eff);
+        actions->push_back(std::move(x));
+    };
+    for (const auto& [g, name] : {std::pair{g0, "pick-g0"}, std::pair{g1, "pick-g1"}}) {
+        add(pick, name, {g}, {c.equality(hand, empty), c.equality(a, table)},
+            {{hand, holdsA}, {grasp, g}, {a, held}});
+    }
+    add(place, "place-g1", {g1}, {c.equality(hand, holdsA), c.equality(grasp, g1)},
+        {{hand, empty}, {grasp, none}, {a, goal}});
+    p->setInitialState(State({empty, none, table}));
+    p->addGoal(c.equality(a, goal));
+    std::shared_ptr<const std::vector<Action>> list = actions;
+    p->samplers().add("equality",
+                      [list](ConstraintId, const Constraint& k,
+                             const Problem&) -> std::unique_ptr<Sampler> {
+                          const auto& eq = static_cast<const EqualityConstraint&>(k);
+                          return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+                      });
+    return p;
+}
+
 std::unique_ptr<Problem> plateauProblem() {
     auto p = std::make_unique<Problem>();
     p->name = "plateau";

@@ -26,6 +26,14 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = 
 // push-b.
 std::unique_ptr<Problem> plateauProblem();
 
+// One pick feeds two preconditions (the tabletop's Pick writes holding = o and grasp = g, and
+// MoveHolding / Place need both). hand ∈ {empty, A}, grasp ∈ {none, g0, g1}, a ∈ {table, held,
+// goal}; pick-g0 and pick-g1 (listed in that order, so pick-g0 is the h_add best supporter of
+// hand = A: the tie breaks on the first to lower the cost) and place-g1 [hand = A, grasp = g1].
+// Goal a = goal. The relaxed plan is pick-g1, place-g1 (H_FF = 2): pick-g1 supports both of
+// place-g1's preconditions. Each precondition taking its own best supporter counted pick-g0 too.
+std::unique_ptr<Problem> twoGraspProblem();
+
 // A continuous mock: one continuous variable `x` (the pose of an object), initially 0, and a test
 // goal InRegion(x, [lo, hi]). Its sampler draws x uniformly in [0, 10) from its Rng, rejects draws
 // outside the region ("outside region") and yields move-to(x) actions for the accepted ones; it

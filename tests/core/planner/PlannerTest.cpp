@@ -16,6 +16,7 @@ using namespace hbf::planner;
 using hbf::planner::testing::keyDoorProblem;
 using hbf::planner::testing::plateauProblem;
 using hbf::planner::testing::regionProblem;
+using hbf::planner::testing::twoGraspProblem;
 
 namespace {
 
@@ -207,6 +208,42 @@ TEST(Planner, RegenerationWaitsBehindAnUphillStep) {
     EXPECT_LE(r.stats.expansions, 6);
     const Result plain = solve(0.0);  // the author's plain re-push
     EXPECT_FALSE(plain.solved()) << plain.stats.expansions;
+}
+
+TEST(Planner, OnePickSupportsBothPreconditionsOfThePlace) {
+    // The FF extraction supports a consumer's open preconditions together (docs/algorithm.md,
+    // choice 16): pick-g1 achieves both hand = A and grasp = g1, so the relaxed plan is pick-g1,
+    // place-g1 (H_FF = 2), not pick-g0 (the h_add best supporter of hand = A), pick-g1, place-g1.
+    // In p3 the extra pick made every state with blue displaced look one pick and one move
+    // further from the goal than the start, and the search did not leave the start.
+    for (HeuristicKind kind : {HeuristicKind::Ff, HeuristicKind::Add}) {
+        auto p = twoGraspProblem();
+        EventLog log;
+        PlannerOptions o;
+        o.heuristic = kind;
+        Planner planner(o);
+        planner.setObserver(&log);
+        Control control;
+        const Result r = planner.solve(*p, control);
+        ASSERT_TRUE(r.solved()) << r.message;
+        EXPECT_EQ(names(r.plan), (std::vector<std::string>{"pick-g1", "place-g1"}));
+        const ApproximatePlan* first = nullptr;
+        for (const SearchEvent& e : log.events()) {
+            if (const auto* x = std::get_if<ApproximatePlan>(&e)) {
+                first = x;
+                break;
+            }
+        }
+        ASSERT_NE(first, nullptr);
+        std::vector<std::string> plan;
+        for (ActionId a : first->actions) plan.push_back(p->actions().get(a).name);
+        EXPECT_EQ(plan, (std::vector<std::string>{"pick-g1", "place-g1"}));
+        if (kind == HeuristicKind::Ff) {
+            EXPECT_EQ(first->h, 2.0);
+        } else {
+            EXPECT_EQ(first->h, 3.0);  // h_add still counts hand = A and grasp = g1 apart
+        }
+    }
 }
 
 TEST(Planner, SamplerBugBecomesErrorResult) {
