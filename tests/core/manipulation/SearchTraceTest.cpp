@@ -5,9 +5,13 @@
 #include "PlanHelpers.h"
 
 #include "planner/SearchObserver.h"
+#include "manipulation/ManipulationPayload.h"
+#include "geometry/Pose.h"
 
 #include <iostream>
+#include <functional>
 #include <map>
+#include <set>
 
 using namespace hbf;
 using namespace hbf::manipulation;
@@ -19,6 +23,50 @@ class Tracer final : public planner::SearchObserver {
   public:
     explicit Tracer(const planner::Problem& p) : p_(p) {}
     void onEvent(const planner::SearchEvent& e) override {
+        if (const auto* x = std::get_if<planner::ActionNodeAdded>(&e)) {
+            pre_[x->id] = x->preconditions;
+            static const char* act = std::getenv("HBF_TRACE_ACTION");
+            if (act && x->name == act) {
+                const auto* m = dynamic_cast<const ManipulationPayload*>(x->payload.get());
+                if (m) {
+                    std::cout << "ACTION " << x->name << " object after "
+                              << m->objectAfter.translation().transpose() << " yaw "
+                              << geometry::yawOf(m->objectAfter) << " path";
+                    for (const auto& q : m->path) std::cout << " [" << q.transpose() << "]";
+                    std::cout << "\n";
+                }
+            }
+            return;
+        }
+        if (const auto* x = std::get_if<planner::AchieverEdgeAdded>(&e)) {
+            ach_[x->constraint].push_back(x->action);
+            return;
+        }
+        if (const auto* x = std::get_if<planner::GraphReachability>(&e)) {
+            static const char* watch = std::getenv("HBF_TRACE_STATE");
+            if (!watch || std::atoi(watch) != x->state) return;
+            std::set<planner::ConstraintId> reached(x->reached.begin(), x->reached.end());
+            std::set<planner::ConstraintId> seen;
+            std::function<void(planner::ConstraintId, int)> why = [&](planner::ConstraintId c,
+                                                                        int depth) {
+                if (reached.count(c) || !seen.insert(c).second || depth > 4) return;
+                std::cout << std::string(2 * depth + 4, ' ') << "unreached "
+                          << p_.constraints().get(c).describe(p_) << " (" << ach_[c].size()
+                          << " achievers)\n";
+                int shown = 0;
+                for (planner::ActionId a : ach_[c]) {
+                    if (++shown > 4) break;
+                    std::cout << std::string(2 * depth + 6, ' ') << p_.actions().get(a).name
+                              << " needs:";
+                    for (planner::ConstraintId q : pre_[a])
+                        if (!reached.count(q)) std::cout << " " << p_.constraints().get(q).describe(p_);
+                    std::cout << "\n";
+                    for (planner::ConstraintId q : pre_[a]) why(q, depth + 1);
+                }
+            };
+            for (planner::ConstraintId g : p_.goal()) why(g, 0);
+            return;
+        }
         if (const auto* x = std::get_if<planner::StateExpanded>(&e)) {
             std::cout << "expand s" << x->id << " (parent s" << x->parent << ", gen "
                       << x->generation << ") h=" << x->h << " succ=" << x->successors << " via:";
@@ -26,6 +74,15 @@ class Tracer final : public planner::SearchObserver {
                 std::cout << " " << p_.actions().get(a).name;
             std::cout << "\n";
         } else if (const auto* x = std::get_if<planner::SamplerCalled>(&e)) {
+            static const char* watch = std::getenv("HBF_TRACE_STATE");
+            if (watch && std::atoi(watch) == x->state) {
+                std::cout << "    call " << x->samplerName << " for "
+                          << p_.constraints().get(x->constraint).describe(p_) << ": yielded "
+                          << x->actionsYielded << " (" << x->newActions << " new), "
+                          << x->stats.accepted << "/" << x->stats.tried << ";";
+                for (const auto& [why, n] : x->stats.rejected) std::cout << " " << why << " " << n;
+                std::cout << "\n";
+            }
             Row& r = samplers_[x->samplerName];
             ++r.calls;
             r.yielded += x->actionsYielded;
@@ -59,6 +116,8 @@ class Tracer final : public planner::SearchObserver {
     std::map<std::string, Row> samplers_;
     const planner::Problem& p_;
     std::vector<planner::ActionId> last_;
+    std::map<planner::ActionId, std::vector<planner::ConstraintId>> pre_;
+    std::map<planner::ConstraintId, std::vector<planner::ActionId>> ach_;
 };
 
 }  // namespace
