@@ -46,7 +46,8 @@ ActionId RelaxedPlanHeuristic::chooseSupporter(const RelaxedConnectivityGraph& g
     return graph.supporter(c);
 }
 
-void RelaxedPlanHeuristic::hintSupporters(const RelaxedConnectivityGraph& graph, ActionId consumer) {
+void RelaxedPlanHeuristic::hintSupporters(const RelaxedConnectivityGraph& graph,
+                                          ActionId consumer) {
     // The consumer's open preconditions are supported together (FF's "marked true" within a
     // layer): when the best supporter of one precondition also achieves another, that one action
     // supports both instead of two. Without this, Place(q, o, g) after a Pick counted two picks

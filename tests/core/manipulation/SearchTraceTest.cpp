@@ -4,12 +4,12 @@
 // prints every expanded state (h, creating actions) and its approximate (relaxed) plan.
 #include "PlanHelpers.h"
 
-#include "planner/SearchObserver.h"
-#include "manipulation/ManipulationPayload.h"
 #include "geometry/Pose.h"
+#include "manipulation/ManipulationPayload.h"
+#include "planner/SearchObserver.h"
 
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -48,7 +48,7 @@ class Tracer final : public planner::SearchObserver {
             std::set<planner::ConstraintId> reached(x->reached.begin(), x->reached.end());
             std::set<planner::ConstraintId> seen;
             std::function<void(planner::ConstraintId, int)> why = [&](planner::ConstraintId c,
-                                                                        int depth) {
+                                                                      int depth) {
                 if (reached.count(c) || !seen.insert(c).second || depth > 4) return;
                 std::cout << std::string(2 * depth + 4, ' ') << "unreached "
                           << p_.constraints().get(c).describe(p_) << " (" << ach_[c].size()
@@ -59,7 +59,8 @@ class Tracer final : public planner::SearchObserver {
                     std::cout << std::string(2 * depth + 6, ' ') << p_.actions().get(a).name
                               << " needs:";
                     for (planner::ConstraintId q : pre_[a])
-                        if (!reached.count(q)) std::cout << " " << p_.constraints().get(q).describe(p_);
+                        if (!reached.count(q))
+                            std::cout << " " << p_.constraints().get(q).describe(p_);
                     std::cout << "\n";
                     for (planner::ConstraintId q : pre_[a]) why(q, depth + 1);
                 }

@@ -201,12 +201,12 @@ std::unique_ptr<Problem> twoGraspProblem() {
     p->setInitialState(State({empty, none, table}));
     p->addGoal(c.equality(a, goal));
     std::shared_ptr<const std::vector<Action>> list = actions;
-    p->samplers().add("equality",
-                      [list](ConstraintId, const Constraint& k,
-                             const Problem&) -> std::unique_ptr<Sampler> {
-                          const auto& eq = static_cast<const EqualityConstraint&>(k);
-                          return std::make_unique<ListSampler>(list, eq.var(), eq.value());
-                      });
+    p->samplers().add(
+        "equality",
+        [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& eq = static_cast<const EqualityConstraint&>(k);
+            return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+        });
     return p;
 }
 
