@@ -61,13 +61,13 @@ SearchRun GreedyBestFirstSearch::run(SearchCore& core) {
         if (r.stopped) return {*stoppedOutcome(core), kNoId};
         if (r.deadEnd) continue;
         // Regeneration is exploration, not progress: the k-th expansion re-queues the state with
-        // h + k, and the non-helpful successors a regeneration proposes (choice 4) with the
-        // priority the state was popped at (docs/algorithm.md, choice 15). Helpful successors get
+        // h + k, and the non-helpful successors a regeneration proposes (choice 4) with it, ahead
+        // of it (docs/algorithm.md, choice 15 as amended 2026-12-16). Helpful successors get
         // the parent's h (deferred evaluation).
         const double h = r.goalReachable ? r.h : kInfinity;
         const double penalty = core.options().regenerationPenalty;
         for (size_t i = 0; i < r.newSuccessors.size(); ++i) {
-            const double p = i < r.helpfulSuccessors ? h : h + penalty * (r.generation - 1);
+            const double p = i < r.helpfulSuccessors ? h : h + penalty * r.generation;
             open.emplace(p, order++, r.newSuccessors[i]);
         }
         if (core.worthRegenerating(id)) open.emplace(h + penalty * r.generation, order++, id);

@@ -31,9 +31,8 @@ struct PlannerOptions {
     // first), so that a regeneration draws new samples although the goal is already reachable.
     std::int64_t regrowthCallsPerExpansion = 3;
     // Greedy best-first only: after its k-th expansion a state is queued again with priority
-    // h + k * regenerationPenalty, and the non-helpful successors of that regeneration with
-    // h + (k - 1) * regenerationPenalty (docs/algorithm.md, choice 15). 0: the author's plain
-    // re-push with h.
+    // h + k * regenerationPenalty, and the non-helpful successors of that regeneration with the
+    // same priority (docs/algorithm.md, choice 15). 0: the author's plain re-push with h.
     double regenerationPenalty = 1.0;
     // Chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted).
     bool macroActions = true;
