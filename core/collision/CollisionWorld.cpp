@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -473,6 +474,7 @@ struct CollisionWorld::SegmentScratch {
         int other;  // Fixture/Object: index into bodies; Self: element index (-1: the held object)
         double speed = 0.0;
         double awake = 0.0;  // proven apart for t < awake
+        bool seen = false;   // looked at on this segment already
     };
     struct Group {
         bool self = false;
@@ -486,6 +488,7 @@ struct CollisionWorld::SegmentScratch {
     std::vector<Group> groups;
     std::vector<Pair> pairs;
     std::vector<char> placed;    // per element at the current sample
+    std::vector<geometry::Pose> between;  // link poses at a point between samples
     std::vector<double> rates;   // per joint, for the held object
 };
 
@@ -700,21 +703,64 @@ SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const
     s.heldShape = held ? objects_[std::size_t(held->object)].shape.get() : nullptr;
     s.heldObject = heldObject;
 
-    // Tests one pair at t: true when it penetrates; otherwise sets when it next needs a look.
-    auto test = [&](SegmentScratch::Pair& p, const PlacedShape& a2, const btVector3& alo, const btVector3& ahi,
-                    double t) {
+    // The clearance of two placed shapes, or -1 when they penetrate.
+    auto clearanceOf = [&](const PlacedShape& r, const btVector3& rlo, const btVector3& rhi, const PlacedShape& o,
+                           const btVector3& olo, const btVector3& ohi, double speed) {
+        const double d2 = boxDistance2(rlo, rhi, olo, ohi);
+        if (d2 > 0.0) return std::max(0.0, std::sqrt(d2) - kRound);
+        if (shapesPenetrate(r, o, opt)) return -1.0;
+        return bounded && speed > 0.0 ? coreClearance(r, o, safety) : 0.0;
+    };
+    // Between two samples where a pair is apart, the gap its clearances do not cover (it came
+    // within a step of touching): looked at by bisection down to 1/8 of a step, so a graze
+    // between two samples is found (the plan validator samples 4x denser than the segment).
+    const double floor = 1.0 / (8.0 * steps);
+    PlacedShape sideA, sideB;
+    btVector3 aLo, aHi, bLo, bHi;
+    auto placeAt = [&](int robot, PlacedShape& out, btVector3& olo, btVector3& ohi) {
+        const BulletShape* shape = robot < 0 ? s.heldShape : robotElements_[std::size_t(robot)].shape.get();
+        const geometry::Pose& link =
+            g.between[std::size_t(robot < 0 ? robot_->toolLink : robotElements_[std::size_t(robot)].link)];
+        out.shape = shape;
+        geometry::compose(link, robot < 0 ? held->grasp : robotElements_[std::size_t(robot)].origin, out.pose);
+        out.transform = toBullet(out.pose);
+        shape->aabb(out.transform, olo, ohi);
+    };
+    // True when the pair collides somewhere in (from, to), both ends free.
+    std::function<bool(const SegmentScratch::Pair&, const SegmentScratch::Group&, double, double)> gap =
+        [&](const SegmentScratch::Pair& p, const SegmentScratch::Group& grp, double from, double to) {
+            if (to - from < floor) return false;
+            const double tm = 0.5 * (from + to);
+            const Eigen::VectorXd qm = a + (b - a) * tm;
+            queries_->fetch_add(1, std::memory_order_relaxed);
+            robot_->linkPoses(qm, g.between);
+            placeAt(p.robot, sideA, aLo, aHi);
+            double c;
+            if (grp.self) {
+                placeAt(p.other, sideB, bLo, bHi);
+                c = clearanceOf(sideA, aLo, aHi, sideB, bLo, bHi, p.speed);
+            } else {
+                c = clearanceOf(sideA, aLo, aHi, *grp.body, grp.lo, grp.hi, p.speed);
+            }
+            if (c < 0.0) return true;
+            const double reach = c / p.speed;
+            return gap(p, grp, from, tm - reach) || gap(p, grp, tm + reach, to);
+        };
+
+    // Tests one pair at t: true when it penetrates here or in the gap since it was last proven
+    // apart; otherwise sets when it next needs a look.
+    auto test = [&](SegmentScratch::Pair& p, const SegmentScratch::Group& grp, const PlacedShape& a2,
+                    const btVector3& alo, const btVector3& ahi, double t) {
         const PlacedShape& r = element(p.robot);
-        const double d2 = boxDistance2(lo(p.robot), hi(p.robot), alo, ahi);
-        double clearance = 0.0;
-        if (d2 > 0.0) {
-            clearance = std::sqrt(d2);
-        } else {
-            if (shapesPenetrate(r, a2, opt)) return true;
-            if (bounded && p.speed > 0.0) clearance = coreClearance(r, a2, safety) + kRound;
-        }
+        const double clearance = clearanceOf(r, lo(p.robot), hi(p.robot), a2, alo, ahi, p.speed);
+        if (clearance < 0.0) return true;
+        if (bounded && p.speed > 0.0 && p.seen && p.awake < t - clearance / p.speed &&
+            gap(p, grp, p.awake, t - clearance / p.speed))
+            return true;
+        p.seen = true;
         if (!bounded) p.awake = t;  // look again at the next sample
         else if (p.speed <= 0.0) p.awake = kNever;
-        else p.awake = t + std::max(0.0, clearance - kRound) / p.speed;
+        else p.awake = t + clearance / p.speed;
         return false;
     };
 
@@ -749,9 +795,9 @@ SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const
                 bool hit;
                 if (grp.self) {
                     const PlacedShape& other = element(p.other);
-                    hit = test(p, other, lo(p.other), hi(p.other), t);
+                    hit = test(p, grp, other, lo(p.other), hi(p.other), t);
                 } else {
-                    hit = test(p, *grp.body, grp.lo, grp.hi, t);
+                    hit = test(p, grp, *grp.body, grp.lo, grp.hi, t);
                 }
                 if (hit) {
                     out.free = false;

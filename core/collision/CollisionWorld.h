@@ -53,7 +53,8 @@ struct Attachment {
 // What CollisionWorld::checkSegment found on one straight joint-space segment.
 struct SegmentCheck {
     bool free = true;
-    int hitSample = -1;  // the first colliding sample (index in Trajectory::densify's order), if any
+    int hitSample = -1;  // the first colliding sample (index in Trajectory::densify's order), or the
+                         // sample after the first graze between samples, if any
     int samples = 0;     // samples of the segment in the range asked for
     int tested = 0;      // samples tested exactly; the others were proven free by the clearance bound
 };
@@ -117,8 +118,11 @@ public:
     // The straight segment a-b at the samples Trajectory({a, b}).densify(resolution) gives
     // (a + (b - a) * k / n, k = 0..n; with interiorOnly, k = 1..n-1), against the fixtures and
     // the robot itself (withFixtures) and the given objects; the first colliding sample in order
-    // is reported. Same verdict as testing every sample with robotCollides (or
-    // robotCollidesWithFixtures), but a sample is skipped when a clearance bound proves it free:
+    // is reported. Never passes a segment that testing every sample with robotCollides (or
+    // robotCollidesWithFixtures) refuses, and also refuses one that grazes a body between two
+    // samples (a pair that came within a step of touching is bisected down to 1/8 step; the hit
+    // is then reported at the sample after the graze). A sample is skipped when a clearance
+    // bound proves it free:
     // at a tested sample, every pair of bodies is at least d apart (their bounding boxes', or for
     // boxes that overlap their exact convex cores' distance, less the rounding), and along the
     // segment no point of a link moves faster than the robot's motion bounds allow

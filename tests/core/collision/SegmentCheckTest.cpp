@@ -61,7 +61,49 @@ int firstHit(const CollisionWorld& w, const Eigen::VectorXd& a, const Eigen::Vec
     return -1;
 }
 
+// Whether a configuration between sample k - 1 and sample k collides (tested 64 times denser).
+bool grazedBefore(const CollisionWorld& w, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                  const std::optional<Attachment>& held, std::span<const ObjectPlacement> objects,
+                  double resolution, bool withFixtures, int k) {
+    const int steps = std::max(1, int(std::ceil((b - a).norm() / resolution)));
+    for (int j = 1; j < 64; ++j) {
+        const double t = (k - 1 + j / 64.0) / steps;
+        const Eigen::VectorXd q = a + (b - a) * t;
+        if (withFixtures ? w.robotCollides(q, held, objects) : w.robotCollidesWithObjects(q, held, objects))
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
+
+TEST(SegmentCheck, FindsAGrazeBetweenTwoSamples) {
+    // A 2 cm ball passes between two samples 5 cm apart of the gripper's straight slide: every
+    // sample is free, the segment is not.
+    CollisionWorld w;
+    w.setRobot(RobotGeometry::fromModel(model("gripper"), makePose(0, 0, 0)));
+    const RobotGeometry& g = w.robot();
+    Eigen::VectorXd a = 0.5 * (g.lower + g.upper), b = a;
+    b[0] += 0.2;
+    // Where the hand is halfway between samples 1 and 2 (of 4), put a small ball under its
+    // fingertips, touching it by 1 mm only there.
+    const std::vector<geometry::Pose> at = w.linkPoses(a + (b - a) * 0.375);
+    const int ball = w.addObject("ball", Shape::sphere(0.005));
+    std::optional<int> found;
+    // Find a height where the mid-point collides and samples 1 and 2 do not.
+    for (double z = -0.3; z < 0.3 && !found; z += 0.0005) {
+        const geometry::Pose pose = makePose(at[std::size_t(g.toolLink)].translation().x(),
+                                             at[std::size_t(g.toolLink)].translation().y(), at[std::size_t(g.toolLink)].translation().z() + z);
+        const std::vector<ObjectPlacement> one{{ball, pose}};
+        if (!w.robotCollidesWithObjects(a + (b - a) * 0.375, {}, one)) continue;
+        if (firstHit(w, a, b, {}, one, 0.05, false, false) >= 0) continue;
+        const SegmentCheck r = w.checkSegment(a, b, {}, one, 0.05, false);
+        EXPECT_FALSE(r.free);
+        EXPECT_EQ(r.hitSample, 2);
+        found = 1;
+    }
+    EXPECT_TRUE(found.has_value()) << "no grazing placement found";
+}
 
 TEST(MotionBounds, NoLinkOriginMovesFasterThanItsBound) {
     for (const std::string name : {"panda", "gripper", "pusher"}) {
@@ -106,7 +148,7 @@ TEST(SegmentCheck, AgreesWithTestingEverySampleAndSkipsFreeOnes) {
         const CollisionWorld& w = c.world;
         Rng rng(21);
         long samples = 0, tested = 0;
-        int free = 0, blocked = 0;
+        int free = 0, blocked = 0, grazes = 0;
         for (int i = 0; i < 240; ++i) {
             const Eigen::VectorXd a = randomConfig(w.robot(), rng);
             Eigen::VectorXd b = randomConfig(w.robot(), rng);
@@ -118,8 +160,15 @@ TEST(SegmentCheck, AgreesWithTestingEverySampleAndSkipsFreeOnes) {
             const double res = i % 2 == 0 ? 0.005 : 0.02;
             const SegmentCheck r = w.checkSegment(a, b, held, c.placed, res, withFixtures, interior);
             const int expected = firstHit(w, a, b, held, c.placed, res, withFixtures, interior);
-            ASSERT_EQ(r.free, expected < 0) << name << " segment " << i;
-            ASSERT_EQ(r.hitSample, expected) << name << " segment " << i;
+            // Never misses a colliding sample; may find a graze between two samples earlier.
+            if (expected >= 0) ASSERT_FALSE(r.free) << name << " segment " << i;
+            if (r.hitSample != expected) {
+                ASSERT_FALSE(r.free);
+                ASSERT_TRUE(expected < 0 || r.hitSample < expected) << name << " segment " << i;
+                ASSERT_TRUE(grazedBefore(w, a, b, held, c.placed, res, withFixtures, r.hitSample))
+                    << name << " segment " << i;
+                ++grazes;
+            }
             ASSERT_LE(r.tested, r.samples);
             samples += r.samples;
             tested += r.tested;
@@ -127,6 +176,7 @@ TEST(SegmentCheck, AgreesWithTestingEverySampleAndSkipsFreeOnes) {
         }
         EXPECT_GT(free, 20) << name;
         EXPECT_GT(blocked, 5) << name;
+        EXPECT_LT(grazes, 10) << name;
         // The clearance bound proves some samples free without testing them.
         EXPECT_LT(tested, samples * 9 / 10) << name << ": " << tested << " of " << samples;
     }
