@@ -67,6 +67,10 @@ static void logSlowest(const char* phase) {
 
 }  // namespace
 
+// The asan and tsan test presets set HBF_SANITIZER: instrumented code runs several times slower,
+// so the wall-clock guards (not the checks of what happened) are loosened by this factor there.
+static double sanitizerSlowdown() { return qEnvironmentVariableIsSet("HBF_SANITIZER") ? 20.0 : 1.0; }
+
 class MainWindowTest : public QObject {
     Q_OBJECT
   private slots:
@@ -361,8 +365,8 @@ class MainWindowTest : public QObject {
         // above are what docs/gui.md reports. A single tick of 1017 ms was seen with the whole
         // suite running beside it (ctest -j2, load 8), so the guard is on p99 (a freeze shows in
         // many ticks) with a looser bound on the single worst tick.
-        QVERIFY2(run.p99 < 1000, qPrintable(QString::number(run.p99)));
-        QVERIFY2(run.worst < 3000, qPrintable(QString::number(run.worst)));
+        QVERIFY2(run.p99 < 1000 * sanitizerSlowdown(), qPrintable(QString::number(run.p99)));
+        QVERIFY2(run.worst < 3000 * sanitizerSlowdown(), qPrintable(QString::number(run.worst)));
         QElapsedTimer cancel;
         cancel.start();
         panel->cancel();
@@ -397,7 +401,7 @@ class MainWindowTest : public QObject {
         for (const auto& d : app->slowest(1000)) total += d.ms;
         qInfo("20 repaints of a label: %.1f ms in deliveries over 2 ms", total);
         QCOMPARE(window.sceneView()->framesRendered(), frames);  // the 3D view did not redraw
-        QVERIFY2(total / 20 < 25, qPrintable(QString::number(total)));
+        QVERIFY2(total / 20 < 25 * sanitizerSlowdown(), qPrintable(QString::number(total)));
     }
 
     void logKeepsMessages() {
