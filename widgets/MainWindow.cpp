@@ -130,7 +130,8 @@ MainWindow::~MainWindow() {
     // The document is a child and is destroyed after this body, by ~QObject: its signals (a
     // modified-state change as the undo stack goes) must not reach the half-destroyed window
     // (UBSan: member call on a MainWindow that is already being destroyed).
-    if (document_) document_->disconnect(this);
+    // Old documents whose deferred deletion has not run yet are children too.
+    for (SceneDocument* d : findChildren<SceneDocument*>()) d->disconnect(this);
 }
 
 QImage MainWindow::screenshot() {
@@ -204,6 +205,10 @@ void MainWindow::setDocument(SceneDocument* document) {
     updateEditActions();
     if (old) {
         undoGroup_->removeStack(old->undoStack());
+        // Nothing may hear from it again: its undo stack still signals while it is destroyed,
+        // which can be inside ~MainWindow when the deferred deletion has not run (UBSan,
+        // SceneDocumentTest::windowOpensShowsLoaderErrorsAndAsksBeforeLosingChanges).
+        old->disconnect();
         old->deleteLater();
     }
 }
