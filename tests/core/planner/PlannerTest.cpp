@@ -26,16 +26,21 @@ std::vector<std::string> names(const std::vector<Action>& plan) {
     return out;
 }
 
-// h of the initial state, read from the first StateExpanded event.
-double rootH(HeuristicKind kind, bool returnHome) {
-    auto p = keyDoorProblem(returnHome);
-    EventLog log;
+// Solves p with the given heuristic (other options default), recording the search's events.
+Result solveLogged(Problem& p, HeuristicKind kind, EventLog& log) {
     PlannerOptions o;
     o.heuristic = kind;
     Planner planner(o);
     planner.setObserver(&log);
     Control control;
-    planner.solve(*p, control);
+    return planner.solve(p, control);
+}
+
+// h of the initial state, read from the first StateExpanded event.
+double rootH(HeuristicKind kind, bool returnHome) {
+    auto p = keyDoorProblem(returnHome);
+    EventLog log;
+    solveLogged(*p, kind, log);
     for (const SearchEvent& e : log.events()) {
         if (const auto* x = std::get_if<StateExpanded>(&e)) return x->h;
     }
@@ -219,12 +224,7 @@ TEST(Planner, OnePickSupportsBothPreconditionsOfThePlace) {
     for (HeuristicKind kind : {HeuristicKind::Ff, HeuristicKind::Add}) {
         auto p = twoGraspProblem();
         EventLog log;
-        PlannerOptions o;
-        o.heuristic = kind;
-        Planner planner(o);
-        planner.setObserver(&log);
-        Control control;
-        const Result r = planner.solve(*p, control);
+        const Result r = solveLogged(*p, kind, log);
         ASSERT_TRUE(r.solved()) << r.message;
         EXPECT_EQ(names(r.plan), (std::vector<std::string>{"pick-g1", "place-g1"}));
         const ApproximatePlan* first = nullptr;
