@@ -143,10 +143,7 @@ void CollisionWorld::setRobot(RobotGeometry robot) {
             extent += options_.margin;
             const auto link = std::size_t(ls.link);
             movedBy.push_back(robot.movedBy[link]);
-            for (std::size_t j = 0; j < dof; ++j) {
-                const bool moves = (robot.movedBy[link] >> j) & 1;
-                rates.push_back(!moves ? 0.0 : robot.prismatic[j] ? 1.0 : robot.axisReach[link][j] + extent);
-            }
+            for (std::size_t j = 0; j < dof; ++j) rates.push_back(robot.pointRate(ls.link, int(j), extent));
         }
     }
     elementMovedBy_ = std::move(movedBy);
@@ -601,9 +598,8 @@ SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const
         extent += 1e-6;
         const auto tool = std::size_t(robot_->toolLink);
         heldMask = robot_->movedBy[tool];
-        g.rates.assign(dof, 0.0);
-        for (std::size_t j = 0; j < dof; ++j)
-            if ((heldMask >> j) & 1) g.rates[j] = robot_->prismatic[j] ? 1.0 : robot_->axisReach[tool][j] + extent;
+        g.rates.resize(dof);
+        for (std::size_t j = 0; j < dof; ++j) g.rates[j] = robot_->pointRate(int(tool), int(j), extent);
     }
     auto rateOf = [&](int robot) { return robot >= 0 ? &elementRates_[std::size_t(robot) * dof] : g.rates.data(); };
     auto maskOf = [&](int robot) { return robot >= 0 ? elementMovedBy_[std::size_t(robot)] : heldMask; };

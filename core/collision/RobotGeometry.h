@@ -58,6 +58,12 @@ struct RobotGeometry {
     std::vector<std::vector<double>> axisReach;
     std::vector<char> prismatic;
     bool hasMotionBounds() const { return !movedBy.empty(); }
+    // How far a point at most `extent` from link's origin moves per unit of joint j: 0 when j does
+    // not move the link, 1 for a prismatic j, axisReach[link][j] + extent for a revolute one.
+    double pointRate(int link, int j, double extent) const {
+        if (!((movedBy[std::size_t(link)] >> j) & 1)) return 0.0;
+        return prismatic[std::size_t(j)] ? 1.0 : axisReach[std::size_t(link)][std::size_t(j)] + extent;
+    }
 
     int linkCount() const { return static_cast<int>(linkNames.size()); }
     int dof() const { return static_cast<int>(lower.size()); }

@@ -97,14 +97,10 @@ void LazySweep::build() const {
     std::vector<double> rates(perGroup * static_cast<size_t>(dof), 0.0);
     if (bounded) {
         for (size_t b = 0; b < perGroup; ++b) {
-            const auto link = static_cast<size_t>(balls[b].link);
             const double extent = balls[b].centre.norm() + balls[b].radius;
-            for (int j = 0; j < dof; ++j) {
-                if (!((geometry.movedBy[link] >> j) & 1)) continue;
+            for (int j = 0; j < dof; ++j)
                 rates[b * static_cast<size_t>(dof) + static_cast<size_t>(j)] =
-                    geometry.prismatic[static_cast<size_t>(j)] ? 1.0
-                                                               : geometry.axisReach[link][static_cast<size_t>(j)] + extent;
-            }
+                    geometry.pointRate(balls[b].link, j, extent);
         }
     }
     std::vector<geometry::Pose> poses(links.size());
