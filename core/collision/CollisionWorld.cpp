@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -486,6 +485,8 @@ struct CollisionWorld::SegmentScratch {
     std::vector<Pair> pairs;
     std::vector<char> placed;    // per element at the current sample
     std::vector<geometry::Pose> between;  // link poses at a point between samples
+    Eigen::VectorXd qm;                   // that point
+    std::vector<std::pair<double, double>> gaps;  // stretches still to bisect
     std::vector<double> rates;   // per joint, for the held object
 };
 
@@ -722,14 +723,19 @@ SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const
         out.transform = toBullet(out.pose);
         shape->aabb(out.transform, olo, ohi);
     };
-    // True when the pair collides somewhere in (from, to), both ends free.
-    std::function<bool(const SegmentScratch::Pair&, const SegmentScratch::Group&, double, double)> gap =
-        [&](const SegmentScratch::Pair& p, const SegmentScratch::Group& grp, double from, double to) {
-            if (to - from < floor) return false;
-            const double tm = 0.5 * (from + to);
-            const Eigen::VectorXd qm = a + (b - a) * tm;
+    // True when the pair collides somewhere in (from, to), both ends free: depth first, the
+    // earlier half first, on a reused stack (this runs inside every segment check).
+    auto gap = [&](const SegmentScratch::Pair& p, const SegmentScratch::Group& grp, double from, double to) {
+        g.gaps.clear();
+        g.gaps.emplace_back(from, to);
+        while (!g.gaps.empty()) {
+            const auto [lo1, hi1] = g.gaps.back();
+            g.gaps.pop_back();
+            if (hi1 - lo1 < floor) continue;
+            const double tm = 0.5 * (lo1 + hi1);
+            g.qm = a + (b - a) * tm;
             queries_->fetch_add(1, std::memory_order_relaxed);
-            robot_->linkPoses(qm, g.between);
+            robot_->linkPoses(g.qm, g.between);
             placeAt(p.robot, sideA, aLo, aHi);
             double c;
             if (grp.self) {
@@ -740,8 +746,11 @@ SegmentCheck CollisionWorld::checkSegmentSamples(const Eigen::VectorXd& a, const
             }
             if (c < 0.0) return true;
             const double reach = c / p.speed;
-            return gap(p, grp, from, tm - reach) || gap(p, grp, tm + reach, to);
-        };
+            g.gaps.emplace_back(tm + reach, hi1);  // looked at after the earlier half
+            g.gaps.emplace_back(lo1, tm - reach);
+        }
+        return false;
+    };
 
     // Tests one pair at t: true when it penetrates here or in the gap since it was last proven
     // apart; otherwise sets when it next needs a look.
