@@ -166,9 +166,13 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
     Eigen::VectorXd q;
     for (size_t g = 0; g < groups_.size(); ++g) {
         if (groups_[g].bounds.exteriorDistance(centre) > radius) continue;
+        const Group& grp = groups_[g];
+        // The balls the object meets; a segment's stretch only needs to know there is one, the
+        // one-configuration sweep tests the links (and the held object) they belong to.
+        const bool byLink = grp.segment < 0;
         std::uint64_t links = 0;
         bool heldNear = false, near = false;
-        for (size_t i = 0; i < perGroup; ++i) {
+        for (size_t i = 0; i < perGroup && (byLink || !near); ++i) {
             if ((centres_[g * perGroup + i] - c).norm() > radii_[g * perGroup + i] + r) continue;
             near = true;
             const int link = ballLinks_[i];
@@ -177,8 +181,7 @@ bool LazySweep::collides(int object, const geometry::Pose& pose) const {
             else links = ~std::uint64_t(0);
         }
         if (!near) continue;
-        const Group& grp = groups_[g];
-        if (grp.segment >= 0) {
+        if (!byLink) {
             // The group's samples, and those of the next groups of the segment the object also
             // comes near, with the segment check's clearance bound (it skips samples the object
             // cannot reach).
