@@ -332,4 +332,37 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     return out;
 }
 
+const std::vector<Eigen::VectorXd>& ManipulationDomain::retreat(const Eigen::VectorXd& q,
+                                                                const planner::Control& control) {
+    std::vector<double> key(q.data(), q.data() + q.size());
+    if (auto it = retreats_.find(key); it != retreats_.end()) return it->second;
+    const ManipulationWorld& w = *world_;
+    robot::IkOptions o = w.ik().options();
+    o.maxAttempts = 1;  // from the seed only: no random restarts, no use of the run's generator
+    o.positionTolerance = o.orientationTolerance = 1e-4;
+    o.cancel = [&control] { return control.shouldStop(); };
+    const robot::InverseKinematics solver(w.robot(), o);
+    Rng unused(0);
+    bool cancelled = false;
+    auto solveNear = [&](const geometry::Pose& t,
+                         const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
+        counters_->add(counters_->ikCalls);
+        const robot::IkResult r =
+            solver.solve(robot::IkTarget::fullPose(t), w.base(), seed, unused);
+        if (r.status == robot::IkResult::Status::Cancelled) cancelled = true;
+        if (!r.solved()) return std::nullopt;
+        return r.q;
+    };
+    std::vector<Eigen::VectorXd> out;
+    geometry::Pose t = w.toolPose(q);
+    t.translation() += -0.08 * t.linear().col(2);
+    if (const auto back = solveNear(t, q)) {
+        t.translation() += Eigen::Vector3d(0, 0, 0.05);
+        if (const auto up = solveNear(t, *back)) out = {*back, *up};
+    }
+    static const std::vector<Eigen::VectorXd> kNone;
+    if (cancelled) return kNone;  // not memoised: the next call tries again
+    return retreats_.emplace(std::move(key), std::move(out)).first->second;
+}
+
 }  // namespace hbf::manipulation

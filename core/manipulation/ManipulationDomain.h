@@ -134,6 +134,14 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng,
                                            const planner::Control& control);
 
+    // The retreat of configuration q (not for the pusher): the tool backed out 8 cm along its
+    // approach axis, then raised 5 cm, each an IK solution seeded from the one before (one attempt
+    // each, so deterministic in q) -- the way a hand leaves or enters a grasp; searchMotion's
+    // detours start and end with it. {backed out, raised}, or empty when IK finds none. Memoised
+    // by q's joint values (every motion from one state's configuration needs the same one).
+    const std::vector<Eigen::VectorXd>& retreat(const Eigen::VectorXd& q,
+                                                const planner::Control& control);
+
   private:
     void declare();
 
@@ -150,6 +158,7 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
              std::vector<int>>
         motionIndex_;
     std::map<std::vector<double>, std::optional<Eigen::VectorXd>> ik_;
+    std::map<std::vector<double>, std::vector<Eigen::VectorXd>> retreats_;
     std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
 };
 

@@ -223,33 +223,9 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     if (path.empty() && !w.isPusher()) {
         // Retreat and approach: back the tool out along its approach axis, then up, at both ends
         // (the way a hand leaves and enters a grasp: a side grasp under a roof must slide out
-        // before it can rise), then connect the two raised configurations. Each step is an IK
-        // solution seeded from the one before.
-        auto solveNear = [&](const geometry::Pose& t,
-                             const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
-            robot::IkOptions o = w.ik().options();
-            o.maxAttempts = 1;
-            o.positionTolerance = o.orientationTolerance = 1e-4;
-            o.cancel = [&ctx] { return ctx.control.shouldStop(); };
-            d.counters().add(d.counters().ikCalls);
-            const robot::IkResult r =
-                robot::InverseKinematics(w.robot(), o)
-                    .solve(robot::IkTarget::fullPose(t), w.base(), seed, ctx.rng);
-            if (!r.solved()) return std::nullopt;
-            return r.q;
-        };
-        // {backed out, backed out and raised}, or nothing.
-        auto retreat = [&](const Eigen::VectorXd& q) -> std::vector<Eigen::VectorXd> {
-            geometry::Pose t = w.toolPose(q);
-            t.translation() += -0.08 * t.linear().col(2);
-            const auto back = solveNear(t, q);
-            if (!back) return {};
-            t.translation() += Eigen::Vector3d(0, 0, 0.05);
-            const auto up = solveNear(t, *back);
-            if (!up) return {};
-            return {*back, *up};
-        };
-        const auto r1 = retreat(from), r2 = retreat(to);
+        // before it can rise), then connect the two raised configurations.
+        const auto& r1 = d.retreat(from, ctx.control);
+        const auto& r2 = d.retreat(to, ctx.control);
         if (!r1.empty() && !r2.empty()) {
             const std::vector<Eigen::VectorXd> cand{from, r1[0], r1[1], r2[1], r2[0], to};
             if (pathFree(w, cand, held, objects)) path = cand;
