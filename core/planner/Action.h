@@ -23,6 +23,11 @@ struct Action {
     std::vector<Effect> effects;
     double cost = 1.0;
     std::shared_ptr<const ActionPayload> payload;
+    // An estimate stands in the relaxed graph for an action the domain has not worked out (the
+    // tabletop's motions in a hand context the state is not in: docs/algorithm.md, choice 17). The
+    // heuristic uses it like any action; the forward search never applies it and a plan holding
+    // one is invalid.
+    bool estimate = false;
 };
 
 }  // namespace hbf::planner

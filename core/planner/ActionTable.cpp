@@ -11,6 +11,7 @@ void mix(std::uint64_t& h, std::uint64_t x) {
 
 std::uint64_t hashOf(const Action& a) {
     std::uint64_t h = static_cast<std::uint64_t>(a.actionTemplate);
+    mix(h, a.estimate ? 1u : 0u);
     for (auto x : a.args) mix(h, static_cast<std::uint64_t>(x));
     mix(h, 0xABCDu);
     for (auto c : a.preconditions) mix(h, static_cast<std::uint64_t>(c));
@@ -21,7 +22,7 @@ std::uint64_t hashOf(const Action& a) {
 }
 
 bool sameAction(const Action& a, const Action& b) {
-    return a.actionTemplate == b.actionTemplate && a.args == b.args &&
+    return a.actionTemplate == b.actionTemplate && a.estimate == b.estimate && a.args == b.args &&
            a.preconditions == b.preconditions && a.effects == b.effects;
 }
 

@@ -9,7 +9,9 @@ namespace hbf::planner {
 
 bool HelpfulActions::applicable(ActionId a, const State& t) const {
     const ConstraintRegistry& reg = problem_.constraints();
-    for (ConstraintId c : problem_.actions().get(a).preconditions) {
+    const Action& action = problem_.actions().get(a);
+    if (action.estimate) return false;  // relaxed graph only (Action::estimate)
+    for (ConstraintId c : action.preconditions) {
         if (!reg.holds(c, t)) return false;
     }
     return true;

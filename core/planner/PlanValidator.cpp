@@ -13,6 +13,11 @@ ValidationReport PlanValidator::validate(const std::vector<Action>& plan) const 
     for (size_t i = 0; i < plan.size(); ++i) {
         const Action& a = plan[i];
         const std::string where = "step " + std::to_string(i + 1) + " (" + a.name + ")";
+        if (a.estimate) {
+            r.failedStep = static_cast<int>(i);
+            r.message = where + ": an estimate of the relaxed graph, not an executable action";
+            return r;
+        }
         for (ConstraintId c : a.preconditions) {
             if (!reg.contains(c)) {
                 r.failedStep = static_cast<int>(i);

@@ -271,7 +271,7 @@ std::unique_ptr<Problem> plateauProblem() {
     return p;
 }
 
-std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
+std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey, bool withEstimate) {
     auto p = std::make_unique<Problem>();
     p->name = "key-door";
     const VarId robot = p->addVariable("robot");
@@ -306,6 +306,10 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey) {
     if (withKey)
         add(pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)}, {{key, held}});
     add(unlock, "unlock", {}, {c.equality(robot, r1), c.equality(key, held)}, {{door, open}});
+    if (withEstimate) {
+        add(move, "move(r0,r2) [estimate]", {0, 2}, {c.equality(robot, r0)}, {{robot, r2}});
+        actions->back().estimate = true;
+    }
     p->setInitialState(State({r0, atR1, locked}));
     if (returnHome) {
         p->addGoal(c.equality(robot, r0));

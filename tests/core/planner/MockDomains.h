@@ -13,8 +13,11 @@ namespace hbf::planner::testing {
 // pick-key, unlock, move(r1,r2) (4 actions). From the initial state, by hand: h_add = 6, h_max = 4,
 // H_FF = 4. With `returnHome`, the goal is {robot = r0, door = open}: optimal plan 4 actions
 // (…, unlock, move(r1,r0)), but the relaxation thinks robot = r0 still holds: H_FF = 3, h_add = 4.
-// Without `withKey` there is no pick-key: infeasible, and every sampler exhausts.
-std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = true);
+// Without `withKey` there is no pick-key: infeasible, and every sampler exhausts. `withEstimate`
+// adds move(r0,r2) as an estimate (Action::estimate): the relaxation may use it (H_FF = 1 from the
+// start), the search may not.
+std::unique_ptr<Problem> keyDoorProblem(bool returnHome = false, bool withKey = true,
+                                        bool withEstimate = false);
 
 // A heuristic plateau with a never-exhausting sampler (the shape of the paper's P4, unstack then
 // stack). Block A rests on B; B must be pushed (goal b = goal). push-b needs the hand empty and A

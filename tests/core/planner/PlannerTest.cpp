@@ -106,6 +106,32 @@ TEST(Heuristics, ApproximatePlanIsTheRelaxedPlanInOrder) {
     EXPECT_EQ(plan, (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
 }
 
+TEST(Planner, EstimatesInformTheHeuristicButAreNeverApplied) {
+    auto p = keyDoorProblem(false, true, true);
+    EventLog log;
+    const Result r = solveLogged(*p, HeuristicKind::Ff, log);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock",
+                                                       "move(r1,r2)"}));
+    bool sawRoot = false;
+    for (const SearchEvent& e : log.events()) {
+        if (const auto* x = std::get_if<StateExpanded>(&e); x && !sawRoot) {
+            EXPECT_DOUBLE_EQ(x->h, 1.0) << "the relaxed plan is the estimate alone";
+            sawRoot = true;
+        }
+    }
+    EXPECT_TRUE(sawRoot);
+    const Action* estimate = nullptr;
+    for (ActionId a = 0; a < p->actions().size(); ++a) {
+        if (p->actions().get(a).estimate) estimate = &p->actions().get(a);
+    }
+    ASSERT_NE(estimate, nullptr);
+    const ValidationReport v = PlanValidator(*p).validate({*estimate});
+    EXPECT_FALSE(v.valid);
+    EXPECT_EQ(v.failedStep, 0);
+    EXPECT_NE(v.message.find("estimate"), std::string::npos) << v.message;
+}
+
 TEST(PlanValidator, RejectsCorruptedPlans) {
     auto p = keyDoorProblem();
     Control control;
