@@ -1,5 +1,6 @@
-// The domain's test constraints: InRegion, On and CollisionFree.
+// The domain's test constraints: InRegion, On, CollisionFree, SweepClear and HandNotIn.
 #include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/HandContextConstraint.h"
 #include "manipulation/InRegionConstraint.h"
 #include "manipulation/ManipulationDomain.h"
 #include "manipulation/OnConstraint.h"
@@ -132,6 +133,27 @@ std::vector<int> SweepClearConstraint::blockersIn(const planner::State& state) c
 std::string SweepClearConstraint::describe(const planner::Problem&) const {
     return "SweepClear(" + std::to_string(objects_.size()) + " objects, τ" +
            std::to_string(motion_) + ")";
+}
+
+HandNotInConstraint::HandNotInConstraint(std::shared_ptr<const ManipulationDomain> domain,
+                                         int object, planner::ValueId grasp)
+    : domain_(std::move(domain)), object_(object), grasp_(grasp) {}
+
+bool HandNotInConstraint::holds(const planner::State& state) const {
+    const ManipulationLayout& l = domain_->layout();
+    if (object_ < 0) return state[l.holding] != l.holdingNone;
+    return state[l.holding] != l.holdingObject.at(static_cast<size_t>(object_)) ||
+           state[l.grasp] != grasp_;
+}
+
+std::string HandNotInConstraint::key() const {
+    return std::to_string(object_) + "/" + std::to_string(grasp_);
+}
+
+std::string HandNotInConstraint::describe(const planner::Problem& problem) const {
+    if (object_ < 0) return "HandNotEmpty";
+    return "HandNotIn(" + domain_->world().object(object_).id + ", " +
+           problem.variable(domain_->layout().grasp).values.label(grasp_) + ")";
 }
 
 }  // namespace hbf::manipulation

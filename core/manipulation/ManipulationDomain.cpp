@@ -1,6 +1,7 @@
 #include "manipulation/ManipulationDomain.h"
 
 #include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/HandContextConstraint.h"
 #include "manipulation/InRegionConstraint.h"
 #include "manipulation/OnConstraint.h"
 #include "planner/Control.h"
@@ -252,6 +253,11 @@ ConstraintId ManipulationDomain::sweepClear(int motion) {
         std::make_unique<SweepClearConstraint>(shared_from_this(), motion));
 }
 
+ConstraintId ManipulationDomain::handNotIn(int object, ValueId grasp) {
+    return problem_.constraints().intern(
+        std::make_unique<HandNotInConstraint>(shared_from_this(), object, grasp));
+}
+
 std::vector<ConstraintId> ManipulationDomain::clearance(int motion) {
     const MotionRecord& m = motions_.at(static_cast<size_t>(motion));
     std::vector<ConstraintId> out;
@@ -353,12 +359,28 @@ const std::vector<Eigen::VectorXd>& ManipulationDomain::retreat(const Eigen::Vec
         if (!r.solved()) return std::nullopt;
         return r.q;
     };
+    // In steps of at most 2 cm, each seeded from the one before, and refused when a joint jumps
+    // more than kRetreatMaxJointStep between neighbours: the straight joint segment between two
+    // solutions on different IK branches swings the hand through what it just released (p3
+    // seed 6: the wrist turned 1.8 rad backing out of a side grasp, so every motion leaving that
+    // placement swept through the placed block and the block could never be left).
+    constexpr double kRetreatMaxJointStep = 0.3;
     std::vector<Eigen::VectorXd> out;
-    geometry::Pose t = w.toolPose(q);
-    t.translation() += -0.08 * t.linear().col(2);
-    if (const auto back = solveNear(t, q)) {
-        t.translation() += Eigen::Vector3d(0, 0, 0.05);
-        if (const auto up = solveNear(t, *back)) out = {*back, *up};
+    Eigen::VectorXd at = q;
+    auto move = [&](const Eigen::Vector3d& by, int steps) {
+        geometry::Pose t = w.toolPose(at);
+        for (int k = 0; k < steps; ++k) {
+            t.translation() += by / steps;
+            const auto next = solveNear(t, at);
+            if (!next || (*next - at).cwiseAbs().maxCoeff() > kRetreatMaxJointStep) return false;
+            at = *next;
+        }
+        return true;
+    };
+    const Eigen::Vector3d back = -0.08 * w.toolPose(q).linear().col(2);
+    if (move(back, 4)) {
+        const Eigen::VectorXd backedOut = at;
+        if (move(Eigen::Vector3d(0, 0, 0.05), 3)) out = {backedOut, at};
     }
     static const std::vector<Eigen::VectorXd> kNone;
     if (cancelled) return kNone;  // not memoised: the next call tries again

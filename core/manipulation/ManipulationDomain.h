@@ -109,6 +109,8 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     // The preconditions that make a motion collision-free: CollisionFree(o, τ) for each blocker,
     // then SweepClear(τ) when any other object is left (none for a one-object world).
     std::vector<planner::ConstraintId> clearance(int motion);
+    // HandNotIn(object, grasp); object -1: the hand is not empty (HandContextConstraint.h).
+    planner::ConstraintId handNotIn(int object, planner::ValueId grasp);
     planner::ConstraintId attribute(const std::vector<planner::VarId>& vars, int object) {
         return problem_.constraints().equality(vars.at(static_cast<size_t>(object)), layout_.yes);
     }
@@ -135,10 +137,11 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
                                            const planner::Control& control);
 
     // The retreat of configuration q (not for the pusher): the tool backed out 8 cm along its
-    // approach axis, then raised 5 cm, each an IK solution seeded from the one before (one attempt
-    // each, so deterministic in q) -- the way a hand leaves or enters a grasp; searchMotion's
-    // detours start and end with it. {backed out, raised}, or empty when IK finds none. Memoised
-    // by q's joint values (every motion from one state's configuration needs the same one).
+    // approach axis, then raised 5 cm, in IK steps of at most 2 cm each seeded from the one before
+    // (one attempt each, so deterministic in q), on one IK branch (no joint moves more than 0.3 rad
+    // between steps) -- the way a hand leaves or enters a grasp; searchMotion's detours and the
+    // motion estimates start or end with it. {backed out, raised}, or empty when IK finds none.
+    // Memoised by q's joint values (every motion from one state's configuration needs the same).
     const std::vector<Eigen::VectorXd>& retreat(const Eigen::VectorXd& q,
                                                 const planner::Control& control);
 

@@ -136,6 +136,29 @@ std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d,
     return std::make_shared<const LazySweep>(d.worldPtr(), path, checkResolution(d.world()), held);
 }
 
+// Whether an arm's hand can back out of (or come into) a grasp at q with the object at p: q's
+// retreat exists (one IK branch, 2 cm steps) and the empty hand is clear of the fixtures and of
+// the object where it has backed out and where it has risen (the motions through the retreat are
+// checked at the certified resolution when they are planned; this is the cheap filter). A Pick or
+// Place configuration without one is a trap (p3 seed 6: a side grasp the hand could only leave on
+// another IK branch, its wrist swinging through the block just placed: every motion out of it
+// had the block as a blocker, and the block could never be left). Always true for the pusher and
+// the floating gripper (its lift leaves any top grasp).
+bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
+                  const geometry::Pose& p, const planner::Control& control) {
+    const ManipulationWorld& w = d.world();
+    if (w.isPusher() || w.topGraspsOnly()) return true;
+    const auto& r = d.retreat(q, control);
+    if (r.empty()) return false;
+    const collision::ObjectPlacement self{object, p};
+    for (const Eigen::VectorXd& x : r) {
+        if (w.collision().robotCollidesWithFixtures(x) ||
+            w.collision().robotCollidesWithObjects(x, std::nullopt, std::span(&self, 1)))
+            return false;
+    }
+    return true;
+}
+
 // Samplers share this: the domain, and the schedule that decides which calls draw new samples
 // (docs/algorithm.md, item 14): in a search, once per growth of the backward search
 // (SamplerContext::growth) -- a later call of the same growth is idle, and the search drops the
@@ -349,6 +372,42 @@ Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const C
     return a;
 }
 
+// The estimate of Move or MoveHolding into `to` in hand context `tag` from wherever that context
+// begins (docs/algorithm.md, choice 17): no configuration precondition, the hand context's, and
+// HandNotIn(tag) -- where the state is in the context, the real motion from its configuration
+// counts instead. Relaxed graph only (Action::estimate).
+Action makeEstimateAction(ManipulationDomain& d, ValueId to, const ConfigTag& tag, int motion) {
+    const ManipulationLayout& l = d.layout();
+    const auto& qt = d.problem().variable(l.config).values;
+    Action a;
+    a.estimate = true;
+    auto payload = std::make_shared<ManipulationPayload>();
+    payload->path = d.motion(motion).path;
+    payload->held = d.motion(motion).held;
+    if (tag.held < 0) {
+        a.actionTemplate = l.move;
+        a.name = callName("Move", {"*", qt.label(to)}) + " [estimate]";
+        a.args = {kNoId, to, motion};
+        a.preconditions = {d.handEmpty()};
+        payload->kind = ManipulationActionKind::Move;
+    } else {
+        a.actionTemplate = l.moveHolding;
+        a.name = callName("MoveHolding",
+                          {"*", qt.label(to), d.world().object(tag.held).id,
+                           d.problem().variable(l.grasp).values.label(tag.grasp)}) +
+                 " [estimate]";
+        a.args = {kNoId, to, tag.held, tag.grasp, motion};
+        a.preconditions = {d.holding(tag.held), d.graspIs(tag.grasp)};
+        payload->kind = ManipulationActionKind::MoveHolding;
+        payload->object = tag.held;
+    }
+    a.preconditions.push_back(d.handNotIn(tag.held, tag.grasp));
+    for (ConstraintId c : d.clearance(motion)) a.preconditions.push_back(c);
+    a.effects = {{l.config, to}};
+    a.payload = std::move(payload);
+    return a;
+}
+
 // q = v: Move (hand empty) or MoveHolding from the state's configuration to v, in every hand
 // context v was sampled for (the home configuration: the state's own context).
 class MotionSampler final : public DomainSampler {
@@ -374,8 +433,19 @@ class MotionSampler final : public DomainSampler {
             const int held = dom.heldObject(ctx.state);
             tags = {ConfigTag{held, held >= 0 ? ctx.state[l.grasp] : kNoId}};
         }
+        const int heldNow = dom.heldObject(ctx.state);
+        const ConfigTag own{heldNow, heldNow >= 0 ? ctx.state[l.grasp] : kNoId};
         for (const ConfigTag& tag : tags) {
             if (ctx.control.shouldStop()) break;
+            if (!(tag == own)) {
+                // Another hand context than the state's: the motion cannot start here, it only
+                // informs the heuristic. An estimate stands for it (docs/algorithm.md, choice 17).
+                const int m = estimate(ctx, tag);
+                if (m < 0) continue;
+                batch.stats.accept();
+                batch.actions.push_back(makeEstimateAction(dom, target_, tag, m));
+                continue;
+            }
             // Reuse a motion already found when it is clear of the objects in this state.
             const auto& known = dom.motionsBetween(from, target_, tag);
             int chosen = -1;
@@ -412,7 +482,33 @@ class MotionSampler final : public DomainSampler {
     }
 
   private:
+    // The estimated motion into target_ in hand context `tag`, from anywhere: the target's
+    // retreat path (raised, backed out, the target), whose sweep the objects around the target
+    // must keep clear of; the target alone when it has none. One per context, shared by the
+    // estimates from every configuration. -1 when cancelled.
+    int estimate(SamplerContext& ctx, const ConfigTag& tag) {
+        for (const auto& [t, m] : estimates_)
+            if (t == tag) return m;
+        ManipulationDomain& dom = d();
+        const Eigen::VectorXd q = dom.config(target_);
+        std::vector<Eigen::VectorXd> path{q};
+        if (!w().isPusher()) {
+            const auto& r = dom.retreat(q, ctx.control);
+            if (ctx.control.shouldStop()) return -1;
+            if (!r.empty()) path = {r[1], r[0], q};
+        }
+        MotionRecord rec;
+        rec.held = tag.held >= 0 ? std::optional(dom.grasp(tag.grasp).attachment()) : std::nullopt;
+        rec.moved = tag.held;
+        rec.sweeps.push_back(sweepOf(dom, path, rec.held));
+        rec.path = std::move(path);
+        const int m = dom.addMotion(std::move(rec), ctx.state);
+        estimates_.emplace_back(tag, m);
+        return m;
+    }
+
     ValueId target_;
+    std::vector<std::pair<ConfigTag, int>> estimates_;
 };
 
 // --- pick ---------------------------------------------------------------------------------------
@@ -553,6 +649,10 @@ class PickSampler final : public DomainSampler {
         const collision::ObjectPlacement self{object_, p};
         if (w().collision().robotCollidesWithObjects(*q, std::nullopt, std::span(&self, 1))) {
             stats.reject("hand in collision with " + w().object(object_).id);
+            return std::nullopt;
+        }
+        if (!handCanLeave(dom, *q, object_, p, ctx.control)) {
+            stats.reject("no retreat from the grasp");
             return std::nullopt;
         }
         stats.accept();
@@ -854,6 +954,10 @@ class RelocateSampler final : public DomainSampler {
         const collision::Attachment att = gi.attachment();
         if (w().collision().robotCollidesWithFixtures(*q, att)) {
             batch.stats.reject("in collision with " + blockerAt(w(), *q, att, {}));
+            return false;
+        }
+        if (!handCanLeave(dom, *q, object_, p, ctx.control)) {
+            batch.stats.reject("no retreat from the grasp");
             return false;
         }
         batch.stats.accept();

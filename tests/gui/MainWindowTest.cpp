@@ -11,6 +11,7 @@
 #include "planner/Planner.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QListView>
@@ -38,6 +39,15 @@
 using hbf::gui::MainWindow;
 
 namespace {
+
+// H_0 does not solve p6 (docs/benchmarks.md): with it a run on p6 lasts until it is cancelled or
+// its time limit (H_FF solves p6 in well under a second now).
+void chooseHeuristicZero(hbf::gui::PlannerPanel* panel) {
+    auto* box = panel->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
+    QVERIFY(box);
+    box->setCurrentIndex(box->findData(int(hbf::planner::HeuristicKind::Zero)));
+    QCOMPARE(panel->options().heuristic, hbf::planner::HeuristicKind::Zero);
+}
 
 struct Ticks {
     double worst = 0;
@@ -224,6 +234,7 @@ class MainWindowTest : public QObject {
         window.openFile(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json"));
         QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
         hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        chooseHeuristicZero(panel);
         auto* status = panel->findChild<QLabel*>(QStringLiteral("plannerStatus"));
         QVERIFY(status);
         QSignalSpy finished(panel, &hbf::gui::PlannerPanel::finished);
@@ -345,6 +356,7 @@ class MainWindowTest : public QObject {
         const Ticks idle = exerciseView(
             view, 1500, [] { return true; }, "idle");
         hbf::gui::PlannerPanel* panel = window.plannerPanel();
+        chooseHeuristicZero(panel);
         panel->run();
         QVERIFY(panel->runner()->isActive());
         const Ticks run = exerciseView(

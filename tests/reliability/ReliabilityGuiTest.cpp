@@ -11,6 +11,7 @@
 #include "scene/SceneWriter.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -28,6 +29,15 @@
 using namespace hbf::gui;
 
 namespace {
+// H_0 does not solve p6 (docs/benchmarks.md): with it a run on p6 lasts until it is cancelled or
+// its time limit (H_FF solves p6 in well under a second now).
+void chooseHeuristicZero(hbf::gui::PlannerPanel* panel) {
+    auto* box = panel->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
+    QVERIFY(box);
+    box->setCurrentIndex(box->findData(int(hbf::planner::HeuristicKind::Zero)));
+    QCOMPARE(panel->options().heuristic, hbf::planner::HeuristicKind::Zero);
+}
+
 QString source(const QString& relative) {
     return QStringLiteral(HBF_SOURCE_DIR "/") + relative;
 }
@@ -304,6 +314,7 @@ class ReliabilityGuiTest : public QObject {
         QVERIFY(window->openFile(source(QStringLiteral("scenes/paper/p6_separate.json"))));
         QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
         QVERIFY(window->plannerPanel()->hasProblem());
+        chooseHeuristicZero(window->plannerPanel());
         window->plannerPanel()->run();
         QTRY_VERIFY_WITH_TIMEOUT(window->plannerPanel()->runner()->isActive(), 5000);
         QTest::qWait(1500);

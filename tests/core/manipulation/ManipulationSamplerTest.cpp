@@ -406,6 +406,91 @@ TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
     EXPECT_TRUE(emptyHanded);  // the same joints, hand-empty value: reached by Move
 }
 
+TEST(ManipulationSampler, MotionsInAnotherHandContextAreEstimates) {
+    // A Place configuration of A, reached from a state with the hand empty: the MoveHolding there
+    // cannot start in that state, so the sampler offers an estimate (docs/algorithm.md, choice
+    // 17); from a state holding A with the Place's grasp it plans the real motion.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/examples/pick_place_panda.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationLayout& l = d.layout();
+    const planner::Problem& p = *tp.problem;
+    const planner::State s = p.initialState();
+    const auto places = sample(tp, p.goal().front(), s, 3);
+    ASSERT_FALSE(places.empty());
+    const planner::Action& place = places.front();
+    ASSERT_EQ(place.actionTemplate, l.place);
+    const planner::ValueId q = place.args[0];
+    const int object = static_cast<int>(place.args[1]);
+    const planner::ValueId g = place.args[2];
+    const planner::ConstraintId atQ = d.atConfig(q);
+
+    const auto estimates = sample(tp, atQ, s, 1);
+    ASSERT_EQ(estimates.size(), 1u);
+    const planner::Action& e = estimates.front();
+    EXPECT_TRUE(e.estimate);
+    EXPECT_EQ(e.actionTemplate, l.moveHolding);
+    EXPECT_NE(e.name.find("[estimate]"), std::string::npos) << e.name;
+    EXPECT_TRUE(achieves(p, e, atQ, s));
+    const planner::ConstraintId notIn = d.handNotIn(object, g);
+    EXPECT_NE(std::find(e.preconditions.begin(), e.preconditions.end(), notIn),
+              e.preconditions.end());
+    for (planner::ConstraintId c : e.preconditions)
+        EXPECT_FALSE(c == d.atConfig(s[l.config])) << "an estimate starts anywhere";
+    // Its path is q's approach: it ends at q.
+    EXPECT_LT((payloadOf(e).path.back() - d.config(q)).norm(), 1e-12);
+    EXPECT_TRUE(p.constraints().holds(notIn, s));
+    EXPECT_TRUE(p.constraints().holds(d.handNotIn(-1, planner::kNoId), s) == false);
+
+    // Holding A with g where the robot is: the real motion from here.
+    planner::State holding = s.apply({{l.holding, l.holdingObject[static_cast<size_t>(object)]},
+                                      {l.grasp, g},
+                                      {l.pose[static_cast<size_t>(object)],
+                                       l.poseHeld[static_cast<size_t>(object)]}});
+    EXPECT_FALSE(p.constraints().holds(notIn, holding));
+    const auto real = sample(tp, atQ, holding, 1);
+    ASSERT_EQ(real.size(), 1u);
+    EXPECT_FALSE(real.front().estimate);
+    EXPECT_EQ(real.front().actionTemplate, l.moveHolding);
+    EXPECT_LT((payloadOf(real.front()).path.front() - d.config(s[l.config])).norm(), 1e-12);
+    EXPECT_LT((payloadOf(real.front()).path.back() - d.config(q)).norm(), 1e-12);
+    EXPECT_TRUE(pathClearOfFixtures(d.world(), payloadOf(real.front()).path,
+                                    d.grasp(g).attachment()));
+}
+
+TEST(ManipulationSampler, RetreatsStayOnOneIkBranch) {
+    // p3 seed 6: a side-grasp placement whose retreat IK jumped to another branch (joint 5 by
+    // 1.8 rad), so every motion out of it swept through the block just placed. A retreat now
+    // moves no joint more than 0.3 rad per 2 cm step, or there is none.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"));
+    ManipulationDomain& d = *tp.domain;
+    planner::Control control;
+    Eigen::VectorXd trap(7);
+    trap << 0.531538, 1.6127, -0.992968, -2.2209, -2.87, 1.27241, -1.22764;
+    const auto& r = d.retreat(trap, control);
+    if (!r.empty()) {
+        EXPECT_LE((r[0] - trap).cwiseAbs().maxCoeff(), 4 * 0.3 + 1e-9);
+        EXPECT_LE((r[1] - r[0]).cwiseAbs().maxCoeff(), 3 * 0.3 + 1e-9);
+    }
+    // Retreats of ordinary grasps exist and back the tool out 8 cm, then raise it 5 cm.
+    int found = 0;
+    const ManipulationWorld& w = d.world();
+    const planner::State s = tp.problem->initialState();
+    for (int o = 0; o < w.objectCount(); ++o) {
+        for (const planner::Action& pick : sample(tp, d.holding(o), s, 1)) {
+            const Eigen::VectorXd q = d.config(pick.args[0]);
+            const auto& rq = d.retreat(q, control);
+            if (rq.empty()) continue;
+            ++found;
+            const geometry::Pose t = w.toolPose(q), back = w.toolPose(rq[0]), up = w.toolPose(rq[1]);
+            EXPECT_NEAR((back.translation() - t.translation()).norm(), 0.08, 1e-3) << pick.name;
+            EXPECT_NEAR((up.translation() - back.translation()).z(), 0.05, 1e-3) << pick.name;
+            // The same answer the second time (memoised, and deterministic in q).
+            EXPECT_EQ(&d.retreat(q, control), &rq);
+        }
+    }
+    EXPECT_GT(found, 0);
+}
+
 TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
     // scenes/paper/p3_regrasp.json: green under a roof (side grasps only), its goal a walled bin
     // (top grasps only), blue in front of the slot. Each step of the regrasp has a sample.

@@ -95,6 +95,15 @@ class Tracer final : public planner::SearchObserver {
             std::cout << "  plan s" << x->state << " h=" << x->h << ":";
             for (planner::ActionId a : x->actions) std::cout << " " << p_.actions().get(a).name;
             std::cout << "\n";
+            // HBF_TRACE_PRE=1: each action of the plan with its preconditions.
+            static const char* pre = std::getenv("HBF_TRACE_PRE");
+            if (!pre) return;
+            for (planner::ActionId a : x->actions) {
+                std::cout << "    " << p_.actions().get(a).name << " needs:";
+                for (planner::ConstraintId q : p_.actions().get(a).preconditions)
+                    std::cout << " " << p_.constraints().get(q).describe(p_);
+                std::cout << "\n";
+            }
         }
     }
 
