@@ -137,15 +137,18 @@ std::shared_ptr<const LazySweep> sweepOf(const ManipulationDomain& d,
 }
 
 // Whether an arm's hand can back out of (or come into) a grasp at q with the object at p: q's
-// retreat exists (one IK branch, 2 cm steps) and the empty hand is clear of the fixtures and of
-// the object where it has backed out and where it has risen (the motions through the retreat are
-// checked at the certified resolution when they are planned; this is the cheap filter). A Pick or
-// Place configuration without one is a trap (p3 seed 6: a side grasp the hand could only leave on
-// another IK branch, its wrist swinging through the block just placed: every motion out of it
-// had the block as a blocker, and the block could never be left). Always true for the pusher and
-// the floating gripper (its lift leaves any top grasp).
+// retreat exists (one IK branch, 2 cm steps); where the hand has backed out and where it has
+// risen, the empty hand is clear of the fixtures and of the object, and the hand carrying the
+// object with the grasp is clear of the fixtures (a Pick leaves that way, a Place arrives that
+// way). The motions through the retreat are checked at the certified resolution when they are
+// planned; this is the cheap filter. A Pick or Place configuration without one is a trap (p3
+// seed 6: a side grasp the hand could only leave on another IK branch, its wrist swinging through
+// the block just placed: every motion out of it had the block as a blocker, and the block could
+// never be left).
+// Always true for the pusher and the floating gripper (its lift leaves any top grasp).
 bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
-                  const geometry::Pose& p, const planner::Control& control) {
+                  const geometry::Pose& p, const collision::Attachment& grasp,
+                  const planner::Control& control) {
     const ManipulationWorld& w = d.world();
     if (w.isPusher() || w.topGraspsOnly()) return true;
     const auto& r = d.retreat(q, control);
@@ -153,7 +156,8 @@ bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
     const collision::ObjectPlacement self{object, p};
     for (const Eigen::VectorXd& x : r) {
         if (w.collision().robotCollidesWithFixtures(x) ||
-            w.collision().robotCollidesWithObjects(x, std::nullopt, std::span(&self, 1)))
+            w.collision().robotCollidesWithObjects(x, std::nullopt, std::span(&self, 1)) ||
+            w.collision().robotCollidesWithFixtures(x, grasp))
             return false;
     }
     return true;
@@ -651,7 +655,7 @@ class PickSampler final : public DomainSampler {
             stats.reject("hand in collision with " + w().object(object_).id);
             return std::nullopt;
         }
-        if (!handCanLeave(dom, *q, object_, p, ctx.control)) {
+        if (!handCanLeave(dom, *q, object_, p, gi.attachment(), ctx.control)) {
             stats.reject("no retreat from the grasp");
             return std::nullopt;
         }
@@ -956,7 +960,7 @@ class RelocateSampler final : public DomainSampler {
             batch.stats.reject("in collision with " + blockerAt(w(), *q, att, {}));
             return false;
         }
-        if (!handCanLeave(dom, *q, object_, p, ctx.control)) {
+        if (!handCanLeave(dom, *q, object_, p, att, ctx.control)) {
             batch.stats.reject("no retreat from the grasp");
             return false;
         }
