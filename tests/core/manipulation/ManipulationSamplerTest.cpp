@@ -10,6 +10,7 @@
 #include "util/Random.h"
 
 #include <algorithm>
+#include <optional>
 
 using namespace hbf;
 using namespace hbf::manipulation;
@@ -61,6 +62,15 @@ bool pathClearOfFixtures(const ManipulationWorld& w, const std::vector<Eigen::Ve
             return false;
     }
     return true;
+}
+
+// The first Place the sampler of the goal's first constraint offers from the initial state (the
+// pick-and-place scenes: the object into its region), or nothing.
+std::optional<planner::Action> firstGoalPlace(TabletopProblem& tp) {
+    const auto places = sample(tp, tp.problem->goal().front(), tp.problem->initialState(), 3);
+    if (places.empty() || places.front().actionTemplate != tp.domain->layout().place)
+        return std::nullopt;
+    return places.front();
 }
 
 }  // namespace
@@ -383,10 +393,9 @@ TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
     ManipulationDomain& d = *tp.domain;
     const ManipulationLayout& l = d.layout();
     const planner::State s = tp.problem->initialState();
-    const auto places = sample(tp, tp.problem->goal().front(), s, 3);
-    ASSERT_FALSE(places.empty());
-    const planner::Action& place = places.front();
-    ASSERT_EQ(place.actionTemplate, l.place);
+    const auto first = firstGoalPlace(tp);
+    ASSERT_TRUE(first.has_value());
+    const planner::Action& place = *first;
     const planner::ValueId q = place.args[0];
     const int object = static_cast<int>(place.args[1]);
     const planner::ValueId g = place.args[2];
@@ -415,10 +424,9 @@ TEST(ManipulationSampler, MotionsInAnotherHandContextAreEstimates) {
     const ManipulationLayout& l = d.layout();
     const planner::Problem& p = *tp.problem;
     const planner::State s = p.initialState();
-    const auto places = sample(tp, p.goal().front(), s, 3);
-    ASSERT_FALSE(places.empty());
-    const planner::Action& place = places.front();
-    ASSERT_EQ(place.actionTemplate, l.place);
+    const auto first = firstGoalPlace(tp);
+    ASSERT_TRUE(first.has_value());
+    const planner::Action& place = *first;
     const planner::ValueId q = place.args[0];
     const int object = static_cast<int>(place.args[1]);
     const planner::ValueId g = place.args[2];
