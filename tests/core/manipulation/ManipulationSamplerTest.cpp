@@ -65,12 +65,21 @@ bool pathClearOfFixtures(const ManipulationWorld& w, const std::vector<Eigen::Ve
 }
 
 // The first Place the sampler of the goal's first constraint offers from the initial state (the
-// pick-and-place scenes: the object into its region), or nothing.
-std::optional<planner::Action> firstGoalPlace(TabletopProblem& tp) {
+// pick-and-place scenes: the object into its region), with its configuration, object and grasp;
+// or nothing.
+struct GoalPlace {
+    planner::Action action;
+    planner::ValueId q;
+    int object;
+    planner::ValueId g;
+};
+std::optional<GoalPlace> firstGoalPlace(TabletopProblem& tp) {
     const auto places = sample(tp, tp.problem->goal().front(), tp.problem->initialState(), 3);
     if (places.empty() || places.front().actionTemplate != tp.domain->layout().place)
         return std::nullopt;
-    return places.front();
+    const planner::Action& a = places.front();
+    return GoalPlace{a, static_cast<planner::ValueId>(a.args[0]), static_cast<int>(a.args[1]),
+                     static_cast<planner::ValueId>(a.args[2])};
 }
 
 }  // namespace
@@ -395,10 +404,7 @@ TEST(ManipulationSampler, APlaceConfigurationIsItsOwnValueAndPicksFromThere) {
     const planner::State s = tp.problem->initialState();
     const auto first = firstGoalPlace(tp);
     ASSERT_TRUE(first.has_value());
-    const planner::Action& place = *first;
-    const planner::ValueId q = place.args[0];
-    const int object = static_cast<int>(place.args[1]);
-    const planner::ValueId g = place.args[2];
+    const auto& [place, q, object, g] = *first;
     ASSERT_EQ(d.tagsOf(q).size(), 1u);
     EXPECT_EQ(d.tagsOf(q).front().held, object);
     // After the Place, robot at q, hand empty, the object where the Place put it.
@@ -426,10 +432,7 @@ TEST(ManipulationSampler, MotionsInAnotherHandContextAreEstimates) {
     const planner::State s = p.initialState();
     const auto first = firstGoalPlace(tp);
     ASSERT_TRUE(first.has_value());
-    const planner::Action& place = *first;
-    const planner::ValueId q = place.args[0];
-    const int object = static_cast<int>(place.args[1]);
-    const planner::ValueId g = place.args[2];
+    const auto& [place, q, object, g] = *first;
     const planner::ConstraintId atQ = d.atConfig(q);
 
     const auto estimates = sample(tp, atQ, s, 1);
