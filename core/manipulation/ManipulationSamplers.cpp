@@ -756,7 +756,10 @@ class RelocateSampler final : public DomainSampler {
         // Existing values first (reuse, §3): the target pose itself, or known poses of the object.
         std::vector<ValueId> candidates;
         if (target_.kind == Target::Kind::ExactPose) {
-            candidates.push_back(target_.pose);
+            // A pose resting on another object is a Stack's (the OnObject sampler's, with its
+            // condition on the object below), never a Place's (see satisfies()).
+            const auto exact = dom.pose(object_, target_.pose);
+            if (exact && w().supportUnder(object_, *exact) >= 0) candidates.push_back(target_.pose);
         } else if (target_.kind != Target::Kind::OnObject &&
                    target_.kind != Target::Kind::PutDown) {
             const planner::ValueTable& t =
@@ -793,6 +796,11 @@ class RelocateSampler final : public DomainSampler {
     bool satisfies(ValueId v) {
         const auto p = d().pose(object_, v);
         if (!p) return false;
+        // A known pose resting on another object (a Stack's, drawn while that object stood where
+        // it stood then) is no Place target: a Place has no condition on the object below, which
+        // may have moved by the time the Place is done (random scene 259: F put down on B's first
+        // pose after B had been moved, in mid-air).
+        if (w().supportUnder(object_, *p) < 0) return false;
         switch (target_.kind) {
             case Target::Kind::Region:
                 return w().inRegion(object_, *p, target_.region);

@@ -502,6 +502,27 @@ TEST(ManipulationSampler, RetreatsStayOnOneIkBranch) {
     EXPECT_GT(found, 0);
 }
 
+TEST(ManipulationSampler, APoseOnAnotherObjectIsNeverAPlaceTarget) {
+    // p4: red starts on black. Putting red back at that pose is a Stack on black (with black's
+    // pose as a condition), never a Place: a Place has no condition on the object below, and
+    // random scene 259's plan put F down on B's first pose after B had moved, in mid-air.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p4_stacking.json"));
+    ManipulationDomain& d = *tp.domain;
+    const ManipulationLayout& l = d.layout();
+    const ManipulationWorld& w = d.world();
+    const int red = w.objectIndex("red");
+    const planner::State s = tp.problem->initialState();
+    const planner::ValueId onBlack = s[l.pose[static_cast<size_t>(red)]];
+    ASSERT_LT(w.supportUnder(red, *d.pose(red, onBlack)), 0);
+    const planner::State holding =
+        s.apply({{l.holding, l.holdingObject[static_cast<size_t>(red)]},
+                 {l.grasp, d.graspsOf(red).front()},
+                 {l.pose[static_cast<size_t>(red)], l.poseHeld[static_cast<size_t>(red)]}});
+    const auto actions = sample(tp, d.poseIs(red, onBlack), holding, 3);
+    for (const planner::Action& a : actions)
+        EXPECT_NE(a.actionTemplate, l.place) << a.name << " puts red on black's pose as a Place";
+}
+
 TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
     // scenes/paper/p3_regrasp.json: green under a roof (side grasps only), its goal a walled bin
     // (top grasps only), blue in front of the slot. Each step of the regrasp has a sample.
