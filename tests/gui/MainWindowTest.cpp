@@ -7,8 +7,11 @@
 #include "SceneView.h"
 #include "Settings.h"
 #include "SurfaceFormat.h"
+#include "manipulation/ManipulationPayload.h"
 #include "manipulation/TabletopProblem.h"
 #include "planner/Planner.h"
+#include "scene/RobotJointCount.h"
+#include "scene/SceneLoader.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -225,6 +228,47 @@ class MainWindowTest : public QObject {
                  QStringLiteral("(initial state)"));
         auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
         QVERIFY(approximate);
+    }
+
+    // Determinism (issue 7, docs/reliability.md): the workbench's run on a file and a headless
+    // solve of the same file with the run's options give the same plan, action by action and
+    // waypoint by waypoint.
+    void guiPlanEqualsTheHeadlessPlan() {
+        for (const char* relative : {"scenes/examples/push_cabinet.json", "scenes/examples/kitchen.json",
+                                     "scenes/paper/p3_regrasp.json"}) {
+            const QString path = QStringLiteral(HBF_SOURCE_DIR "/") + QLatin1String(relative);
+            MainWindow window;
+            QSignalSpy opened(&window, &MainWindow::documentOpened);
+            window.openFile(path);
+            QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
+            hbf::gui::PlannerPanel* panel = window.plannerPanel();
+            QSignalSpy finished(panel, &hbf::gui::PlannerPanel::finished);
+            panel->run();
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+            const auto gui = finished.front().front().value<hbf::planner::Result>();
+            QVERIFY2(gui.solved(), relative);
+
+            auto problem = hbf::manipulation::buildProblem(
+                hbf::scene::loadScene(path.toStdString(), hbf::scene::fullLoadOptions()));
+            hbf::planner::Control control;
+            if (panel->runTimeLimit() > 0) control.setTimeLimit(panel->runTimeLimit());
+            const hbf::planner::Result headless =
+                hbf::planner::Planner(panel->runOptions()).solve(*problem, control);
+            QVERIFY2(headless.solved(), relative);
+            QCOMPARE(gui.plan.size(), headless.plan.size());
+            for (size_t i = 0; i < gui.plan.size(); ++i) {
+                QCOMPARE(gui.plan[i].name, headless.plan[i].name);
+                const auto* a =
+                    dynamic_cast<const hbf::manipulation::ManipulationPayload*>(gui.plan[i].payload.get());
+                const auto* b = dynamic_cast<const hbf::manipulation::ManipulationPayload*>(
+                    headless.plan[i].payload.get());
+                QVERIFY(a && b);
+                QCOMPARE(a->path.size(), b->path.size());
+                for (size_t k = 0; k < a->path.size(); ++k) QVERIFY(a->path[k] == b->path[k]);
+            }
+            qInfo("%s: the workbench's plan and the headless one: %zu identical actions", relative,
+                  gui.plan.size());
+        }
     }
 
     void statusLineFollowsPauseAndResume() {
