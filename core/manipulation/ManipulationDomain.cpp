@@ -7,6 +7,7 @@
 #include "planner/Control.h"
 #include "util/Random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -319,13 +320,17 @@ void ManipulationDomain::rememberMotion(ValueId from, ValueId to, const ConfigTa
 }
 
 std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose& tool, Rng& rng,
-                                                           const planner::Control& control) {
+                                                           const planner::Control& control,
+                                                           int attempts) {
     const ManipulationWorld& w = *world_;
+    robot::IkOptions options = w.ik().options();
+    if (attempts > 0) options.maxAttempts = std::min(attempts, options.maxAttempts);
     std::vector<double> key = poseData(tool);
-    if (auto it = ik_.find(key); it != ik_.end()) return it->second;
+    if (auto it = ik_.find(key);
+        it != ik_.end() && (it->second.q || it->second.attempts >= options.maxAttempts))
+        return it->second.q;
     const robot::IkTarget target = w.isPusher() ? robot::IkTarget::position(tool.translation())
                                                 : robot::IkTarget::fullPose(tool, false);
-    robot::IkOptions options = w.ik().options();
     options.cancel = [&control] { return control.shouldStop(); };
     const robot::InverseKinematics solver(w.robot(), options);
     // Seeded from home: solutions near one configuration keep motions between them short.
@@ -334,7 +339,7 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     if (r.status == robot::IkResult::Status::Cancelled) return std::nullopt;  // not cached
     std::optional<Eigen::VectorXd> out;
     if (r.solved()) out = r.q;
-    ik_.emplace(std::move(key), out);
+    ik_[std::move(key)] = IkEntry{out, options.maxAttempts};
     return out;
 }
 

@@ -132,9 +132,11 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     void rememberMotion(planner::ValueId from, planner::ValueId to, const ConfigTag& tag,
                         int motion);
     // IK for a tool pose, cached by the pose's exact coordinates: a configuration, or nullopt when
-    // none was found (also cached: the same target is not retried).
+    // none was found (also cached: the same target is not retried with as many attempts or
+    // fewer). `attempts` (0: the world's IK setting, 12 for arms) bounds the random restarts; a
+    // failure cached with fewer attempts than a later call asks for is solved again.
     std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng,
-                                           const planner::Control& control);
+                                           const planner::Control& control, int attempts = 0);
 
     // The retreat of configuration q (not for the pusher): the tool backed out 8 cm along its
     // approach axis, then raised 5 cm, in IK steps of at most 2 cm each seeded from the one before
@@ -160,7 +162,11 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     std::map<std::tuple<planner::ValueId, planner::ValueId, int, planner::ValueId>,
              std::vector<int>>
         motionIndex_;
-    std::map<std::vector<double>, std::optional<Eigen::VectorXd>> ik_;
+    struct IkEntry {
+        std::optional<Eigen::VectorXd> q;
+        int attempts = 0;  // the restarts the answer was found (or not found) with
+    };
+    std::map<std::vector<double>, IkEntry> ik_;
     std::map<std::vector<double>, std::vector<Eigen::VectorXd>> retreats_;
     std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
 };

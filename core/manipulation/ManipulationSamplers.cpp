@@ -40,6 +40,8 @@ constexpr double kHandPushMaxJointStep = 0.3;
 // Motions between two values are recomputed at most this often (different states may need
 // different detours around the movable objects).
 constexpr int kMaxMotionsPerPair = 3;
+// IK restarts for a placement drawn at random (ManipulationDomain::solveIk; arms have 12).
+constexpr int kPlaceIkAttempts = 8;
 
 std::string callName(const char* f, std::initializer_list<std::string> args) {
     std::string out(f);
@@ -958,7 +960,11 @@ class RelocateSampler final : public DomainSampler {
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const GraspInfo& gi = dom.grasp(g);
-        const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control);
+        // Fewer IK restarts for a drawn placement: another draw replaces one that fails, and
+        // these failures were most of p5's IK (2399 of 6262 placements, each costing every
+        // restart). An exact pose (a regrasp's, a pick's elsewhere) has no replacement: all of them.
+        const int attempts = target_.kind == Target::Kind::ExactPose ? 0 : kPlaceIkAttempts;
+        const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control, attempts);
         if (!q) {
             batch.stats.reject("no IK solution");
             return false;

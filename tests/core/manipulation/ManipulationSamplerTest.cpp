@@ -523,6 +523,35 @@ TEST(ManipulationSampler, APoseOnAnotherObjectIsNeverAPlaceTarget) {
         EXPECT_NE(a.actionTemplate, l.place) << a.name << " puts red on black's pose as a Place";
 }
 
+TEST(ManipulationSampler, AnIkFailureIsRetriedOnlyWithMoreAttempts) {
+    // Placements drawn at random get fewer IK restarts than picks; a target that failed with
+    // few is solved again when a caller asks for more, never again with as many or fewer.
+    TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"));
+    ManipulationDomain& d = *tp.domain;
+    const DomainCounters& c = d.counters();
+    Rng rng(3);
+    planner::Control control;
+    geometry::Pose far = geometry::Pose::Identity();
+    far.translation() = d.world().base().translation() + Eigen::Vector3d(3.0, 0.0, 0.5);
+    const auto calls = [&] { return DomainCounters::get(c.ikCalls); };
+    const auto before = calls();
+    EXPECT_FALSE(d.solveIk(far, rng, control, 2).has_value());
+    EXPECT_EQ(calls(), before + 1);
+    EXPECT_FALSE(d.solveIk(far, rng, control, 2).has_value());  // cached
+    EXPECT_FALSE(d.solveIk(far, rng, control, 1).has_value());  // cached, fewer asked
+    EXPECT_EQ(calls(), before + 1);
+    EXPECT_FALSE(d.solveIk(far, rng, control).has_value());  // all restarts: solved again
+    EXPECT_EQ(calls(), before + 2);
+    EXPECT_FALSE(d.solveIk(far, rng, control, 6).has_value());  // cached with 12
+    EXPECT_EQ(calls(), before + 2);
+    // A solution is cached whatever the attempts.
+    const auto q = d.solveIk(d.world().toolPose(d.world().homeConfiguration()), rng, control, 1);
+    ASSERT_TRUE(q.has_value());
+    const auto n = calls();
+    EXPECT_TRUE(d.solveIk(d.world().toolPose(d.world().homeConfiguration()), rng, control).has_value());
+    EXPECT_EQ(calls(), n);
+}
+
 TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
     // scenes/paper/p3_regrasp.json: green under a roof (side grasps only), its goal a walled bin
     // (top grasps only), blue in front of the slot. Each step of the regrasp has a sample.
