@@ -162,6 +162,29 @@ class WanderSampler final : public Sampler {
     int count_ = 0;
 };
 
+// Appends a ground action to a mock domain's list (its ListSamplers offer it).
+void addAction(std::vector<Action>& list, TemplateId t, std::string name,
+               std::vector<std::int64_t> args, std::vector<ConstraintId> pre,
+               std::vector<Effect> eff) {
+    Action x;
+    x.actionTemplate = t;
+    x.name = std::move(name);
+    x.args = std::move(args);
+    x.preconditions = std::move(pre);
+    x.effects = std::move(eff);
+    list.push_back(std::move(x));
+}
+
+// Every equality constraint gets a ListSampler over the domain's actions.
+void offerByEquality(Problem& p, std::shared_ptr<const std::vector<Action>> list) {
+    p.samplers().add(
+        "equality",
+        [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
+            const auto& eq = static_cast<const EqualityConstraint&>(k);
+            return std::make_unique<ListSampler>(list, eq.var(), eq.value());
+        });
+}
+
 }  // namespace
 
 std::unique_ptr<Problem> twoGraspProblem() {
@@ -182,31 +205,15 @@ std::unique_ptr<Problem> twoGraspProblem() {
     const TemplateId place = p->addTemplate({"place", {"g"}, ""});
     ConstraintRegistry& c = p->constraints();
     auto actions = std::make_shared<std::vector<Action>>();
-    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
-                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
-        Action x;
-        x.actionTemplate = t;
-        x.name = std::move(name);
-        x.args = std::move(args);
-        x.preconditions = std::move(pre);
-        x.effects = std::move(eff);
-        actions->push_back(std::move(x));
-    };
     for (const auto& [g, name] : {std::pair{g0, "pick-g0"}, std::pair{g1, "pick-g1"}}) {
-        add(pick, name, {g}, {c.equality(hand, empty), c.equality(a, table)},
-            {{hand, holdsA}, {grasp, g}, {a, held}});
+        addAction(*actions, pick, name, {g}, {c.equality(hand, empty), c.equality(a, table)},
+                  {{hand, holdsA}, {grasp, g}, {a, held}});
     }
-    add(place, "place-g1", {g1}, {c.equality(hand, holdsA), c.equality(grasp, g1)},
-        {{hand, empty}, {grasp, none}, {a, goal}});
+    addAction(*actions, place, "place-g1", {g1}, {c.equality(hand, holdsA), c.equality(grasp, g1)},
+              {{hand, empty}, {grasp, none}, {a, goal}});
     p->setInitialState(State({empty, none, table}));
     p->addGoal(c.equality(a, goal));
-    std::shared_ptr<const std::vector<Action>> list = actions;
-    p->samplers().add(
-        "equality",
-        [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
-            const auto& eq = static_cast<const EqualityConstraint&>(k);
-            return std::make_unique<ListSampler>(list, eq.var(), eq.value());
-        });
+    offerByEquality(*p, actions);
     return p;
 }
 
@@ -233,23 +240,14 @@ std::unique_ptr<Problem> plateauProblem() {
     ConstraintRegistry& c = p->constraints();
     const ConstraintId aOffB = c.intern(std::make_unique<NotEqual>(a, onB, "a off b"));
     auto actions = std::make_shared<std::vector<Action>>();
-    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
-                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
-        Action x;
-        x.actionTemplate = t;
-        x.name = std::move(name);
-        x.args = std::move(args);
-        x.preconditions = std::move(pre);
-        x.effects = std::move(eff);
-        actions->push_back(std::move(x));
-    };
-    add(move, "move(r0,r1)", {r0, r1}, {c.equality(robot, r0)}, {{robot, r1}});
-    add(move, "move(r1,r0)", {r1, r0}, {c.equality(robot, r1)}, {{robot, r0}});
-    add(pick, "pick-a", {}, {c.equality(robot, r0), c.equality(hand, empty), c.equality(a, onB)},
-        {{hand, holdsA}, {a, held}});
-    add(place, "place-a", {}, {c.equality(robot, r1), c.equality(hand, holdsA)},
-        {{hand, empty}, {a, away}});
-    add(push, "push-b", {}, {c.equality(hand, empty), aOffB}, {{b, goal}});
+    addAction(*actions, move, "move(r0,r1)", {r0, r1}, {c.equality(robot, r0)}, {{robot, r1}});
+    addAction(*actions, move, "move(r1,r0)", {r1, r0}, {c.equality(robot, r1)}, {{robot, r0}});
+    addAction(*actions, pick, "pick-a", {},
+              {c.equality(robot, r0), c.equality(hand, empty), c.equality(a, onB)},
+              {{hand, holdsA}, {a, held}});
+    addAction(*actions, place, "place-a", {}, {c.equality(robot, r1), c.equality(hand, holdsA)},
+              {{hand, empty}, {a, away}});
+    addAction(*actions, push, "push-b", {}, {c.equality(hand, empty), aOffB}, {{b, goal}});
     p->setInitialState(State({r0, empty, onB, start}));
     p->addGoal(c.equality(b, goal));
     std::shared_ptr<const std::vector<Action>> list = actions;
@@ -289,25 +287,18 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey, bool with
     const TemplateId unlock = p->addTemplate({"unlock", {}, ""});
     ConstraintRegistry& c = p->constraints();
     auto actions = std::make_shared<std::vector<Action>>();
-    auto add = [&](TemplateId t, std::string name, std::vector<std::int64_t> args,
-                   std::vector<ConstraintId> pre, std::vector<Effect> eff) {
-        Action a;
-        a.actionTemplate = t;
-        a.name = std::move(name);
-        a.args = std::move(args);
-        a.preconditions = std::move(pre);
-        a.effects = std::move(eff);
-        actions->push_back(std::move(a));
-    };
-    add(move, "move(r0,r1)", {0, 1}, {c.equality(robot, r0)}, {{robot, r1}});
-    add(move, "move(r1,r0)", {1, 0}, {c.equality(robot, r1)}, {{robot, r0}});
-    add(move, "move(r1,r2)", {1, 2}, {c.equality(robot, r1), c.equality(door, open)},
-        {{robot, r2}});
+    addAction(*actions, move, "move(r0,r1)", {0, 1}, {c.equality(robot, r0)}, {{robot, r1}});
+    addAction(*actions, move, "move(r1,r0)", {1, 0}, {c.equality(robot, r1)}, {{robot, r0}});
+    addAction(*actions, move, "move(r1,r2)", {1, 2},
+              {c.equality(robot, r1), c.equality(door, open)}, {{robot, r2}});
     if (withKey)
-        add(pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)}, {{key, held}});
-    add(unlock, "unlock", {}, {c.equality(robot, r1), c.equality(key, held)}, {{door, open}});
+        addAction(*actions, pick, "pick-key", {}, {c.equality(robot, r1), c.equality(key, atR1)},
+                  {{key, held}});
+    addAction(*actions, unlock, "unlock", {}, {c.equality(robot, r1), c.equality(key, held)},
+              {{door, open}});
     if (withEstimate) {
-        add(move, "move(r0,r2) [estimate]", {0, 2}, {c.equality(robot, r0)}, {{robot, r2}});
+        addAction(*actions, move, "move(r0,r2) [estimate]", {0, 2}, {c.equality(robot, r0)},
+                  {{robot, r2}});
         actions->back().estimate = true;
     }
     p->setInitialState(State({r0, atR1, locked}));
@@ -317,13 +308,7 @@ std::unique_ptr<Problem> keyDoorProblem(bool returnHome, bool withKey, bool with
     } else {
         p->addGoal(c.equality(robot, r2));
     }
-    std::shared_ptr<const std::vector<Action>> list = actions;
-    p->samplers().add(
-        "equality",
-        [list](ConstraintId, const Constraint& k, const Problem&) -> std::unique_ptr<Sampler> {
-            const auto& eq = static_cast<const EqualityConstraint&>(k);
-            return std::make_unique<ListSampler>(list, eq.var(), eq.value());
-        });
+    offerByEquality(*p, actions);
     return p;
 }
 
