@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <numbers>
 #include <set>
@@ -347,67 +348,45 @@ bool motionFreeIn(const ManipulationDomain& d, int motion, const planner::State&
     return true;
 }
 
+// Move or MoveHolding from `from` to `to` in hand context `tag` along `motion`. With from = kNoId,
+// the estimate of that motion from wherever the context begins (docs/algorithm.md, choice 17): no
+// configuration precondition, the hand context's, and HandNotIn(tag) -- where the state is in
+// the context, the real motion from its configuration counts instead. Relaxed graph only
+// (Action::estimate).
 Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const ConfigTag& tag,
                         int motion) {
     const ManipulationLayout& l = d.layout();
     const ManipulationWorld& w = d.world();
     const MotionRecord& m = d.motion(motion);
+    const bool estimate = from == kNoId;
     Action a;
+    a.estimate = estimate;
     auto payload = std::make_shared<ManipulationPayload>();
     payload->path = m.path;
     payload->held = m.held;
     const auto& qt = d.problem().variable(l.config).values;
+    const std::string fromLabel = estimate ? "*" : qt.label(from);
+    if (!estimate) a.preconditions.push_back(d.atConfig(from));
     if (tag.held < 0) {
         a.actionTemplate = l.move;
-        a.name = callName("Move", {qt.label(from), qt.label(to)});
+        a.name = callName("Move", {fromLabel, qt.label(to)});
         a.args = {from, to, motion};
-        a.preconditions = {d.atConfig(from), d.handEmpty()};
+        a.preconditions.push_back(d.handEmpty());
         payload->kind = ManipulationActionKind::Move;
     } else {
         a.actionTemplate = l.moveHolding;
-        a.name = callName("MoveHolding", {qt.label(from), qt.label(to), w.object(tag.held).id,
+        a.name = callName("MoveHolding", {fromLabel, qt.label(to), w.object(tag.held).id,
                                           d.problem().variable(l.grasp).values.label(tag.grasp)});
         a.args = {from, to, tag.held, tag.grasp, motion};
-        a.preconditions = {d.atConfig(from), d.holding(tag.held), d.graspIs(tag.grasp)};
+        a.preconditions.push_back(d.holding(tag.held));
+        a.preconditions.push_back(d.graspIs(tag.grasp));
         payload->kind = ManipulationActionKind::MoveHolding;
         payload->object = tag.held;
     }
-    for (ConstraintId c : d.clearance(motion)) a.preconditions.push_back(c);
-    a.effects = {{l.config, to}};
-    a.payload = std::move(payload);
-    return a;
-}
-
-// The estimate of Move or MoveHolding into `to` in hand context `tag` from wherever that context
-// begins (docs/algorithm.md, choice 17): no configuration precondition, the hand context's, and
-// HandNotIn(tag) -- where the state is in the context, the real motion from its configuration
-// counts instead. Relaxed graph only (Action::estimate).
-Action makeEstimateAction(ManipulationDomain& d, ValueId to, const ConfigTag& tag, int motion) {
-    const ManipulationLayout& l = d.layout();
-    const auto& qt = d.problem().variable(l.config).values;
-    Action a;
-    a.estimate = true;
-    auto payload = std::make_shared<ManipulationPayload>();
-    payload->path = d.motion(motion).path;
-    payload->held = d.motion(motion).held;
-    if (tag.held < 0) {
-        a.actionTemplate = l.move;
-        a.name = callName("Move", {"*", qt.label(to)}) + " [estimate]";
-        a.args = {kNoId, to, motion};
-        a.preconditions = {d.handEmpty()};
-        payload->kind = ManipulationActionKind::Move;
-    } else {
-        a.actionTemplate = l.moveHolding;
-        a.name = callName("MoveHolding",
-                          {"*", qt.label(to), d.world().object(tag.held).id,
-                           d.problem().variable(l.grasp).values.label(tag.grasp)}) +
-                 " [estimate]";
-        a.args = {kNoId, to, tag.held, tag.grasp, motion};
-        a.preconditions = {d.holding(tag.held), d.graspIs(tag.grasp)};
-        payload->kind = ManipulationActionKind::MoveHolding;
-        payload->object = tag.held;
+    if (estimate) {
+        a.name += " [estimate]";
+        a.preconditions.push_back(d.handNotIn(tag.held, tag.grasp));
     }
-    a.preconditions.push_back(d.handNotIn(tag.held, tag.grasp));
     for (ConstraintId c : d.clearance(motion)) a.preconditions.push_back(c);
     a.effects = {{l.config, to}};
     a.payload = std::move(payload);
@@ -446,10 +425,10 @@ class MotionSampler final : public DomainSampler {
             if (!(tag == own)) {
                 // Another hand context than the state's: the motion cannot start here, it only
                 // informs the heuristic. An estimate stands for it (docs/algorithm.md, choice 17).
-                const int m = estimate(ctx, tag);
-                if (m < 0) continue;
+                const Action* e = estimate(ctx, tag);
+                if (!e) continue;
                 batch.stats.accept();
-                batch.actions.push_back(makeEstimateAction(dom, target_, tag, m));
+                batch.actions.push_back(*e);
                 continue;
             }
             // Reuse a motion already found when it is clear of the objects in this state.
@@ -488,19 +467,19 @@ class MotionSampler final : public DomainSampler {
     }
 
   private:
-    // The estimated motion into target_ in hand context `tag`, from anywhere: the target's
-    // retreat path (raised, backed out, the target), whose sweep the objects around the target
-    // must keep clear of; the target alone when it has none. One per context, shared by the
-    // estimates from every configuration. -1 when cancelled.
-    int estimate(SamplerContext& ctx, const ConfigTag& tag) {
-        for (const auto& [t, m] : estimates_)
-            if (t == tag) return m;
+    // The estimate of the motion into target_ in hand context `tag`, from anywhere, along the
+    // target's retreat path (raised, backed out, the target), whose sweep the objects around the
+    // target must keep clear of; the target alone when it has none. One per context, built once
+    // and offered to every state; null when cancelled.
+    const Action* estimate(SamplerContext& ctx, const ConfigTag& tag) {
+        for (const auto& [t, a] : estimates_)
+            if (t == tag) return &a;
         ManipulationDomain& dom = d();
         const Eigen::VectorXd q = dom.config(target_);
         std::vector<Eigen::VectorXd> path{q};
         if (!w().isPusher()) {
             const auto& r = dom.retreat(q, ctx.control);
-            if (ctx.control.shouldStop()) return -1;
+            if (ctx.control.shouldStop()) return nullptr;
             if (!r.empty()) path = {r[1], r[0], q};
         }
         MotionRecord rec;
@@ -509,12 +488,12 @@ class MotionSampler final : public DomainSampler {
         rec.sweeps.push_back(sweepOf(dom, path, rec.held));
         rec.path = std::move(path);
         const int m = dom.addMotion(std::move(rec), ctx.state);
-        estimates_.emplace_back(tag, m);
-        return m;
+        estimates_.emplace_back(tag, makeMotionAction(dom, kNoId, target_, tag, m));
+        return &estimates_.back().second;
     }
 
     ValueId target_;
-    std::vector<std::pair<ConfigTag, int>> estimates_;
+    std::deque<std::pair<ConfigTag, Action>> estimates_;  // stable addresses
 };
 
 // --- pick ---------------------------------------------------------------------------------------
