@@ -158,9 +158,9 @@ bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
     if (r.empty()) return false;
     const collision::ObjectPlacement self{object, p};
     for (const Eigen::VectorXd& x : r) {
-        if (w.collision().robotCollidesWithFixtures(x) ||
-            w.collision().robotCollidesWithObjects(x, std::nullopt, std::span(&self, 1)) ||
-            w.collision().robotCollidesWithFixtures(x, grasp))
+        // The carrying hand's fixture test covers the empty hand's (the same links and more).
+        if (w.collision().robotCollidesWithFixtures(x, grasp) ||
+            w.collision().robotCollidesWithObjects(x, std::nullopt, std::span(&self, 1)))
             return false;
     }
     return true;
