@@ -8,6 +8,7 @@
 #include "manipulation/ManipulationPayload.h"
 #include "planner/SearchObserver.h"
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -66,6 +67,23 @@ class Tracer final : public planner::SearchObserver {
                 }
             };
             for (planner::ConstraintId g : p_.goal()) why(g, 0);
+            // HBF_TRACE_PREFIX=Move(q24: every action of that name prefix the state's graph
+            // has not reached, with its unreached preconditions.
+            static const char* prefix = std::getenv("HBF_TRACE_PREFIX");
+            if (prefix) {
+                std::set<planner::ActionId> done(x->reachedActions.begin(),
+                                                 x->reachedActions.end());
+                for (const auto& [a, pres] : pre_) {
+                    const std::string& name = p_.actions().get(a).name;
+                    if (name.rfind(prefix, 0) != 0) continue;
+                    std::cout << "    " << (done.count(a) ? "reached " : "UNREACHED ") << name
+                              << " needs:";
+                    for (planner::ConstraintId q : pres)
+                        if (!reached.count(q))
+                            std::cout << " " << p_.constraints().get(q).describe(p_);
+                    std::cout << "\n";
+                }
+            }
             return;
         }
         if (const auto* x = std::get_if<planner::StateExpanded>(&e)) {
@@ -98,10 +116,20 @@ class Tracer final : public planner::SearchObserver {
             // HBF_TRACE_PRE=1: each action of the plan with its preconditions.
             static const char* pre = std::getenv("HBF_TRACE_PRE");
             if (!pre) return;
+            std::set<planner::ConstraintId> needed;
+            for (planner::ActionId a : x->actions)
+                for (planner::ConstraintId q : p_.actions().get(a).preconditions) needed.insert(q);
+            for (planner::ConstraintId g : p_.goal()) needed.insert(g);
             for (planner::ActionId a : x->actions) {
                 std::cout << "    " << p_.actions().get(a).name << " needs:";
                 for (planner::ConstraintId q : p_.actions().get(a).preconditions)
                     std::cout << " " << p_.constraints().get(q).describe(p_);
+                std::cout << "; achieves:";
+                for (planner::ConstraintId q : needed) {
+                    const auto& v = ach_[q];
+                    if (std::find(v.begin(), v.end(), a) != v.end())
+                        std::cout << " " << p_.constraints().get(q).describe(p_);
+                }
                 std::cout << "\n";
             }
         }
