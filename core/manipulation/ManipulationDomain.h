@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
+#include <tuple>
 #include <vector>
 
 namespace hbf {
@@ -147,6 +149,27 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     const std::vector<Eigen::VectorXd>& retreat(const Eigen::VectorXd& q,
                                                 const planner::Control& control);
 
+    // The configuration that picks an object at one of its pose values with one grasp, once it
+    // has been looked for (ManipulationSamplers' pickConfiguration): config is kNoId and
+    // `rejected` says why when there is none. Keyed by (object, pose value, grasp).
+    struct PickConfig {
+        planner::ValueId config = planner::kNoId;
+        std::string rejected;
+    };
+    std::map<std::tuple<int, planner::ValueId, planner::ValueId>, PickConfig>& pickConfigs() {
+        return pickConfigs_;
+    }
+
+    // The motions an object has been asked to keep clear of (by CollisionFree(o, m) and
+    // SweepClear(m) relocations) in the growths of one state, oldest first. A relocation drawn for
+    // one of them prefers poses clear of the others: one placement out of every way (p3: blue must
+    // clear the hand's approach to green, its palm at the grasp and green's way out; three
+    // placements, each out of one of them, left blue in the way of another and the search on a
+    // plateau).
+    std::vector<int>& clearRequests(planner::StateId state, int object) {
+        return clearRequests_[{state, object}];
+    }
+
   private:
     void declare();
 
@@ -168,6 +191,8 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     };
     std::map<std::vector<double>, IkEntry> ik_;
     std::map<std::vector<double>, std::vector<Eigen::VectorXd>> retreats_;
+    std::map<std::tuple<int, planner::ValueId, planner::ValueId>, PickConfig> pickConfigs_;
+    std::map<std::pair<planner::StateId, int>, std::vector<int>> clearRequests_;
     std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
 };
 

@@ -166,6 +166,43 @@ bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
     return true;
 }
 
+// The configuration that picks `object` at pose p (its value pv) with grasp g: an IK solution
+// clear of the fixtures and of the object, from which the hand can leave (handCanLeave). Found
+// once per (object, pose value, grasp) and shared by the pick sampler (the Pick's configuration)
+// and the motion sampler (where an estimate of a motion carrying the object starts). kNoId when
+// there is none; `why` then says why.
+ValueId pickConfiguration(ManipulationDomain& d, planner::SamplerContext& ctx, int object,
+                          const geometry::Pose& p, ValueId pv, ValueId g, std::string* why) {
+    auto& memo = d.pickConfigs();
+    const auto key = std::make_tuple(object, pv, g);
+    if (auto it = memo.find(key); it != memo.end()) {
+        if (why) *why = it->second.rejected;
+        return it->second.config;
+    }
+    const ManipulationWorld& w = d.world();
+    const GraspInfo& gi = d.grasp(g);
+    ManipulationDomain::PickConfig out;
+    const auto q = d.solveIk(p * gi.toolInObject, ctx.rng, ctx.control);
+    const collision::ObjectPlacement self{object, p};
+    if (!q) {
+        out.rejected = "no IK solution";
+    } else if (w.collision().robotCollidesWithFixtures(*q)) {
+        out.rejected = "in collision with " + blockerAt(w, *q, std::nullopt, {});
+    } else if (w.collision().robotCollidesWithObjects(*q, std::nullopt, std::span(&self, 1))) {
+        out.rejected = "hand in collision with " + w.object(object).id;
+    } else if (!handCanLeave(d, *q, object, p, gi.attachment(), ctx.control)) {
+        out.rejected = "no retreat from the grasp";
+    } else {
+        out.config = d.addConfig(*q, ConfigTag{});
+    }
+    if (ctx.control.shouldStop() && out.config == kNoId) {
+        if (why) *why = "cancelled";
+        return kNoId;  // not memoised: a cancelled IK or retreat may have cut the search short
+    }
+    if (why) *why = out.rejected;
+    return memo.emplace(key, std::move(out)).first->second.config;
+}
+
 // Samplers share this: the domain, and the schedule that decides which calls draw new samples
 // (docs/algorithm.md, item 14): in a search, once per growth of the backward search
 // (SamplerContext::growth) -- a later call of the same growth is idle, and the search drops the
@@ -283,6 +320,29 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         std::vector<Eigen::VectorXd> cand{from, via, to};
         if (pathFree(w, cand, held, objects)) path = cand;
     }
+    // Planned against the fixtures only, as the paper does: the objects in the sweep become the
+    // motion's blockers. An arm still leaves and enters through the ends' retreats when they are
+    // clear of the fixtures, and RRT-Connect joins the raised ends: a path that reaches a grasp
+    // any other way can sweep through the very object the grasp is for (or the one just
+    // released), a blocker no relocation can clear (p3 seed 47: every Move from green's release
+    // configuration to blue's grasp swept through blue, and the state had h = inf).
+    std::vector<Eigen::VectorXd> head, tail;  // from .. raised, raised .. to (arms)
+    if (path.empty() && arm) {
+        const auto& r1 = d.retreat(from, ctx.control);
+        const auto& r2 = d.retreat(to, ctx.control);
+        if (!r1.empty() && !r2.empty()) {
+            std::vector<Eigen::VectorXd> h{from, r1[0], r1[1]}, t{r2[1], r2[0], to};
+            if (pathFree(w, h, held, {}) && pathFree(w, t, held, {})) {
+                head = std::move(h);
+                tail = std::move(t);
+                if (segmentFree(w, head.back(), tail.front(), held, {})) {
+                    path = head;
+                    path.insert(path.end(), tail.begin(), tail.end());
+                    avoided = false;
+                }
+            }
+        }
+    }
     if (path.empty() && w.motionPlanner().isSegmentValid(from, to, held)) {
         path = {from, to};
         avoided = false;
@@ -290,9 +350,17 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
     if (path.empty() && !ctx.control.shouldStop()) {
         avoided = false;
         d.counters().add(d.counters().rrtQueries);
-        motion::MotionRequest req{from, to, held};
-        const motion::MotionResult r =
+        const bool viaRetreats = !head.empty();
+        motion::MotionRequest req{viaRetreats ? head.back() : from,
+                                  viaRetreats ? tail.front() : to, held};
+        motion::MotionResult r =
             w.motionPlanner().plan(req, ctx.rng, [&ctx] { return ctx.control.shouldStop(); });
+        if (r.solved() && viaRetreats) {
+            std::vector<Eigen::VectorXd> full(head.begin(), head.end() - 1);
+            for (const auto& q : r.trajectory.waypoints()) full.push_back(q);
+            full.insert(full.end(), tail.begin() + 1, tail.end());
+            r.trajectory = motion::Trajectory(std::move(full));
+        }
         if (r.solved() && pathFree(w, r.trajectory.waypoints(), held, {})) {
             path = r.trajectory.waypoints();
         } else if (r.solved()) {
@@ -348,25 +416,25 @@ bool motionFreeIn(const ManipulationDomain& d, int motion, const planner::State&
     return true;
 }
 
-// Move or MoveHolding from `from` to `to` in hand context `tag` along `motion`. With from = kNoId,
-// the estimate of that motion from wherever the context begins (docs/algorithm.md, choice 17): no
-// configuration precondition, the hand context's, and HandNotIn(tag) -- where the state is in
-// the context, the real motion from its configuration counts instead. Relaxed graph only
-// (Action::estimate).
+// Move or MoveHolding from `from` to `to` in hand context `tag` along `motion`. An estimate
+// stands for a motion in a context the state is not in (docs/algorithm.md, choice 17): it starts
+// where the context begins, at `from` (the configuration that picks the held object) or, with
+// from = kNoId, anywhere (no configuration precondition); it needs the hand context's conditions
+// and HandNotIn(tag) -- where the state is in the context, the real motion from its configuration
+// counts instead. Relaxed graph only (Action::estimate).
 Action makeMotionAction(ManipulationDomain& d, ValueId from, ValueId to, const ConfigTag& tag,
-                        int motion) {
+                        int motion, bool estimate = false) {
     const ManipulationLayout& l = d.layout();
     const ManipulationWorld& w = d.world();
     const MotionRecord& m = d.motion(motion);
-    const bool estimate = from == kNoId;
     Action a;
     a.estimate = estimate;
     auto payload = std::make_shared<ManipulationPayload>();
     payload->path = m.path;
     payload->held = m.held;
     const auto& qt = d.problem().variable(l.config).values;
-    const std::string fromLabel = estimate ? "*" : qt.label(from);
-    if (!estimate) a.preconditions.push_back(d.atConfig(from));
+    const std::string fromLabel = from == kNoId ? "*" : qt.label(from);
+    if (from != kNoId) a.preconditions.push_back(d.atConfig(from));
     if (tag.held < 0) {
         a.actionTemplate = l.move;
         a.name = callName("Move", {fromLabel, qt.label(to)});
@@ -467,33 +535,62 @@ class MotionSampler final : public DomainSampler {
     }
 
   private:
-    // The estimate of the motion into target_ in hand context `tag`, from anywhere, along the
-    // target's retreat path (raised, backed out, the target), whose sweep the objects around the
-    // target must keep clear of; the target alone when it has none. One per context, built once
+    // The estimate of the motion into target_ in hand context `tag`. It ends with the target's
+    // retreat path (raised, backed out, the target), whose sweep the objects around the target
+    // must keep clear of (the target alone when it has none). Where the state does not hold the
+    // context's object, the context begins with the Pick of the object where it stands: the
+    // estimate starts at that Pick's configuration and begins with its retreat, carrying the
+    // object, a sweep the other objects must keep clear of too (p3 seed 53: blue set down beside
+    // green's slot, out of the way of the empty hand coming in but in the way of green coming
+    // out; once green was picked, every motion out had blue as a blocker, and blue could not be
+    // moved with green in the hand). Elsewhere (the object held with another grasp, or no Pick
+    // where it stands: the regrasp) it starts anywhere. One per context and start, built once
     // and offered to every state; null when cancelled.
     const Action* estimate(SamplerContext& ctx, const ConfigTag& tag) {
-        for (const auto& [t, a] : estimates_)
-            if (t == tag) return &a;
         ManipulationDomain& dom = d();
-        const Eigen::VectorXd q = dom.config(target_);
-        std::vector<Eigen::VectorXd> path{q};
-        if (!w().isPusher()) {
-            const auto& r = dom.retreat(q, ctx.control);
+        const ManipulationLayout& l = dom.layout();
+        ValueId source = kNoId;
+        if (tag.held >= 0 && !w().isPusher() && !w().topGraspsOnly()) {
+            const ValueId pv = ctx.state[l.pose[static_cast<size_t>(tag.held)]];
+            if (const auto p = dom.pose(tag.held, pv))
+                source = pickConfiguration(dom, ctx, tag.held, *p, pv, tag.grasp, nullptr);
             if (ctx.control.shouldStop()) return nullptr;
-            if (!r.empty()) path = {r[1], r[0], q};
         }
+        for (const auto& e : estimates_)
+            if (e.tag == tag && e.source == source) return &e.action;
+        const Eigen::VectorXd q = dom.config(target_);
         MotionRecord rec;
         rec.held = tag.held >= 0 ? std::optional(dom.grasp(tag.grasp).attachment()) : std::nullopt;
         rec.moved = tag.held;
-        rec.sweeps.push_back(sweepOf(dom, path, rec.held));
-        rec.path = std::move(path);
+        std::vector<Eigen::VectorXd> into{q};
+        if (!w().isPusher()) {
+            const auto& r = dom.retreat(q, ctx.control);
+            if (ctx.control.shouldStop()) return nullptr;
+            if (!r.empty()) into = {r[1], r[0], q};
+        }
+        if (source != kNoId) {
+            const Eigen::VectorXd qs = dom.config(source);
+            const auto& r = dom.retreat(qs, ctx.control);  // not empty: pickConfiguration
+            if (ctx.control.shouldStop()) return nullptr;
+            std::vector<Eigen::VectorXd> exit{qs};
+            exit.insert(exit.end(), r.begin(), r.end());
+            rec.sweeps.push_back(sweepOf(dom, exit, rec.held));
+            rec.path = std::move(exit);
+        }
+        rec.sweeps.push_back(sweepOf(dom, into, rec.held));
+        rec.path.insert(rec.path.end(), into.begin(), into.end());
         const int m = dom.addMotion(std::move(rec), ctx.state);
-        estimates_.emplace_back(tag, makeMotionAction(dom, kNoId, target_, tag, m));
-        return &estimates_.back().second;
+        estimates_.push_back({tag, source, makeMotionAction(dom, source, target_, tag, m, true)});
+        return &estimates_.back().action;
     }
 
     ValueId target_;
-    std::deque<std::pair<ConfigTag, Action>> estimates_;  // stable addresses
+    struct Estimate {
+        ConfigTag tag;
+        ValueId source;  // where it starts (a Pick's configuration), kNoId: anywhere
+        Action action;
+    };
+    std::deque<Estimate> estimates_;  // stable addresses
 };
 
 // --- pick ---------------------------------------------------------------------------------------
@@ -622,26 +719,14 @@ class PickSampler final : public DomainSampler {
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const GraspInfo& gi = dom.grasp(g);
-        const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control);
-        if (!q) {
-            stats.reject("no IK solution");
-            return std::nullopt;
-        }
-        if (w().collision().robotCollidesWithFixtures(*q)) {
-            stats.reject("in collision with " + blockerAt(w(), *q, std::nullopt, {}));
-            return std::nullopt;
-        }
-        const collision::ObjectPlacement self{object_, p};
-        if (w().collision().robotCollidesWithObjects(*q, std::nullopt, std::span(&self, 1))) {
-            stats.reject("hand in collision with " + w().object(object_).id);
-            return std::nullopt;
-        }
-        if (!handCanLeave(dom, *q, object_, p, gi.attachment(), ctx.control)) {
-            stats.reject("no retreat from the grasp");
+        std::string why;
+        const ValueId qv = pickConfiguration(dom, ctx, object_, p, pv, g, &why);
+        if (qv == kNoId) {
+            stats.reject(why);
             return std::nullopt;
         }
         stats.accept();
-        const ValueId qv = dom.addConfig(*q, ConfigTag{});
+        const Eigen::VectorXd q = dom.config(qv);
         Action a;
         a.actionTemplate = l.pick;
         a.name = callName(
@@ -653,17 +738,17 @@ class PickSampler final : public DomainSampler {
         // 1 cm is a one-sample sweep, and every other object must be CollisionFree of it (an object
         // stacked on top intersects it and has to be moved first, as in the paper's P4).
         if (w().objectCount() > 1) {
-            const geometry::Pose tool = w().toolPose(*q);
+            const geometry::Pose tool = w().toolPose(q);
             geometry::Pose up = geometry::Pose::Identity();
             up.translation().z() = 0.01;
             const collision::Attachment lifted{object_,
                                                tool.inverse() * up * tool * gi.attachment().grasp};
             MotionRecord lift;
-            lift.path = {*q};
+            lift.path = {q};
             lift.held = lifted;
             lift.moved = object_;
             lift.sweeps.push_back(
-                std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{*q},
+                std::make_shared<const LazySweep>(dom.worldPtr(), std::vector<Eigen::VectorXd>{q},
                                                   std::optional<collision::Attachment>(lifted)));
             const int m = dom.addMotion(std::move(lift), ctx.state);
             for (ConstraintId c : dom.clearance(m)) a.preconditions.push_back(c);
@@ -674,7 +759,7 @@ class PickSampler final : public DomainSampler {
             {l.pose[static_cast<size_t>(object_)], l.poseHeld[static_cast<size_t>(object_)]}};
         auto payload = std::make_shared<ManipulationPayload>();
         payload->kind = ManipulationActionKind::Pick;
-        payload->path = {*q};
+        payload->path = {q};
         payload->held = gi.attachment();
         payload->object = object_;
         payload->objectBefore = p;
@@ -715,6 +800,14 @@ class RelocateSampler final : public DomainSampler {
 
     SampleBatch next(SamplerContext& ctx) override {
         SampleBatch batch;
+        others_.clear();
+        if (target_.kind == Target::Kind::OutOfSweep) {
+            std::vector<int>& asked = d().clearRequests(ctx.stateId, object_);
+            if (std::find(asked.begin(), asked.end(), target_.motion) == asked.end())
+                asked.push_back(target_.motion);
+            for (auto it = asked.rbegin(); it != asked.rend() && others_.size() < 8; ++it)
+                if (*it != target_.motion) others_.push_back(*it);
+        }
         if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
@@ -745,16 +838,26 @@ class RelocateSampler final : public DomainSampler {
                    target_.kind != Target::Kind::PutDown) {
             const planner::ValueTable& t =
                 dom.problem().variable(l.pose[static_cast<size_t>(object_)]).values;
+            // Those clear of the other sweeps the object must clear first (see clearRequests).
+            std::vector<ValueId> rest;
             for (ValueId v = 0; v < t.size() && static_cast<int>(candidates.size()) < 3; ++v) {
                 if (v == current || t.data(v).empty() || offered_.count({current, v})) continue;
-                if (satisfies(v)) candidates.push_back(v);
+                if (!satisfies(v)) continue;
+                if (clearOfOthers(v))
+                    candidates.push_back(v);
+                else
+                    rest.push_back(v);
             }
+            for (size_t i = 0; i < rest.size() && candidates.size() < 3; ++i)
+                candidates.push_back(rest[i]);
         }
         int accepted = 0;
         for (ValueId v : candidates) {
             offered_.insert({current, v});
-            accepted +=
+            const int made =
                 relocate(ctx, currentPose, current, *dom.pose(object_, v), v, baseValue, batch);
+            // One in another sweep the object must clear does not end the draws below.
+            if (clearOfOthers(v)) accepted += made;
         }
         if (target_.kind == Target::Kind::ExactPose) return batch;
         const int wanted = w().settings().samplesPerBatch;
@@ -766,6 +869,11 @@ class RelocateSampler final : public DomainSampler {
                 break;
             }
             if (!checkPose(*p, basePose, batch.stats)) continue;
+            // The first half of the draws must also clear the other sweeps (see clearRequests).
+            if (k < tries / 2 && !clearOfOthers(*p)) {
+                batch.stats.reject("inside another swept volume it must clear");
+                continue;
+            }
             const ValueId v = dom.addPose(object_, *p);
             offered_.insert({current, v});
             accepted += relocate(ctx, currentPose, current, *p, v, baseValue, batch);
@@ -774,6 +882,18 @@ class RelocateSampler final : public DomainSampler {
     }
 
   private:
+    bool clearOfOthers(ValueId v) {
+        for (int m : others_)
+            if (!d().poseClearOf(m, object_, v)) return false;
+        return true;
+    }
+    bool clearOfOthers(const geometry::Pose& p) {
+        for (int m : others_)
+            for (const auto& sw : d().motion(m).sweeps)
+                if (sw->collides(object_, p)) return false;
+        return true;
+    }
+
     bool satisfies(ValueId v) {
         const auto p = d().pose(object_, v);
         if (!p) return false;
@@ -924,8 +1044,23 @@ class RelocateSampler final : public DomainSampler {
             }
             return made;
         }
-        for (size_t k = 0; k < n && !ctx.control.shouldStop(); ++k) {
-            if (place(ctx, p, v, grasps[(rotation_ + k) % n], baseValue, batch)) {
+        std::vector<ValueId> order;
+        for (size_t k = 0; k < n; ++k) order.push_back(grasps[(rotation_ + k) % n]);
+        // Out of a sweep, the object is moved from where it stands: only with the grasps that
+        // pick it there, when there are any. A placement with another grasp is reachable only
+        // through another placement and a regrasp (p3 seed 19: blue's one pose clear of all three
+        // of green's sweeps had a Place with the grasp blue's home pose does not take, so every
+        // relaxed plan moved blue twice and the first move brought no progress).
+        if (target_.kind == Target::Kind::OutOfSweep && from) {
+            std::vector<ValueId> here;
+            for (ValueId g : order)
+                if (pickConfiguration(d(), ctx, object_, *from, fromValue, g, nullptr) != kNoId)
+                    here.push_back(g);
+            if (!here.empty()) order = std::move(here);
+        }
+        for (ValueId g : order) {
+            if (ctx.control.shouldStop()) break;
+            if (place(ctx, p, v, g, baseValue, batch)) {
                 ++rotation_;
                 return 1;
             }
@@ -1219,6 +1354,7 @@ class RelocateSampler final : public DomainSampler {
     int object_;
     Target target_;
     std::set<std::pair<ValueId, ValueId>> offered_;
+    std::vector<int> others_;  // the other motions this call must prefer to clear (clearRequests)
     size_t rotation_ = 0;
 };
 

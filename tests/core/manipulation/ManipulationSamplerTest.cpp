@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <set>
 
 using namespace hbf;
 using namespace hbf::manipulation;
@@ -589,4 +590,150 @@ TEST(ManipulationSampler, PaperP3RegraspStepsAreEachFeasible) {
         ASSERT_TRUE(p.has_value());
         EXPECT_GE((p->translation() - w.base().translation()).head<2>().norm(), 0.3) << a.name;
     }
+}
+
+namespace {
+
+// p3 at its start: green in its slot under the roof, blue in front of it. Green's Pick (the side
+// grasp, the only one the roof leaves) and a configuration sampled for holding green with that
+// grasp (a Place's: here the raised end of the Pick's retreat, out in the open).
+struct RegraspStart {
+    TabletopProblem tp;
+    int green = -1, blue = -1;
+    planner::Action pick;
+    planner::ValueId placeConfig = planner::kNoId;
+};
+
+RegraspStart regraspStart() {
+    RegraspStart r{buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"))};
+    ManipulationDomain& d = *r.tp.domain;
+    r.green = d.world().objectIndex("green");
+    r.blue = d.world().objectIndex("blue");
+    const planner::State s = r.tp.problem->initialState();
+    const auto picks = sample(r.tp, d.holding(r.green), s, 1);
+    if (picks.empty()) return r;
+    r.pick = picks.front();
+    planner::Control control;
+    const auto& retreat = d.retreat(d.config(static_cast<planner::ValueId>(r.pick.args[0])), control);
+    if (retreat.empty()) return r;
+    r.placeConfig = d.addConfig(
+        retreat.back(), ConfigTag{r.green, static_cast<planner::ValueId>(r.pick.args[2])});
+    return r;
+}
+
+std::vector<planner::ConstraintId> collisionFreeOf(const planner::Problem& p,
+                                                   const planner::Action& a, int object) {
+    std::vector<planner::ConstraintId> out;
+    for (planner::ConstraintId c : a.preconditions) {
+        const auto* k = dynamic_cast<const CollisionFreeConstraint*>(&p.constraints().get(c));
+        if (k && k->object() == object) out.push_back(c);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(ManipulationSampler, AnEstimateCarryingAnObjectStartsWithItsPick) {
+    // p3 seed 53: blue set down out of the way of the hand coming in to green but in the way of
+    // green coming out; once green was picked, blue blocked every motion and could not be moved.
+    // In a state that does not hold green, the estimate of a MoveHolding with green starts at
+    // green's Pick where green stands and begins with that Pick's retreat, carrying green: blue,
+    // in front of the slot, must be out of the way before the Pick.
+    RegraspStart r = regraspStart();
+    ASSERT_NE(r.pick.name, "");
+    ASSERT_NE(r.placeConfig, planner::kNoId) << "no Place configuration with the side grasp";
+    ManipulationDomain& d = *r.tp.domain;
+    const planner::Problem& p = *r.tp.problem;
+    const planner::State s = p.initialState();
+    const auto estimates = sample(r.tp, d.atConfig(r.placeConfig), s, 1);
+    ASSERT_EQ(estimates.size(), 1u);
+    const planner::Action& e = estimates.front();
+    EXPECT_TRUE(e.estimate);
+    const planner::ValueId pickConfig = static_cast<planner::ValueId>(r.pick.args[0]);
+    EXPECT_NE(std::find(e.preconditions.begin(), e.preconditions.end(), d.atConfig(pickConfig)),
+              e.preconditions.end())
+        << e.name;
+    EXPECT_LT((payloadOf(e).path.front() - d.config(pickConfig)).norm(), 1e-12);
+    EXPECT_LT((payloadOf(e).path.back() - d.config(r.placeConfig)).norm(), 1e-12);
+    EXPECT_FALSE(collisionFreeOf(p, e, r.blue).empty()) << "blue is in green's way out";
+
+    // The goal's Place (the top grasp, which the roof rules out where green stands) has no Pick
+    // there: its estimate starts anywhere.
+    const auto goal = firstGoalPlace(r.tp);
+    ASSERT_TRUE(goal.has_value());
+    ASSERT_EQ(goal->object, r.green);
+    const auto fromAnywhere = sample(r.tp, d.atConfig(goal->q), s, 1);
+    ASSERT_EQ(fromAnywhere.size(), 1u);
+    EXPECT_NE(fromAnywhere.front().name.find("(*,"), std::string::npos) << fromAnywhere.front().name;
+}
+
+TEST(ManipulationSampler, ARelocationOutOfASweepUsesAGraspThatPicksTheObjectWhereItStands) {
+    // p3 seed 19: blue's one placement clear of green's sweeps was a Place with the grasp blue's
+    // home pose does not take, so every relaxed plan moved blue twice.
+    RegraspStart r = regraspStart();
+    ASSERT_NE(r.pick.name, "");
+    ManipulationDomain& d = *r.tp.domain;
+    const planner::Problem& p = *r.tp.problem;
+    const planner::State s = p.initialState();
+    const auto blocked = collisionFreeOf(p, r.pick, r.blue);
+    ASSERT_FALSE(blocked.empty()) << "blue is in the way of green's Pick";
+    std::set<std::int64_t> pickable;
+    for (const planner::Action& a : sample(r.tp, d.holding(r.blue), s, 1))
+        pickable.insert(a.args[2]);
+    ASSERT_FALSE(pickable.empty());
+    ASSERT_LT(pickable.size(), d.graspsOf(r.blue).size()) << "the test needs a grasp that fails";
+    const auto places = sample(r.tp, blocked.front(), s, 3);
+    ASSERT_FALSE(places.empty());
+    for (const planner::Action& a : places) {
+        EXPECT_EQ(a.actionTemplate, d.layout().place);
+        EXPECT_TRUE(pickable.count(a.args[2])) << a.name;
+        EXPECT_TRUE(achieves(p, a, blocked.front(), s)) << a.name;
+    }
+}
+
+TEST(ManipulationSampler, ARelocationPrefersPosesClearOfTheOtherSweepsItMustClear) {
+    // An object asked to clear several sweeps in one state (p3: blue, of the hand coming in to
+    // green, the palm at green's grasp and green's way out) is placed out of all of them where it
+    // can be: one move serves every condition. Here blue is asked to clear green's way out, then
+    // to keep off the spot that first relocation chose (a sweep of a block held where that Place
+    // leaves blue); asked for green's way out again, the relocation offers a new placement clear of
+    // both instead of only the known one.
+    RegraspStart r = regraspStart();
+    ASSERT_NE(r.pick.name, "");
+    ASSERT_NE(r.placeConfig, planner::kNoId);
+    ManipulationDomain& d = *r.tp.domain;
+    const planner::Problem& p = *r.tp.problem;
+    const planner::State s = p.initialState();
+    const auto estimates = sample(r.tp, d.atConfig(r.placeConfig), s, 1);
+    ASSERT_EQ(estimates.size(), 1u);
+    const auto exit = collisionFreeOf(p, estimates.front(), r.blue);
+    ASSERT_FALSE(exit.empty());
+    const auto first = sample(r.tp, exit.front(), s, 1);
+    ASSERT_FALSE(first.empty());
+    const planner::Action& placed = first.front();
+    ASSERT_EQ(placed.actionTemplate, d.layout().place);
+    EXPECT_TRUE(achieves(p, placed, exit.front(), s));
+    EXPECT_EQ(d.clearRequests(0, r.blue),
+              std::vector<int>{static_cast<const CollisionFreeConstraint&>(
+                                   p.constraints().get(exit.front()))
+                                   .motion()});
+
+    MotionRecord spot;
+    spot.path = {d.config(static_cast<planner::ValueId>(placed.args[0]))};
+    // (green's shape in blue's place: a sweep never collides with the object it carries)
+    spot.held = collision::Attachment{
+        r.green, d.grasp(static_cast<planner::ValueId>(placed.args[2])).attachment().grasp};
+    spot.sweeps.push_back(std::make_shared<const LazySweep>(d.worldPtr(), spot.path, spot.held));
+    const int m = d.addMotion(std::move(spot), s);
+    const planner::ConstraintId off = d.collisionFree(r.blue, m);
+    EXPECT_FALSE(achieves(p, placed, off, s));
+    sample(r.tp, off, s, 1);
+    ASSERT_EQ(d.clearRequests(0, r.blue).size(), 2u);
+
+    // The placements known by now (the first one, those out of the spot) are offered again,
+    // those clear of both first.
+    const auto again = sample(r.tp, exit.front(), s, 1);
+    ASSERT_FALSE(again.empty());
+    for (const planner::Action& a : again) EXPECT_TRUE(achieves(p, a, exit.front(), s)) << a.name;
+    EXPECT_TRUE(achieves(p, again.front(), off, s)) << again.front().name;
 }
