@@ -298,14 +298,15 @@ bool ManipulationDomain::poseClearOf(int motion, int object, ValueId v) const {
     std::int8_t& slot = memo[static_cast<size_t>(v)];
     if (slot < 0) {
         const auto p = pose(object, v);
-        bool free = true;
-        if (p) {
-            for (const auto& sweep : motions_[static_cast<size_t>(motion)].sweeps)
-                free = free && !sweep->collides(object, *p);
-        }
-        slot = free ? 1 : 0;
+        slot = !p || poseClearOf(motion, object, *p) ? 1 : 0;
     }
     return slot == 1;
+}
+
+bool ManipulationDomain::poseClearOf(int motion, int object, const geometry::Pose& p) const {
+    for (const auto& sweep : motions_.at(static_cast<size_t>(motion)).sweeps)
+        if (sweep->collides(object, p)) return false;
+    return true;
 }
 
 const std::vector<int>& ManipulationDomain::motionsBetween(ValueId from, ValueId to,

@@ -126,6 +126,8 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     // Whether object o at pose value v is clear of motion m's sweeps (memoised; the "held" value
     // is clear: a held object moves with the hand).
     bool poseClearOf(int motion, int object, planner::ValueId v) const;
+    // The same for a pose that has no value (yet): tested, not memoised.
+    bool poseClearOf(int motion, int object, const geometry::Pose& p) const;
     const MotionRecord& motion(int id) const { return motions_.at(static_cast<size_t>(id)); }
     int motionCount() const { return static_cast<int>(motions_.size()); }
     // Motions already found between two configuration values in a hand context (reuse, §3).

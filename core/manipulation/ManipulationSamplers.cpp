@@ -889,8 +889,7 @@ class RelocateSampler final : public DomainSampler {
     }
     bool clearOfOthers(const geometry::Pose& p) {
         for (int m : others_)
-            for (const auto& sw : d().motion(m).sweeps)
-                if (sw->collides(object_, p)) return false;
+            if (!d().poseClearOf(m, object_, p)) return false;
         return true;
     }
 
@@ -1015,13 +1014,10 @@ class RelocateSampler final : public DomainSampler {
             stats.reject("outside region");
             return false;
         }
-        if (target_.kind == Target::Kind::OutOfSweep) {
-            for (const auto& sw : d().motion(target_.motion).sweeps) {
-                if (sw->collides(object_, p)) {
-                    stats.reject("inside the swept volume");
-                    return false;
-                }
-            }
+        if (target_.kind == Target::Kind::OutOfSweep &&
+            !d().poseClearOf(target_.motion, object_, p)) {
+            stats.reject("inside the swept volume");
+            return false;
         }
         return true;
     }
