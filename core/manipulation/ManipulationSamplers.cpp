@@ -353,16 +353,15 @@ int searchMotion(ManipulationDomain& d, SamplerContext& ctx, const Eigen::Vector
         const bool viaRetreats = !head.empty();
         motion::MotionRequest req{viaRetreats ? head.back() : from,
                                   viaRetreats ? tail.front() : to, held};
-        motion::MotionResult r =
+        const motion::MotionResult r =
             w.motionPlanner().plan(req, ctx.rng, [&ctx] { return ctx.control.shouldStop(); });
-        if (r.solved() && viaRetreats) {
-            std::vector<Eigen::VectorXd> full(head.begin(), head.end() - 1);
-            for (const auto& q : r.trajectory.waypoints()) full.push_back(q);
-            full.insert(full.end(), tail.begin() + 1, tail.end());
-            r.trajectory = motion::Trajectory(std::move(full));
-        }
         if (r.solved() && pathFree(w, r.trajectory.waypoints(), held, {})) {
-            path = r.trajectory.waypoints();
+            // Through the retreats: head and tail were checked above; they share their raised
+            // ends with the planned part.
+            const auto& planned = r.trajectory.waypoints();
+            if (viaRetreats) path.assign(head.begin(), head.end() - 1);
+            path.insert(path.end(), planned.begin(), planned.end());
+            if (viaRetreats) path.insert(path.end(), tail.begin() + 1, tail.end());
         } else if (r.solved()) {
             why = "no motion found (RRT-Connect's path fails the certified check)";
             return -1;
