@@ -598,6 +598,7 @@ namespace {
 // grasp, the only one the roof leaves) and a configuration sampled for holding green with that
 // grasp (a Place's: here the raised end of the Pick's retreat, out in the open).
 struct RegraspStart {
+    explicit RegraspStart(TabletopProblem p) : tp(std::move(p)) {}
     TabletopProblem tp;
     int green = -1, blue = -1;
     planner::Action pick;
@@ -605,7 +606,7 @@ struct RegraspStart {
 };
 
 RegraspStart regraspStart() {
-    RegraspStart r{buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"))};
+    RegraspStart r(buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json")));
     ManipulationDomain& d = *r.tp.domain;
     r.green = d.world().objectIndex("green");
     r.blue = d.world().objectIndex("blue");
