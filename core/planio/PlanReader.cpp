@@ -4,7 +4,7 @@
 #include "io/JsonReader.h"
 #include "planio/MotionFields.h"
 #include "planio/PlanFileError.h"
-#include "scene/Suggest.h"
+#include "util/Suggest.h"
 
 #include <cmath>
 #include <initializer_list>
@@ -44,7 +44,7 @@ class Reader {
             for (const std::string& n : names) ok = ok || n == m.key();
             if (ok) continue;
             std::string message = "unknown key '" + m.key() + "'";
-            const std::string near = scene::closestName(m.key(), names);
+            const std::string near = closestName(m.key(), names);
             if (!near.empty()) message += " (did you mean '" + near + "'?)";
             fail(m.keyPos(), join(field, m.key()), message);
         }
@@ -124,7 +124,7 @@ class Reader {
             if (n == s) return s;
         }
         std::string message = "unknown value '" + s + "'";
-        const std::string near = scene::closestName(s, all);
+        const std::string near = closestName(s, all);
         if (!near.empty()) message += " (did you mean '" + near + "'?)";
         std::string list;
         for (const std::string& n : all) list += (list.empty() ? "" : ", ") + n;

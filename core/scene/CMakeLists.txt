@@ -4,5 +4,4 @@ target_sources(hbf_core PRIVATE
   SceneLoader.cpp
   ScenePose.cpp
   SceneWriter.cpp
-  Suggest.cpp
 )

@@ -5,7 +5,7 @@
 #include "io/NumberFormat.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLimits.h"
-#include "scene/Suggest.h"
+#include "util/Suggest.h"
 
 #include <algorithm>
 #include <charconv>

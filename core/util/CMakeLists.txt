@@ -1,4 +1,6 @@
 target_sources(hbf_core PRIVATE
+  Params.cpp
   Random.cpp
+  Suggest.cpp
   Version.cpp
 )

@@ -20,7 +20,7 @@ if(HBF_FUZZ)
     ${core}/io/FileIo.cpp ${core}/io/LocatedError.cpp ${core}/io/JsonReader.cpp ${core}/io/JsonValue.cpp
     ${core}/io/JsonWriter.cpp ${core}/io/NumberFormat.cpp
     ${core}/scene/Scene.cpp ${core}/scene/SceneLoader.cpp
-    ${core}/scene/ScenePose.cpp ${core}/scene/SceneWriter.cpp ${core}/scene/Suggest.cpp
+    ${core}/scene/ScenePose.cpp ${core}/scene/SceneWriter.cpp ${core}/util/Suggest.cpp
     ${core}/geometry/MeshBuffer.cpp ${core}/geometry/MeshLoader.cpp ${core}/geometry/Pose.cpp
     ${core}/geometry/Shape.cpp
     FuzzTargets.cpp)

@@ -1,1 +1,1 @@
-hbf_add_core_test(util_tests RandomTest.cpp)
+hbf_add_core_test(util_tests RandomTest.cpp ParamsTest.cpp)

@@ -1,10 +1,10 @@
-#include "scene/Suggest.h"
+#include "util/Suggest.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
 
-namespace hbf::scene {
+namespace hbf {
 
 namespace {
 
@@ -39,4 +39,4 @@ std::string closestName(const std::string& word, const std::vector<std::string>&
     return best;
 }
 
-}  // namespace hbf::scene
+}  // namespace hbf
