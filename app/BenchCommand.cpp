@@ -9,7 +9,7 @@
 #include "io/FileIo.h"
 #include "planio/PlanCheck.h"
 #include "planio/ProblemFile.h"
-#include "planner/PlannerOptions.h"
+#include "planner/model/PlannerOptions.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

@@ -9,7 +9,7 @@
 #include "planio/PlanExport.h"
 #include "planio/PlanWriter.h"
 #include "planio/ProblemFile.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 
 #include <QCommandLineParser>

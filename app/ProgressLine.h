@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/SearchObserver.h"
+#include "planner/events/SearchObserver.h"
 
 #include <atomic>
 #include <chrono>

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "planner/ActionPayload.h"
-#include "planner/Ids.h"
+#include "planner/model/ActionPayload.h"
+#include "planner/model/Ids.h"
 #include "planner/Result.h"
-#include "planner/SearchEvent.h"
+#include "planner/events/SearchEvent.h"
 
 #include <QAbstractItemModel>
 #include <QStringList>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "planner/Ids.h"
-#include "planner/SearchEvent.h"
+#include "planner/model/Ids.h"
+#include "planner/events/SearchEvent.h"
 
 #include <QAbstractTableModel>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/ActionPayload.h"
+#include "planner/model/ActionPayload.h"
 #include "robot/RobotModel.h"
 #include "scene/Scene.h"
 

@@ -2,7 +2,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "geometry/Pose.h"
-#include "planner/ActionPayload.h"
+#include "planner/model/ActionPayload.h"
 #include "robot/RobotModel.h"
 #include "scene/Scene.h"
 

@@ -3,7 +3,7 @@
 #include "PlanAnimation.h"
 #include "PlannerRunner.h"
 #include "SceneView.h"
-#include "planner/PlannerOptions.h"
+#include "planner/model/PlannerOptions.h"
 #include "planner/Result.h"
 #include "scene/Scene.h"
 

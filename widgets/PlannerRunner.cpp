@@ -1,7 +1,7 @@
 #include "PlannerRunner.h"
 
 #include "planner/Planner.h"
-#include "planner/SearchObserver.h"
+#include "planner/events/SearchObserver.h"
 
 #include <QEventLoop>
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include "planner/Control.h"
-#include "planner/PlannerOptions.h"
-#include "planner/Problem.h"
+#include "planner/model/Control.h"
+#include "planner/model/PlannerOptions.h"
+#include "planner/model/Problem.h"
 #include "planner/Result.h"
-#include "planner/SearchEvent.h"
-#include "planner/SearchStatistics.h"
+#include "planner/events/SearchEvent.h"
+#include "planner/events/SearchStatistics.h"
 
 #include <QElapsedTimer>
 #include <QObject>

@@ -1,6 +1,6 @@
 #include "blocksworld/BlocksWorldDomain.h"
 
-#include "planner/Sampler.h"
+#include "planner/model/Sampler.h"
 
 #include <map>
 #include <set>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "blocksworld/BlocksWorldSpec.h"
-#include "planner/Problem.h"
+#include "planner/model/Problem.h"
 
 #include <memory>
 #include <string>

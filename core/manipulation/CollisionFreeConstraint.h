@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/TestConstraint.h"
+#include "planner/model/TestConstraint.h"
 
 #include <cstdint>
 #include <memory>

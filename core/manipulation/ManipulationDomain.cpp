@@ -4,7 +4,7 @@
 #include "manipulation/HandContextConstraint.h"
 #include "manipulation/InRegionConstraint.h"
 #include "manipulation/OnConstraint.h"
-#include "planner/Control.h"
+#include "planner/model/Control.h"
 #include "util/Random.h"
 
 #include <algorithm>

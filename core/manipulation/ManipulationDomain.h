@@ -5,7 +5,7 @@
 #include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationLayout.h"
 #include "manipulation/ManipulationWorld.h"
-#include "planner/Problem.h"
+#include "planner/model/Problem.h"
 
 #include <map>
 #include <memory>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/Ids.h"
+#include "planner/model/Ids.h"
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "manipulation/ManipulationWorld.h"
-#include "planner/Action.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/Action.h"
+#include "planner/model/PlanValidator.h"
 
 #include <vector>
 

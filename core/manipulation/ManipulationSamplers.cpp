@@ -5,8 +5,8 @@
 #include "manipulation/ManipulationDomain.h"
 #include "manipulation/ManipulationPayload.h"
 #include "manipulation/OnConstraint.h"
-#include "planner/Control.h"
-#include "planner/Sampler.h"
+#include "planner/model/Control.h"
+#include "planner/model/Sampler.h"
 #include "util/Random.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "manipulation/DomainCounters.h"
-#include "planner/Problem.h"
+#include "planner/model/Problem.h"
 
 #include <memory>
 

@@ -2,7 +2,7 @@
 
 #include "manipulation/ManipulationDomain.h"
 #include "manipulation/ManipulationWorld.h"
-#include "planner/Problem.h"
+#include "planner/model/Problem.h"
 #include "scene/Scene.h"
 
 #include <memory>

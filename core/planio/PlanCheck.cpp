@@ -4,7 +4,7 @@
 #include "planio/PlanFileError.h"
 #include "planio/PlanReader.h"
 #include "planio/PlanReplay.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/PlanValidator.h"
 
 namespace hbf::planio {
 

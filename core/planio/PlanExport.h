@@ -1,8 +1,8 @@
 #pragma once
 
 #include "planio/PlanFile.h"
-#include "planner/PlannerOptions.h"
-#include "planner/Problem.h"
+#include "planner/model/PlannerOptions.h"
+#include "planner/model/Problem.h"
 #include "planner/Result.h"
 
 #include <cstdint>

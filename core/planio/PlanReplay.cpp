@@ -3,8 +3,8 @@
 #include "manipulation/ManipulationPayload.h"
 #include "manipulation/ManipulationWorld.h"
 #include "planio/PlanFileError.h"
-#include "planner/Control.h"
-#include "planner/Sampler.h"
+#include "planner/model/Control.h"
+#include "planner/model/Sampler.h"
 #include "util/Random.h"
 
 #include <Eigen/Geometry>

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "planio/PlanFile.h"
-#include "planner/Action.h"
-#include "planner/Problem.h"
+#include "planner/model/Action.h"
+#include "planner/model/Problem.h"
 
 #include <string>
 #include <vector>

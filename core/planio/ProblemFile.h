@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/Problem.h"
+#include "planner/model/Problem.h"
 
 #include <memory>
 #include <string>

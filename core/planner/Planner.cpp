@@ -1,7 +1,7 @@
 #include "planner/Planner.h"
 
-#include "planner/ForwardSearch.h"
-#include "planner/SearchCore.h"
+#include "planner/forward/ForwardSearch.h"
+#include "planner/forward/SearchCore.h"
 
 #include <algorithm>
 #include <deque>

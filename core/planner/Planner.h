@@ -1,10 +1,10 @@
 #pragma once
 
-#include "planner/Control.h"
-#include "planner/PlannerOptions.h"
-#include "planner/Problem.h"
+#include "planner/model/Control.h"
+#include "planner/model/PlannerOptions.h"
+#include "planner/model/Problem.h"
 #include "planner/Result.h"
-#include "planner/SearchObserver.h"
+#include "planner/events/SearchObserver.h"
 
 namespace hbf::planner {
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "planner/Action.h"
-#include "planner/Ids.h"
-#include "planner/SamplerStats.h"
-#include "planner/SearchStatistics.h"
+#include "planner/model/Action.h"
+#include "planner/model/Ids.h"
+#include "planner/model/SamplerStats.h"
+#include "planner/events/SearchStatistics.h"
 
 #include <cstdint>
 #include <string>

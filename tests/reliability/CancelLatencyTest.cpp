@@ -7,7 +7,7 @@
 //   HBF_CANCEL_INSTANTS=50 HBF_CANCEL_MAX_MS=3000
 //   build/release/tests/reliability/cancel_latency_tests
 #include "manipulation/TabletopProblem.h"
-#include "planner/Control.h"
+#include "planner/model/Control.h"
 #include "planner/Planner.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneLoader.h"

@@ -8,7 +8,7 @@
 #include "SceneVariants.h"
 #include "manipulation/ManipulationPlanValidator.h"
 #include "manipulation/TabletopProblem.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneLoader.h"

@@ -5,7 +5,7 @@
 // runs it on another scene (p5_crowded: about 8 s per run).
 #include "manipulation/ManipulationPayload.h"
 #include "manipulation/TabletopProblem.h"
-#include "planner/Control.h"
+#include "planner/model/Control.h"
 #include "planner/Planner.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneLoader.h"

@@ -1,6 +1,6 @@
 #include "blocksworld/BlocksWorldDomain.h"
-#include "planner/EventLog.h"
-#include "planner/PlanValidator.h"
+#include "planner/events/EventLog.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 #include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationPayload.h"
 #include "motion/Trajectory.h"
-#include "planner/Control.h"
+#include "planner/model/Control.h"
 #include "util/Random.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 
 #include "manipulation/ManipulationPlanValidator.h"
 #include "manipulation/TabletopProblem.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 #include "scene/SceneLoader.h"
 

@@ -6,7 +6,7 @@
 
 #include "geometry/Pose.h"
 #include "manipulation/ManipulationPayload.h"
-#include "planner/SearchObserver.h"
+#include "planner/events/SearchObserver.h"
 
 #include <algorithm>
 #include <functional>

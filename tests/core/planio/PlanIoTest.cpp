@@ -10,7 +10,7 @@
 #include "planio/PlanWriter.h"
 #include "planio/ProblemFile.h"
 #include "planio/SceneHash.h"
-#include "planner/PlanValidator.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include "MockDomains.h"
 
-#include "planner/Control.h"
-#include "planner/Sampler.h"
+#include "planner/model/Control.h"
+#include "planner/model/Sampler.h"
 #include "util/Random.h"
 
 #include <chrono>

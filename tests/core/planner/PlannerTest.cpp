@@ -1,7 +1,7 @@
 #include "MockDomains.h"
 
-#include "planner/EventLog.h"
-#include "planner/PlanValidator.h"
+#include "planner/events/EventLog.h"
+#include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 
 #include <gtest/gtest.h>
