@@ -1,5 +1,7 @@
 # The discrete blocks-world domain in the hybrid model, and its JSON problem loader.
-target_sources(hbf_core PRIVATE
+hbf_core_library(blocksworld SOURCES
   BlocksWorldDomain.cpp
   BlocksWorldLoader.cpp
+  PUBLIC hbf_planner
+  PRIVATE hbf_io nlohmann_json::nlohmann_json
 )

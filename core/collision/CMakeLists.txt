@@ -1,9 +1,10 @@
-target_sources(hbf_core PRIVATE
+hbf_core_library(collision SOURCES
   BulletShape.cpp
   ConvexCore.cpp
   CollisionWorld.cpp
   PairTest.cpp
   RobotGeometry.cpp
   SweptVolume.cpp
+  PUBLIC hbf_geometry hbf_dep_bullet
+  PRIVATE hbf_robot
 )
-target_link_libraries(hbf_core PRIVATE hbf_dep_bullet)

@@ -1,6 +1,6 @@
 # The tabletop manipulation domain (DESIGN.md §3, docs/manipulation.md): world, constraints,
 # action templates, samplers and the independent plan validator.
-target_sources(hbf_core PRIVATE
+hbf_core_library(manipulation SOURCES
   LazySweep.cpp
   ManipulationConstraints.cpp
   ManipulationDomain.cpp
@@ -10,4 +10,6 @@ target_sources(hbf_core PRIVATE
   ManipulationWorld.cpp
   TabletopPlanningProblem.cpp
   TabletopProblem.cpp
+  PUBLIC hbf_collision hbf_geometry hbf_motion hbf_planner hbf_robot hbf_scene
+  PRIVATE hbf_util
 )

@@ -1,5 +1,6 @@
-target_sources(hbf_core PRIVATE
+hbf_core_library(motion SOURCES
   MotionPlanner.cpp
   Trajectory.cpp
+  PUBLIC hbf_collision
+  PRIVATE hbf_util hbf_dep_ompl
 )
-target_link_libraries(hbf_core PRIVATE hbf_dep_ompl)

@@ -1,5 +1,5 @@
 # Plan files (docs/plan-format.md): the CLI writes and re-validates them, the GUI exports them.
-target_sources(hbf_core PRIVATE
+hbf_core_library(planio SOURCES
   MotionFields.cpp
   PlanExport.cpp
   PlanReader.cpp
@@ -8,4 +8,6 @@ target_sources(hbf_core PRIVATE
   PlanCheck.cpp
   ProblemFile.cpp
   SceneHash.cpp
+  PUBLIC hbf_io hbf_planner
+  PRIVATE hbf_blocksworld hbf_manipulation hbf_scene hbf_util
 )

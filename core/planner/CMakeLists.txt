@@ -7,7 +7,7 @@
 #   heuristics/  relaxed plans, h_FF / h_add / h_max, helpful actions
 #   forward/     the forward searches (hill climbing, greedy best-first) over the model's states
 #   Planner.*    one planning run: the forward search driving the backward search, and its Result
-target_sources(hbf_core PRIVATE
+hbf_core_library(planner SOURCES
   model/ActionTable.cpp
   model/ConstraintRegistry.cpp
   model/Control.cpp
@@ -24,4 +24,5 @@ target_sources(hbf_core PRIVATE
   forward/ForwardSearch.cpp
   forward/SearchCore.cpp
   Planner.cpp
+  PUBLIC hbf_util Threads::Threads
 )

@@ -1,7 +1,8 @@
-target_sources(hbf_core PRIVATE
+hbf_core_library(robot SOURCES
   InverseKinematics.cpp
   RobotModel.cpp
+  PUBLIC hbf_geometry
+  PRIVATE hbf_util hbf_dep_urdfdom
 )
-target_link_libraries(hbf_core PRIVATE hbf_dep_urdfdom)
 # The shipped robots are read from the source tree; $HBF_RESOURCES_DIR overrides it at run time.
-target_compile_definitions(hbf_core PRIVATE HBF_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+target_compile_definitions(hbf_robot PRIVATE HBF_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")

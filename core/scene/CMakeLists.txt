@@ -1,7 +1,9 @@
-target_sources(hbf_core PRIVATE
+hbf_core_library(scene SOURCES
   RobotJointCount.cpp
   Scene.cpp
   SceneLoader.cpp
   ScenePose.cpp
   SceneWriter.cpp
+  PUBLIC hbf_geometry hbf_io
+  PRIVATE hbf_robot hbf_util
 )

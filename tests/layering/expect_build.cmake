@@ -1,0 +1,20 @@
+# Builds one probe target and checks the outcome: -DTARGET=<name> -DBUILD_DIR=<dir>
+# -DEXPECT=refused|builds [-DMESSAGE=<text the refusal must contain>].
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${TARGET}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(EXPECT STREQUAL "builds")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${TARGET} should build but did not:\n${all}")
+  endif()
+  message(STATUS "${TARGET} builds, as it should")
+else()
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "${TARGET} built, but the layering should have refused it")
+  endif()
+  string(FIND "${all}" "${MESSAGE}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${TARGET} failed, but not with \"${MESSAGE}\":\n${all}")
+  endif()
+  message(STATUS "${TARGET} is refused: ${MESSAGE}")
+endif()
