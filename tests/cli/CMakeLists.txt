@@ -265,6 +265,11 @@ add_test(NAME cli_bench_short_run
                  -DCSV=${CMAKE_CURRENT_BINARY_DIR}/bench.csv -DJSON=${CMAKE_CURRENT_BINARY_DIR}/bench.json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_check.cmake)
 set_tests_properties(cli_bench_short_run PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+# scripts/bench-table (docs/benchmarks.md's generated table) on a committed bench JSON.
+add_test(NAME cli_bench_table
+         COMMAND ${CMAKE_COMMAND} -DWORKDIR=${PROJECT_SOURCE_DIR} -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_table_check.cmake)
+set_tests_properties(cli_bench_table PROPERTIES LABELS cli)
 hbf_add_cli_test(bench_help EXIT 0 STDOUT "Benchmark HBF.*--trials.*--jobs" ARGS bench --help)
 hbf_add_cli_test(bench_no_file EXIT 2 STDERR "expected a FILE" ARGS bench)
 hbf_add_cli_test(bench_bad_heuristic EXIT 2 STDERR "--heuristics: unknown heuristic 'fast'" ARGS bench scenes/blocksworld/sussman.json --heuristics ff,fast)
