@@ -1,4 +1,4 @@
-# hbf_core: everything that plans. No Qt, no OpenSceneGraph (DESIGN.md §2).
+# hbf_core: everything that plans. No Qt, no OpenSceneGraph (docs/architecture.md).
 # Qt's headers are not on this target's include path, and core/guard/ shadows the OSG headers with
 # #error stubs, so an include of either fails to compile; tests/layering_check.cmake greps as well.
 add_library(hbf_core STATIC)

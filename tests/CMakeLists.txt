@@ -28,7 +28,7 @@ function(hbf_add_gui_test name)
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
 endfunction()
 
-# The layer rule of DESIGN.md §2, checked on the sources themselves.
+# The layer rule of docs/architecture.md, checked on the sources themselves.
 add_test(NAME layering_core_has_no_qt_or_osg
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
 set_tests_properties(layering_core_has_no_qt_or_osg PROPERTIES LABELS core)

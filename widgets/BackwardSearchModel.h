@@ -14,7 +14,7 @@
 
 namespace hbf::gui {
 
-// The Backward search dock: the relaxed connectivity graph (DESIGN.md §3) as it grows, unrolled
+// The Backward search dock: the relaxed connectivity graph as it grows, unrolled
 // into a tree. The top level holds the goal constraints; under a constraint are the actions that
 // achieve it, under an action its own constraints (preconditions). The graph is not a tree (a
 // constraint serves many actions, and there are cycles), so each node is expanded once, at its

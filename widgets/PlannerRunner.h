@@ -19,7 +19,7 @@
 
 namespace hbf::gui {
 
-// Runs the HBF planner off the GUI thread (DESIGN.md §5). A worker object lives in its own
+// Runs the HBF planner off the GUI thread (docs/architecture.md). A worker object lives in its own
 // QThread and calls Planner::solve; the problem is built there by a factory that captured an
 // immutable copy of what to plan, so editing the open scene never races a run. The planner's
 // SearchObserver events are appended to a locked batch on the planner thread; the GUI thread takes

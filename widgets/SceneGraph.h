@@ -12,7 +12,7 @@
 
 namespace hbf::gui {
 
-// Builders for the parts of the 3D view. World units are metres, z up (DESIGN.md).
+// Builders for the parts of the 3D view. World units are metres, z up (docs/scene-format.md).
 osg::ref_ptr<osg::Node> makeGrid(float halfExtent, float spacing, const osg::Vec4& colour);
 osg::ref_ptr<osg::Node> makeAxes(float length);
 osg::ref_ptr<osg::Node> makeBox(const osg::Vec3& centre, const osg::Vec3& size, const osg::Vec4& colour);

@@ -43,8 +43,8 @@ struct ObjectPlacement {
     geometry::Pose pose = geometry::Pose::Identity();
 };
 
-// The object in the hand: its pose is the tool link's pose composed with `grasp` (DESIGN.md §3,
-// Pose(q, o, g)).
+// The object in the hand: its pose is the tool link's pose composed with `grasp`
+// (Pose(q, o, g) of docs/manipulation.md).
 struct Attachment {
     int object = 0;
     geometry::Pose grasp = geometry::Pose::Identity();
@@ -98,7 +98,7 @@ public:
     // --- robot queries (q has robot().dof() entries; held is the object in the hand, if any) ---
 
     // Self-collision (filtered pairs excluded) or contact with a fixture: the validity test of
-    // motion planning, which plans against the fixed obstacles only (DESIGN.md §3).
+    // motion planning, which plans against the fixed obstacles only (docs/collision-and-motion.md).
     bool robotCollidesWithFixtures(const Eigen::VectorXd& q, const std::optional<Attachment>& held = {}) const;
     // The robot and held object against the given movable objects only (the held one is skipped).
     bool robotCollidesWithObjects(const Eigen::VectorXd& q, const std::optional<Attachment>& held,

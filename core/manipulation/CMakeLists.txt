@@ -1,4 +1,4 @@
-# The tabletop manipulation domain (DESIGN.md §3, docs/manipulation.md): world, constraints,
+# The tabletop manipulation domain (docs/manipulation.md): world, constraints,
 # action templates, samplers and the independent plan validator.
 target_sources(hbf_core PRIVATE
   LazySweep.cpp

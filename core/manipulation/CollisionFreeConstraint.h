@@ -12,7 +12,7 @@ class ManipulationDomain;
 
 // p_o ∈ CollisionFreePoses(τ) (the seed slides' MoveHolding): object o at its pose does not touch
 // the volume motion τ sweeps. Motions are planned against the fixtures only; this precondition is
-// how the backward search learns that o is in the way and must be moved first (DESIGN.md §3).
+// how the backward search learns that o is in the way and must be moved first.
 class CollisionFreeConstraint final : public planner::TestConstraint {
   public:
     CollisionFreeConstraint(std::shared_ptr<const ManipulationDomain> domain, int object,

@@ -25,7 +25,7 @@ class Control;
 namespace hbf::manipulation {
 
 // A grasp of one object: where the tool frame sits in the object's frame. The held object's pose
-// is then tool pose * attachment().grasp (Pose(q, o, g) of DESIGN.md §3).
+// is then tool pose * attachment().grasp (Pose(q, o, g) of docs/manipulation.md).
 struct GraspInfo {
     int object = -1;
     geometry::Pose toolInObject = geometry::Pose::Identity();

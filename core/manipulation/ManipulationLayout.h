@@ -6,7 +6,7 @@
 
 namespace hbf::manipulation {
 
-// Variable, value and template ids of one tabletop problem (DESIGN.md §3): the robot
+// Variable, value and template ids of one tabletop problem (docs/manipulation.md): the robot
 // configuration q, the held object and its grasp, one pose per movable object (the value "held"
 // while it is in the hand) and the discrete attributes cleaned(o) / cooked(o).
 struct ManipulationLayout {

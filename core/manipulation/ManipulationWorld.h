@@ -29,7 +29,7 @@ struct ManipulationSettings {
 };
 
 // Everything the manipulation samplers, constraints and the plan validator share about one scene,
-// built once and never changed afterwards (the planner gets an immutable snapshot, DESIGN.md §5):
+// built once and never changed afterwards (the planner gets an immutable snapshot):
 // the robot, a collision world over the fixtures and movable objects, the motion planner and the
 // inverse kinematics. Object indices are the scene's object order; fixture indices its fixture
 // order.

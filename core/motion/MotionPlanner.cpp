@@ -53,7 +53,7 @@ void silenceOmpl() {
 }
 
 // Uniform samples drawn from an hbf::Rng instead of OMPL's process-global-seeded generator, so a
-// query is reproducible from its seed (DESIGN.md §6). RRT-Connect draws nothing else at random.
+// query is reproducible from its seed. RRT-Connect draws nothing else at random.
 class RngStateSampler : public ob::StateSampler {
   public:
     RngStateSampler(const ob::StateSpace* space, Rng* engine)

@@ -31,8 +31,9 @@ struct MotionOptions {
     int certifyFactor = 4;
     // Work budget for one query, in collision checks (RRT-Connect's tree extensions, shortcuts and
     // certification together); 0: unlimited. A count, not a clock, so a query ends at the same
-    // point on an idle and on a loaded machine and the same seed gives the same result (DESIGN.md
-    // §6). 200 000 checks are about 0.5-1 s of one core for the Panda.
+    // point on an idle and on a loaded machine and the same seed gives the same result
+    // (docs/architecture.md, "Determinism"). 200 000 checks are about 0.5-1 s of one core for the
+    // Panda.
     std::int64_t checkBudget = 200000;
     // Optional wall-clock cap for one query, seconds; 0: none (the default). A cap that is reached
     // makes the result depend on the machine's load — keep it off where determinism matters and
@@ -73,8 +74,9 @@ struct MotionResult {
 // Joint-space motion planning with OMPL's RRT-Connect against the world's fixtures (and the
 // robot's self-collision), hand empty or holding an object: movable objects are deliberately
 // ignored — they enter the search as CollisionFree constraints on the motion's swept volume
-// (DESIGN.md §3). Deterministic: every random number comes from the hbf::Rng passed to plan()
-// (OMPL's own generators are never drawn from), so the same seed gives the same trajectory.
+// (docs/collision-and-motion.md). Deterministic: every random number comes from the hbf::Rng
+// passed to plan() (OMPL's own generators are never drawn from), so the same seed gives the
+// same trajectory.
 // plan() is const and builds its OMPL problem per call, so queries may run in parallel.
 class MotionPlanner {
   public:

@@ -16,7 +16,7 @@
 namespace hbf::planner {
 
 // One cached sampler: created the first time its constraint is activated, kept for the whole run
-// and shared by every forward state (DESIGN.md §3).
+// and shared by every forward state (docs/algorithm.md).
 struct SamplerRecord {
     std::unique_ptr<Sampler> sampler;
     std::string name;

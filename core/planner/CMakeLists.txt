@@ -1,4 +1,4 @@
-# The HBF planner core (DESIGN.md §3, docs/algorithm.md): hybrid model, backward search over the
+# The HBF planner core (docs/algorithm.md): hybrid model, backward search over the
 # relaxed connectivity graph, heuristics, forward searches, control, observer, result, validator.
 target_sources(hbf_core PRIVATE
   ActionTable.cpp

@@ -12,7 +12,7 @@ class Problem;
 
 enum class ConstraintKind { Equality, Test };
 
-// A condition on some variables (DESIGN.md §3): an equality `var = value`, or a test such as
+// A condition on some variables (docs/algorithm.md): an equality `var = value`, or a test such as
 // `p_A ∈ Region(cabinet)` or `p_B ∉ Swept(τ)`. Constraints are interned by (type, key) in the
 // ConstraintRegistry, so two samplers asking for the same condition share one graph node.
 class Constraint {

@@ -8,7 +8,7 @@
 
 namespace hbf::planner {
 
-// The one object a caller (GUI worker, CLI, test) shares with a running planner (DESIGN.md §5):
+// The one object a caller (GUI worker, CLI, test) shares with a running planner:
 // time and iteration budgets, cancel, pause/resume and single-stepping. Every method is
 // thread-safe.
 //

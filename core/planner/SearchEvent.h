@@ -12,7 +12,7 @@
 
 namespace hbf::planner {
 
-// Value-type events with stable integer ids (DESIGN.md §5). Constraint and action ids are those of
+// Value-type events with stable integer ids. Constraint and action ids are those of
 // the problem's registries, state ids those of the run's state registry, sampler ids count up from
 // 0 in creation order. The graph grows by additions only.
 

@@ -12,7 +12,7 @@ namespace hbf::planner {
 
 // The values one variable has taken so far. Discrete values are interned by label; continuous
 // values (sampled configurations, poses, grasps) are interned by their exact coordinates, so a
-// state is a vector of small integers that hashes and compares exactly (DESIGN.md §3). Append-only:
+// state is a vector of small integers that hashes and compares exactly. Append-only:
 // an id, once handed out, keeps its meaning for the rest of the run.
 class ValueTable {
   public:

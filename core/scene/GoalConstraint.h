@@ -5,7 +5,7 @@
 
 namespace hbf::scene {
 
-// One goal constraint (DESIGN.md §3: a goal is a set of constraints).
+// One goal constraint (docs/algorithm.md: a goal is a set of constraints).
 struct GoalConstraint {
     enum class Type { InRegion, On, Holding, HandEmpty, RobotAtHome, Cleaned, Cooked };
 

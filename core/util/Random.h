@@ -5,7 +5,7 @@
 
 namespace hbf {
 
-// The one random-number engine of the project (DESIGN.md §6): xoshiro256** seeded through
+// The one random-number engine of the project (docs/architecture.md): xoshiro256** seeded through
 // splitmix64. Distributions are implemented here rather than with <random>'s, whose output is
 // implementation-defined: the same seed must give the same plan on every standard library.
 class Rng {

@@ -416,7 +416,7 @@ class MainWindowTest : public QObject {
             static_cast<long long>(panel->runner()->statistics().expansions),
             panel->runner()->worstBatchGapMs());
         QVERIFY(run.frames > 0);
-        // The goal is 50 ms (DESIGN.md §5). On the shared 2-core test machine the numbers depend
+        // The goal is 50 ms. On the shared 2-core test machine the numbers depend
         // on the other processes' load, so the test only guards against freezes; the numbers
         // above are what docs/gui.md reports. A single tick of 1017 ms was seen with the whole
         // suite running beside it (ctest -j2, load 8), so the guard is on p99 (a freeze shows in

@@ -125,7 +125,7 @@ private slots:
         timer.stop();
         qInfo("worst event-loop tick during a run: %.1f ms (10 ms timer); worst batch gap %.1f ms",
               worstTickMs, runner.worstBatchGapMs());
-        // 50 ms is the goal (DESIGN.md §5); the bound leaves room for a loaded 2-core test machine.
+        // 50 ms is the goal; the bound leaves room for a loaded 2-core test machine.
         QVERIFY2(worstTickMs < 100, qPrintable(QString::number(worstTickMs)));
         runner.cancel();
         QVERIFY(runner.waitForFinished(2000));

@@ -1,4 +1,4 @@
-// A small hybrid pick-and-place domain in the shape of the tabletop one (DESIGN.md §3): continuous
+// A small hybrid pick-and-place domain in the shape of the tabletop one: continuous
 // robot configuration and object pose, a held flag, test goals on the pose, samplers that read the
 // current state (Pick from where the object is) and reject samples with reasons.
 #include "planner/EventLog.h"
