@@ -34,20 +34,28 @@ std::string scalarText(const JsonValue& v) {
     }
 }
 
-std::string inlineText(const JsonValue& v) {
+// How a container written on one line separates its items and a member's key from its value.
+struct Separators {
+    const char* item;
+    const char* key;
+};
+constexpr Separators kSpaced{", ", ": "};  // writeJson: a pose or a colour that reads as one line
+constexpr Separators kTight{",", ":"};     // writeJsonLine
+
+std::string inlineText(const JsonValue& v, const Separators& sep = kSpaced) {
     if (v.isArray()) {
         std::string s = "[";
         for (std::size_t i = 0; i < v.size(); ++i) {
-            if (i) s += ", ";
-            s += inlineText(v[i]);
+            if (i) s += sep.item;
+            s += inlineText(v[i], sep);
         }
         return s + "]";
     }
     if (v.isObject()) {
         std::string s = "{";
         for (std::size_t i = 0; i < v.size(); ++i) {
-            if (i) s += ", ";
-            s += quoteJsonString(v[i].key()) + ": " + inlineText(v[i]);
+            if (i) s += sep.item;
+            s += quoteJsonString(v[i].key()) + sep.key + inlineText(v[i], sep);
         }
         return s + "}";
     }
@@ -136,6 +144,10 @@ std::string writeJson(const JsonValue& value) {
     write(out, value, 0, 0);
     out += '\n';
     return out;
+}
+
+std::string writeJsonLine(const JsonValue& value) {
+    return inlineText(value, kTight) + '\n';
 }
 
 }  // namespace hbf::io

@@ -12,6 +12,10 @@ namespace hbf::io {
 // tree always gives the same bytes, and parseJson() of the text gives the same tree back.
 std::string writeJson(const JsonValue& value);
 
+// The same tree on one line with no spaces (`{"a":1,"b":[2,3]}`) and a newline: output that a
+// program reads a line at a time (`hbf plan --json`). Members and numbers as in writeJson.
+std::string writeJsonLine(const JsonValue& value);
+
 // A JSON string literal with quotes; control characters escaped, other UTF-8 kept as is.
 std::string quoteJsonString(const std::string& text);
 

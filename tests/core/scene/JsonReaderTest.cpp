@@ -189,4 +189,24 @@ TEST(JsonWriter, WritesCanonicalTextThatParsesBackToTheSameText) {
     EXPECT_EQ(hbf::io::writeJson(parseJson(text)), text);
 }
 
+TEST(JsonWriter, WritesOneLineWithoutSpacesThatParsesBackToTheSameTree) {
+    JsonValue root = JsonValue::object();
+    root.set("name", JsonValue::string("a \"b\"\n"));
+    JsonValue list = JsonValue::array();
+    for (double x : {0.1, -0.0, 1e21}) list.push(JsonValue::number(x));
+    JsonValue nested = JsonValue::object();
+    nested.set("list", std::move(list));
+    nested.set("empty", JsonValue::object());
+    root.set("nested", std::move(nested));
+    root.set("count", JsonValue::integer(-7));
+    root.set("ok", JsonValue::boolean(true));
+    root.set("none", JsonValue::null());
+    const std::string line = hbf::io::writeJsonLine(root);
+    EXPECT_EQ(line,
+              "{\"name\":\"a \\\"b\\\"\\n\",\"nested\":{\"list\":[0.1,-0,1e+21],\"empty\":{}},"
+              "\"count\":-7,\"ok\":true,\"none\":null}\n");
+    EXPECT_EQ(hbf::io::writeJsonLine(parseJson(line)), line);
+    EXPECT_EQ(hbf::io::writeJson(parseJson(line)), hbf::io::writeJson(root));
+}
+
 }  // namespace
