@@ -5,6 +5,8 @@
 #include "ProgressLine.h"
 
 #include "blocksworld/BlocksWorldLoader.h"
+#include "io/JsonValue.h"
+#include "io/JsonWriter.h"
 #include "manipulation/ManipulationPlanValidator.h"
 #include "planio/PlanExport.h"
 #include "planio/PlanWriter.h"
@@ -13,257 +15,347 @@
 #include "planner/Planner.h"
 
 #include <QCommandLineParser>
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace hbf::cli {
 namespace {
 
-using blocksworld::ProblemFileError;
+const QString kCommand = QStringLiteral("plan");
 
-// The search's counters, then the domain's (planner::Problem::domainStatistics(): for tabletop
-// scenes collision_checks, motion_planning_s, ik_calls, motion_queries, rrt_queries).
-QJsonObject statsJson(const planner::SearchStatistics& s,
-                      const std::vector<std::pair<std::string, double>>& domain) {
-    QJsonObject o;
-    o[QStringLiteral("expansions")] = static_cast<qint64>(s.expansions);
-    o[QStringLiteral("generated")] = static_cast<qint64>(s.statesGenerated);
-    o[QStringLiteral("successors")] = static_cast<qint64>(s.successors);
-    o[QStringLiteral("dead_ends")] = static_cast<qint64>(s.deadEnds);
-    o[QStringLiteral("sampler_calls")] = static_cast<qint64>(s.samplerCalls);
-    o[QStringLiteral("samples_tried")] = static_cast<qint64>(s.samplesTried);
-    o[QStringLiteral("samples_accepted")] = static_cast<qint64>(s.samplesAccepted);
-    o[QStringLiteral("graph_constraints")] = static_cast<qint64>(s.graphConstraints);
-    o[QStringLiteral("graph_actions")] = static_cast<qint64>(s.graphActions);
-    o[QStringLiteral("graph_edges")] = static_cast<qint64>(s.graphEdges);
-    for (const auto& [key, value] : domain) o[QString::fromStdString(key)] = value;
-    return o;
+// What the command line asks `hbf plan` to do, every value checked.
+struct PlanArguments {
+    QString file;
+    planner::PlannerOptions options;
+    double timeoutS = 60;
+    std::int64_t maxIterations = -1;  // -1: no budget of expansions
+    bool json = false;
+    std::optional<QString> out;  // the plan file to write
+    bool printPlan = false;
+    bool progress = false;
+};
+
+// The options `hbf plan` declares (docs/cli.md lists them).
+struct PlanOptions {
+    QCommandLineOption heuristic{QStringLiteral("heuristic"),
+                                 QStringLiteral("ff (default), zero, add or max."),
+                                 QStringLiteral("name"), QStringLiteral("ff")};
+    QCommandLineOption search{QStringLiteral("search"),
+                              QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
+                              QStringLiteral("name"), QStringLiteral("gbfs")};
+    QCommandLineOption seed{QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."),
+                            QStringLiteral("N"), QStringLiteral("1")};
+    QCommandLineOption timeout{QStringLiteral("timeout"),
+                               QStringLiteral("Wall-time budget in seconds (default 60)."),
+                               QStringLiteral("S"), QStringLiteral("60")};
+    QCommandLineOption maxIterations{
+        QStringLiteral("max-iterations"),
+        QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N")};
+    QCommandLineOption greedy{QStringLiteral("greedy-growth"),
+                              QStringLiteral("Stop growing the backward graph once the goal is "
+                                             "reachable (default for tabletop scenes).")};
+    QCommandLineOption fullGrowth{
+        QStringLiteral("full-growth"),
+        QStringLiteral("Grow the backward graph until its queue empties or the budget is used "
+                       "(default for blocksworld).")};
+    QCommandLineOption json{QStringLiteral("json"),
+                            QStringLiteral("Print one JSON object instead of a summary line.")};
+    QCommandLineOption out{QStringLiteral("out"),
+                           QStringLiteral("Write the plan as JSON to this file."),
+                           QStringLiteral("plan.json")};
+    QCommandLineOption printPlan{
+        QStringLiteral("print-plan"),
+        QStringLiteral("After the summary line, print the plan, one action a line.")};
+    QCommandLineOption progress{
+        QStringLiteral("progress"),
+        QStringLiteral("Draw a live progress line on stderr (visited, samples, best h, elapsed) "
+                       "when stderr is a terminal; silent otherwise.")};
+
+    void addTo(QCommandLineParser& parser) const {
+        parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth,
+                           json, out, printPlan, progress});
+    }
+};
+
+// The search settings of the command line, or nullopt after printing the first bad one.
+std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLineParser& parser,
+                                                          const PlanOptions& o) {
+    planner::PlannerOptions options;
+    const auto h = planner::parseHeuristic(parser.value(o.heuristic).toStdString());
+    if (!h) {
+        printError(kCommand,
+                   QStringLiteral("--heuristic: unknown heuristic '%1' (ff, zero, add, max)")
+                       .arg(parser.value(o.heuristic)));
+        return std::nullopt;
+    }
+    options.heuristic = *h;
+    const auto s = planner::parseSearch(parser.value(o.search).toStdString());
+    if (!s) {
+        printError(kCommand, QStringLiteral("--search: unknown search '%1' (gbfs, hill)")
+                                 .arg(parser.value(o.search)));
+        return std::nullopt;
+    }
+    options.search = *s;
+    const auto seed = numberOption<std::uint64_t>(parser, o.seed, kCommand,
+                                                  QStringLiteral("a non-negative integer"));
+    if (!seed) return std::nullopt;
+    options.seed = *seed;
+    if (parser.isSet(o.greedy)) options.greedyGrowth = true;  // unset: the problem's preference
+    if (parser.isSet(o.fullGrowth)) options.greedyGrowth = false;
+    return options;
 }
 
-}  // namespace
-
-int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
-    const QString cmd = QStringLiteral("plan");
+// Parses and checks the command line: the arguments, or the exit code to return now (--help, or
+// a bad value, printed).
+std::variant<PlanArguments, int> parsePlanArguments(const QStringList& args) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Plan with HBF on a problem file (headless)."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Problem file (kind: blocksworld or tabletop)."));
-    const QCommandLineOption heuristic(QStringLiteral("heuristic"),
-                                       QStringLiteral("ff (default), zero, add or max."),
-                                       QStringLiteral("name"), QStringLiteral("ff"));
-    const QCommandLineOption search(
-        QStringLiteral("search"),
-        QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
-        QStringLiteral("name"), QStringLiteral("gbfs"));
-    const QCommandLineOption seed(QStringLiteral("seed"),
-                                  QStringLiteral("Random seed (default 1)."), QStringLiteral("N"),
-                                  QStringLiteral("1"));
-    const QCommandLineOption timeout(QStringLiteral("timeout"),
-                                     QStringLiteral("Wall-time budget in seconds (default 60)."),
-                                     QStringLiteral("S"), QStringLiteral("60"));
-    const QCommandLineOption maxIterations(
-        QStringLiteral("max-iterations"),
-        QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N"));
-    const QCommandLineOption greedy(
-        QStringLiteral("greedy-growth"),
-        QStringLiteral("Stop growing the backward graph once the goal is reachable "
-                       "(default for tabletop scenes)."));
-    const QCommandLineOption fullGrowth(
-        QStringLiteral("full-growth"),
-        QStringLiteral("Grow the backward graph until its queue empties or the budget is used "
-                       "(default for blocksworld)."));
-    const QCommandLineOption json(
-        QStringLiteral("json"), QStringLiteral("Print one JSON object instead of a summary line."));
-    const QCommandLineOption out(QStringLiteral("out"),
-                                 QStringLiteral("Write the plan as JSON to this file."),
-                                 QStringLiteral("plan.json"));
-    const QCommandLineOption printPlan(
-        QStringLiteral("print-plan"),
-        QStringLiteral("After the summary line, print the plan, one action a line."));
-    const QCommandLineOption progress(
-        QStringLiteral("progress"),
-        QStringLiteral("Draw a live progress line on stderr (visited, samples, best h, elapsed) "
-                       "when stderr is a terminal; silent otherwise."));
-    parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth, json,
-                       out, printPlan, progress});
-    if (const auto done = parseArguments(parser, args, cmd)) return *done;
+    const PlanOptions o;
+    o.addTo(parser);
+    if (const auto done = parseArguments(parser, args, kCommand)) return *done;
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
         printError(
-            cmd,
+            kCommand,
             QStringLiteral("expected one FILE, got %1 (see hbf plan --help)").arg(files.size()));
         return kExitBadInput;
     }
-
-    planner::PlannerOptions options;
-    const auto h = planner::parseHeuristic(parser.value(heuristic).toStdString());
-    if (!h) {
-        printError(cmd, QStringLiteral("--heuristic: unknown heuristic '%1' (ff, zero, add, max)")
-                            .arg(parser.value(heuristic)));
-        return kExitBadInput;
-    }
-    options.heuristic = *h;
-    const auto s = planner::parseSearch(parser.value(search).toStdString());
-    if (!s) {
-        printError(
-            cmd,
-            QStringLiteral("--search: unknown search '%1' (gbfs, hill)").arg(parser.value(search)));
-        return kExitBadInput;
-    }
-    options.search = *s;
-    const auto seedArg =
-        numberOption<std::uint64_t>(parser, seed, cmd, QStringLiteral("a non-negative integer"));
-    if (!seedArg) return kExitBadInput;
-    options.seed = *seedArg;
-    const auto secondsArg =
-        numberOption<double>(parser, timeout, cmd, QStringLiteral("a positive number of seconds"),
-                             [](double s) { return s > 0; });
-    if (!secondsArg) return kExitBadInput;
-    const double seconds = *secondsArg;
-    qint64 iterations = -1;
-    if (parser.isSet(maxIterations)) {
-        const auto n = numberOption<std::int64_t>(parser, maxIterations, cmd,
+    PlanArguments a;
+    a.file = files.front();
+    const auto options = readPlannerOptions(parser, o);
+    if (!options) return kExitBadInput;
+    a.options = *options;
+    const auto seconds = numberOption<double>(parser, o.timeout, kCommand,
+                                              QStringLiteral("a positive number of seconds"),
+                                              [](double s) { return s > 0; });
+    if (!seconds) return kExitBadInput;
+    a.timeoutS = *seconds;
+    if (parser.isSet(o.maxIterations)) {
+        const auto n = numberOption<std::int64_t>(parser, o.maxIterations, kCommand,
                                                   QStringLiteral("a non-negative integer"),
                                                   [](std::int64_t v) { return v >= 0; });
         if (!n) return kExitBadInput;
-        iterations = *n;
+        a.maxIterations = *n;
     }
-    if (parser.isSet(greedy)) options.greedyGrowth = true;  // unset: the problem's preference
-    if (parser.isSet(fullGrowth)) options.greedyGrowth = false;
+    a.json = parser.isSet(o.json);
+    if (parser.isSet(o.out)) a.out = parser.value(o.out);
+    a.printPlan = parser.isSet(o.printPlan);
+    a.progress = parser.isSet(o.progress);
+    return a;
+}
 
-    const std::string path = files.front().toStdString();
-    planio::LoadedProblem loaded;
-    try {
-        loaded = planio::loadProblemFile(path);
-    } catch (const ProblemFileError& e) {
-        printError(cmd, QString::fromStdString(e.what()));
-        return kExitBadInput;
-    }
-    planner::Problem* problem = loaded.problem.get();
-    const std::string& kind = loaded.kind;
+// One run of the planner and what is read from the problem right after it.
+struct PlanRun {
+    planner::Result result;
+    // Read before validation, which queries the same collision world.
+    std::vector<std::pair<std::string, double>> domainStatistics;
+};
 
+PlanRun solve(planner::Problem& problem, const PlanArguments& a) {
     planner::Control control;
-    control.setTimeLimit(seconds);
-    control.setIterationLimit(iterations);
-    planner::Planner planner(options);
+    control.setTimeLimit(a.timeoutS);
+    control.setIterationLimit(a.maxIterations);
+    planner::Planner planner(a.options);
     // The observer costs event construction: attached only when a line is drawn.
     std::unique_ptr<PlanProgress> progressData;
     std::unique_ptr<LiveLine> progressLine;
-    if (parser.isSet(progress) && stderrIsTerminal()) {
+    if (a.progress && stderrIsTerminal()) {
         progressData = std::make_unique<PlanProgress>();
         planner.setObserver(progressData.get());
         progressLine = std::make_unique<LiveLine>([p = progressData.get()] { return p->line(); },
                                                   std::chrono::milliseconds(100));
     }
-    const planner::Result result = planner.solve(*problem, control);
+    PlanRun run;
+    run.result = planner.solve(problem, control);
     if (progressLine) progressLine->stop();
-    // Read before validation, which queries the same collision world.
-    const std::vector<std::pair<std::string, double>> domainStats = problem->domainStatistics();
-    if (result.status == planner::PlanStatus::Error) {
-        printError(
-            cmd, QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
+    run.domainStatistics = problem.domainStatistics();
+    return run;
+}
+
+// Two checks of a solved plan: against the planner's model (every precondition through the
+// constraints' own holds()), and for tabletop scenes the independent geometric re-simulation
+// (ManipulationPlanValidator: trajectories against every object, grasps, placements, pushes).
+planner::ValidationReport validate(const planio::LoadedProblem& loaded,
+                                   const planner::Result& result) {
+    planner::ValidationReport validation =
+        planner::PlanValidator(*loaded.problem).validate(result.plan);
+    if (validation.valid && loaded.world())
+        validation = manipulation::ManipulationPlanValidator(*loaded.world()).validate(result.plan);
+    return validation;
+}
+
+// Plan format v1 (docs/plan-format.md), written atomically: an interrupted run never leaves half
+// a plan. Returns the exit code of a failure, or nullopt.
+std::optional<int> writePlanFile(const planio::LoadedProblem& loaded, const PlanArguments& a,
+                                 const PlanRun& run) {
+    planio::PlanOrigin origin;
+    origin.scenePath = a.file.toStdString();
+    origin.sceneKind = loaded.kind;
+    origin.sceneHash = loaded.hash;
+    origin.timeoutS = a.timeoutS;
+    if (a.maxIterations >= 0) origin.maxIterations = a.maxIterations;
+    origin.extraStatistics = run.domainStatistics;
+    planio::PlanFile file;
+    try {
+        file = planio::exportPlan(*loaded.problem, run.result, a.options, origin, loaded.world());
+    } catch (const std::invalid_argument& e) {
+        printError(kCommand, QStringLiteral("internal error: cannot export the plan: %1")
+                                 .arg(QString::fromUtf8(e.what())));
         return kExitInternalError;
     }
-    // Two checks of a solved plan: against the planner's model (every precondition through the
-    // constraints' own holds()), and for tabletop scenes the independent geometric re-simulation
-    // (ManipulationPlanValidator: trajectories against every object, grasps, placements, pushes).
+    try {
+        planio::savePlan(a.out->toStdString(), file);
+    } catch (const std::exception& e) {
+        printError(kCommand, QString::fromUtf8(e.what()));  // names the file and what failed
+        return kExitBadInput;
+    }
+    return std::nullopt;
+}
+
+// The members of a --json object, kept in key order: the order the output has always had.
+using JsonMembers = std::map<std::string, io::JsonValue>;
+
+io::JsonValue jsonObject(JsonMembers members) {
+    io::JsonValue o = io::JsonValue::object();
+    for (auto& [key, value] : members) o.set(key, std::move(value));
+    return o;
+}
+
+// A domain statistic is a double, but most are counts: a whole number is written as an integer
+// ("643831", not "6.43831e+05"); JSON has no NaN or infinity, so those are null.
+io::JsonValue jsonNumber(double v) {
+    if (!std::isfinite(v)) return io::JsonValue::null();
+    constexpr double kExactIntegers = 9007199254740992.0;  // 2^53: every integer below is a double
+    if (v == std::floor(v) && std::fabs(v) < kExactIntegers)
+        return io::JsonValue::integer(static_cast<std::int64_t>(v));
+    return io::JsonValue::number(v);
+}
+
+io::JsonValue jsonString(const std::string& text) {
+    return io::JsonValue::string(text);
+}
+
+// The search's counters, then the domain's (planner::Problem::domainStatistics(): for tabletop
+// scenes collision_checks, motion_planning_s, ik_calls, motion_queries, rrt_queries).
+io::JsonValue statisticsJson(const planner::SearchStatistics& s,
+                             const std::vector<std::pair<std::string, double>>& domain) {
+    JsonMembers m;
+    m["expansions"] = io::JsonValue::integer(s.expansions);
+    m["generated"] = io::JsonValue::integer(s.statesGenerated);
+    m["successors"] = io::JsonValue::integer(s.successors);
+    m["dead_ends"] = io::JsonValue::integer(s.deadEnds);
+    m["sampler_calls"] = io::JsonValue::integer(s.samplerCalls);
+    m["samples_tried"] = io::JsonValue::integer(s.samplesTried);
+    m["samples_accepted"] = io::JsonValue::integer(s.samplesAccepted);
+    m["graph_constraints"] = io::JsonValue::integer(s.graphConstraints);
+    m["graph_actions"] = io::JsonValue::integer(s.graphActions);
+    m["graph_edges"] = io::JsonValue::integer(s.graphEdges);
+    for (const auto& [key, value] : domain) m[key] = jsonNumber(value);
+    return jsonObject(std::move(m));
+}
+
+// The --json object (docs/cli.md).
+io::JsonValue summaryJson(const planio::LoadedProblem& loaded, const PlanArguments& a,
+                          const PlanRun& run, const planner::ValidationReport& validation) {
+    const planner::Result& r = run.result;
+    JsonMembers m;
+    m["file"] = jsonString(a.file.toStdString());
+    m["kind"] = jsonString(loaded.kind);
+    m["problem"] = jsonString(loaded.problem->name);
+    m["status"] = jsonString(planner::toString(r.status));
+    m["message"] = jsonString(r.message);
+    m["length"] = io::JsonValue::integer(static_cast<std::int64_t>(r.plan.size()));
+    m["cost"] = jsonNumber(r.cost);
+    m["visited"] = io::JsonValue::integer(r.stats.statesVisited);
+    m["expanded"] = io::JsonValue::integer(r.stats.statesExpanded);
+    m["time_s"] = jsonNumber(r.stats.timeSeconds);
+    m["seed"] = io::JsonValue::unsignedInteger(a.options.seed);
+    m["heuristic"] = jsonString(planner::toString(a.options.heuristic));
+    m["search"] = jsonString(planner::toString(a.options.search));
+    m["statistics"] = statisticsJson(r.stats, run.domainStatistics);
+    if (r.solved()) {
+        m["valid"] = io::JsonValue::boolean(validation.valid);
+        m["validation"] = jsonString(validation.message);
+        io::JsonValue plan = io::JsonValue::array();
+        for (const planner::Action& action : r.plan) plan.push(jsonString(action.name));
+        m["plan"] = std::move(plan);
+    } else {
+        m["why"] = jsonString(r.diagnosis.summary);
+    }
+    return jsonObject(std::move(m));
+}
+
+// The summary line, then with --print-plan the plan, or why there is none.
+void printSummary(const PlanArguments& a, const planner::Result& r) {
+    const QString line =
+        QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
+            .arg(QString::fromLatin1(planner::toString(r.status)))
+            .arg(r.plan.size())
+            .arg(r.stats.statesVisited)
+            .arg(r.stats.statesExpanded)
+            .arg(r.stats.timeSeconds, 0, 'f', 3)
+            .arg(QString::fromLatin1(planner::toString(a.options.search)),
+                 QString::fromLatin1(planner::toString(a.options.heuristic)))
+            .arg(a.options.seed);
+    printOut(line + QLatin1Char('\n'));
+    if (a.printPlan) {
+        int step = 0;
+        for (const planner::Action& action : r.plan)
+            printOut(
+                QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(action.name)));
+    }
+    if (!r.solved() && !r.diagnosis.summary.empty())
+        printOut(QString::fromStdString(r.diagnosis.summary));
+}
+
+}  // namespace
+
+int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
+    const auto parsed = parsePlanArguments(args);
+    if (const int* code = std::get_if<int>(&parsed)) return *code;
+    const PlanArguments& a = std::get<PlanArguments>(parsed);
+
+    planio::LoadedProblem loaded;
+    try {
+        loaded = planio::loadProblemFile(a.file.toStdString());
+    } catch (const blocksworld::ProblemFileError& e) {
+        printError(kCommand, QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+    const PlanRun run = solve(*loaded.problem, a);
+    const planner::Result& result = run.result;
+    if (result.status == planner::PlanStatus::Error) {
+        printError(
+            kCommand,
+            QStringLiteral("internal error: %1").arg(QString::fromStdString(result.message)));
+        return kExitInternalError;
+    }
     planner::ValidationReport validation;
-    if (result.solved()) {
-        validation = planner::PlanValidator(*problem).validate(result.plan);
-        if (validation.valid && loaded.world())
-            validation =
-                manipulation::ManipulationPlanValidator(*loaded.world()).validate(result.plan);
+    if (result.solved()) validation = validate(loaded, result);
+    if (a.out) {
+        if (const auto failed = writePlanFile(loaded, a, run)) return *failed;
     }
-
-    QJsonArray planJson;
-    for (const planner::Action& a : result.plan) planJson.append(QString::fromStdString(a.name));
-    QJsonObject o;
-    o[QStringLiteral("file")] = files.front();
-    o[QStringLiteral("kind")] = QString::fromStdString(kind);
-    o[QStringLiteral("problem")] = QString::fromStdString(problem->name);
-    o[QStringLiteral("status")] = QString::fromLatin1(planner::toString(result.status));
-    o[QStringLiteral("message")] = QString::fromStdString(result.message);
-    o[QStringLiteral("length")] = static_cast<qint64>(result.plan.size());
-    o[QStringLiteral("cost")] = result.cost;
-    o[QStringLiteral("visited")] = static_cast<qint64>(result.stats.statesVisited);
-    o[QStringLiteral("expanded")] = static_cast<qint64>(result.stats.statesExpanded);
-    o[QStringLiteral("time_s")] = result.stats.timeSeconds;
-    o[QStringLiteral("seed")] = static_cast<qint64>(options.seed);
-    o[QStringLiteral("heuristic")] = QString::fromLatin1(planner::toString(options.heuristic));
-    o[QStringLiteral("search")] = QString::fromLatin1(planner::toString(options.search));
-    o[QStringLiteral("statistics")] = statsJson(result.stats, domainStats);
-    if (result.solved()) {
-        o[QStringLiteral("valid")] = validation.valid;
-        o[QStringLiteral("validation")] = QString::fromStdString(validation.message);
-        o[QStringLiteral("plan")] = planJson;
-    } else {
-        o[QStringLiteral("why")] = QString::fromStdString(result.diagnosis.summary);
-    }
-
-    if (parser.isSet(out)) {
-        // Plan format v1 (docs/plan-format.md), written atomically: an interrupted run never
-        // leaves half a plan.
-        planio::PlanOrigin origin;
-        origin.scenePath = path;
-        origin.sceneKind = kind;
-        origin.sceneHash = loaded.hash;
-        origin.timeoutS = seconds;
-        if (iterations >= 0) origin.maxIterations = iterations;
-        origin.extraStatistics = domainStats;
-        planio::PlanFile file;
-        try {
-            file = planio::exportPlan(*problem, result, options, origin, loaded.world());
-        } catch (const std::invalid_argument& e) {
-            printError(cmd, QStringLiteral("internal error: cannot export the plan: %1")
-                                .arg(QString::fromUtf8(e.what())));
-            return kExitInternalError;
-        }
-        try {
-            planio::savePlan(parser.value(out).toStdString(), file);
-        } catch (const std::exception& e) {
-            printError(cmd, QString::fromUtf8(e.what()));  // names the file and what failed
-            return kExitBadInput;
-        }
-    }
-    if (parser.isSet(json)) {
-        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) +
-                 QLatin1Char('\n'));
-    } else {
-        QString line =
-            QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
-                .arg(QString::fromLatin1(planner::toString(result.status)))
-                .arg(result.plan.size())
-                .arg(result.stats.statesVisited)
-                .arg(result.stats.statesExpanded)
-                .arg(result.stats.timeSeconds, 0, 'f', 3)
-                .arg(QString::fromLatin1(planner::toString(options.search)),
-                     QString::fromLatin1(planner::toString(options.heuristic)))
-                .arg(options.seed);
-        printOut(line + QLatin1Char('\n'));
-        if (parser.isSet(printPlan)) {
-            int step = 0;
-            for (const planner::Action& a : result.plan) {
-                printOut(
-                    QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(a.name)));
-            }
-        }
-        if (!result.solved() && !result.diagnosis.summary.empty()) {
-            printOut(QString::fromStdString(result.diagnosis.summary));
-        }
-    }
+    if (a.json)
+        printOut(
+            QString::fromStdString(io::writeJsonLine(summaryJson(loaded, a, run, validation))));
+    else
+        printSummary(a, result);
     if (result.solved() && !validation.valid) {
-        printError(cmd, QStringLiteral("plan failed validation: %1")
-                            .arg(QString::fromStdString(validation.message)));
+        printError(kCommand, QStringLiteral("plan failed validation: %1")
+                                 .arg(QString::fromStdString(validation.message)));
         return kExitNotSolved;
     }
     return result.solved() ? kExitOk : kExitNotSolved;
