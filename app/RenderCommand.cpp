@@ -19,167 +19,235 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <variant>
 
 namespace hbf::cli {
+namespace {
 
-int runRender(int& argc, char** argv, const QStringList& args) {
-    const QString cmd = QStringLiteral("render");
-    QCommandLineParser parser;
+const QString kCommand = QStringLiteral("render");
+
+// What the command line asks `hbf render` to do, every value checked.
+struct RenderArguments {
+    QString file;
+    std::optional<QString> plan;
+    QString outDir;
+    double fps = 10;
+    double at = -1;  // < 0: every frame
+    QSize size;
+};
+
+// The options `hbf render` declares.
+struct RenderOptions {
+    QCommandLineOption out{QStringList{QStringLiteral("out"), QStringLiteral("o")},
+                           QStringLiteral("Folder for the PNG files (created if needed)."),
+                           QStringLiteral("DIR")};
+    QCommandLineOption plan{
+        QStringList{QStringLiteral("plan")},
+        QStringLiteral("A plan file of FILE (hbf plan --out): render its animation."),
+        QStringLiteral("plan.json")};
+    QCommandLineOption fps{QStringList{QStringLiteral("fps")},
+                           QStringLiteral("Frames per second of playback time (default 10)."),
+                           QStringLiteral("N"), QStringLiteral("10")};
+    QCommandLineOption at{
+        QStringList{QStringLiteral("at")},
+        QStringLiteral("Only the frame at this playback time (seconds), as DIR/frame.png."),
+        QStringLiteral("SECONDS")};
+    QCommandLineOption size{QStringList{QStringLiteral("size")},
+                            QStringLiteral("Image size in pixels (default 1280x800)."),
+                            QStringLiteral("WxH"), QStringLiteral("1280x800")};
+
+    void addTo(QCommandLineParser& parser) const {
+        for (const QCommandLineOption* o : {&out, &plan, &fps, &at, &size}) parser.addOption(*o);
+    }
+};
+
+void describe(QCommandLineParser& parser) {
     parser.setApplicationDescription(QStringLiteral(
         "Draw a scene, or the frames of a plan's animation, as PNG files with the workbench's 3D "
         "view. Without --plan: DIR/scene.png. With --plan: DIR/frame_00000.png, ... (the robot "
         "follows its trajectories, held objects the hand, pushed objects slide). Needs a display "
         "(run it under xvfb-run on a machine without one).\n"
         "Exit codes: 0 written, 2 bad input (no display, unreadable scene or plan, plan for "
-        "another "
-        "scene), 3 an image could not be written."));
+        "another scene), 3 an image could not be written."));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Tabletop scene file."),
                                  QStringLiteral("FILE"));
-    const QCommandLineOption out(QStringList{QStringLiteral("out"), QStringLiteral("o")},
-                                 QStringLiteral("Folder for the PNG files (created if needed)."),
-                                 QStringLiteral("DIR"));
-    const QCommandLineOption plan(
-        QStringList{QStringLiteral("plan")},
-        QStringLiteral("A plan file of FILE (hbf plan --out): render its animation."),
-        QStringLiteral("plan.json"));
-    const QCommandLineOption fps(QStringList{QStringLiteral("fps")},
-                                 QStringLiteral("Frames per second of playback time (default 10)."),
-                                 QStringLiteral("N"), QStringLiteral("10"));
-    const QCommandLineOption at(
-        QStringList{QStringLiteral("at")},
-        QStringLiteral("Only the frame at this playback time (seconds), as DIR/frame.png."),
-        QStringLiteral("SECONDS"));
-    const QCommandLineOption size(QStringList{QStringLiteral("size")},
-                                  QStringLiteral("Image size in pixels (default 1280x800)."),
-                                  QStringLiteral("WxH"), QStringLiteral("1280x800"));
-    parser.addOption(out);
-    parser.addOption(plan);
-    parser.addOption(fps);
-    parser.addOption(at);
-    parser.addOption(size);
-    if (const auto done = parseArguments(parser, args, cmd)) return *done;
+}
+
+// The files named on the command line: false after printing the first that is missing.
+bool readFiles(const QCommandLineParser& parser, const RenderOptions& o, RenderArguments& a) {
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
         printError(
-            cmd,
+            kCommand,
             QStringLiteral("expected one FILE, got %1 (see hbf render --help)").arg(files.size()));
-        return kExitBadInput;
+        return false;
     }
-    if (!parser.isSet(out)) {
-        printError(cmd, QStringLiteral("--out DIR is required"));
-        return kExitBadInput;
+    if (!parser.isSet(o.out)) {
+        printError(kCommand, QStringLiteral("--out DIR is required"));
+        return false;
     }
-    const QString path = files.front();
-    if (!QFileInfo::exists(path)) {
-        printError(cmd, QStringLiteral("%1: no such file").arg(path));
-        return kExitBadInput;
+    a.file = files.front();
+    a.outDir = parser.value(o.out);
+    if (!QFileInfo::exists(a.file)) {
+        printError(kCommand, QStringLiteral("%1: no such file").arg(a.file));
+        return false;
     }
-    if (parser.isSet(plan) && !QFileInfo::exists(parser.value(plan))) {
-        printError(cmd, QStringLiteral("%1: no such file").arg(parser.value(plan)));
-        return kExitBadInput;
+    if (parser.isSet(o.plan)) {
+        a.plan = parser.value(o.plan);
+        if (!QFileInfo::exists(*a.plan)) {
+            printError(kCommand, QStringLiteral("%1: no such file").arg(*a.plan));
+            return false;
+        }
     }
-    const auto rateArg =
-        numberOption<double>(parser, fps, cmd, QStringLiteral("a frame rate in (0, 120]"),
+    return true;
+}
+
+// Parses and checks the command line: the arguments, or the exit code to return now (--help, or
+// a bad value, printed).
+std::variant<RenderArguments, int> parseRenderArguments(const QStringList& args) {
+    QCommandLineParser parser;
+    describe(parser);
+    const RenderOptions o;
+    o.addTo(parser);
+    if (const auto done = parseArguments(parser, args, kCommand)) return *done;
+    RenderArguments a;
+    if (!readFiles(parser, o, a)) return kExitBadInput;
+    const auto rate =
+        numberOption<double>(parser, o.fps, kCommand, QStringLiteral("a frame rate in (0, 120]"),
                              [](double f) { return f > 0 && f <= 120; });
-    if (!rateArg) return kExitBadInput;
-    const double rate = *rateArg;
-    double atTime = -1;
-    if (parser.isSet(at)) {
-        const auto t = numberOption<double>(parser, at, cmd, QStringLiteral("a time in seconds"),
-                                            [](double s) { return !(s < 0); });
+    if (!rate) return kExitBadInput;
+    a.fps = *rate;
+    if (parser.isSet(o.at)) {
+        const auto t =
+            numberOption<double>(parser, o.at, kCommand, QStringLiteral("a time in seconds"),
+                                 [](double s) { return !(s < 0); });
         if (!t) return kExitBadInput;
-        atTime = *t;
-        if (!parser.isSet(plan)) {
-            printError(cmd, QStringLiteral("--at needs --plan"));
+        a.at = *t;
+        if (!a.plan) {
+            printError(kCommand, QStringLiteral("--at needs --plan"));
             return kExitBadInput;
         }
     }
     const QRegularExpressionMatch m =
-        QRegularExpression(QStringLiteral("^(\\d{2,5})x(\\d{2,5})$")).match(parser.value(size));
+        QRegularExpression(QStringLiteral("^(\\d{2,5})x(\\d{2,5})$")).match(parser.value(o.size));
     if (!m.hasMatch()) {
-        printError(cmd, QStringLiteral("--size: '%1' is not WIDTHxHEIGHT").arg(parser.value(size)));
+        printError(kCommand,
+                   QStringLiteral("--size: '%1' is not WIDTHxHEIGHT").arg(parser.value(o.size)));
         return kExitBadInput;
     }
-    const QSize imageSize(m.captured(1).toInt(), m.captured(2).toInt());
-    if (!haveDisplay()) {
-        printError(cmd,
-                   QStringLiteral("no display (DISPLAY is not set): rendering needs one; run it as "
-                                  "xvfb-run -a hbf render ..."));
-        return kExitBadInput;
-    }
-    std::shared_ptr<const scene::Scene> scene;
+    a.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    return a;
+}
+
+// The tabletop scene of FILE, or nullptr after printing why there is none to draw.
+std::shared_ptr<const scene::Scene> readScene(const QString& path) {
     try {
         if (scene::detectSceneKind(path.toStdString()) == scene::SceneKind::Blocksworld) {
             printError(
-                cmd,
+                kCommand,
                 QStringLiteral("%1: a blocksworld problem has no 3D scene to render").arg(path));
-            return kExitBadInput;
+            return nullptr;
         }
-        scene = std::make_shared<const scene::Scene>(gui::SceneDocument::readFile(path));
+        return std::make_shared<const scene::Scene>(gui::SceneDocument::readFile(path));
     } catch (const std::exception& e) {
-        printError(cmd, QString::fromUtf8(e.what()));
-        return kExitBadInput;
+        printError(kCommand, QString::fromUtf8(e.what()));
+        return nullptr;
+    }
+}
+
+// The 3D view drawing one scene off-screen-sized, and the PNG files it writes into one folder.
+class FrameWriter {
+  public:
+    FrameWriter(const scene::Scene& scene, const QSize& size, QString dir) : dir_(std::move(dir)) {
+        view_.resize(size);
+        view_.show();
+        view_.setContent(renderer_.build(scene));
+        view_.fitToScene();
+        QApplication::processEvents();
     }
 
-    gui::installDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    std::unique_ptr<gui::PlanAnimation> animation;
-    if (parser.isSet(plan)) {
-        try {
-            animation =
-                gui::loadPlanAnimation(scene, path.toStdString(), parser.value(plan).toStdString());
-        } catch (const std::exception& e) {
-            printError(cmd, QString::fromUtf8(e.what()));
-            return kExitBadInput;
-        }
-    }
-    const QString dir = parser.value(out);
-    if (!QDir().mkpath(dir)) {
-        printError(cmd, QStringLiteral("%1: cannot create the folder").arg(dir));
-        return kExitInternalError;
-    }
-    gui::SceneView view;
-    view.resize(imageSize);
-    view.show();
-    gui::SceneRenderer renderer;
-    view.setContent(renderer.build(*scene));
-    view.fitToScene();
-    QApplication::processEvents();
-    auto save = [&](const QString& name) {
-        const QImage image = view.grabFramebuffer();
-        const QString file = QDir(dir).filePath(name);
+    gui::SceneView& view() { return view_; }
+    QString path(const QString& name) const { return QDir(dir_).filePath(name); }
+
+    // Writes the view's next frame as DIR/name; false after printing why it could not.
+    bool save(const QString& name) {
+        const QImage image = view_.grabFramebuffer();
+        const QString file = path(name);
         if (image.isNull() || !image.save(file, "PNG")) {
-            printError(cmd, QStringLiteral("%1: cannot write the image").arg(file));
+            printError(kCommand, QStringLiteral("%1: cannot write the image").arg(file));
             return false;
         }
         return true;
-    };
-    if (!animation) {
-        if (!save(QStringLiteral("scene.png"))) return kExitInternalError;
-        printOut(QStringLiteral("%1\n").arg(QDir(dir).filePath(QStringLiteral("scene.png"))));
+    }
+
+  private:
+    QString dir_;
+    gui::SceneView view_;
+    gui::SceneRenderer renderer_;
+};
+
+// One picture of a plan at --at, or every frame of it at --fps.
+int renderAnimation(FrameWriter& writer, const gui::PlanAnimation& animation,
+                    const RenderArguments& a) {
+    gui::PlaybackLayer layer(animation);
+    writer.view().addLayer(layer.node());
+    writer.view().setHiddenEntityPrefixes({QStringLiteral("robot"), QStringLiteral("object/")});
+    if (a.at >= 0) {
+        layer.apply(animation.frameAt(a.at));
+        if (!writer.save(QStringLiteral("frame.png"))) return kExitInternalError;
+        printOut(QStringLiteral("%1\n").arg(writer.path(QStringLiteral("frame.png"))));
         return kExitOk;
     }
-    gui::PlaybackLayer layer(*animation);
-    view.addLayer(layer.node());
-    view.setHiddenEntityPrefixes({QStringLiteral("robot"), QStringLiteral("object/")});
-    if (atTime >= 0) {
-        layer.apply(animation->frameAt(atTime));
-        if (!save(QStringLiteral("frame.png"))) return kExitInternalError;
-        printOut(QStringLiteral("%1\n").arg(QDir(dir).filePath(QStringLiteral("frame.png"))));
-        return kExitOk;
-    }
-    const int count = static_cast<int>(std::floor(animation->duration() * rate + 1e-9)) + 1;
+    const int count = static_cast<int>(std::floor(animation.duration() * a.fps + 1e-9)) + 1;
     for (int k = 0; k < count; ++k) {
-        layer.apply(animation->frameAt(k / rate));
-        if (!save(QStringLiteral("frame_%1.png").arg(k, 5, 10, QLatin1Char('0'))))
+        layer.apply(animation.frameAt(k / a.fps));
+        if (!writer.save(QStringLiteral("frame_%1.png").arg(k, 5, 10, QLatin1Char('0'))))
             return kExitInternalError;
     }
     printOut(QStringLiteral("%1 frames (%2 s of plan at %3 fps) written to %4\n")
                  .arg(count)
-                 .arg(animation->duration(), 0, 'f', 2)
-                 .arg(rate)
-                 .arg(dir));
+                 .arg(animation.duration(), 0, 'f', 2)
+                 .arg(a.fps)
+                 .arg(a.outDir));
+    return kExitOk;
+}
+
+}  // namespace
+
+int runRender(int& argc, char** argv, const QStringList& args) {
+    const auto parsed = parseRenderArguments(args);
+    if (const int* code = std::get_if<int>(&parsed)) return *code;
+    const RenderArguments& a = std::get<RenderArguments>(parsed);
+    if (!haveDisplay()) {
+        printError(kCommand,
+                   QStringLiteral("no display (DISPLAY is not set): rendering needs one; run it as "
+                                  "xvfb-run -a hbf render ..."));
+        return kExitBadInput;
+    }
+    const std::shared_ptr<const scene::Scene> scene = readScene(a.file);
+    if (!scene) return kExitBadInput;
+
+    gui::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    std::unique_ptr<gui::PlanAnimation> animation;
+    if (a.plan) {
+        try {
+            animation = gui::loadPlanAnimation(scene, a.file.toStdString(), a.plan->toStdString());
+        } catch (const std::exception& e) {
+            printError(kCommand, QString::fromUtf8(e.what()));
+            return kExitBadInput;
+        }
+    }
+    if (!QDir().mkpath(a.outDir)) {
+        printError(kCommand, QStringLiteral("%1: cannot create the folder").arg(a.outDir));
+        return kExitInternalError;
+    }
+    FrameWriter writer(*scene, a.size, a.outDir);
+    if (animation) return renderAnimation(writer, *animation, a);
+    if (!writer.save(QStringLiteral("scene.png"))) return kExitInternalError;
+    printOut(QStringLiteral("%1\n").arg(writer.path(QStringLiteral("scene.png"))));
     return kExitOk;
 }
 
