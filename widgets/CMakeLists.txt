@@ -29,6 +29,9 @@ add_library(hbf_widgets STATIC
   LogPanel.h
   MainWindow.cpp
   MainWindow.h
+  MainWindowActions.cpp
+  MainWindowDocks.cpp
+  MainWindowFiles.cpp
   PlanAnimation.cpp
   PlanAnimation.h
   PlanPanel.cpp

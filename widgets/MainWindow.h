@@ -5,6 +5,7 @@
 #include <QFutureWatcher>
 #include <QHash>
 #include <QImage>
+#include <QKeySequence>
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QString>
@@ -15,10 +16,15 @@
 class QAction;
 class QDockWidget;
 class QLabel;
-class QListWidget;
+class QListView;
 class QMenu;
+class QTableView;
 class QTreeView;
 class QUndoGroup;
+
+namespace hbf::blocksworld {
+struct BlocksWorldSpec;
+}
 
 namespace hbf::scene {
 struct Scene;
@@ -26,9 +32,11 @@ struct Scene;
 
 namespace hbf::gui {
 
+class ApproximatePlanModel;
 class Autosave;
 class BackwardSearchPanel;
 class BenchmarkPanel;
+class ForwardSearchModel;
 class GhostController;
 class GoalsPanel;
 class PlanPanel;
@@ -134,20 +142,50 @@ class MainWindow : public QMainWindow {
     void closeEvent(QCloseEvent* event) override;
 
   private:
+    // The docks (MainWindowDocks.cpp), one function per dock.
+    QDockWidget* addDock(const QString& title, const QString& objectName, QWidget* content,
+                         Qt::DockWidgetArea area);
     void createDocks();
+    void createSceneDock();
+    void createPlannerDock();
+    void createSearchDocks();
+    void createBackwardSearchDock();
+    void createApproximatePlanDock();
+    void createForwardSearchDock();
+    void createPlanDock();
+    void arrangeDocks();
+
+    // The menus and the toolbar (MainWindowActions.cpp), one function per menu.
+    QAction* makeAction(const QString& text, const QString& objectName,
+                        const QKeySequence& key = {});
     void createActions();
+    void createFileMenu();
+    void createEditMenu();
+    void createPlannerMenu();
+    void createViewMenu();
+    void createHelpMenu();
+    void createToolBar();
+    void renameSelection();
+    void deleteSelection();
+
+    // The file commands (MainWindowFiles.cpp).
+    void installDefaultPrompts();
+    void chooseAndOpenFile();
+    void chooseAndOpenPlan();
+    void fillExamplesMenu(QMenu* examples);
+    void openRecent(QAction* action);
+    void rebuildRecentMenu();
+    void startLoading(const QString& path, bool asCopy);
+    void finishLoading();
+    void showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec, const QString& path);
+
     void setDocument(SceneDocument* document);
     void rebuildView();
     void updateTitle();
     void updatePlannerProblem();
     void updateEditActions();
-    void startLoading(const QString& path, bool asCopy);
-    void finishLoading();
     void showError(const QString& title, const QString& text);
-    void rebuildRecentMenu();
     void restoreLayout();
-    QDockWidget* addDock(const QString& title, const QString& objectName, QWidget* content,
-                         Qt::DockWidgetArea area);
 
     SceneView* view_ = nullptr;
     LogPanel* log_ = nullptr;
@@ -171,6 +209,10 @@ class MainWindow : public QMainWindow {
     GoalsPanel* goals_ = nullptr;
     PlanPanel* plan_ = nullptr;
     BenchmarkPanel* bench_ = nullptr;
+    ApproximatePlanModel* approximateModel_ = nullptr;
+    QListView* approximateList_ = nullptr;
+    ForwardSearchModel* forwardModel_ = nullptr;
+    QTableView* forwardTable_ = nullptr;
     // The document's file and whether it was saved, when the current run started (plan export).
     QString runScenePath_;
     bool runSceneUnmodified_ = false;
