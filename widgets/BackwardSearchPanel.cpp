@@ -31,6 +31,24 @@ bool namesToken(const QString& text, const std::string& id) {
 }  // namespace
 
 BackwardSearchPanel::BackwardSearchPanel(QWidget* parent) : QWidget(parent) {
+    createModels();
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addLayout(createModeBar());
+    counts_ = new QLabel(tr("No search yet: the relaxed connectivity graph (constraints and the "
+                            "actions achieving them) grows here while the planner runs."),
+                         this);
+    counts_->setObjectName(QStringLiteral("backwardSearchCounts"));
+    counts_->setWordWrap(true);
+    layout->addWidget(counts_);
+    stack_ = new QStackedWidget(this);
+    stack_->addWidget(createGraphView());
+    stack_->addWidget(createFailurePage());
+    layout->addWidget(stack_, 1);
+    connectViews();
+}
+
+void BackwardSearchPanel::createModels() {
     model_ = new BackwardSearchModel(this);
     proxy_ = new QSortFilterProxyModel(this);
     proxy_->setSourceModel(model_);
@@ -42,9 +60,10 @@ BackwardSearchPanel::BackwardSearchPanel(QWidget* parent) : QWidget(parent) {
     proxy_->setFilterKeyColumn(BackwardSearchModel::Node);
     failure_ = new QStandardItemModel(this);
     failure_->setHorizontalHeaderLabels({tr("what blocks the goal"), tr("count")});
+}
 
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(2, 2, 2, 2);
+// The mode drop-down (whole graph / why it failed) and the filter box.
+QHBoxLayout* BackwardSearchPanel::createModeBar() {
     auto* bar = new QHBoxLayout;
     modeBox_ = new QComboBox(this);
     modeBox_->setObjectName(QStringLiteral("backwardSearchMode"));
@@ -58,47 +77,47 @@ BackwardSearchPanel::BackwardSearchPanel(QWidget* parent) : QWidget(parent) {
     filter_->setClearButtonEnabled(true);
     bar->addWidget(modeBox_);
     bar->addWidget(filter_, 1);
-    layout->addLayout(bar);
-    counts_ = new QLabel(tr("No search yet: the relaxed connectivity graph (constraints and the "
-                            "actions achieving them) grows here while the planner runs."),
-                         this);
-    counts_->setObjectName(QStringLiteral("backwardSearchCounts"));
-    counts_->setWordWrap(true);
-    layout->addWidget(counts_);
+    return bar;
+}
 
-    stack_ = new QStackedWidget(this);
+QTreeView* BackwardSearchPanel::createGraphView() {
     graphView_ = new QTreeView(stack_);
     graphView_->setObjectName(QStringLiteral("backwardSearchTree"));
     graphView_->setModel(proxy_);
     graphView_->setUniformRowHeights(true);  // lets the view skip measuring 10,000s of rows
     graphView_->setSelectionMode(QAbstractItemView::SingleSelection);
-    graphView_->header()->setStretchLastSection(false);
-    graphView_->header()->setSectionResizeMode(BackwardSearchModel::Node, QHeaderView::Stretch);
-    graphView_->header()->setSectionResizeMode(BackwardSearchModel::Status, QHeaderView::Interactive);
-    graphView_->header()->setSectionResizeMode(BackwardSearchModel::Count, QHeaderView::Interactive);
-    graphView_->header()->resizeSection(BackwardSearchModel::Status, 80);
-    graphView_->header()->resizeSection(BackwardSearchModel::Count, 40);
-    stack_->addWidget(graphView_);
+    QHeaderView* header = graphView_->header();
+    header->setStretchLastSection(false);
+    header->setSectionResizeMode(BackwardSearchModel::Node, QHeaderView::Stretch);
+    header->setSectionResizeMode(BackwardSearchModel::Status, QHeaderView::Interactive);
+    header->setSectionResizeMode(BackwardSearchModel::Count, QHeaderView::Interactive);
+    header->resizeSection(BackwardSearchModel::Status, 80);
+    header->resizeSection(BackwardSearchModel::Count, 40);
+    return graphView_;
+}
 
-    auto* failurePage = new QWidget(stack_);
-    auto* failureLayout = new QVBoxLayout(failurePage);
-    failureLayout->setContentsMargins(0, 0, 0, 0);
+// The "Why it failed" page: a heading and the report's tree.
+QWidget* BackwardSearchPanel::createFailurePage() {
+    auto* page = new QWidget(stack_);
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 0, 0, 0);
     failureHeading_ = new QLabel(tr("Nothing to report: run the planner; if it ends without a plan "
                                     "(or while it is paused) this shows what blocks the goal."),
-                                 failurePage);
+                                 page);
     failureHeading_->setObjectName(QStringLiteral("failureHeading"));
     failureHeading_->setWordWrap(true);
-    failureView_ = new QTreeView(failurePage);
+    failureView_ = new QTreeView(page);
     failureView_->setObjectName(QStringLiteral("failureTree"));
     failureView_->setModel(failure_);
     failureView_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     failureView_->header()->setStretchLastSection(false);
     failureView_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-    failureLayout->addWidget(failureHeading_);
-    failureLayout->addWidget(failureView_);
-    stack_->addWidget(failurePage);
-    layout->addWidget(stack_, 1);
+    layout->addWidget(failureHeading_);
+    layout->addWidget(failureView_);
+    return page;
+}
 
+void BackwardSearchPanel::connectViews() {
     filterTimer_.setSingleShot(true);
     filterTimer_.setInterval(200);  // typing a word filters once, not once per key
     connect(filter_, &QLineEdit::textChanged, &filterTimer_, qOverload<>(&QTimer::start));

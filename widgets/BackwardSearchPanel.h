@@ -10,6 +10,7 @@
 #include <memory>
 
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QSortFilterProxyModel;
@@ -21,7 +22,7 @@ namespace hbf::gui {
 
 class PlannerRunner;
 
-// The Backward search dock (issue 6): the relaxed connectivity graph growing live
+// The Backward search dock: the relaxed connectivity graph growing live
 // (BackwardSearchModel behind a recursive filter), with its counts; and the "Why it failed" mode,
 // which shows only what blocks the goal — the goal constraints never reachable, the frontier of
 // their backward cone, and each frontier sampler's rejections by reason. That mode opens by itself
@@ -66,6 +67,11 @@ signals:
     void entityRequested(const QString& entity);
 
 private:
+    void createModels();
+    QHBoxLayout* createModeBar();
+    QTreeView* createGraphView();
+    QWidget* createFailurePage();
+    void connectViews();
     void refreshFailureFromModel();
     void onRowsInserted(const QModelIndex& parent, int first, int last);
     void updateCounts();

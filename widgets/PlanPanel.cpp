@@ -36,7 +36,19 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
     list_ = new QListWidget(this);
     list_->setObjectName(QStringLiteral("planList"));
     layout->addWidget(list_, 1);
+    layout->addLayout(createPlaybackBar());
+    layout->addLayout(createExportBar());
+    timer_.setInterval(kTickMs);
+    connect(&timer_, &QTimer::timeout, this, &PlanPanel::tick);
+    exportTimer_.setInterval(0);
+    connect(&exportTimer_, &QTimer::timeout, this, &PlanPanel::exportTick);
+    connectPlayback();
+    connectExport();
+    clear();
+}
 
+// Play, Step, Stop, the scrubber, the clock and the speed.
+QHBoxLayout* PlanPanel::createPlaybackBar() {
     auto* bar = new QHBoxLayout;
     auto button = [this, bar](const QString& text, const QString& name, const QString& tip) {
         auto* b = new QPushButton(text, this);
@@ -63,9 +75,12 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
     speedBox_->setCurrentIndex(2);
     speedBox_->setToolTip(tr("Playback speed"));
     bar->addWidget(speedBox_);
-    layout->addLayout(bar);
+    return bar;
+}
 
-    auto* exportBar = new QHBoxLayout;
+// Export Plan…, Export Frames… and the frame rate of the frames.
+QHBoxLayout* PlanPanel::createExportBar() {
+    auto* bar = new QHBoxLayout;
     exportJson_ = new QPushButton(tr("Export Plan…"), this);
     exportJson_->setObjectName(QStringLiteral("planExportJson"));
     exportJson_->setToolTip(tr("Write the plan file (docs/plan-format.md)"));
@@ -77,16 +92,14 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
     fps_->setRange(1, 60);
     fps_->setValue(10);
     fps_->setSuffix(tr(" fps"));
-    exportBar->addWidget(exportJson_);
-    exportBar->addWidget(exportFrames_);
-    exportBar->addWidget(fps_);
-    exportBar->addStretch(1);
-    layout->addLayout(exportBar);
+    bar->addWidget(exportJson_);
+    bar->addWidget(exportFrames_);
+    bar->addWidget(fps_);
+    bar->addStretch(1);
+    return bar;
+}
 
-    timer_.setInterval(kTickMs);
-    connect(&timer_, &QTimer::timeout, this, &PlanPanel::tick);
-    exportTimer_.setInterval(0);
-    connect(&exportTimer_, &QTimer::timeout, this, &PlanPanel::exportTick);
+void PlanPanel::connectPlayback() {
     connect(play_, &QPushButton::clicked, this, &PlanPanel::togglePlay);
     connect(step_, &QPushButton::clicked, this, &PlanPanel::stepForward);
     connect(stop_, &QPushButton::clicked, this, &PlanPanel::stopPlayback);
@@ -99,6 +112,9 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
         if (!animation_ || row < 0 || row >= animation_->actionCount()) return;
         if (animation_->actionAt(time_) != row) seek(animation_->actionStart(row));
     });
+}
+
+void PlanPanel::connectExport() {
     connect(exportJson_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export Plan"), QDir::home().filePath(QStringLiteral("plan.json")),
@@ -122,7 +138,6 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
             [this](int, const QString&, const QString& error) {
                 if (!error.isEmpty()) emit message(tr("frame export stopped: %1").arg(error));
             });
-    clear();
 }
 
 PlanPanel::~PlanPanel() {

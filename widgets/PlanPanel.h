@@ -18,6 +18,7 @@
 #include <memory>
 
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -40,7 +41,7 @@ struct PlanSource {
     PlannerRunner::ProblemFactory factory;
 };
 
-// The Plan dock (issue 6): the final plan as a list and a timeline — play, pause, step to the next
+// The Plan dock: the final plan as a list and a timeline — play, pause, step to the next
 // action, scrub, speed — that plays it in the 3D view: the robot follows its trajectories, a held
 // object follows the hand, a pushed object slides (PlanAnimation). While it plays (or after a
 // scrub) the view shows the run's scene with the playback's robot and objects instead of the
@@ -99,6 +100,10 @@ class PlanPanel : public QWidget {
     void framesExported(int frames, const QString& dir, const QString& error);
 
   private:
+    QHBoxLayout* createPlaybackBar();
+    QHBoxLayout* createExportBar();
+    void connectPlayback();
+    void connectExport();
     void tick();
     void exportTick();
     void showPlayback(bool on);

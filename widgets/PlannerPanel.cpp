@@ -21,7 +21,26 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     problem_->setWordWrap(true);
     problem_->setObjectName(QStringLiteral("plannerProblem"));
     layout->addWidget(problem_);
+    layout->addWidget(createSettings());
+    layout->addLayout(createButtons());
+    stats_ = new QLabel(this);
+    stats_->setObjectName(QStringLiteral("plannerStatistics"));
+    stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(stats_);
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+    status_->setObjectName(QStringLiteral("plannerStatus"));
+    layout->addWidget(status_);
+    layout->addStretch(1);
 
+    connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);
+    connect(runner_, &PlannerRunner::stateChanged, this, &PlannerPanel::updateButtons);
+    connect(runner_, &PlannerRunner::finished, this, &PlannerPanel::reportFinished);
+    setProblem(tr("Nothing to plan yet: open a scene or a blocksworld problem."), {});
+}
+
+// Search, heuristic, seed, time limit and expansion limit of the next run.
+QGroupBox* PlannerPanel::createSettings() {
     auto* settings = new QGroupBox(tr("Settings"), this);
     auto* form = new QFormLayout(settings);
     search_ = new QComboBox(settings);
@@ -52,8 +71,11 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     iterations_->setObjectName(QStringLiteral("plannerIterations"));
     iterations_->setSpecialValueText(tr("none"));
     form->addRow(tr("Expansion limit"), iterations_);
-    layout->addWidget(settings);
+    return settings;
+}
 
+// Run, Pause, Cancel; Step, Step sampler.
+QGridLayout* PlannerPanel::createButtons() {
     auto* buttons = new QGridLayout;
     auto make = [this](const QString& text, const QString& name, const QString& tip) {
         auto* b = new QPushButton(text, this);
@@ -73,37 +95,24 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     buttons->addWidget(cancel_, 0, 2);
     buttons->addWidget(step_, 1, 0);
     buttons->addWidget(stepSampler_, 1, 1, 1, 2);
-    layout->addLayout(buttons);
     connect(run_, &QPushButton::clicked, this, &PlannerPanel::run);
     connect(pause_, &QPushButton::clicked, this, &PlannerPanel::pauseOrResume);
     connect(step_, &QPushButton::clicked, this, &PlannerPanel::step);
     connect(stepSampler_, &QPushButton::clicked, this, &PlannerPanel::stepSampler);
     connect(cancel_, &QPushButton::clicked, this, &PlannerPanel::cancel);
+    return buttons;
+}
 
-    stats_ = new QLabel(this);
-    stats_->setObjectName(QStringLiteral("plannerStatistics"));
-    stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(stats_);
-    status_ = new QLabel(this);
-    status_->setWordWrap(true);
-    status_->setObjectName(QStringLiteral("plannerStatus"));
-    layout->addWidget(status_);
-    layout->addStretch(1);
-
-    connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);
-    connect(runner_, &PlannerRunner::stateChanged, this, &PlannerPanel::updateButtons);
-    connect(runner_, &PlannerRunner::finished, this, [this](const planner::Result& r) {
-        QString text = tr("%1 after %2 s: %3 expansions")
-                           .arg(QString::fromLatin1(planner::toString(r.status)))
-                           .arg(r.stats.timeSeconds, 0, 'f', 3)
-                           .arg(r.stats.expansions);
-        if (r.solved()) text += tr(", plan of %n action(s)", nullptr, int(r.plan.size()));
-        if (!r.message.empty()) text += QStringLiteral(" — ") + QString::fromStdString(r.message);
-        status_->setText(text);
-        emit message(text);
-        emit finished(r);
-    });
-    setProblem(tr("Nothing to plan yet: open a scene or a blocksworld problem."), {});
+void PlannerPanel::reportFinished(const planner::Result& r) {
+    QString text = tr("%1 after %2 s: %3 expansions")
+                       .arg(QString::fromLatin1(planner::toString(r.status)))
+                       .arg(r.stats.timeSeconds, 0, 'f', 3)
+                       .arg(r.stats.expansions);
+    if (r.solved()) text += tr(", plan of %n action(s)", nullptr, int(r.plan.size()));
+    if (!r.message.empty()) text += QStringLiteral(" — ") + QString::fromStdString(r.message);
+    status_->setText(text);
+    emit message(text);
+    emit finished(r);
 }
 
 void PlannerPanel::setProblem(const QString& description, PlannerRunner::ProblemFactory factory,

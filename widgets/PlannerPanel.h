@@ -8,6 +8,8 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -56,6 +58,9 @@ class PlannerPanel : public QWidget {
     void finished(const planner::Result& result);
 
   private:
+    QGroupBox* createSettings();
+    QGridLayout* createButtons();
+    void reportFinished(const planner::Result& r);
     void updateButtons();
     void startRun(bool paused);
     void updateStatistics();

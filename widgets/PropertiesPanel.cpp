@@ -85,6 +85,29 @@ QDoubleSpinBox* PropertiesPanel::addSpin(const QString& name, const QString& lab
 }
 
 void PropertiesPanel::rebuild() {
+    clearRows();
+    entity_ = document_ ? document_->selection() : QString();
+    const EntityId e = EntityId::parse(entity_);
+    if (!document_ || !e.valid() || e.kind == EntityId::Kind::Goal ||
+        !document_->hasEntity(entity_)) {
+        stack_->setCurrentWidget(empty_);
+        return;
+    }
+    const scene::Scene& s = document_->scene();
+    addIdentityRows(e, s);
+    if (e.kind != EntityId::Kind::Region) addPoseRows();
+    const scene::ShapeSpec* shape = nullptr;
+    if (e.kind == EntityId::Kind::Fixture) shape = &findIn(s.fixtures, e.id)->shape;
+    if (e.kind == EntityId::Kind::Object) shape = &findIn(s.objects, e.id)->shape;
+    if (shape) addShapeRows(*shape);
+    if (e.kind == EntityId::Kind::Region)
+        addBoundsRows(findIn(s.regions, e.id)->kind == scene::Region::Kind::Volume);
+    if (e.kind != EntityId::Kind::Robot) addAppearanceRows();
+    stack_->setCurrentIndex(1);
+    refresh();
+}
+
+void PropertiesPanel::clearRows() {
     // Deferred deletion: a rebuild can be triggered from inside one of these widgets' signals
     // (a rename committed by the id field).
     while (layout_->rowCount() > 0) {
@@ -103,14 +126,10 @@ void PropertiesPanel::rebuild() {
     kind_ = nullptr;
     error_ = nullptr;
     colour_ = nullptr;
-    entity_ = document_ ? document_->selection() : QString();
-    const EntityId e = EntityId::parse(entity_);
-    if (!document_ || !e.valid() || e.kind == EntityId::Kind::Goal ||
-        !document_->hasEntity(entity_)) {
-        stack_->setCurrentWidget(empty_);
-        return;
-    }
-    const scene::Scene& s = document_->scene();
+}
+
+// The id (the robot's model, read-only), the line for a refused edit, and the kind.
+void PropertiesPanel::addIdentityRows(const EntityId& e, const scene::Scene& s) {
     id_ = new QLineEdit(form_);
     id_->setObjectName(QStringLiteral("id"));
     if (e.kind == EntityId::Kind::Robot) {
@@ -128,80 +147,77 @@ void PropertiesPanel::rebuild() {
     layout_->addRow(error_);
     kind_ = new QLabel(form_);
     layout_->addRow(tr("Kind"), kind_);
+}
 
-    const bool posed = e.kind != EntityId::Kind::Region;
-    if (posed) {
-        for (const char* axis : {"x", "y", "z"}) {
-            auto* spin = addSpin(QString::fromLatin1(axis), QString::fromLatin1(axis), -10, 10,
-                                 0.01, 4, tr(" m"));
-            connect(spin, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitPose);
-        }
-        for (const char* angle : {"roll", "pitch", "yaw"}) {
-            auto* spin = addSpin(QString::fromLatin1(angle), QString::fromLatin1(angle), -180, 180,
-                                 5, 2, tr(" °"));
-            spin->setWrapping(true);
-            connect(spin, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitPose);
-        }
+void PropertiesPanel::addPoseRows() {
+    for (const char* axis : {"x", "y", "z"}) {
+        auto* spin = addSpin(QString::fromLatin1(axis), QString::fromLatin1(axis), -10, 10, 0.01, 4,
+                             tr(" m"));
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitPose);
     }
-    const scene::ShapeSpec* shape = nullptr;
-    if (e.kind == EntityId::Kind::Fixture) shape = &findIn(s.fixtures, e.id)->shape;
-    if (e.kind == EntityId::Kind::Object) shape = &findIn(s.objects, e.id)->shape;
-    if (shape) {
-        switch (shape->shape.kind) {
-            case geometry::ShapeKind::Box:
-                for (const char* axis : {"X", "Y", "Z"}) {
-                    auto* spin = addSpin(QStringLiteral("size") + QLatin1String(axis),
-                                         tr("size %1").arg(QString::fromLatin1(axis).toLower()),
-                                         0.001, 10, 0.01, 4, tr(" m"));
-                    connect(spin, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitShape);
-                }
-                break;
-            case geometry::ShapeKind::Cylinder:
-            case geometry::ShapeKind::Capsule:
-                connect(addSpin(QStringLiteral("radius"), tr("radius"), 0.001, 5, 0.005, 4, tr(" m")),
-                        &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitShape);
-                connect(addSpin(QStringLiteral("length"), tr("length"), 0.001, 10, 0.01, 4, tr(" m")),
-                        &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitShape);
-                break;
-            case geometry::ShapeKind::Sphere:
-                connect(addSpin(QStringLiteral("radius"), tr("radius"), 0.001, 5, 0.005, 4, tr(" m")),
-                        &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitShape);
-                break;
-            case geometry::ShapeKind::Mesh: {
-                auto* path = new QLabel(QString::fromStdString(shape->shape.meshPath), form_);
-                path->setTextInteractionFlags(Qt::TextSelectableByMouse);
-                path->setWordWrap(true);
-                layout_->addRow(tr("mesh"), path);
-                break;
+    for (const char* angle : {"roll", "pitch", "yaw"}) {
+        auto* spin = addSpin(QString::fromLatin1(angle), QString::fromLatin1(angle), -180, 180, 5,
+                             2, tr(" °"));
+        spin->setWrapping(true);
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitPose);
+    }
+}
+
+void PropertiesPanel::addShapeRows(const scene::ShapeSpec& shape) {
+    auto addSize = [this](const QString& name, const QString& label, double max, double step) {
+        connect(addSpin(name, label, 0.001, max, step, 4, tr(" m")), &QDoubleSpinBox::valueChanged,
+                this, &PropertiesPanel::commitShape);
+    };
+    switch (shape.shape.kind) {
+        case geometry::ShapeKind::Box:
+            for (const char* axis : {"X", "Y", "Z"}) {
+                addSize(QStringLiteral("size") + QLatin1String(axis),
+                        tr("size %1").arg(QString::fromLatin1(axis).toLower()), 10, 0.01);
             }
+            break;
+        case geometry::ShapeKind::Cylinder:
+        case geometry::ShapeKind::Capsule:
+            addSize(QStringLiteral("radius"), tr("radius"), 5, 0.005);
+            addSize(QStringLiteral("length"), tr("length"), 10, 0.01);
+            break;
+        case geometry::ShapeKind::Sphere:
+            addSize(QStringLiteral("radius"), tr("radius"), 5, 0.005);
+            break;
+        case geometry::ShapeKind::Mesh: {
+            auto* path = new QLabel(QString::fromStdString(shape.shape.meshPath), form_);
+            path->setTextInteractionFlags(Qt::TextSelectableByMouse);
+            path->setWordWrap(true);
+            layout_->addRow(tr("mesh"), path);
+            break;
         }
     }
-    if (e.kind == EntityId::Kind::Region) {
-        const bool volume = findIn(s.regions, e.id)->kind == scene::Region::Kind::Volume;
-        QStringList names{QStringLiteral("minX"), QStringLiteral("minY"), QStringLiteral("maxX"),
-                          QStringLiteral("maxY")};
-        if (volume) names = {QStringLiteral("minX"), QStringLiteral("minY"), QStringLiteral("minZ"),
-                             QStringLiteral("maxX"), QStringLiteral("maxY"), QStringLiteral("maxZ")};
-        for (const QString& n : names) {
-            const QString label = n.left(3) + QLatin1Char(' ') + n.right(1).toLower();
-            connect(addSpin(n, label, -10, 10, 0.01, 4, tr(" m")), &QDoubleSpinBox::valueChanged,
-                    this, &PropertiesPanel::commitBounds);
-        }
+}
+
+// A region's corners: x and y of a surface region, x, y and z of a volume.
+void PropertiesPanel::addBoundsRows(bool volume) {
+    QStringList names{QStringLiteral("minX"), QStringLiteral("minY"), QStringLiteral("maxX"),
+                      QStringLiteral("maxY")};
+    if (volume)
+        names = {QStringLiteral("minX"), QStringLiteral("minY"), QStringLiteral("minZ"),
+                 QStringLiteral("maxX"), QStringLiteral("maxY"), QStringLiteral("maxZ")};
+    for (const QString& n : names) {
+        const QString label = n.left(3) + QLatin1Char(' ') + n.right(1).toLower();
+        connect(addSpin(n, label, -10, 10, 0.01, 4, tr(" m")), &QDoubleSpinBox::valueChanged, this,
+                &PropertiesPanel::commitBounds);
     }
-    if (e.kind != EntityId::Kind::Robot) {
-        colour_ = new QPushButton(form_);
-        colour_->setObjectName(QStringLiteral("colour"));
-        connect(colour_, &QPushButton::clicked, this, [this] {
-            const QColor chosen = QColorDialog::getColor(colour_->property("colour").value<QColor>(),
-                                                         this, tr("Colour"));
-            if (chosen.isValid()) applyColor(chosen);
-        });
-        layout_->addRow(tr("colour"), colour_);
-        connect(addSpin(QStringLiteral("alpha"), tr("opacity"), 0, 1, 0.05, 2, {}),
-                &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitAlpha);
-    }
-    stack_->setCurrentIndex(1);
-    refresh();
+}
+
+void PropertiesPanel::addAppearanceRows() {
+    colour_ = new QPushButton(form_);
+    colour_->setObjectName(QStringLiteral("colour"));
+    connect(colour_, &QPushButton::clicked, this, [this] {
+        const QColor chosen =
+            QColorDialog::getColor(colour_->property("colour").value<QColor>(), this, tr("Colour"));
+        if (chosen.isValid()) applyColor(chosen);
+    });
+    layout_->addRow(tr("colour"), colour_);
+    connect(addSpin(QStringLiteral("alpha"), tr("opacity"), 0, 1, 0.05, 2, {}),
+            &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::commitAlpha);
 }
 
 void PropertiesPanel::refresh() {

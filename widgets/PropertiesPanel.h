@@ -10,9 +10,15 @@ class QLineEdit;
 class QPushButton;
 class QStackedLayout;
 
+namespace hbf::scene {
+struct Scene;
+struct ShapeSpec;
+}  // namespace hbf::scene
+
 namespace hbf::gui {
 
 class EmptyState;
+struct EntityId;
 class SceneDocument;
 
 // The Properties dock: numeric editing of the selected entity — id, pose (x, y, z in metres;
@@ -33,7 +39,14 @@ public:
     void applyColor(const QColor& colour);
 
 private:
+    // Rebuilds the form for the selected entity, row group by row group.
     void rebuild();
+    void clearRows();
+    void addIdentityRows(const EntityId& e, const scene::Scene& s);
+    void addPoseRows();
+    void addShapeRows(const scene::ShapeSpec& shape);
+    void addBoundsRows(bool volume);
+    void addAppearanceRows();
     void refresh();
     QDoubleSpinBox* addSpin(const QString& name, const QString& label, double min, double max,
                             double step, int decimals, const QString& suffix);
