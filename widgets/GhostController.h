@@ -17,7 +17,7 @@ class ForwardSearchModel;
 class PlannerPanel;
 class SceneView;
 
-// Ties the search views' selections to the ghosts in the 3D view (issue 6): a backward-search
+// Ties the search views' selections to the ghosts in the 3D view: a backward-search
 // action shows its sampled values, a constraint the values of its achievers, an approximate-plan
 // action its own, a forward-search state the whole state (and pins that state's relaxed plan in
 // the Approximate plan dock). The ghosts draw the run's scene, taken when the run starts, so a

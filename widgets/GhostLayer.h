@@ -13,7 +13,7 @@
 
 namespace hbf::gui {
 
-// "Ghosts" in the 3D view (issue 6): the sampled values behind a selected search node, drawn
+// "Ghosts" in the 3D view: the sampled values behind a selected search node, drawn
 // translucent over the scene — robot configurations posed by forward kinematics (as RobotNode
 // does), the grasped object at the hand, and object poses. It draws the scene of the run (the
 // snapshot the planner got), not the open document, so a scene edited or replaced mid-run never

@@ -31,7 +31,7 @@ struct PlanFrame {
     int held = -1;                        // the object in the hand, -1 for none
 };
 
-// The timeline of a tabletop plan (issue 6, "plan view and animation"): each action gets a
+// The timeline of a tabletop plan: each action gets a
 // duration — a motion (move, move holding, push) its joint-space path length at kJointSpeed, a
 // grasp change (pick, place, stack, clean, cook) kGraspSeconds — and frameAt(t) replays the
 // manipulation payloads from the scene's initial state: the robot follows the straight segments of

@@ -274,7 +274,7 @@ QString SceneDocument::addObject(geometry::ShapeKind kind) {
 bool SceneDocument::removeEntity(const QString& entity) {
     const EntityId e = EntityId::parse(entity);
     if (!hasEntity(entity)) return false;
-    int goalsRemoved = 0;
+    int goalsFlagged = 0;
     const bool done = edit(
         tr("Delete %1").arg(QString::fromStdString(e.id)),
         [&](scene::Scene& s) {
@@ -318,7 +318,7 @@ bool SceneDocument::removeEntity(const QString& entity) {
             for (const auto& g : s.goal) {
                 for (const auto& id : gone) {
                     if (goalUses(g, id)) {
-                        ++goalsRemoved;
+                        ++goalsFlagged;
                         break;
                     }
                 }
@@ -326,9 +326,9 @@ bool SceneDocument::removeEntity(const QString& entity) {
             return true;
         },
         {});
-    if (done && goalsRemoved > 0) {
+    if (done && goalsFlagged > 0) {
         const_cast<QUndoCommand*>(undo_.command(undo_.index() - 1))
-            ->setText(tr("Delete %1 (%n goal(s) flagged)", nullptr, goalsRemoved)
+            ->setText(tr("Delete %1 (%n goal(s) flagged)", nullptr, goalsFlagged)
                           .arg(QString::fromStdString(e.id)));
     }
     return done;

@@ -51,7 +51,9 @@ class SceneDocument : public QObject {
     // Edits. Each returns false (and pushes nothing) when the entity is unknown, the edit is not
     // allowed for its kind, or nothing would change.
     QString addObject(geometry::ShapeKind kind);  // the new entity, selected; "" for meshes
-    bool removeEntity(const QString& entity);     // also removes goals (and regions) that need it
+    // Also removes the regions lying on a removed fixture; goals naming what is gone stay, flagged
+    // (goalIssue).
+    bool removeEntity(const QString& entity);
     QString duplicateEntity(const QString& entity);
     // `error` receives why a name was refused (invalid or already used).
     bool renameEntity(const QString& entity, const QString& newId, QString* error = nullptr);
