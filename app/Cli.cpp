@@ -31,6 +31,13 @@ QString commandHelp(const QCommandLineParser& parser, const QString& command) {
     return text;
 }
 
+void describeCommand(QCommandLineParser& parser, const QString& description,
+                     const QString& argument, const QString& argumentHelp, const QString& syntax) {
+    parser.setApplicationDescription(description);
+    parser.addHelpOption();
+    parser.addPositionalArgument(argument, argumentHelp, syntax);
+}
+
 std::optional<int> parseArguments(QCommandLineParser& parser, const QStringList& args,
                                   const QString& command) {
     if (!parser.parse(args)) {

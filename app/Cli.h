@@ -28,6 +28,12 @@ void printOut(const QString& text);  // stdout, no newline added
 // ...") rather than the executable's path, and without Qt's --help-all line.
 QString commandHelp(const QCommandLineParser& parser, const QString& command);
 
+// Sets up a sub-command's parser: its description, --help, and its positional argument (`syntax`,
+// when given, is how the help shows it, e.g. "[FILE]").
+void describeCommand(QCommandLineParser& parser, const QString& description,
+                     const QString& argument, const QString& argumentHelp,
+                     const QString& syntax = {});
+
 // Parses a sub-command's arguments. A parse error is printed and gives kExitBadInput; --help prints
 // commandHelp and gives kExitOk; otherwise nullopt: the command goes on.
 std::optional<int> parseArguments(QCommandLineParser& parser, const QStringList& args,
@@ -65,6 +71,16 @@ template <typename T>
 std::optional<T> numberOption(const QCommandLineParser& parser, const QCommandLineOption& option,
                               const QString& command, const QString& what) {
     return numberOption<T>(parser, option, command, what, [](T) { return true; });
+}
+
+// A moment of a plan's playback (`--play-at`, `--at`): seconds >= 0, or -1 when the option is not
+// given; nullopt after printing a bad value.
+inline std::optional<double> playbackTimeOption(const QCommandLineParser& parser,
+                                                const QCommandLineOption& option,
+                                                const QString& command) {
+    if (!parser.isSet(option)) return -1.0;
+    return numberOption<double>(parser, option, command, QStringLiteral("a time in seconds"),
+                                [](double s) { return !(s < 0); });
 }
 
 }  // namespace hbf::cli

@@ -1,5 +1,7 @@
 #include "Commands.h"
 
+#include "Cli.h"
+
 #include <cstdlib>
 
 namespace hbf::cli {
@@ -23,6 +25,12 @@ bool haveDisplay() {
         const char* value = std::getenv(var);
         if (value && *value) return true;
     }
+    return false;
+}
+
+bool requireDisplay(const QString& command, const QString& why) {
+    if (haveDisplay()) return true;
+    printError(command, QStringLiteral("no display (DISPLAY is not set): %1").arg(why));
     return false;
 }
 

@@ -32,5 +32,8 @@ int runBench(int& argc, char** argv, const QStringList& args);
 // True when a window system is reachable (DISPLAY, WAYLAND_DISPLAY, or an explicit
 // QT_QPA_PLATFORM).
 bool haveDisplay();
+// For a command that draws: true when haveDisplay(), else prints "no display (DISPLAY is not set):
+// WHY" for `command` and returns false (the caller returns kExitBadInput).
+bool requireDisplay(const QString& command, const QString& why);
 
 }  // namespace hbf::cli

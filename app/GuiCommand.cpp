@@ -18,7 +18,7 @@
 #include <QPixmap>
 #include <QTimer>
 
-#include <variant>
+#include <optional>
 
 namespace hbf::cli {
 namespace {
@@ -106,13 +106,9 @@ bool readRunOptions(const QCommandLineParser& parser, const GuiOptions& o, GuiAr
             return false;
         }
     }
-    if (parser.isSet(o.playAt)) {
-        const auto t =
-            numberOption<double>(parser, o.playAt, kCommand, QStringLiteral("a time in seconds"),
-                                 [](double s) { return !(s < 0); });
-        if (!t) return false;
-        a.playAt = *t;
-    }
+    const auto playAt = playbackTimeOption(parser, o.playAt, kCommand);
+    if (!playAt) return false;
+    a.playAt = *playAt;
     if (a.run && a.file.isEmpty()) {
         printError(kCommand, QStringLiteral("--run needs a FILE to plan"));
         return false;
@@ -120,15 +116,13 @@ bool readRunOptions(const QCommandLineParser& parser, const GuiOptions& o, GuiAr
     return true;
 }
 
-// Parses and checks the command line: the arguments, or the exit code to return now (--help, or
-// a bad value, printed).
-std::variant<GuiArguments, int> parseGuiArguments(const QStringList& args) {
+// Parses and checks the command line into `a`, then that there is a display: nullopt, or the exit
+// code to return now (--help, or a bad value or no display, printed).
+std::optional<int> parseGuiArguments(const QStringList& args, GuiArguments& a) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Open the HBF Workbench window."));
-    parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("FILE"),
-                                 QStringLiteral("Scene file to open (optional)."),
-                                 QStringLiteral("[FILE]"));
+    describeCommand(parser, QStringLiteral("Open the HBF Workbench window."),
+                    QStringLiteral("FILE"), QStringLiteral("Scene file to open (optional)."),
+                    QStringLiteral("[FILE]"));
     const GuiOptions o;
     o.addTo(parser);
     if (const auto done = parseArguments(parser, args, kCommand)) return *done;
@@ -137,7 +131,6 @@ std::variant<GuiArguments, int> parseGuiArguments(const QStringList& args) {
         printError(kCommand, QStringLiteral("expected at most one FILE, got %1").arg(files.size()));
         return kExitBadInput;
     }
-    GuiArguments a;
     if (!files.isEmpty()) {
         a.file = files.front();
         if (!QFileInfo::exists(a.file)) {
@@ -153,7 +146,10 @@ std::variant<GuiArguments, int> parseGuiArguments(const QStringList& args) {
     a.exportPlan = parser.value(o.exportPlan);
     a.raise = parser.value(o.raise).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (!readRunOptions(parser, o, a)) return kExitBadInput;
-    return a;
+    if (!requireDisplay(kCommand, QStringLiteral("the workbench needs one; run it under xvfb-run, "
+                                                 "or use the headless commands (hbf --help)")))
+        return kExitBadInput;
+    return std::nullopt;
 }
 
 // Drives the window for the command line: opens FILE, selects, runs the planner, takes the
@@ -297,16 +293,8 @@ class GuiSession {
 }  // namespace
 
 int runGui(int& argc, char** argv, const QStringList& args) {
-    const auto parsed = parseGuiArguments(args);
-    if (const int* code = std::get_if<int>(&parsed)) return *code;
-    const GuiArguments& a = std::get<GuiArguments>(parsed);
-    if (!haveDisplay()) {
-        printError(
-            kCommand,
-            QStringLiteral("no display (DISPLAY is not set): the workbench needs one; "
-                           "run it under xvfb-run, or use the headless commands (hbf --help)"));
-        return kExitBadInput;
-    }
+    GuiArguments a;
+    if (const auto done = parseGuiArguments(args, a)) return *done;
     gui::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("hbf"));

@@ -25,7 +25,6 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
-#include <variant>
 #include <vector>
 
 namespace hbf::cli {
@@ -115,14 +114,13 @@ std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLinePars
     return options;
 }
 
-// Parses and checks the command line: the arguments, or the exit code to return now (--help, or
-// a bad value, printed).
-std::variant<PlanArguments, int> parsePlanArguments(const QStringList& args) {
+// Parses and checks the command line into `a`: nullopt, or the exit code to return now (--help,
+// or a bad value, printed).
+std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Plan with HBF on a problem file (headless)."));
-    parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("FILE"),
-                                 QStringLiteral("Problem file (kind: blocksworld or tabletop)."));
+    describeCommand(parser, QStringLiteral("Plan with HBF on a problem file (headless)."),
+                    QStringLiteral("FILE"),
+                    QStringLiteral("Problem file (kind: blocksworld or tabletop)."));
     const PlanOptions o;
     o.addTo(parser);
     if (const auto done = parseArguments(parser, args, kCommand)) return *done;
@@ -133,7 +131,6 @@ std::variant<PlanArguments, int> parsePlanArguments(const QStringList& args) {
             QStringLiteral("expected one FILE, got %1 (see hbf plan --help)").arg(files.size()));
         return kExitBadInput;
     }
-    PlanArguments a;
     a.file = files.front();
     const auto options = readPlannerOptions(parser, o);
     if (!options) return kExitBadInput;
@@ -154,7 +151,7 @@ std::variant<PlanArguments, int> parsePlanArguments(const QStringList& args) {
     if (parser.isSet(o.out)) a.out = parser.value(o.out);
     a.printPlan = parser.isSet(o.printPlan);
     a.progress = parser.isSet(o.progress);
-    return a;
+    return std::nullopt;
 }
 
 // One run of the planner and what is read from the problem right after it.
@@ -324,9 +321,8 @@ void printSummary(const PlanArguments& a, const planner::Result& r) {
 }  // namespace
 
 int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
-    const auto parsed = parsePlanArguments(args);
-    if (const int* code = std::get_if<int>(&parsed)) return *code;
-    const PlanArguments& a = std::get<PlanArguments>(parsed);
+    PlanArguments a;
+    if (const auto done = parsePlanArguments(args, a)) return *done;
 
     planio::LoadedProblem loaded;
     try {

@@ -20,12 +20,18 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <variant>
 
 namespace hbf::cli {
 namespace {
 
 const QString kCommand = QStringLiteral("render");
+const QString kDescription = QStringLiteral(
+    "Draw a scene, or the frames of a plan's animation, as PNG files with the workbench's 3D view. "
+    "Without --plan: DIR/scene.png. With --plan: DIR/frame_00000.png, ... (the robot follows its "
+    "trajectories, held objects the hand, pushed objects slide). Needs a display (run it under "
+    "xvfb-run on a machine without one).\n"
+    "Exit codes: 0 written, 2 bad input (no display, unreadable scene or plan, plan for another "
+    "scene), 3 an image could not be written.");
 
 // What the command line asks `hbf render` to do, every value checked.
 struct RenderArguments {
@@ -43,17 +49,17 @@ struct RenderOptions {
                            QStringLiteral("Folder for the PNG files (created if needed)."),
                            QStringLiteral("DIR")};
     QCommandLineOption plan{
-        QStringList{QStringLiteral("plan")},
+        QStringLiteral("plan"),
         QStringLiteral("A plan file of FILE (hbf plan --out): render its animation."),
         QStringLiteral("plan.json")};
-    QCommandLineOption fps{QStringList{QStringLiteral("fps")},
+    QCommandLineOption fps{QStringLiteral("fps"),
                            QStringLiteral("Frames per second of playback time (default 10)."),
                            QStringLiteral("N"), QStringLiteral("10")};
     QCommandLineOption at{
-        QStringList{QStringLiteral("at")},
+        QStringLiteral("at"),
         QStringLiteral("Only the frame at this playback time (seconds), as DIR/frame.png."),
         QStringLiteral("SECONDS")};
-    QCommandLineOption size{QStringList{QStringLiteral("size")},
+    QCommandLineOption size{QStringLiteral("size"),
                             QStringLiteral("Image size in pixels (default 1280x800)."),
                             QStringLiteral("WxH"), QStringLiteral("1280x800")};
 
@@ -61,19 +67,6 @@ struct RenderOptions {
         for (const QCommandLineOption* o : {&out, &plan, &fps, &at, &size}) parser.addOption(*o);
     }
 };
-
-void describe(QCommandLineParser& parser) {
-    parser.setApplicationDescription(QStringLiteral(
-        "Draw a scene, or the frames of a plan's animation, as PNG files with the workbench's 3D "
-        "view. Without --plan: DIR/scene.png. With --plan: DIR/frame_00000.png, ... (the robot "
-        "follows its trajectories, held objects the hand, pushed objects slide). Needs a display "
-        "(run it under xvfb-run on a machine without one).\n"
-        "Exit codes: 0 written, 2 bad input (no display, unreadable scene or plan, plan for "
-        "another scene), 3 an image could not be written."));
-    parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Tabletop scene file."),
-                                 QStringLiteral("FILE"));
-}
 
 // The files named on the command line: false after printing the first that is missing.
 bool readFiles(const QCommandLineParser& parser, const RenderOptions& o, RenderArguments& a) {
@@ -104,31 +97,27 @@ bool readFiles(const QCommandLineParser& parser, const RenderOptions& o, RenderA
     return true;
 }
 
-// Parses and checks the command line: the arguments, or the exit code to return now (--help, or
-// a bad value, printed).
-std::variant<RenderArguments, int> parseRenderArguments(const QStringList& args) {
+// Parses and checks the command line into `a`, then that there is a display: nullopt, or the exit
+// code to return now (--help, or a bad value or no display, printed).
+std::optional<int> parseRenderArguments(const QStringList& args, RenderArguments& a) {
     QCommandLineParser parser;
-    describe(parser);
+    describeCommand(parser, kDescription, QStringLiteral("FILE"),
+                    QStringLiteral("Tabletop scene file."), QStringLiteral("FILE"));
     const RenderOptions o;
     o.addTo(parser);
     if (const auto done = parseArguments(parser, args, kCommand)) return *done;
-    RenderArguments a;
     if (!readFiles(parser, o, a)) return kExitBadInput;
     const auto rate =
         numberOption<double>(parser, o.fps, kCommand, QStringLiteral("a frame rate in (0, 120]"),
                              [](double f) { return f > 0 && f <= 120; });
     if (!rate) return kExitBadInput;
     a.fps = *rate;
-    if (parser.isSet(o.at)) {
-        const auto t =
-            numberOption<double>(parser, o.at, kCommand, QStringLiteral("a time in seconds"),
-                                 [](double s) { return !(s < 0); });
-        if (!t) return kExitBadInput;
-        a.at = *t;
-        if (!a.plan) {
-            printError(kCommand, QStringLiteral("--at needs --plan"));
-            return kExitBadInput;
-        }
+    const auto at = playbackTimeOption(parser, o.at, kCommand);
+    if (!at) return kExitBadInput;
+    a.at = *at;
+    if (a.at >= 0 && !a.plan) {
+        printError(kCommand, QStringLiteral("--at needs --plan"));
+        return kExitBadInput;
     }
     const QRegularExpressionMatch m =
         QRegularExpression(QStringLiteral("^(\\d{2,5})x(\\d{2,5})$")).match(parser.value(o.size));
@@ -138,7 +127,10 @@ std::variant<RenderArguments, int> parseRenderArguments(const QStringList& args)
         return kExitBadInput;
     }
     a.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
-    return a;
+    if (!requireDisplay(kCommand, QStringLiteral("rendering needs one; run it as xvfb-run -a hbf "
+                                                 "render ...")))
+        return kExitBadInput;
+    return std::nullopt;
 }
 
 // The tabletop scene of FILE, or nullptr after printing why there is none to draw.
@@ -217,15 +209,8 @@ int renderAnimation(FrameWriter& writer, const gui::PlanAnimation& animation,
 }  // namespace
 
 int runRender(int& argc, char** argv, const QStringList& args) {
-    const auto parsed = parseRenderArguments(args);
-    if (const int* code = std::get_if<int>(&parsed)) return *code;
-    const RenderArguments& a = std::get<RenderArguments>(parsed);
-    if (!haveDisplay()) {
-        printError(kCommand,
-                   QStringLiteral("no display (DISPLAY is not set): rendering needs one; run it as "
-                                  "xvfb-run -a hbf render ..."));
-        return kExitBadInput;
-    }
+    RenderArguments a;
+    if (const auto done = parseRenderArguments(args, a)) return *done;
     const std::shared_ptr<const scene::Scene> scene = readScene(a.file);
     if (!scene) return kExitBadInput;
 
