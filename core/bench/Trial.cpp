@@ -1,0 +1,44 @@
+#include "bench/Trial.h"
+
+#include <array>
+#include <utility>
+
+namespace hbf::bench {
+namespace {
+
+constexpr std::array<std::pair<TrialStatus, const char*>, 9> kNames = {{
+    {TrialStatus::Pending, "pending"},
+    {TrialStatus::Solved, "solved"},
+    {TrialStatus::Timeout, "timeout"},
+    {TrialStatus::Infeasible, "infeasible"},
+    {TrialStatus::Cancelled, "cancelled"},
+    {TrialStatus::Invalid, "invalid"},
+    {TrialStatus::Crash, "crash"},
+    {TrialStatus::Killed, "killed"},
+    {TrialStatus::Error, "error"},
+}};
+
+}  // namespace
+
+const char* toString(TrialStatus status) {
+    for (const auto& [s, name] : kNames)
+        if (s == status) return name;
+    return "error";
+}
+
+std::optional<TrialStatus> parseTrialStatus(std::string_view text) {
+    for (const auto& [s, name] : kNames)
+        if (text == name) return s;
+    return std::nullopt;
+}
+
+bool Trial::failedLoudly() const {
+    return status == TrialStatus::Invalid || childFailed();
+}
+
+bool Trial::childFailed() const {
+    return status == TrialStatus::Crash || status == TrialStatus::Killed ||
+           status == TrialStatus::Error;
+}
+
+}  // namespace hbf::bench
