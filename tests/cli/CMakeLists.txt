@@ -295,7 +295,7 @@ if(HBF_BUILD_GUI)
   hbf_add_cli_test(bench_plot EXIT 0 STDOUT "push_cabinet/benchmark-visited\\.png"
     ARGS bench scenes/examples/push_cabinet.json --trials 2 --jobs 2 --timeout 20
          --plot ${CMAKE_CURRENT_BINARY_DIR}/bench-plot)
-  hbf_add_cli_test(plot_not_bench_rows EXIT 2 STDERR "push_cabinet\\.json:1: header: not the rows of hbf bench --csv"
+  hbf_add_cli_test(plot_not_bench_rows EXIT 2 STDERR "push_cabinet\\.json:1:1: header: not the rows of hbf bench --csv"
     ARGS plot scenes/examples/push_cabinet.json --out ${CMAKE_CURRENT_BINARY_DIR}/plot-refused)
   hbf_add_cli_test(plot_usage EXIT 2 STDERR "usage: hbf plot ROWS.csv --out DIR" ARGS plot)
 endif()
