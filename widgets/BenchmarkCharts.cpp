@@ -18,11 +18,16 @@ namespace hbf::gui {
 
 namespace {
 
-QStringList heuristicsOf(const std::vector<TrialRow>& rows) {
+QStringList heuristicsOf(const std::vector<bench::Trial>& rows) {
     QStringList out;
-    for (const TrialRow& r : rows)
-        if (!out.contains(r.heuristic)) out << r.heuristic;
+    for (const bench::Trial& r : rows)
+        if (!out.contains(QString::fromStdString(r.heuristic)))
+            out << QString::fromStdString(r.heuristic);
     return out;
+}
+
+bool isOf(const bench::Trial& r, const QString& heuristic) {
+    return r.heuristic == heuristic.toStdString();
 }
 
 QChart* barChart(const QString& title, QBarSeries* series, const QStringList& categories,
@@ -48,15 +53,15 @@ QChart* barChart(const QString& title, QBarSeries* series, const QStringList& ca
 
 }  // namespace
 
-QChart* makeSuccessChart(const std::vector<TrialRow>& rows) {
+QChart* makeSuccessChart(const std::vector<bench::Trial>& rows) {
     const QStringList hs = heuristicsOf(rows);
     auto* set = new QBarSet(QObject::tr("solved (%)"));
     for (const QString& h : hs) {
         int n = 0, ok = 0;
-        for (const TrialRow& r : rows) {
-            if (r.heuristic != h) continue;
+        for (const bench::Trial& r : rows) {
+            if (!isOf(r, h)) continue;
             ++n;
-            ok += r.solved ? 1 : 0;
+            ok += r.success() ? 1 : 0;
         }
         *set << (n ? 100.0 * ok / n : 0.0);
     }
@@ -67,11 +72,11 @@ QChart* makeSuccessChart(const std::vector<TrialRow>& rows) {
         hs, QObject::tr("% solved"), 100);
 }
 
-QChart* makeRuntimeChart(const std::vector<TrialRow>& rows) {
+QChart* makeRuntimeChart(const std::vector<bench::Trial>& rows) {
     const QStringList hs = heuristicsOf(rows);
     double slowest = 0;
-    for (const TrialRow& r : rows)
-        if (r.solved) slowest = std::max(slowest, r.seconds);
+    for (const bench::Trial& r : rows)
+        if (r.success()) slowest = std::max(slowest, r.timeS);
     const double width = slowest > 0 ? slowest / kRuntimeBins : 1.0;
     QStringList bins;
     for (int b = 0; b < kRuntimeBins; ++b)
@@ -80,9 +85,9 @@ QChart* makeRuntimeChart(const std::vector<TrialRow>& rows) {
     double tallest = 0;
     for (const QString& h : hs) {
         std::vector<int> counts(kRuntimeBins, 0);
-        for (const TrialRow& r : rows) {
-            if (r.heuristic != h || !r.solved) continue;
-            const int b = std::clamp(static_cast<int>(r.seconds / width), 0, kRuntimeBins - 1);
+        for (const bench::Trial& r : rows) {
+            if (!isOf(r, h) || !r.success()) continue;
+            const int b = std::clamp(static_cast<int>(r.timeS / width), 0, kRuntimeBins - 1);
             ++counts[static_cast<std::size_t>(b)];
         }
         auto* set = new QBarSet(h);
@@ -98,7 +103,7 @@ QChart* makeRuntimeChart(const std::vector<TrialRow>& rows) {
     return chart;
 }
 
-QChart* makeVisitedChart(const std::vector<TrialRow>& rows) {
+QChart* makeVisitedChart(const std::vector<bench::Trial>& rows) {
     const QStringList hs = heuristicsOf(rows);
     auto* mean = new QBarSet(QObject::tr("mean"));
     auto* low = new QBarSet(QObject::tr("min"));
@@ -108,8 +113,8 @@ QChart* makeVisitedChart(const std::vector<TrialRow>& rows) {
         double sum = 0;
         int n = 0;
         std::int64_t lo = 0, hi = 0;
-        for (const TrialRow& r : rows) {
-            if (r.heuristic != h || !r.solved) continue;
+        for (const bench::Trial& r : rows) {
+            if (!isOf(r, h) || !r.success()) continue;
             lo = n == 0 ? r.visited : std::min(lo, r.visited);
             hi = n == 0 ? r.visited : std::max(hi, r.visited);
             sum += double(r.visited);
@@ -128,8 +133,8 @@ QChart* makeVisitedChart(const std::vector<TrialRow>& rows) {
                     QObject::tr("states"), top);
 }
 
-QStringList writeBenchmarkCharts(const std::vector<TrialRow>& rows, const QString& dir, QSize size,
-                                 QString* error) {
+QStringList writeBenchmarkCharts(const std::vector<bench::Trial>& rows, const QString& dir,
+                                 QSize size, QString* error) {
     QStringList written;
     if (!QDir().mkpath(dir)) {
         if (error) *error = QObject::tr("%1: cannot create the folder").arg(dir);
@@ -137,7 +142,7 @@ QStringList writeBenchmarkCharts(const std::vector<TrialRow>& rows, const QStrin
     }
     const struct {
         const char* file;
-        QChart* (*make)(const std::vector<TrialRow>&);
+        QChart* (*make)(const std::vector<bench::Trial>&);
     } charts[] = {{"benchmark-success.png", &makeSuccessChart},
                   {"benchmark-runtime.png", &makeRuntimeChart},
                   {"benchmark-visited.png", &makeVisitedChart}};

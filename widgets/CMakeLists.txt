@@ -14,6 +14,8 @@ add_library(hbf_widgets STATIC
   BenchmarkCharts.h
   BenchmarkPanel.cpp
   BenchmarkPanel.h
+  BenchmarkWorker.cpp
+  BenchmarkWorker.h
   EmptyState.cpp
   EmptyState.h
   EntityId.h

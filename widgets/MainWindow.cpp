@@ -243,8 +243,7 @@ void MainWindow::updatePlannerProblem() {
             .arg(name, document_->displayName()),
         [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
     bench_->setProblem(
-        tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()),
-        [snapshot] { return manipulation::buildProblem(*snapshot); });
+        tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()), snapshot);
 }
 
 void MainWindow::updateTitle() {
@@ -355,8 +354,8 @@ void MainWindow::finishLoading() {
             tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
                 .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
             [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
-        bench_->setProblem(tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()),
-                           [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
+        bench_->setProblemFile(
+            tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()), path);
         dock(QStringLiteral("plannerDock"))->show();
         dock(QStringLiteral("plannerDock"))->raise();
         if (!loadingAsCopy_) recent_->add(path);

@@ -42,6 +42,10 @@ hbf_add_render_test(plan_for_another_scene EXIT 2 STDERR "push_cabinet.plan.json
                          --out ${render_out}/wrong)
 hbf_add_gui_test(gui_benchmark BenchmarkTest.cpp)
 target_link_libraries(gui_benchmark PRIVATE Qt6::Charts)
+# The dock's trials are child processes of the real hbf (and of the tests/cli stand-ins).
+add_dependencies(gui_benchmark hbf)
+target_compile_definitions(gui_benchmark PRIVATE
+  HBF_EXECUTABLE="$<TARGET_FILE:hbf>" HBF_CLI_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/cli")
 hbf_add_gui_test(gui_backward_search_scale BackwardSearchScaleTest.cpp)
 
 # Every bundled tabletop scene opens, draws, and (the small ones) plans and plays from the window:
