@@ -39,15 +39,9 @@ std::vector<Trial> expandTrials(const BenchmarkConfig& config) {
     for (std::size_t f = 0; f < config.files.size(); ++f) {
         for (const std::string& h : config.heuristics) {
             for (const std::string& s : config.searches) {
-                for (int i = 0; i < config.trialsPerCell; ++i) {
-                    Trial t;
-                    t.file = f;
-                    t.problem = problemName(config.files[f]);
-                    t.heuristic = h;
-                    t.search = s;
-                    t.seed = config.seedBase + static_cast<std::uint64_t>(i);
-                    trials.push_back(std::move(t));
-                }
+                for (int i = 0; i < config.trialsPerCell; ++i)
+                    trials.push_back(Trial::planned(f, problemName(config.files[f]), h, s,
+                                                    config.seedBase + std::uint64_t(i)));
             }
         }
     }

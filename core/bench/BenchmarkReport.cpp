@@ -7,13 +7,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <sstream>
+#include <variant>
 
 namespace hbf::bench {
-
-const char* const kTrialsCsvHeader =
-    "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,"
-    "collision_checks,motion_share,wall_s";
 
 namespace {
 
@@ -88,23 +86,95 @@ std::string formatTable(const BenchmarkConfig& config, const BenchmarkResult& re
     return text + "\n";
 }
 
+namespace {
+
+// The per-trial columns, in CSV order: one table for the CSV header, the CSV cells, the reader and
+// the JSON rows. A value that does not exist (a NaN time, a -1 counter) is an empty cell or null.
+using Member = std::variant<std::string Trial::*, std::uint64_t Trial::*, TrialStatus Trial::*,
+                            double Trial::*, std::int64_t Trial::*>;
+struct Column {
+    const char* name;
+    Member member;
+};
+const Column kColumns[] = {
+    {"problem", &Trial::problem},
+    {"heuristic", &Trial::heuristic},
+    {"search", &Trial::search},
+    {"seed", &Trial::seed},
+    {"status", &Trial::status},
+    {"time_s", &Trial::timeS},
+    {"length", &Trial::length},
+    {"visited", &Trial::visited},
+    {"expanded", &Trial::expanded},
+    {"samples", &Trial::samples},
+    {"collision_checks", &Trial::collisionChecks},
+    {"motion_share", &Trial::motionShare},
+    {"wall_s", &Trial::wallS},
+};
+constexpr int kCsvColumns = static_cast<int>(std::size(kColumns));
+
+template <typename... F>
+struct Overload : F... {
+    using F::operator()...;
+};
+template <typename... F>
+Overload(F...) -> Overload<F...>;
+
+std::string csvCell(const Trial& t, const Column& c) {
+    return std::visit(Overload{[&](std::string Trial::*m) { return t.*m; },
+                               [&](std::uint64_t Trial::*m) { return std::to_string(t.*m); },
+                               [&](TrialStatus Trial::*m) { return std::string(toString(t.*m)); },
+                               [&](double Trial::*m) {
+                                   return std::isnan(t.*m) ? std::string()
+                                                           : general(t.*m, kCsvDigits);
+                               },
+                               [&](std::int64_t Trial::*m) {
+                                   return t.*m < 0 ? std::string() : std::to_string(t.*m);
+                               }},
+                      c.member);
+}
+
+io::JsonValue jsonCell(const Trial& t, const Column& c) {
+    return std::visit(
+        Overload{[&](std::string Trial::*m) { return io::JsonValue::string(t.*m); },
+                 [&](std::uint64_t Trial::*m) { return io::JsonValue::unsignedInteger(t.*m); },
+                 [&](TrialStatus Trial::*m) { return io::JsonValue::string(toString(t.*m)); },
+                 [&](double Trial::*m) {
+                     return std::isnan(t.*m) ? io::JsonValue::null() : io::JsonValue::number(t.*m);
+                 },
+                 [&](std::int64_t Trial::*m) {
+                     return t.*m < 0 ? io::JsonValue::null() : io::JsonValue::integer(t.*m);
+                 }},
+        c.member);
+}
+
+}  // namespace
+
+const std::string& trialsCsvHeader() {
+    static const std::string header = [] {
+        std::string h;
+        for (const Column& c : kColumns) {
+            if (!h.empty()) h += ',';
+            h += c.name;
+        }
+        return h;
+    }();
+    return header;
+}
+
 std::string trialsCsv(const std::vector<Trial>& trials) {
-    auto number = [](double x) { return std::isnan(x) ? std::string() : general(x, kCsvDigits); };
-    auto integer = [](std::int64_t x) { return x < 0 ? std::string() : std::to_string(x); };
-    std::string csv = std::string(kTrialsCsvHeader) + "\n";
+    std::string csv = trialsCsvHeader() + "\n";
     for (const Trial& t : trials) {
-        csv += t.problem + "," + t.heuristic + "," + t.search + "," + std::to_string(t.seed) + "," +
-               toString(t.status) + "," + number(t.timeS) + "," + integer(t.length) + "," +
-               integer(t.visited) + "," + integer(t.expanded) + "," + integer(t.samples) + "," +
-               integer(t.collisionChecks) + "," + number(t.motionShare) + "," + number(t.wallS) +
-               "\n";
+        for (int c = 0; c < kCsvColumns; ++c) {
+            if (c) csv += ',';
+            csv += csvCell(t, kColumns[c]);
+        }
+        csv += '\n';
     }
     return csv;
 }
 
 namespace {
-
-constexpr int kCsvColumns = 13;
 
 std::vector<std::string> splitCsvLine(const std::string& line) {
     std::vector<std::string> fields(1);
@@ -117,17 +187,31 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
     return fields;
 }
 
-// One CSV cell read as a number (`empty` when the cell is empty); the error names the column.
+// One CSV row being read; an error names the file, the line, the cell's column and its field.
 class CsvRow {
   public:
     CsvRow(const std::string& path, std::uint32_t line, std::vector<std::string> fields)
         : path_(path), line_(line), fields_(std::move(fields)) {}
 
-    const std::string& text(int column) const { return fields_[std::size_t(column)]; }
+    void readInto(Trial& t, int column) const {
+        const std::string& f = fields_[std::size_t(column)];
+        std::visit(
+            Overload{[&](std::string Trial::*m) { t.*m = f; },
+                     [&](std::uint64_t Trial::*m) { t.*m = number<std::uint64_t>(column, 0); },
+                     [&](TrialStatus Trial::*m) {
+                         const std::optional<TrialStatus> s = parseTrialStatus(f);
+                         if (!s) fail(column, "unknown status '" + f + "'");
+                         t.*m = *s;
+                     },
+                     [&](double Trial::*m) { t.*m = number<double>(column, Trial::kNoValue); },
+                     [&](std::int64_t Trial::*m) { t.*m = number<std::int64_t>(column, -1); }},
+            kColumns[column].member);
+    }
 
+  private:
     template <typename T>
     T number(int column, T empty) const {
-        const std::string& f = text(column);
+        const std::string& f = fields_[std::size_t(column)];
         if (f.empty()) return empty;
         T v{};
         const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
@@ -140,14 +224,9 @@ class CsvRow {
         std::uint32_t at = 1;
         for (int c = 0; c < column; ++c)
             at += static_cast<std::uint32_t>(fields_[std::size_t(c)].size() + 1);
-        throw io::LocatedError(path_, line_, at, columnName(column), message);
+        throw io::LocatedError(path_, line_, at, kColumns[column].name, message);
     }
 
-    static std::string columnName(int column) {
-        return splitCsvLine(kTrialsCsvHeader)[std::size_t(column)];
-    }
-
-  private:
     const std::string& path_;
     std::uint32_t line_;
     std::vector<std::string> fields_;
@@ -155,21 +234,7 @@ class CsvRow {
 
 Trial readRow(const CsvRow& row) {
     Trial t;
-    t.problem = row.text(0);
-    t.heuristic = row.text(1);
-    t.search = row.text(2);
-    t.seed = row.number<std::uint64_t>(3, 0);
-    const std::optional<TrialStatus> status = parseTrialStatus(row.text(4));
-    if (!status) row.fail(4, "unknown status '" + row.text(4) + "'");
-    t.status = *status;
-    t.timeS = row.number<double>(5, Trial::kNoValue);
-    t.length = row.number<std::int64_t>(6, -1);
-    t.visited = row.number<std::int64_t>(7, -1);
-    t.expanded = row.number<std::int64_t>(8, -1);
-    t.samples = row.number<std::int64_t>(9, -1);
-    t.collisionChecks = row.number<std::int64_t>(10, -1);
-    t.motionShare = row.number<double>(11, Trial::kNoValue);
-    t.wallS = row.number<double>(12, Trial::kNoValue);
+    for (int c = 0; c < kCsvColumns; ++c) row.readInto(t, c);
     return t;
 }
 
@@ -184,15 +249,15 @@ std::vector<Trial> readTrialsCsv(const std::string& path) {
         ++number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (number == 1) {
-            if (line != kTrialsCsvHeader)
-                throw io::LocatedError(path, 1, 1, "header",
-                                       std::string("not the rows of hbf bench --csv (expected '") +
-                                           kTrialsCsvHeader + "')");
+            if (line != trialsCsvHeader())
+                throw io::LocatedError(
+                    path, 1, 1, "header",
+                    "not the rows of hbf bench --csv (expected '" + trialsCsvHeader() + "')");
             continue;
         }
         if (line.empty()) continue;
         std::vector<std::string> fields = splitCsvLine(line);
-        if (fields.size() != kCsvColumns)
+        if (fields.size() != std::size(kColumns))
             throw io::LocatedError(path, number, 1, "",
                                    "expected 13 fields, got " + std::to_string(fields.size()));
         trials.push_back(readRow(CsvRow(path, number, std::move(fields))));
@@ -206,26 +271,11 @@ namespace {
 io::JsonValue jsonNumber(double x) {
     return std::isnan(x) ? io::JsonValue::null() : io::JsonValue::number(x);
 }
-io::JsonValue jsonInteger(std::int64_t x) {
-    return x < 0 ? io::JsonValue::null() : io::JsonValue::integer(x);
-}
 
 io::JsonValue trialJson(const BenchmarkConfig& config, const Trial& t) {
     io::JsonValue o = io::JsonValue::object();
-    o.set("problem", io::JsonValue::string(t.problem));
+    for (const Column& c : kColumns) o.set(c.name, jsonCell(t, c));
     o.set("file", io::JsonValue::string(config.files.at(t.file)));
-    o.set("heuristic", io::JsonValue::string(t.heuristic));
-    o.set("search", io::JsonValue::string(t.search));
-    o.set("seed", io::JsonValue::unsignedInteger(t.seed));
-    o.set("status", io::JsonValue::string(toString(t.status)));
-    o.set("time_s", jsonNumber(t.timeS));
-    o.set("length", jsonInteger(t.length));
-    o.set("visited", jsonInteger(t.visited));
-    o.set("expanded", jsonInteger(t.expanded));
-    o.set("samples", jsonInteger(t.samples));
-    o.set("collision_checks", jsonInteger(t.collisionChecks));
-    o.set("motion_share", jsonNumber(t.motionShare));
-    o.set("wall_s", jsonNumber(t.wallS));
     if (!t.message.empty()) o.set("message", io::JsonValue::string(t.message));
     return o;
 }

@@ -32,6 +32,17 @@ std::optional<TrialStatus> parseTrialStatus(std::string_view text) {
     return std::nullopt;
 }
 
+Trial Trial::planned(std::size_t file, std::string problem, std::string heuristic,
+                     std::string search, std::uint64_t seed) {
+    Trial t;
+    t.file = file;
+    t.problem = std::move(problem);
+    t.heuristic = std::move(heuristic);
+    t.search = std::move(search);
+    t.seed = seed;
+    return t;
+}
+
 bool Trial::failedLoudly() const {
     return status == TrialStatus::Invalid || childFailed();
 }

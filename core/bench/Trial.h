@@ -48,6 +48,10 @@ struct Trial {
     double motionShare = kNoValue;  // motion_planning_s / time_s
     std::string message;            // why it failed, one line
 
+    // A trial still to run.
+    static Trial planned(std::size_t file, std::string problem, std::string heuristic,
+                         std::string search, std::uint64_t seed);
+
     bool success() const { return status == TrialStatus::Solved; }
     // A failure of the trial rather than of the planner: an invalid plan, a crash, a hang, an
     // error. These make `hbf bench` exit 1 and are reported one by one.

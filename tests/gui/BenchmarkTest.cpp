@@ -28,11 +28,7 @@ using hbf::bench::TrialStatus;
 namespace {
 Trial row(const char* heuristic, std::uint64_t seed, TrialStatus status, double time,
           std::int64_t visited) {
-    Trial t;
-    t.problem = "p";
-    t.heuristic = heuristic;
-    t.search = "gbfs";
-    t.seed = seed;
+    Trial t = Trial::planned(0, "p", heuristic, "gbfs", seed);
     t.status = status;
     t.timeS = time;
     t.visited = visited;

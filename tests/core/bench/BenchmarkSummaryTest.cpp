@@ -32,10 +32,7 @@ BenchmarkConfig someConfig() {
 
 Trial trial(const std::string& heuristic, TrialStatus status, double time, std::int64_t length,
             std::int64_t visited) {
-    Trial t;
-    t.problem = "p";
-    t.heuristic = heuristic;
-    t.search = "gbfs";
+    Trial t = Trial::planned(0, "p", heuristic, "gbfs", 1);
     t.status = status;
     t.timeS = time;
     t.length = length;
@@ -141,6 +138,13 @@ TEST(BenchmarkSummary, SuccessRateAndMediansAreOverTheValidPlansOnly) {
     EXPECT_TRUE(std::isnan(zero.lengthMad));
 }
 
+TEST(BenchmarkReport, TheCsvHeaderIsTheDocumentedOne) {
+    // docs/cli.md and the files already written by `hbf bench --csv` name these columns.
+    EXPECT_EQ(trialsCsvHeader(),
+              "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,"
+              "collision_checks,motion_share,wall_s");
+}
+
 TEST(BenchmarkReport, CsvRowsReadBackAsWritten) {
     std::vector<Trial> trials = {trial("ff", TrialStatus::Solved, 0.125, 7, 42),
                                  trial("zero", TrialStatus::Crash, 0.5, -1, -1)};
@@ -176,8 +180,7 @@ TEST(BenchmarkReport, ACsvThatIsNotBenchRowsNamesItsLineAndField) {
         EXPECT_EQ(e.line(), 1u);
         EXPECT_EQ(e.field(), "header");
     }
-    io::writeFileAtomically(path,
-                            std::string(kTrialsCsvHeader) + "\np,ff,gbfs,1,solved,x,,,,,,,\n");
+    io::writeFileAtomically(path, trialsCsvHeader() + "\np,ff,gbfs,1,solved,x,,,,,,,\n");
     try {
         readTrialsCsv(path);
         FAIL() << "'x' was read as a time";
