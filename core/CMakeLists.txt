@@ -37,10 +37,11 @@ add_subdirectory(planner)
 add_subdirectory(blocksworld)
 add_subdirectory(manipulation)
 add_subdirectory(planio)
+add_subdirectory(bench)
 
 # hbf_core: all of core, for the front ends (app/, widgets/) and the tests.
 add_library(hbf_core INTERFACE)
 add_library(hbf::core ALIAS hbf_core)
 target_link_libraries(hbf_core INTERFACE
   hbf_util hbf_io hbf_geometry hbf_robot hbf_collision hbf_motion hbf_scene hbf_planner
-  hbf_blocksworld hbf_manipulation hbf_planio)
+  hbf_blocksworld hbf_manipulation hbf_planio hbf_bench)

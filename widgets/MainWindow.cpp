@@ -180,8 +180,7 @@ void MainWindow::updatePlannerProblem() {
             .arg(name, document_->displayName()),
         [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
     bench_->setProblem(
-        tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()),
-        [snapshot] { return manipulation::buildProblem(*snapshot); });
+        tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()), snapshot);
 }
 
 void MainWindow::updateTitle() {

@@ -189,8 +189,8 @@ void MainWindow::showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec
     planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
                              .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
                          [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
-    bench_->setProblem(tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()),
-                       [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });
+    bench_->setProblemFile(tr("Trials of blocksworld problem %1.").arg(QFileInfo(path).fileName()),
+                           path);
     dock(QStringLiteral("plannerDock"))->show();
     dock(QStringLiteral("plannerDock"))->raise();
     if (!loadingAsCopy_) recent_->add(path);
