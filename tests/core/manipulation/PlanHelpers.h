@@ -27,9 +27,11 @@ struct PlanRun {
 };
 
 // greedy: unset leaves the growth to the problem's preference (greedy for the tabletop domain);
-// HBF_GREEDY=0/1 in the environment overrides it for measurements.
+// HBF_GREEDY=0/1 in the environment overrides it for measurements. expansions > 0 also bounds the
+// search by forward expansions: then the outcome does not depend on the machine's speed (the time
+// limit, which should not bind, only guards against a run that hangs).
 inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, double timeLimit = 10.0,
-                         std::optional<bool> greedy = std::nullopt) {
+                         std::optional<bool> greedy = std::nullopt, std::int64_t expansions = 0) {
     PlanRun run;
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
@@ -42,6 +44,7 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
         options.regrowthCallsPerExpansion = std::atoi(b);
     planner::Control control;
     control.setTimeLimit(timeLimit);
+    if (expansions > 0) control.setIterationLimit(expansions);
     const auto t0 = std::chrono::steady_clock::now();
     run.result = planner::Planner(options).solve(*run.problem.problem, control);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
