@@ -1,4 +1,5 @@
 #include "PlanHelpers.h"
+#include "SeedSweep.h"
 
 #include "manipulation/ManipulationPayload.h"
 
@@ -27,69 +28,67 @@ void report(const char* name, const PlanRun& run) {
 
 }  // namespace
 
+// Each scene below is planned on several seeds (SeedSweep.h): every plan found passes both
+// validators, its length lies within the bounds its goal and scene imply, and at least k of the n
+// seeds solve it, k set with a margin below the rate measured over seeds 1-60.
+
 TEST(ManipulationPlan, PusherMovesBFirstThenPushesAIntoTheCabinet) {
-    const PlanRun run = planScene(loadExample("scenes/examples/push_cabinet.json"));
-    report("push_cabinet", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    // B stands between A and the cabinet: the plan pushes B aside before it pushes A in.
-    const ManipulationWorld& w = run.problem.domain->world();
-    int firstB = -1, lastA = -1;
-    for (size_t i = 0; i < run.result.plan.size(); ++i) {
-        const auto* p = dynamic_cast<const ManipulationPayload*>(run.result.plan[i].payload.get());
-        ASSERT_NE(p, nullptr);
-        if (p->kind != ManipulationActionKind::Push) continue;
-        if (p->object == w.objectIndex("B") && firstB < 0) firstB = static_cast<int>(i);
-        if (p->object == w.objectIndex("A")) lastA = static_cast<int>(i);
-    }
-    ASSERT_GE(firstB, 0) << planText(run.result);
-    EXPECT_LT(firstB, lastA) << planText(run.result);
+    const scene::Scene scene = loadExample("scenes/examples/push_cabinet.json");
+    // B stands between A and the cabinet: every plan pushes B aside before it pushes A in.
+    planOverSeeds(scene, "push_cabinet", {5, 4}, [](const PlanRun& run) {
+        const ManipulationWorld& w = run.problem.domain->world();
+        int firstB = -1, lastA = -1;
+        for (size_t i = 0; i < run.result.plan.size(); ++i) {
+            const auto* p =
+                dynamic_cast<const ManipulationPayload*>(run.result.plan[i].payload.get());
+            if (p->kind != ManipulationActionKind::Push) continue;
+            if (p->object == w.objectIndex("B") && firstB < 0) firstB = static_cast<int>(i);
+            if (p->object == w.objectIndex("A")) lastA = static_cast<int>(i);
+        }
+        ASSERT_GE(firstB, 0) << planText(run.result);
+        EXPECT_LT(firstB, lastA) << planText(run.result);
+    });
 }
 
 TEST(ManipulationPlan, GripperPicksAndPlacesAPastThePost) {
-    const PlanRun run = planScene(loadExample("scenes/examples/pick_place_gripper.json"));
-    report("pick_place_gripper", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    planOverSeeds(loadExample("scenes/examples/pick_place_gripper.json"), "pick_place_gripper",
+                  {5, 4});
 }
 
 TEST(ManipulationPlan, KitchenCleansCooksAndServes) {
-    const PlanRun run = planScene(loadExample("scenes/examples/kitchen.json"));
-    report("kitchen", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    planOverSeeds(loadExample("scenes/examples/kitchen.json"), "kitchen",
+                  SweepOptions(5, 4).withExpansions(200), [](const PlanRun& run) {
+                      bool cleaned = false, cooked = false;
+                      for (const planner::Action& a : run.result.plan) {
+                          const auto& p = dynamic_cast<const ManipulationPayload&>(*a.payload);
+                          cleaned = cleaned || p.kind == ManipulationActionKind::Clean;
+                          cooked = cooked || p.kind == ManipulationActionKind::Cook;
+                      }
+                      EXPECT_TRUE(cleaned && cooked) << planText(run.result);
+                  });
 }
 
 TEST(ManipulationPlan, PandaPicksAndPlaces) {
-    const PlanRun run = planScene(loadExample("scenes/examples/pick_place_panda.json"));
-    report("pick_place_panda", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
+    planOverSeeds(loadExample("scenes/examples/pick_place_panda.json"), "pick_place_panda", {5, 4});
 }
 
 TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
-    // T stands under a roof (side grasps only) and must go into a walled bin (top grasps only): the
-    // plan must set T down in the open and take it again with another grasp. Greedy growth (stop
-    // growing once the goal is reachable) keeps this under a second; seed 2 is one of the seeds
-    // that solve it (3 of seeds 1-6 do within 3 s; the others end "infeasible" in the planner's
-    // greedy mode, docs/manipulation.md).
+    // T stands under a roof (side grasps only) and must go into a walled bin (top grasps only):
+    // every plan sets T down in the open and takes it again with another grasp. Greedy growth
+    // (stop growing once the goal is reachable) keeps each run under a second; not every seed
+    // solves it within the budget (docs/manipulation.md).
     const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
                                                 "/tests/core/manipulation/data/regrasp_panda.json");
-    const PlanRun run = planScene(scene, 2, 10.0, true);
-    report("regrasp_panda", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    std::vector<planner::ValueId> grasps;
-    for (const planner::Action& a : run.result.plan) {
-        if (a.actionTemplate == run.problem.domain->layout().pick) grasps.push_back(a.args[2]);
-    }
-    ASSERT_GE(grasps.size(), 2u) << planText(run.result);
-    EXPECT_NE(grasps.front(), grasps.back()) << planText(run.result);
+    planOverSeeds(scene, "regrasp_panda", SweepOptions(10, 3).withGreedyGrowth(),
+                  [](const PlanRun& run) {
+                      std::vector<planner::ValueId> grasps;
+                      for (const planner::Action& a : run.result.plan) {
+                          if (a.actionTemplate == run.problem.domain->layout().pick)
+                              grasps.push_back(a.args[2]);
+                      }
+                      ASSERT_GE(grasps.size(), 2u) << planText(run.result);
+                      EXPECT_NE(grasps.front(), grasps.back()) << planText(run.result);
+                  });
 }
 
 // Not part of the suite (minutes on 2 cores): the paper's six problems, for measuring.
@@ -138,12 +137,29 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     // Motion queries stop on a collision-check budget, not the clock
     // (docs/collision-and-motion.md): two threads spinning beside the planner (on 2 cores) change
     // nothing in the plan.
-    // The regrasp under a roof (seed 2) runs some 9 RRT-Connect queries: the budget is exercised.
-    // (The kitchen needed 55 until the retreat-then-raise motion made RRT unnecessary there.)
+    // The regrasp under a roof runs RRT-Connect queries, so the budget is exercised: the test
+    // takes the first of the test seeds whose quiet run solves it through RRT-Connect.
     const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
                                                 "/tests/core/manipulation/data/regrasp_panda.json");
-    const std::uint64_t seed = 2;
-    const PlanRun quiet = planScene(scene, seed);
+    const auto rrtQueries = [](const PlanRun& run) {
+        for (const auto& [name, value] : run.problem.problem->domainStatistics())
+            if (name == "rrt_queries") return value;
+        return -1.0;
+    };
+    std::uint64_t seed = 0;
+    std::optional<PlanRun> found;
+    for (std::uint64_t s : testSeeds(10)) {
+        PlanRun run = planScene(scene, s);
+        if (run.result.solved() && rrtQueries(run) > 0) {
+            seed = s;
+            found.emplace(std::move(run));
+            break;
+        }
+    }
+    ASSERT_TRUE(found.has_value())
+        << "no test seed solves the regrasp through RRT-Connect: the test would not exercise its "
+           "budget";
+    const PlanRun& quiet = *found;
     std::atomic<bool> done{false};
     std::vector<std::thread> hogs;
     for (int i = 0; i < 2; ++i)
@@ -156,12 +172,7 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     for (std::thread& t : hogs) t.join();
     expectSamePlans(quiet, loaded);
     EXPECT_GT(quiet.result.plan.size(), 0u);
-    double rrt = -1;
-    for (const auto& [name, value] : quiet.problem.problem->domainStatistics())
-        if (name == "rrt_queries") rrt = value;
-    std::cout << "rrt_queries = " << rrt << "\n";
-    EXPECT_GT(rrt, 0.0)
-        << "no motion query reached RRT-Connect: the test would not exercise its budget";
+    std::cout << "seed " << seed << ": rrt_queries = " << rrtQueries(quiet) << "\n";
 }
 
 TEST(ManipulationPlan, CancelStopsWithin100Milliseconds) {
@@ -191,13 +202,10 @@ TEST(ManipulationPlan, GripperStacksAOnB) {
     b.pose = scene::ScenePose::fromRpy(Eigen::Vector3d(0.3, 0.2, 0.765));
     scene.objects.push_back(b);
     scene.goal = {scene::GoalConstraint::on("A", "B"), scene::GoalConstraint::handEmpty()};
-    const PlanRun run = planScene(scene);
-    report("stack", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack)
-        << planText(run.result);
+    planOverSeeds(scene, "stack", {5, 5}, [](const PlanRun& run) {
+        EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack)
+            << planText(run.result);
+    });
 }
 
 TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
@@ -212,17 +220,14 @@ TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
                   scene::GoalConstraint::handEmpty()};
     // Greedy growth: with the default (grow until the budget is spent) this takes over 10 s, see
     // docs/manipulation.md.
-    const PlanRun run = planScene(scene, 1, 10.0, true);
-    report("unstack", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    const ManipulationLayout& l = run.problem.domain->layout();
-    for (const planner::Action& a : run.result.plan) {
-        if (a.actionTemplate != l.pick) continue;
-        EXPECT_EQ(a.args[1], 0) << "the first pick must take A off B\n" << planText(run.result);
-        break;
-    }
+    planOverSeeds(scene, "unstack", SweepOptions(5, 5).withGreedyGrowth(), [](const PlanRun& run) {
+        const ManipulationLayout& l = run.problem.domain->layout();
+        for (const planner::Action& a : run.result.plan) {
+            if (a.actionTemplate != l.pick) continue;
+            EXPECT_EQ(a.args[1], 0) << "the first pick must take A off B\n" << planText(run.result);
+            break;
+        }
+    });
 }
 
 TEST(ManipulationPlan, FailureDiagnosisNamesTheSamplersRejections) {
@@ -271,17 +276,18 @@ void expectStraightHandPushes(const PlanRun& run, const std::string& object, int
 TEST(ManipulationPlan, PandaPushesABlockTooWideToGrasp) {
     // Paper problem 1: a 12 cm block, the Panda's fingers open 8 cm: only a hand push moves it.
     const scene::Scene scene = loadExample("scenes/paper/p1_push.json");
-    const PlanRun run = planScene(scene, 1);
-    report("p1_push", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    EXPECT_TRUE(run.problem.domain->world().pushesObject(0));
-    int pushes = 0;
-    expectStraightHandPushes(run, "block", &pushes);
-    EXPECT_GE(pushes, 1);
+    const SeedSweep sweep = planOverSeeds(scene, "p1_push", {5, 5}, [](const PlanRun& run) {
+        EXPECT_TRUE(run.problem.domain->world().pushesObject(0));
+        int pushes = 0;
+        expectStraightHandPushes(run, "block", &pushes);
+        EXPECT_GE(pushes, 1);
+    });
 
     // The validator re-checks the push: an object path that leaves the hand is refused.
+    const auto solved = std::find_if(sweep.runs.begin(), sweep.runs.end(),
+                                     [](const PlanRun& r) { return r.result.solved(); });
+    ASSERT_NE(solved, sweep.runs.end());
+    const PlanRun& run = *solved;
     std::vector<planner::Action> tampered = run.result.plan;
     for (planner::Action& a : tampered) {
         const auto* p = dynamic_cast<const ManipulationPayload*>(a.payload.get());
@@ -303,12 +309,9 @@ TEST(ManipulationPlan, GripperPushesABlockTooWideToGrasp) {
     scene.objects[0].shape.shape = geometry::Shape::box(0.12, 0.12, 0.05);
     scene.objects[0].pose =
         scene::ScenePose::fromRpy(Eigen::Vector3d(-0.3, 0.25, 0.765), Eigen::Vector3d::Zero());
-    const PlanRun run = planScene(scene, 1);
-    report("gripper_push", run);
-    ASSERT_TRUE(run.result.solved()) << run.result.diagnosis.summary;
-    EXPECT_TRUE(run.model.valid) << run.model.message;
-    EXPECT_TRUE(run.geometric.valid) << run.geometric.message;
-    int pushes = 0;
-    expectStraightHandPushes(run, "A", &pushes);
-    EXPECT_GE(pushes, 1);
+    planOverSeeds(scene, "gripper_push", {5, 5}, [](const PlanRun& run) {
+        int pushes = 0;
+        expectStraightHandPushes(run, "A", &pushes);
+        EXPECT_GE(pushes, 1);
+    });
 }

@@ -470,9 +470,9 @@ TEST(ManipulationSampler, MotionsInAnotherHandContextAreEstimates) {
 }
 
 TEST(ManipulationSampler, RetreatsStayOnOneIkBranch) {
-    // p3 seed 6: a side-grasp placement whose retreat IK jumped to another branch (joint 5 by
-    // 1.8 rad), so every motion out of it swept through the block just placed. A retreat now
-    // moves no joint more than 0.3 rad per 2 cm step, or there is none.
+    // A retreat whose IK jumps to another branch (here joint 5 by 1.8 rad, from a side-grasp
+    // placement in p3) swings the hand through the block just placed on every motion out of it.
+    // A retreat moves no joint more than 0.3 rad per 2 cm step, or there is none.
     TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p3_regrasp.json"));
     ManipulationDomain& d = *tp.domain;
     planner::Control control;
@@ -505,8 +505,8 @@ TEST(ManipulationSampler, RetreatsStayOnOneIkBranch) {
 
 TEST(ManipulationSampler, APoseOnAnotherObjectIsNeverAPlaceTarget) {
     // p4: red starts on black. Putting red back at that pose is a Stack on black (with black's
-    // pose as a condition), never a Place: a Place has no condition on the object below, and
-    // random scene 259's plan put F down on B's first pose after B had moved, in mid-air.
+    // pose as a condition), never a Place: a Place has no condition on the object below, so a
+    // plan could put an object down on another's first pose after that one had moved, in mid-air.
     TabletopProblem tp = buildTabletopProblem(loadExample("scenes/paper/p4_stacking.json"));
     ManipulationDomain& d = *tp.domain;
     const ManipulationLayout& l = d.layout();
@@ -635,9 +635,9 @@ std::vector<planner::ConstraintId> collisionFreeOf(const planner::Problem& p,
 }  // namespace
 
 TEST(ManipulationSampler, AnEstimateCarryingAnObjectStartsWithItsPick) {
-    // p3 seed 53: blue set down out of the way of the hand coming in to green but in the way of
-    // green coming out; once green was picked, blue blocked every motion and could not be moved.
-    // In a state that does not hold green, the estimate of a MoveHolding with green starts at
+    // An object set down out of the way of the hand coming in to a grasp but in the way of the
+    // grasped object coming out blocks every motion once that object is picked, and cannot be
+    // moved any more. So in a state that does not hold green, the estimate of a MoveHolding with green starts at
     // green's Pick where green stands and begins with that Pick's retreat, carrying green: blue,
     // in front of the slot, must be out of the way before the Pick.
     RegraspStart r = regraspStart();
@@ -669,8 +669,9 @@ TEST(ManipulationSampler, AnEstimateCarryingAnObjectStartsWithItsPick) {
 }
 
 TEST(ManipulationSampler, ARelocationOutOfASweepUsesAGraspThatPicksTheObjectWhereItStands) {
-    // p3 seed 19: blue's one placement clear of green's sweeps was a Place with the grasp blue's
-    // home pose does not take, so every relaxed plan moved blue twice.
+    // A relocation whose placement uses a grasp that does not pick the object where it stands
+    // makes every relaxed plan move the object twice (once to change the grasp): p3's blue, out
+    // of green's sweeps, is placed only with grasps that pick it where it stands.
     RegraspStart r = regraspStart();
     ASSERT_NE(r.pick.name, "");
     ManipulationDomain& d = *r.tp.domain;
