@@ -4,45 +4,31 @@
 // - the whole world moved rigidly (robot base, fixtures, objects and regions translated);
 // - every object renamed (the goal follows the new names);
 // - an obstacle added far from everything the plan touches.
-// On the example scenes, which solve in well under a second each.
+// On the example scenes, which solve in well under a second each, on several seeds.
+#include "../core/manipulation/SeedSweep.h"
 #include "SceneVariants.h"
-#include "manipulation/ManipulationPlanValidator.h"
-#include "manipulation/TabletopProblem.h"
-#include "planner/PlanValidator.h"
-#include "planner/Planner.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <string>
 
 namespace {
 
-namespace m = hbf::manipulation;
-namespace p = hbf::planner;
 namespace s = hbf::scene;
 
 s::Scene load(const std::string& relative) {
     return s::loadScene(std::string(HBF_SOURCE_DIR) + "/" + relative, s::fullLoadOptions());
 }
 
-// Plans with seed 1 and checks the plan with both validators; returns the plan's length.
-std::size_t planAndValidate(const s::Scene& scene, const std::string& what) {
-    m::TabletopProblem tp = m::buildTabletopProblem(scene);
-    p::PlannerOptions options;
-    options.seed = 1;
-    p::Control control;
-    control.setTimeLimit(20.0);
-    const p::Result r = p::Planner(options).solve(*tp.problem, control);
-    EXPECT_TRUE(r.solved()) << what << ": " << p::toString(r.status) << "\n" << r.diagnosis.summary;
-    if (!r.solved()) return 0;
-    const auto model = p::PlanValidator(*tp.problem).validate(r.plan);
-    EXPECT_TRUE(model.valid) << what << ": " << model.message;
-    const auto geometric = m::ManipulationPlanValidator(tp.domain->world()).validate(r.plan);
-    EXPECT_TRUE(geometric.valid) << what << ": " << geometric.message;
-    return r.plan.size();
+// Each variant is planned on seeds 1-3 (SeedSweep.h, docs/decisions/0060-test-seeds.md): every
+// plan passes both validators and keeps within the bounds of its goal and scene, and every seed
+// solves it (the example scenes solve on every seed of 1-60). Returns how many seeds solved it.
+int planAndValidate(const s::Scene& scene, const std::string& what) {
+    using hbf::manipulation::test::SweepOptions;
+    return hbf::manipulation::test::planOverSeeds(scene, what, SweepOptions(3, 3).withoutRuns())
+        .solved;
 }
 
 using hbf::test::renamed;
@@ -53,7 +39,7 @@ class Invariance : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Invariance, KeepsTheProblemSolvable) {
     const s::Scene scene = load(GetParam());
-    ASSERT_GT(planAndValidate(scene, "original"), 0u);
+    ASSERT_GT(planAndValidate(scene, "original"), 0);
     planAndValidate(translated(scene, Eigen::Vector3d(1.7, -2.3, 0.4)), "translated world");
     planAndValidate(renamed(scene), "renamed objects");
     planAndValidate(withFarObstacle(scene), "far obstacle");

@@ -26,6 +26,24 @@ Result plan(const BlocksWorldSpec& spec, PlannerOptions options,
 
 }  // namespace
 
+// The blocks-world samplers draw nothing at random, so a plan and its counts are the same on every
+// seed: the exact lengths and state counts below are properties of the search, not of one seed
+// (docs/decisions/0060-test-seeds.md).
+TEST(BlocksWorldPlan, ThePlanDoesNotDependOnTheSeed) {
+    const Result first = plan(restackSpec(10, 5), {});
+    ASSERT_TRUE(first.solved()) << first.message;
+    for (std::uint64_t seed = 2; seed <= 10; ++seed) {
+        PlannerOptions o;
+        o.seed = seed;
+        const Result r = plan(restackSpec(10, 5), o);
+        ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+        ASSERT_EQ(r.plan.size(), first.plan.size()) << "seed " << seed;
+        for (std::size_t i = 0; i < r.plan.size(); ++i)
+            EXPECT_EQ(r.plan[i].name, first.plan[i].name) << "seed " << seed << ", action " << i;
+        EXPECT_EQ(r.stats.statesVisited, first.stats.statesVisited) << "seed " << seed;
+    }
+}
+
 TEST(BlocksWorldPlan, Restack10Of5TakesTenActions) {
     Result r = plan(restackSpec(10, 5), {});
     ASSERT_TRUE(r.solved()) << r.message;

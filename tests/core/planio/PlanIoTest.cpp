@@ -273,6 +273,9 @@ struct Solved {
     PlanFile plan;
 };
 
+// The seeds the export tests plan on (docs/decisions/0060-test-seeds.md): each must solve.
+constexpr std::uint64_t kSeeds[] = {1, 2, 3};
+
 Solved solve(const std::string& relative, std::uint64_t seed = 1) {
     Solved s{loadProblemFile(kSource + "/" + relative), {}};
     planner::PlannerOptions options;
@@ -280,7 +283,7 @@ Solved solve(const std::string& relative, std::uint64_t seed = 1) {
     planner::Control control;
     control.setTimeLimit(20.0);
     const planner::Result r = planner::Planner(options).solve(*s.scene.problem, control);
-    EXPECT_TRUE(r.solved()) << r.message;
+    EXPECT_TRUE(r.solved()) << relative << ", seed " << seed << ": " << r.message;
     PlanOrigin origin{relative, s.scene.kind, s.scene.hash, 20.0, std::nullopt, {}};
     s.plan = exportPlan(*s.scene.problem, r, options, origin, s.scene.world());
     return s;
@@ -289,69 +292,75 @@ Solved solve(const std::string& relative, std::uint64_t seed = 1) {
 }  // namespace
 
 TEST(PlanExport, SolvedPushCabinetSurvivesTheFileAndValidatesIndependently) {
-    Solved s = solve("scenes/examples/push_cabinet.json");
-    ASSERT_EQ(s.plan.status, "solved");
-    ASSERT_FALSE(s.plan.actions.empty());
-    for (const PlanAction& a : s.plan.actions) ASSERT_TRUE(a.motion) << a.name;
-    const std::string text = writePlan(s.plan);
-    const PlanFile back = parsePlan(text, "push.json");
-    EXPECT_EQ(back, s.plan);
-    EXPECT_EQ(writePlan(back), text);
+    for (std::uint64_t seed : kSeeds) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        Solved s = solve("scenes/examples/push_cabinet.json", seed);
+        ASSERT_EQ(s.plan.status, "solved");
+        ASSERT_FALSE(s.plan.actions.empty());
+        for (const PlanAction& a : s.plan.actions) ASSERT_TRUE(a.motion) << a.name;
+        const std::string text = writePlan(s.plan);
+        const PlanFile back = parsePlan(text, "push.json");
+        EXPECT_EQ(back, s.plan);
+        EXPECT_EQ(writePlan(back), text);
 
-    const std::vector<planner::Action> actions =
-        replayTabletop(back, *s.scene.world(), "push.json");
-    ASSERT_EQ(actions.size(), s.plan.actions.size());
-    const planner::ValidationReport v =
-        manipulation::ManipulationPlanValidator(*s.scene.world()).validate(actions);
-    EXPECT_TRUE(v.valid) << v.message;
+        const std::vector<planner::Action> actions =
+            replayTabletop(back, *s.scene.world(), "push.json");
+        ASSERT_EQ(actions.size(), s.plan.actions.size());
+        const planner::ValidationReport v =
+            manipulation::ManipulationPlanValidator(*s.scene.world()).validate(actions);
+        EXPECT_TRUE(v.valid) << v.message;
 
-    const PlanCheckResult c = checkPlan(s.scene, back, "push.json");
-    EXPECT_EQ(c.status, PlanCheckStatus::Valid) << c.message;
+        const PlanCheckResult c = checkPlan(s.scene, back, "push.json");
+        EXPECT_EQ(c.status, PlanCheckStatus::Valid) << c.message;
+    }
 }
 
 TEST(PlanExport, TamperedPushCabinetPlanFailsAtTheStep) {
-    Solved s = solve("scenes/examples/push_cabinet.json");
-    ASSERT_GE(s.plan.actions.size(), 2u);
+    for (std::uint64_t seed : kSeeds) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        Solved s = solve("scenes/examples/push_cabinet.json", seed);
+        ASSERT_GE(s.plan.actions.size(), 2u);
 
-    // Without its first action the second does not start where the robot is.
-    PlanFile dropped = parsePlan(writePlan(s.plan), "t.json");
-    dropped.actions.erase(dropped.actions.begin());
-    const PlanCheckResult c1 = checkPlan(s.scene, dropped, "t.json");
-    EXPECT_EQ(c1.status, PlanCheckStatus::Invalid);
-    EXPECT_EQ(c1.failedStep, 0) << c1.message;
-    EXPECT_NE(c1.message.find("step 1"), std::string::npos) << c1.message;
+        // Without its first action the second does not start where the robot is.
+        PlanFile dropped = parsePlan(writePlan(s.plan), "t.json");
+        dropped.actions.erase(dropped.actions.begin());
+        const PlanCheckResult c1 = checkPlan(s.scene, dropped, "t.json");
+        EXPECT_EQ(c1.status, PlanCheckStatus::Invalid);
+        EXPECT_EQ(c1.failedStep, 0) << c1.message;
+        EXPECT_NE(c1.message.find("step 1"), std::string::npos) << c1.message;
 
-    // An object that the scene does not have.
-    PlanFile unknown = s.plan;
-    std::size_t withObject = 0;
-    while (withObject < unknown.actions.size() &&
-           unknown.actions[withObject].motion->object.empty())
-        ++withObject;
-    ASSERT_LT(withObject, unknown.actions.size());
-    unknown.actions[withObject].motion->object = "Z";
-    const PlanCheckResult c2 = checkPlan(s.scene, unknown, "t.json");
-    EXPECT_EQ(c2.status, PlanCheckStatus::Invalid);
-    EXPECT_EQ(c2.failedStep, static_cast<int>(withObject));
-    EXPECT_NE(c2.message.find("unknown object 'Z'"), std::string::npos) << c2.message;
+        // An object that the scene does not have.
+        PlanFile unknown = s.plan;
+        std::size_t withObject = 0;
+        while (withObject < unknown.actions.size() &&
+               unknown.actions[withObject].motion->object.empty())
+            ++withObject;
+        ASSERT_LT(withObject, unknown.actions.size());
+        unknown.actions[withObject].motion->object = "Z";
+        const PlanCheckResult c2 = checkPlan(s.scene, unknown, "t.json");
+        EXPECT_EQ(c2.status, PlanCheckStatus::Invalid);
+        EXPECT_EQ(c2.failedStep, static_cast<int>(withObject));
+        EXPECT_NE(c2.message.find("unknown object 'Z'"), std::string::npos) << c2.message;
 
-    // A waypoint moved into the cabinet's back wall (x = 0.61).
-    PlanFile moved = s.plan;
-    std::size_t move = 0;
-    while (move < moved.actions.size() && moved.actions[move].motion->kind != "move") ++move;
-    ASSERT_LT(move, moved.actions.size());
-    auto& path = moved.actions[move].motion->path;
-    ASSERT_FALSE(path.empty());
-    path.insert(path.end() - 1, std::vector<double>{0.61, 0.0});
-    const PlanCheckResult c3 = checkPlan(s.scene, moved, "t.json");
-    EXPECT_EQ(c3.status, PlanCheckStatus::Invalid) << c3.message;
-    EXPECT_EQ(c3.failedStep, static_cast<int>(move)) << c3.message;
+        // A waypoint moved into the cabinet's back wall (x = 0.61).
+        PlanFile moved = s.plan;
+        std::size_t move = 0;
+        while (move < moved.actions.size() && moved.actions[move].motion->kind != "move") ++move;
+        ASSERT_LT(move, moved.actions.size());
+        auto& path = moved.actions[move].motion->path;
+        ASSERT_FALSE(path.empty());
+        path.insert(path.end() - 1, std::vector<double>{0.61, 0.0});
+        const PlanCheckResult c3 = checkPlan(s.scene, moved, "t.json");
+        EXPECT_EQ(c3.status, PlanCheckStatus::Invalid) << c3.message;
+        EXPECT_EQ(c3.failedStep, static_cast<int>(move)) << c3.message;
 
-    // Another scene's hash.
-    PlanFile other = s.plan;
-    other.sceneHash = "fnv1a64:0000000000000000";
-    const PlanCheckResult c4 = checkPlan(s.scene, other, "t.json");
-    EXPECT_EQ(c4.status, PlanCheckStatus::SceneMismatch);
-    EXPECT_NE(c4.message.find("scene.hash"), std::string::npos) << c4.message;
+        // Another scene's hash.
+        PlanFile other = s.plan;
+        other.sceneHash = "fnv1a64:0000000000000000";
+        const PlanCheckResult c4 = checkPlan(s.scene, other, "t.json");
+        EXPECT_EQ(c4.status, PlanCheckStatus::SceneMismatch);
+        EXPECT_NE(c4.message.find("scene.hash"), std::string::npos) << c4.message;
+    }
 }
 
 TEST(PlanExport, BlocksworldPlanReplaysThroughTheDomainAndValidates) {

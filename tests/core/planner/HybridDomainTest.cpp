@@ -185,31 +185,43 @@ std::vector<std::string> templates(const Problem& P, const std::vector<Action>& 
 
 }  // namespace
 
+// The sampled poses depend on the seed; the plans' shape must not: each test below holds on every
+// seed of 1-10 (docs/decisions/0060-test-seeds.md).
+constexpr std::uint64_t kSeeds = 10;
+
 TEST(HybridDomain, PickAndPlaceIntoARegion) {
     for (SearchKind search : {SearchKind::GreedyBestFirst, SearchKind::HillClimbing}) {
-        auto P = pickPlace({{5.0, 6.0}});
-        PlannerOptions o;
-        o.search = search;
-        Control control;
-        control.setIterationLimit(100);
-        const Result r = Planner(o).solve(*P, control);
-        ASSERT_TRUE(r.solved()) << r.message;
-        EXPECT_EQ(templates(*P, r.plan),
-                  (std::vector<std::string>{"Move", "Pick", "Move", "Place"}));
-        EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid);
+        for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+            auto P = pickPlace({{5.0, 6.0}});
+            PlannerOptions o;
+            o.search = search;
+            o.seed = seed;
+            Control control;
+            control.setIterationLimit(100);
+            const Result r = Planner(o).solve(*P, control);
+            ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+            EXPECT_EQ(templates(*P, r.plan),
+                      (std::vector<std::string>{"Move", "Pick", "Move", "Place"}))
+                << "seed " << seed;
+            EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid) << "seed " << seed;
+        }
     }
 }
 
 TEST(HybridDomain, OneSampledPoseServesTwoOverlappingRegions) {
     // Poses sampled for [4, 6] that also lie in [5, 7] achieve both goals: the action is linked to
     // the second test when it joins the graph (reuse of samples).
-    auto P = pickPlace({{4.0, 6.0}, {5.0, 7.0}});
-    Control control;
-    control.setIterationLimit(200);
-    const Result r = Planner().solve(*P, control);
-    ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_EQ(r.plan.size(), 4u);
-    EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid);
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+        auto P = pickPlace({{4.0, 6.0}, {5.0, 7.0}});
+        PlannerOptions o;
+        o.seed = seed;
+        Control control;
+        control.setIterationLimit(200);
+        const Result r = Planner(o).solve(*P, control);
+        ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+        EXPECT_EQ(r.plan.size(), 4u) << "seed " << seed;
+        EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid) << "seed " << seed;
+    }
 }
 
 TEST(HybridDomain, UnreachableRegionReportsTheRejectionReason) {

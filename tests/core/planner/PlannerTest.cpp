@@ -163,14 +163,20 @@ TEST(PlanValidator, RejectsCorruptedPlans) {
 }
 
 TEST(Planner, ContinuousSamplerSolvesTestGoal) {
-    auto p = regionProblem(4.0, 5.0);
-    Control control;
-    control.setIterationLimit(200);
-    const Result r = Planner().solve(*p, control);
-    ASSERT_TRUE(r.solved()) << r.message;
-    ASSERT_EQ(r.plan.size(), 1u);
-    EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid);
-    EXPECT_GT(r.stats.samplesTried, r.stats.samplesAccepted);
+    // On every seed of 1-10 (docs/decisions/0060-test-seeds.md): one sampled value in the region
+    // is the whole plan, and samples outside it were drawn and refused on the way.
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        auto p = regionProblem(4.0, 5.0);
+        PlannerOptions o;
+        o.seed = seed;
+        Control control;
+        control.setIterationLimit(200);
+        const Result r = Planner(o).solve(*p, control);
+        ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+        ASSERT_EQ(r.plan.size(), 1u) << "seed " << seed;
+        EXPECT_TRUE(PlanValidator(*p).validate(r.plan).valid) << "seed " << seed;
+        EXPECT_GT(r.stats.samplesTried, r.stats.samplesAccepted) << "seed " << seed;
+    }
 }
 
 TEST(Planner, InfeasibleWhenEverySamplerIsExhaustedAndSaysWhy) {
