@@ -197,9 +197,18 @@ hbf_add_cli_test(validate_huge_file EXIT 2 STDERR "huge_scene\\.json: file too l
   ARGS validate ${CMAKE_CURRENT_BINARY_DIR}/huge_scene.json)
 set_tests_properties(cli_validate_huge_file PROPERTIES FIXTURES_REQUIRED huge_scene)
 hbf_add_cli_test(plan_out_file EXIT 0 STDOUT "^solved: 4 actions" ARGS plan scenes/blocksworld/example.json --out ${CMAKE_CURRENT_BINARY_DIR}/example-plan.json)
-# The tabletop kind: the default scene plans, and the plan passes the independent validator (7 actions
-# for seed 1 with the tabletop default, greedy growth: B is pushed aside, twice).
-hbf_add_cli_test(plan_default_scene EXIT 0 STDOUT "\"length\":7.*\"status\":\"solved\".*\"valid\":true" ARGS plan scenes/examples/push_cabinet.json --seed 1 --json)
+# The tabletop kind: the default scene plans on seeds 1-5 (plan_seeds.cmake, docs/decisions/0060):
+# at least 4 solve it (seeds 1-60 all do), each plan passes the validators and `hbf validate
+# --plan`, and has 2 to 22 actions (A must be reached and pushed; the upper bound is SeedSweep.h's:
+# 5 a goal constraint, 8 an object, 1 more).
+add_test(NAME cli_plan_default_scene_seeds
+         COMMAND ${CMAKE_COMMAND} -DHBF=$<TARGET_FILE:hbf> -DWORKDIR=${PROJECT_SOURCE_DIR}
+                 -DSCENE=scenes/examples/push_cabinet.json "-DSEEDS=1;2;3;4;5" -DMIN_SOLVED=4
+                 -DMIN_LENGTH=2 -DMAX_LENGTH=22 -DMAX_ITER=100
+                 -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR}/default-scene-seeds
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_seeds.cmake)
+set_tests_properties(cli_plan_default_scene_seeds PROPERTIES LABELS cli
+                     ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
 # A scene file without "kind" is a tabletop scene (docs/scene-format.md), for hbf plan as for the loader.
 hbf_add_cli_test(plan_scene_without_kind EXIT 0 STDOUT "^solved: [0-9]+ actions" ARGS plan tests/data/scenes/valid/minimal.json --seed 1)
 # --out is written atomically; a folder that does not exist is a clear error (exit 2).
@@ -209,7 +218,7 @@ hbf_add_cli_test(plan_out_missing_folder EXIT 2 STDERR "no-such-folder/plan\\.js
 # it independently: valid (0), invalid with the step (1), bad plan file (2), another scene (2).
 set(HBF_CLI_PLAN ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-plan.json)
 set(HBF_CLI_TAMPERED ${CMAKE_CURRENT_BINARY_DIR}/push-cabinet-tampered.json)
-hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: 7 actions"
+hbf_add_cli_test(plan_out_push_cabinet EXIT 0 STDOUT "^solved: [1-9][0-9]* actions"
   ARGS plan scenes/examples/push_cabinet.json --seed 1 --out ${HBF_CLI_PLAN})
 add_test(NAME cli_make_tampered_plan
          COMMAND ${CMAKE_COMMAND} -DIN=${HBF_CLI_PLAN} -DOUT=${HBF_CLI_TAMPERED}
@@ -217,7 +226,7 @@ add_test(NAME cli_make_tampered_plan
 set_tests_properties(cli_plan_out_push_cabinet PROPERTIES FIXTURES_SETUP push_plan)
 set_tests_properties(cli_make_tampered_plan PROPERTIES LABELS cli FIXTURES_REQUIRED push_plan FIXTURES_SETUP tampered_plan)
 hbf_add_cli_test(validate_plan_valid EXIT 0
-  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: 7 actions re-validated independently"
+  STDOUT "push-cabinet-plan\\.json: valid plan for scenes/examples/push_cabinet\\.json: [1-9][0-9]* actions re-validated independently"
   ARGS validate scenes/examples/push_cabinet.json --plan ${HBF_CLI_PLAN})
 hbf_add_cli_test(validate_plan_invalid_step EXIT 1
   STDERR "^hbf validate: invalid plan: [^\n]*push-cabinet-tampered\\.json:[0-9]+:[0-9]+: actions\\[0\\]: step 1 \\("
