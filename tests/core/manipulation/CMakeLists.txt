@@ -2,5 +2,6 @@ hbf_add_core_test(manipulation_tests
   DomainStatisticsTest.cpp
   ManipulationPlanTest.cpp
   ManipulationSamplerTest.cpp
+  PaperProblemsTest.cpp
   SearchTraceTest.cpp
 )
