@@ -79,7 +79,7 @@ TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
     // solves it within the budget (docs/manipulation.md).
     const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
                                                 "/tests/core/manipulation/data/regrasp_panda.json");
-    planOverSeeds(scene, "regrasp_panda", SweepOptions(10, 3).withGreedyGrowth(),
+    planOverSeeds(scene, "regrasp_panda", SweepOptions(10, 6).withGreedyGrowth(),
                   [](const PlanRun& run) {
                       std::vector<planner::ValueId> grasps;
                       for (const planner::Action& a : run.result.plan) {
