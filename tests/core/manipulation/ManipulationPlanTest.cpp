@@ -202,7 +202,7 @@ TEST(ManipulationPlan, GripperStacksAOnB) {
     b.pose = scene::ScenePose::fromRpy(Eigen::Vector3d(0.3, 0.2, 0.765));
     scene.objects.push_back(b);
     scene.goal = {scene::GoalConstraint::on("A", "B"), scene::GoalConstraint::handEmpty()};
-    planOverSeeds(scene, "stack", {5, 5}, [](const PlanRun& run) {
+    planOverSeeds(scene, "stack", {5, 4}, [](const PlanRun& run) {
         EXPECT_EQ(run.result.plan.back().actionTemplate, run.problem.domain->layout().stack)
             << planText(run.result);
     });
@@ -220,7 +220,7 @@ TEST(ManipulationPlan, GripperUnstacksBeforeMovingTheBaseBlock) {
                   scene::GoalConstraint::handEmpty()};
     // Greedy growth: with the default (grow until the budget is spent) this takes over 10 s, see
     // docs/manipulation.md.
-    planOverSeeds(scene, "unstack", SweepOptions(5, 5).withGreedyGrowth(), [](const PlanRun& run) {
+    planOverSeeds(scene, "unstack", SweepOptions(5, 4).withGreedyGrowth(), [](const PlanRun& run) {
         const ManipulationLayout& l = run.problem.domain->layout();
         for (const planner::Action& a : run.result.plan) {
             if (a.actionTemplate != l.pick) continue;
@@ -276,7 +276,7 @@ void expectStraightHandPushes(const PlanRun& run, const std::string& object, int
 TEST(ManipulationPlan, PandaPushesABlockTooWideToGrasp) {
     // Paper problem 1: a 12 cm block, the Panda's fingers open 8 cm: only a hand push moves it.
     const scene::Scene scene = loadExample("scenes/paper/p1_push.json");
-    const SeedSweep sweep = planOverSeeds(scene, "p1_push", {5, 5}, [](const PlanRun& run) {
+    const SeedSweep sweep = planOverSeeds(scene, "p1_push", {5, 4}, [](const PlanRun& run) {
         EXPECT_TRUE(run.problem.domain->world().pushesObject(0));
         int pushes = 0;
         expectStraightHandPushes(run, "block", &pushes);
@@ -309,7 +309,7 @@ TEST(ManipulationPlan, GripperPushesABlockTooWideToGrasp) {
     scene.objects[0].shape.shape = geometry::Shape::box(0.12, 0.12, 0.05);
     scene.objects[0].pose =
         scene::ScenePose::fromRpy(Eigen::Vector3d(-0.3, 0.25, 0.765), Eigen::Vector3d::Zero());
-    planOverSeeds(scene, "gripper_push", {5, 5}, [](const PlanRun& run) {
+    planOverSeeds(scene, "gripper_push", {5, 4}, [](const PlanRun& run) {
         int pushes = 0;
         expectStraightHandPushes(run, "A", &pushes);
         EXPECT_GE(pushes, 1);

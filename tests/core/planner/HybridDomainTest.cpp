@@ -185,25 +185,37 @@ std::vector<std::string> templates(const Problem& P, const std::vector<Action>& 
 
 }  // namespace
 
+namespace {
+
 // The sampled poses depend on the seed; the plans' shape must not: each test below holds on every
 // seed of 1-10 (docs/decisions/0060-test-seeds.md).
 constexpr std::uint64_t kSeeds = 10;
+
+// Solves P with `seed` and `search` (other options default) in at most `expansions`, and checks a
+// solved plan with the independent validator.
+Result solveSeeded(Problem& P, std::uint64_t seed, std::int64_t expansions,
+                   SearchKind search = SearchKind::GreedyBestFirst) {
+    PlannerOptions o;
+    o.search = search;
+    o.seed = seed;
+    Control control;
+    control.setIterationLimit(expansions);
+    Result r = Planner(o).solve(P, control);
+    if (r.solved()) EXPECT_TRUE(PlanValidator(P).validate(r.plan).valid) << "seed " << seed;
+    return r;
+}
+
+}  // namespace
 
 TEST(HybridDomain, PickAndPlaceIntoARegion) {
     for (SearchKind search : {SearchKind::GreedyBestFirst, SearchKind::HillClimbing}) {
         for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
             auto P = pickPlace({{5.0, 6.0}});
-            PlannerOptions o;
-            o.search = search;
-            o.seed = seed;
-            Control control;
-            control.setIterationLimit(100);
-            const Result r = Planner(o).solve(*P, control);
+            const Result r = solveSeeded(*P, seed, 100, search);
             ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
             EXPECT_EQ(templates(*P, r.plan),
                       (std::vector<std::string>{"Move", "Pick", "Move", "Place"}))
                 << "seed " << seed;
-            EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid) << "seed " << seed;
         }
     }
 }
@@ -213,14 +225,9 @@ TEST(HybridDomain, OneSampledPoseServesTwoOverlappingRegions) {
     // the second test when it joins the graph (reuse of samples).
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
         auto P = pickPlace({{4.0, 6.0}, {5.0, 7.0}});
-        PlannerOptions o;
-        o.seed = seed;
-        Control control;
-        control.setIterationLimit(200);
-        const Result r = Planner(o).solve(*P, control);
+        const Result r = solveSeeded(*P, seed, 200);
         ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
         EXPECT_EQ(r.plan.size(), 4u) << "seed " << seed;
-        EXPECT_TRUE(PlanValidator(*P).validate(r.plan).valid) << "seed " << seed;
     }
 }
 
