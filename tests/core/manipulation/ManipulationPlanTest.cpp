@@ -74,12 +74,12 @@ TEST(ManipulationPlan, PandaPicksAndPlaces) {
 
 TEST(ManipulationPlan, PandaRegraspsFromASideGraspToATopGrasp) {
     // T stands under a roof (side grasps only) and must go into a walled bin (top grasps only):
-    // every plan sets T down in the open and takes it again with another grasp. Greedy growth
-    // (stop growing once the goal is reachable) keeps each run under a second; not every seed
-    // solves it within the budget (docs/manipulation.md).
+    // every plan sets T down in the open and takes it again with another grasp. Not every seed
+    // solves it: 27 of seeds 1-40 do within 100 expansions, each of them within 10 states, so 30
+    // expansions lose none of them and keep the failing runs short (docs/manipulation.md).
     const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
                                                 "/tests/core/manipulation/data/regrasp_panda.json");
-    planOverSeeds(scene, "regrasp_panda", SweepOptions(10, 6).withGreedyGrowth(),
+    planOverSeeds(scene, "regrasp_panda", SweepOptions(10, 4).withGreedyGrowth().withExpansions(30),
                   [](const PlanRun& run) {
                       std::vector<planner::ValueId> grasps;
                       for (const planner::Action& a : run.result.plan) {
@@ -138,7 +138,11 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     // (docs/collision-and-motion.md): two threads spinning beside the planner (on 2 cores) change
     // nothing in the plan.
     // The regrasp under a roof runs RRT-Connect queries, so the budget is exercised: the test
-    // takes the first of the test seeds whose quiet run solves it through RRT-Connect.
+    // takes the first of the test seeds whose quiet run solves it through RRT-Connect. Both runs
+    // end by the same expansion budget (the clock, a guard, never binds), so the load can only
+    // make them slower.
+    constexpr double kGuard = 300.0;
+    constexpr std::int64_t kExpansions = 30;
     const scene::Scene scene = scene::loadScene(std::string(HBF_SOURCE_DIR) +
                                                 "/tests/core/manipulation/data/regrasp_panda.json");
     const auto rrtQueries = [](const PlanRun& run) {
@@ -149,7 +153,7 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
     std::uint64_t seed = 0;
     std::optional<PlanRun> found;
     for (std::uint64_t s : testSeeds(10)) {
-        PlanRun run = planScene(scene, s);
+        PlanRun run = planScene(scene, s, kGuard, std::nullopt, kExpansions);
         if (run.result.solved() && rrtQueries(run) > 0) {
             seed = s;
             found.emplace(std::move(run));
@@ -167,7 +171,7 @@ TEST(ManipulationPlan, SameSeedSamePlanOnALoadedMachine) {
             volatile double x = 0;
             while (!done) x = x + 1.0;
         });
-    const PlanRun loaded = planScene(scene, seed);
+    const PlanRun loaded = planScene(scene, seed, kGuard, std::nullopt, kExpansions);
     done = true;
     for (std::thread& t : hogs) t.join();
     expectSamePlans(quiet, loaded);

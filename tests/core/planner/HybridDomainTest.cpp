@@ -201,7 +201,9 @@ Result solveSeeded(Problem& P, std::uint64_t seed, std::int64_t expansions,
     Control control;
     control.setIterationLimit(expansions);
     Result r = Planner(o).solve(P, control);
-    if (r.solved()) EXPECT_TRUE(PlanValidator(P).validate(r.plan).valid) << "seed " << seed;
+    if (r.solved()) {
+        EXPECT_TRUE(PlanValidator(P).validate(r.plan).valid) << "seed " << seed;
+    }
     return r;
 }
 
