@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -60,6 +61,144 @@ std::string trimmed(std::string text) {
     return text;
 }
 
+// The helper's command line: the limits, the scale and the file.
+std::vector<std::string> helperArguments(const std::filesystem::path& helper,
+                                         const std::filesystem::path& file,
+                                         const IsolatedImportOptions& options) {
+    const MeshLoadOptions& mo = options.mesh;
+    std::vector<std::string> args{helper.string(),
+                                  "--max-bytes",
+                                  std::to_string(mo.maxFileBytes),
+                                  "--max-vertices",
+                                  std::to_string(mo.maxVertices),
+                                  "--memory-limit",
+                                  std::to_string(options.memoryLimitBytes),
+                                  "--scale",
+                                  number(mo.scale.x()),
+                                  number(mo.scale.y()),
+                                  number(mo.scale.z())};
+    if (!mo.honourFileUnits) args.emplace_back("--raw-units");
+    args.emplace_back("--");
+    args.push_back(file.string());
+    return args;
+}
+
+// Starts the helper with stdin from /dev/null and stdout, stderr into the pipes. The child starts
+// with default signal dispositions and an empty mask whatever this process (a GUI with its own
+// handlers) has set.
+pid_t spawnHelper(std::vector<std::string>& args, const Pipe& out, const Pipe& err,
+                  const std::filesystem::path& file) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, out.writeEnd(), 1);
+    posix_spawn_file_actions_adddup2(&actions, err.writeEnd(), 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t none;
+    sigemptyset(&none);
+    sigset_t all;
+    sigfillset(&all);
+    sigdelset(&all, SIGKILL);
+    sigdelset(&all, SIGSTOP);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setsigdefault(&attr, &all);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    pid_t pid = -1;
+    const int spawned = ::posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    if (spawned != 0) {
+        throw MeshError(
+            file, "cannot start the importer " + args.front() + ": " + std::strerror(spawned));
+    }
+    return pid;
+}
+
+// What the helper wrote, and whether it had to be stopped.
+struct HelperOutput {
+    std::string out;
+    std::string err;
+    bool tooMuch = false;
+    bool timedOut = false;
+};
+
+// Reads both pipes until the child closes them, more than `maxOut` bytes arrive or the deadline
+// passes.
+HelperOutput readHelper(const Pipe& out, const Pipe& err, std::size_t maxOut,
+                        std::chrono::milliseconds timeout) {
+    constexpr std::size_t maxErr = 4096;
+    HelperOutput result;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::array<char, 1 << 16> buffer{};
+    bool outOpen = true;
+    bool errOpen = true;
+    while (outOpen || errOpen) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) {
+            result.timedOut = true;
+            break;
+        }
+        std::array<pollfd, 2> fds{pollfd{outOpen ? out.readEnd() : -1, POLLIN, 0},
+                                  pollfd{errOpen ? err.readEnd() : -1, POLLIN, 0}};
+        const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(left.count()));
+        if (ready < 0) {
+            if (errno == EINTR) continue;
+            break;
+        }
+        for (std::size_t i = 0; i < 2; ++i) {
+            if (fds[i].fd < 0 || fds[i].revents == 0) continue;
+            const ssize_t n = ::read(fds[i].fd, buffer.data(), buffer.size());
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                (i == 0 ? outOpen : errOpen) = false;
+                continue;
+            }
+            std::string& sink = i == 0 ? result.out : result.err;
+            const std::size_t cap = i == 0 ? maxOut : maxErr;
+            if (sink.size() < cap)
+                sink.append(buffer.data(),
+                            std::min(static_cast<std::size_t>(n), cap - sink.size()));
+            if (i == 0 && result.out.size() >= maxOut) {
+                result.tooMuch = true;
+                outOpen = false;
+                errOpen = false;
+            }
+        }
+    }
+    return result;
+}
+
+// One MeshError for a helper that was stopped, crashed or failed; nothing when it succeeded.
+void requireHelperSucceeded(const HelperOutput& output, int status,
+                            const IsolatedImportOptions& options,
+                            const std::filesystem::path& file) {
+    if (output.timedOut) {
+        throw MeshError(file, "the importer did not finish within " +
+                                  number(static_cast<double>(options.timeout.count()) / 1000.0) +
+                                  " s and was stopped");
+    }
+    if (output.tooMuch)
+        throw MeshError(file, "the importer returned more data than the limits allow");
+    if (WIFSIGNALED(status)) {
+        const int sig = WTERMSIG(status);
+        throw MeshError(file, "the importer crashed reading this file (signal " +
+                                  std::to_string(sig) + ", " + ::strsignal(sig) +
+                                  "); the file is probably malformed");
+    }
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code != 0) {
+        const std::string message = trimmed(output.err);
+        throw MeshError(file, message.empty()
+                                  ? "the importer failed (exit code " + std::to_string(code) + ")"
+                                  : message);
+    }
+}
+
 }  // namespace
 
 std::filesystem::path IsolatedMeshImporter::defaultHelper() {
@@ -94,128 +233,26 @@ TriangleMesh IsolatedMeshImporter::load(const std::filesystem::path& file,
                                   (ext.empty() ? std::string("(no extension)") : ext) +
                                   "' (supported: " + MeshLoader::supportedExtensionsText() + ")");
     }
-    const std::filesystem::path helper =
-        options.helper.empty() ? defaultHelper() : options.helper;
-    const MeshLoadOptions& mo = options.mesh;
-    std::vector<std::string> args{helper.string(),
-                                  "--max-bytes",
-                                  std::to_string(mo.maxFileBytes),
-                                  "--max-vertices",
-                                  std::to_string(mo.maxVertices),
-                                  "--memory-limit",
-                                  std::to_string(options.memoryLimitBytes),
-                                  "--scale",
-                                  number(mo.scale.x()),
-                                  number(mo.scale.y()),
-                                  number(mo.scale.z())};
-    if (!mo.honourFileUnits) args.emplace_back("--raw-units");
-    args.emplace_back("--");
-    args.push_back(file.string());
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-
+    const std::filesystem::path helper = options.helper.empty() ? defaultHelper() : options.helper;
+    std::vector<std::string> args = helperArguments(helper, file, options);
     Pipe out;
     Pipe err;
     if (!out.ok() || !err.ok())
         throw MeshError(file, std::string("cannot start the importer: ") + std::strerror(errno));
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, out.writeEnd(), 1);
-    posix_spawn_file_actions_adddup2(&actions, err.writeEnd(), 2);
-    // The child starts with default signal dispositions and an empty mask whatever this process
-    // (a GUI with its own handlers) has set.
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t none;
-    sigemptyset(&none);
-    sigset_t all;
-    sigfillset(&all);
-    sigdelset(&all, SIGKILL);
-    sigdelset(&all, SIGSTOP);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setsigdefault(&attr, &all);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-    pid_t pid = -1;
-    const int spawned = ::posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    if (spawned != 0) {
-        throw MeshError(file, "cannot start the importer " + helper.string() + ": " +
-                                  std::strerror(spawned));
-    }
+    const pid_t pid = spawnHelper(args, out, err, file);
     out.closeWrite();
     err.closeWrite();
 
-    // Read both pipes until the child closes them, or the deadline passes.
+    // A bound on the buffer the helper may send within the vertex limit (MeshBuffer.h).
+    const MeshLoadOptions& mo = options.mesh;
     const std::size_t maxOut = 24 + mo.maxVertices * 24 + (4 * mo.maxVertices + 4) * 12;
-    const std::size_t maxErr = 4096;
-    std::string outBytes;
-    std::string errBytes;
-    bool tooMuch = false;
-    bool timedOut = false;
-    const auto deadline = std::chrono::steady_clock::now() + options.timeout;
-    std::array<char, 1 << 16> buffer{};
-    bool outOpen = true;
-    bool errOpen = true;
-    while (outOpen || errOpen) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            timedOut = true;
-            break;
-        }
-        std::array<pollfd, 2> fds{pollfd{outOpen ? out.readEnd() : -1, POLLIN, 0},
-                                  pollfd{errOpen ? err.readEnd() : -1, POLLIN, 0}};
-        const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(left.count()));
-        if (ready < 0) {
-            if (errno == EINTR) continue;
-            break;
-        }
-        for (std::size_t i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || fds[i].revents == 0) continue;
-            const ssize_t n = ::read(fds[i].fd, buffer.data(), buffer.size());
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                (i == 0 ? outOpen : errOpen) = false;
-                continue;
-            }
-            std::string& sink = i == 0 ? outBytes : errBytes;
-            const std::size_t cap = i == 0 ? maxOut : maxErr;
-            if (sink.size() < cap)
-                sink.append(buffer.data(), std::min(static_cast<std::size_t>(n), cap - sink.size()));
-            if (i == 0 && outBytes.size() >= maxOut) {
-                tooMuch = true;
-                outOpen = false;
-                errOpen = false;
-            }
-        }
-    }
-    if (timedOut || tooMuch) ::kill(pid, SIGKILL);
+    const HelperOutput output = readHelper(out, err, maxOut, options.timeout);
+    if (output.timedOut || output.tooMuch) ::kill(pid, SIGKILL);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (timedOut) {
-        throw MeshError(file, "the importer did not finish within " +
-                                  number(static_cast<double>(options.timeout.count()) / 1000.0) +
-                                  " s and was stopped");
-    }
-    if (tooMuch) throw MeshError(file, "the importer returned more data than the limits allow");
-    if (WIFSIGNALED(status)) {
-        const int sig = WTERMSIG(status);
-        throw MeshError(file, "the importer crashed reading this file (signal " +
-                                  std::to_string(sig) + ", " + ::strsignal(sig) +
-                                  "); the file is probably malformed");
-    }
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code != 0) {
-        const std::string message = trimmed(errBytes);
-        throw MeshError(file, message.empty()
-                                  ? "the importer failed (exit code " + std::to_string(code) + ")"
-                                  : message);
-    }
-    return decodeMeshBuffer(outBytes, file, mo);
+    requireHelperSucceeded(output, status, options, file);
+    return decodeMeshBuffer(output.out, file, mo);
 }
 
 }  // namespace hbf::geometry

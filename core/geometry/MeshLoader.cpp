@@ -140,6 +140,95 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
     return out;
 }
 
+// Extension, scale and file size, before any reader sees the file.
+void requireLoadableFile(const std::filesystem::path& file, const MeshLoadOptions& options) {
+    namespace fs = std::filesystem;
+    if (!MeshLoader::isSupportedExtension(file)) {
+        const std::string ext = file.extension().string();
+        throw MeshError(file, "unsupported format '" +
+                                  (ext.empty() ? std::string("(no extension)") : ext) +
+                                  "' (supported: " + MeshLoader::supportedExtensionsText() + ")");
+    }
+    if (!options.scale.allFinite() || (options.scale.array() == 0.0).any()) {
+        throw MeshError(file, "scale must be finite and non-zero on every axis");
+    }
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw MeshError(file, "file not found");
+    if (!fs::is_regular_file(file, ec)) throw MeshError(file, "not a regular file");
+    const std::uintmax_t bytes = fs::file_size(file, ec);
+    if (ec) throw MeshError(file, "cannot read the file size: " + ec.message());
+    if (bytes > options.maxFileBytes) {
+        throw MeshError(file, "file is " + std::to_string(bytes) +
+                                  " bytes, more than the limit of " +
+                                  std::to_string(options.maxFileBytes));
+    }
+    if (bytes == 0) throw MeshError(file, "file is empty");
+    precheckDeclaredCounts(file, lowerExtension(file), bytes, options);
+}
+
+// The file read by the one reader its extension names, triangulated, within the vertex limit.
+const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path& file,
+                         const std::string& ext, const MeshLoadOptions& options) {
+    keepOnlyImportersFor(importer, ext);
+    // Points and lines are dropped: only triangles collide.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    // Keep the authored frame (ROS convention): assimp would otherwise rotate Z-up COLLADA to Y-up.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                           aiProcess_SortByPType | aiProcess_FindDegenerates |
+                           aiProcess_ValidateDataStructure;
+    const aiScene* scene = importer.ReadFile(file.string(), flags);
+    if (scene == nullptr)
+        throw MeshError(file, std::string("cannot parse: ") + importer.GetErrorString());
+    if (scene->mRootNode == nullptr) throw MeshError(file, "the file has no scene graph");
+    std::size_t total = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
+    if (total > options.maxVertices) {
+        throw MeshError(file, "has " + std::to_string(total) +
+                                  " vertices, more than the limit of " +
+                                  std::to_string(options.maxVertices));
+    }
+    return scene;
+}
+
+// Appends the triangles of scene mesh `mi`, placed by `transform` and scaled, to `out`.
+void appendMesh(const aiScene& scene, unsigned mi, const Eigen::Matrix4d& transform,
+                const std::filesystem::path& file, const MeshLoadOptions& options,
+                TriangleMesh& out) {
+    if (mi >= scene.mNumMeshes) throw MeshError(file, "node refers to a missing mesh");
+    const aiMesh* mesh = scene.mMeshes[mi];
+    if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) return;
+    if (out.vertices.size() + mesh->mNumVertices > options.maxVertices) {
+        throw MeshError(file, "instanced meshes exceed the limit of " +
+                                  std::to_string(options.maxVertices) + " vertices");
+    }
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const aiVector3D& a = mesh->mVertices[v];
+        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
+            throw MeshError(file, "vertex " + std::to_string(v) + " of mesh " + std::to_string(mi) +
+                                      " has a non-finite coordinate");
+        }
+        const Eigen::Vector4d p = transform * Eigen::Vector4d(a.x, a.y, a.z, 1.0);
+        Eigen::Vector3d s = p.head<3>().cwiseProduct(options.scale);
+        if (!s.allFinite())
+            throw MeshError(file, "vertex " + std::to_string(v) + " overflows after scaling");
+        out.vertices.push_back(s);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const aiFace& face = mesh->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        std::array<std::uint32_t, 3> tri{};
+        for (int c = 0; c < 3; ++c) {
+            if (face.mIndices[c] >= mesh->mNumVertices)
+                throw MeshError(file, "face index out of range");
+            tri[static_cast<std::size_t>(c)] = base + face.mIndices[c];
+        }
+        out.triangles.push_back(tri);
+    }
+}
+
 }  // namespace
 
 MeshError::MeshError(const std::filesystem::path& file, const std::string& what)
@@ -161,52 +250,10 @@ std::shared_ptr<const TriangleMesh> MeshLoader::loadShared(const std::filesystem
 }
 
 TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadOptions& options) {
-    namespace fs = std::filesystem;
-    if (!isSupportedExtension(file)) {
-        const std::string ext = file.extension().string();
-        throw MeshError(file, "unsupported format '" +
-                                  (ext.empty() ? std::string("(no extension)") : ext) +
-                                  "' (supported: " + supportedExtensionsText() + ")");
-    }
-    if (!options.scale.allFinite() || (options.scale.array() == 0.0).any()) {
-        throw MeshError(file, "scale must be finite and non-zero on every axis");
-    }
-    std::error_code ec;
-    if (!fs::exists(file, ec)) throw MeshError(file, "file not found");
-    if (!fs::is_regular_file(file, ec)) throw MeshError(file, "not a regular file");
-    const std::uintmax_t bytes = fs::file_size(file, ec);
-    if (ec) throw MeshError(file, "cannot read the file size: " + ec.message());
-    if (bytes > options.maxFileBytes) {
-        throw MeshError(file, "file is " + std::to_string(bytes) +
-                                  " bytes, more than the limit of " +
-                                  std::to_string(options.maxFileBytes));
-    }
-    if (bytes == 0) throw MeshError(file, "file is empty");
+    requireLoadableFile(file, options);
     const std::string ext = lowerExtension(file);
-    precheckDeclaredCounts(file, ext, bytes, options);
-
     Assimp::Importer importer;
-    keepOnlyImportersFor(importer, ext);
-    // Points and lines are dropped: only triangles collide.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    // Keep the authored frame (ROS convention): assimp would otherwise rotate Z-up COLLADA to Y-up.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                           aiProcess_SortByPType | aiProcess_FindDegenerates |
-                           aiProcess_ValidateDataStructure;
-    const aiScene* scene = importer.ReadFile(file.string(), flags);
-    if (scene == nullptr)
-        throw MeshError(file, std::string("cannot parse: ") + importer.GetErrorString());
-    if (scene->mRootNode == nullptr) throw MeshError(file, "the file has no scene graph");
-
-    std::size_t total = 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
-    if (total > options.maxVertices) {
-        throw MeshError(file, "has " + std::to_string(total) +
-                                  " vertices, more than the limit of " +
-                                  std::to_string(options.maxVertices));
-    }
+    const aiScene* scene = readScene(importer, file, ext, options);
 
     // COLLADA's <unit meter="..."/> arrives as a scale on the root node; honour or strip it.
     Eigen::Matrix4d rootFix = Eigen::Matrix4d::Identity();
@@ -216,6 +263,9 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
         if (unit > 0 && std::isfinite(unit)) rootFix.topLeftCorner<3, 3>() /= unit;
     }
 
+    // Every node's meshes, placed by the node's transform, depth first.
+    std::size_t total = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
     TriangleMesh out;
     out.vertices.reserve(total);
     struct Item {
@@ -230,41 +280,8 @@ TriangleMesh MeshLoader::load(const std::filesystem::path& file, const MeshLoadO
         const Item item = stack.back();
         stack.pop_back();
         const aiNode* node = item.node;
-        for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-            const unsigned mi = node->mMeshes[k];
-            if (mi >= scene->mNumMeshes) throw MeshError(file, "node refers to a missing mesh");
-            const aiMesh* mesh = scene->mMeshes[mi];
-            if ((mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
-            if (out.vertices.size() + mesh->mNumVertices > options.maxVertices) {
-                throw MeshError(file, "instanced meshes exceed the limit of " +
-                                          std::to_string(options.maxVertices) + " vertices");
-            }
-            const auto base = static_cast<std::uint32_t>(out.vertices.size());
-            for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-                const aiVector3D& a = mesh->mVertices[v];
-                if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
-                    throw MeshError(file, "vertex " + std::to_string(v) + " of mesh " +
-                                              std::to_string(mi) + " has a non-finite coordinate");
-                }
-                const Eigen::Vector4d p = item.transform * Eigen::Vector4d(a.x, a.y, a.z, 1.0);
-                Eigen::Vector3d s = p.head<3>().cwiseProduct(options.scale);
-                if (!s.allFinite())
-                    throw MeshError(file,
-                                    "vertex " + std::to_string(v) + " overflows after scaling");
-                out.vertices.push_back(s);
-            }
-            for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-                const aiFace& face = mesh->mFaces[f];
-                if (face.mNumIndices != 3) continue;
-                std::array<std::uint32_t, 3> tri{};
-                for (int c = 0; c < 3; ++c) {
-                    if (face.mIndices[c] >= mesh->mNumVertices)
-                        throw MeshError(file, "face index out of range");
-                    tri[static_cast<std::size_t>(c)] = base + face.mIndices[c];
-                }
-                out.triangles.push_back(tri);
-            }
-        }
+        for (unsigned k = 0; k < node->mNumMeshes; ++k)
+            appendMesh(*scene, node->mMeshes[k], item.transform, file, options, out);
         for (unsigned c = 0; c < node->mNumChildren; ++c) {
             stack.push_back({node->mChildren[c],
                              item.transform * toEigen(node->mChildren[c]->mTransformation)});
