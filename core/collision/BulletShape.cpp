@@ -35,111 +35,121 @@ btTransform toBullet(const Eigen::Isometry3d& pose) {
 BulletShape::BulletShape(const geometry::Shape& shape, double margin, bool asConvex) {
     if (!(margin > 0.0) || margin > 0.001)
         throw std::invalid_argument("collision margin must be in (0, 1 mm], got " + std::to_string(margin));
-    const btScalar margin_ = btScalar(margin);
     switch (shape.kind) {
-        case geometry::ShapeKind::Box: {
-            requirePositive(shape.size.minCoeff(), "every box size", shape);
-            // A box thinner than twice the margin cannot keep the margin inside.
-            const btScalar m = std::min(margin_, btScalar(shape.size.minCoeff() / 4));
-            auto box = std::make_unique<btBoxShape>(
-                btVector3(btScalar(shape.size.x() / 2), btScalar(shape.size.y() / 2), btScalar(shape.size.z() / 2)));
-            box->setMargin(m);
-            shape_ = std::move(box);
-            kind_ = BulletShapeKind::Box;
-            core_.kind = ConvexCore::Kind::Box;
-            core_.half = shape.size / 2 - Eigen::Vector3d::Constant(double(m));
-            core_.rounding = double(m);
+        case geometry::ShapeKind::Box: makeBox(shape, margin); break;
+        case geometry::ShapeKind::Cylinder: makeCylinder(shape, margin); break;
+        case geometry::ShapeKind::Sphere: makeSphere(shape); break;
+        case geometry::ShapeKind::Capsule: makeCapsule(shape); break;
+        case geometry::ShapeKind::Mesh:
+            if (asConvex) makeConvexMesh(shape, margin);
+            else makeTriangleMesh(shape, margin);
             break;
-        }
-        case geometry::ShapeKind::Cylinder: {
-            requirePositive(shape.radius, "radius", shape);
-            requirePositive(shape.length, "length", shape);
-            const btScalar m = std::min(margin_, btScalar(std::min(shape.radius, shape.length / 2) / 2));
-            auto cyl = std::make_unique<btCylinderShapeZ>(
-                btVector3(btScalar(shape.radius), btScalar(shape.radius), btScalar(shape.length / 2)));
-            cyl->setMargin(m);
-            shape_ = std::move(cyl);
-            kind_ = BulletShapeKind::Convex;
-            core_.kind = ConvexCore::Kind::Cylinder;
-            core_.radius = shape.radius - double(m);
-            core_.half = {0, 0, shape.length / 2 - double(m)};
-            core_.rounding = double(m);
-            break;
-        }
-        case geometry::ShapeKind::Sphere:
-            requirePositive(shape.radius, "radius", shape);
-            // A sphere's margin is its radius (the core is a point): exact, nothing to set.
-            shape_ = std::make_unique<btSphereShape>(btScalar(shape.radius));
-            kind_ = BulletShapeKind::Convex;
-            core_.kind = ConvexCore::Kind::Point;
-            core_.rounding = shape.radius;
-            break;
-        case geometry::ShapeKind::Capsule:
-            requirePositive(shape.radius, "radius", shape);
-            if (shape.length < 0.0)
-                throw std::invalid_argument("collision shape capsule: length must not be negative, got " +
-                                            std::to_string(shape.length));
-            // Likewise exact: the core is the axis segment, the margin is the radius.
-            shape_ = std::make_unique<btCapsuleShapeZ>(btScalar(shape.radius), btScalar(shape.length));
-            kind_ = BulletShapeKind::Convex;
-            core_.kind = shape.length > 0 ? ConvexCore::Kind::Segment : ConvexCore::Kind::Point;
-            core_.half = {0, 0, shape.length / 2};
-            core_.rounding = shape.radius;
-            break;
-        case geometry::ShapeKind::Mesh: {
-            const geometry::TriangleMesh& mesh = requireMesh(shape);
-            if (asConvex) {
-                std::vector<double> coords;
-                coords.reserve(mesh.vertices.size() * 3);
-                for (const auto& v : mesh.vertices)
-                    for (int i = 0; i < 3; ++i) coords.push_back(v[i]);
-                // The core is the hull shrunk by the margin (faces moved inwards), rounded by the
-                // shrink actually applied; a hull too thin to shrink keeps its full size and is
-                // rounded by the margin instead (then it is margin-inflated).
-                btConvexHullComputer full, shrunk;
-                full.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), 0, 0);
-                const btScalar applied = shrunk.compute(coords.data(), int(3 * sizeof(double)),
-                                                        int(mesh.vertices.size()), btScalar(margin), btScalar(0.3));
-                auto convex = std::make_unique<btConvexHullShape>();
-                for (int i = 0; i < full.vertices.size(); ++i) convex->addPoint(full.vertices[i], false);
-                if (full.vertices.size() == 0)
-                    throw std::invalid_argument("collision shape mesh '" + shape.meshPath + "': no convex hull");
-                convex->recalcLocalAabb();
-                convex->setMargin(margin_);
-                const bool useShrunk = applied > btScalar(0.5 * margin) && shrunk.vertices.size() > 0;
-                const auto& hull = useShrunk ? shrunk : full;
-                core_.kind = ConvexCore::Kind::Polytope;
-                for (int i = 0; i < hull.vertices.size(); ++i)
-                    core_.points.emplace_back(hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z());
-                core_.rounding = useShrunk ? double(applied) : margin;
-                shape_ = std::move(convex);
-                kind_ = BulletShapeKind::Convex;
-            } else {
-                if (mesh.triangles.empty())
-                    throw std::invalid_argument("collision shape mesh '" + shape.meshPath +
-                                                "' has no triangles (a fixture mesh needs faces)");
-                vertices_.reserve(mesh.vertices.size() * 3);
-                for (const auto& v : mesh.vertices)
-                    for (int i = 0; i < 3; ++i) vertices_.push_back(btScalar(v[i]));
-                indices_.reserve(mesh.triangles.size() * 3);
-                for (const auto& t : mesh.triangles)
-                    for (int i = 0; i < 3; ++i) {
-                        if (t[std::size_t(i)] >= mesh.vertices.size())
-                            throw std::invalid_argument("collision shape mesh '" + shape.meshPath +
-                                                        "': triangle index out of range");
-                        indices_.push_back(int(t[std::size_t(i)]));
-                    }
-                meshInterface_ = std::make_unique<btTriangleIndexVertexArray>(
-                    int(mesh.triangles.size()), indices_.data(), int(3 * sizeof(int)), int(mesh.vertices.size()),
-                    vertices_.data(), int(3 * sizeof(btScalar)));
-                auto bvh = std::make_unique<btBvhTriangleMeshShape>(meshInterface_.get(), true, true);
-                bvh->setMargin(margin_);
-                shape_ = std::move(bvh);
-                kind_ = BulletShapeKind::Concave;
-            }
-            break;
-        }
     }
+}
+
+void BulletShape::makeBox(const geometry::Shape& shape, double margin) {
+    requirePositive(shape.size.minCoeff(), "every box size", shape);
+    // A box thinner than twice the margin cannot keep the margin inside.
+    const btScalar m = std::min(btScalar(margin), btScalar(shape.size.minCoeff() / 4));
+    auto box = std::make_unique<btBoxShape>(
+        btVector3(btScalar(shape.size.x() / 2), btScalar(shape.size.y() / 2), btScalar(shape.size.z() / 2)));
+    box->setMargin(m);
+    shape_ = std::move(box);
+    kind_ = BulletShapeKind::Box;
+    core_.kind = ConvexCore::Kind::Box;
+    core_.half = shape.size / 2 - Eigen::Vector3d::Constant(double(m));
+    core_.rounding = double(m);
+}
+
+void BulletShape::makeCylinder(const geometry::Shape& shape, double margin) {
+    requirePositive(shape.radius, "radius", shape);
+    requirePositive(shape.length, "length", shape);
+    const btScalar m = std::min(btScalar(margin), btScalar(std::min(shape.radius, shape.length / 2) / 2));
+    auto cyl = std::make_unique<btCylinderShapeZ>(
+        btVector3(btScalar(shape.radius), btScalar(shape.radius), btScalar(shape.length / 2)));
+    cyl->setMargin(m);
+    shape_ = std::move(cyl);
+    kind_ = BulletShapeKind::Convex;
+    core_.kind = ConvexCore::Kind::Cylinder;
+    core_.radius = shape.radius - double(m);
+    core_.half = {0, 0, shape.length / 2 - double(m)};
+    core_.rounding = double(m);
+}
+
+void BulletShape::makeSphere(const geometry::Shape& shape) {
+    requirePositive(shape.radius, "radius", shape);
+    // A sphere's margin is its radius (the core is a point): exact, nothing to set.
+    shape_ = std::make_unique<btSphereShape>(btScalar(shape.radius));
+    kind_ = BulletShapeKind::Convex;
+    core_.kind = ConvexCore::Kind::Point;
+    core_.rounding = shape.radius;
+}
+
+void BulletShape::makeCapsule(const geometry::Shape& shape) {
+    requirePositive(shape.radius, "radius", shape);
+    if (shape.length < 0.0)
+        throw std::invalid_argument("collision shape capsule: length must not be negative, got " +
+                                    std::to_string(shape.length));
+    // Likewise exact: the core is the axis segment, the margin is the radius.
+    shape_ = std::make_unique<btCapsuleShapeZ>(btScalar(shape.radius), btScalar(shape.length));
+    kind_ = BulletShapeKind::Convex;
+    core_.kind = shape.length > 0 ? ConvexCore::Kind::Segment : ConvexCore::Kind::Point;
+    core_.half = {0, 0, shape.length / 2};
+    core_.rounding = shape.radius;
+}
+
+void BulletShape::makeConvexMesh(const geometry::Shape& shape, double margin) {
+    const geometry::TriangleMesh& mesh = requireMesh(shape);
+    std::vector<double> coords;
+    coords.reserve(mesh.vertices.size() * 3);
+    for (const auto& v : mesh.vertices)
+        for (int i = 0; i < 3; ++i) coords.push_back(v[i]);
+    // The core is the hull shrunk by the margin (faces moved inwards), rounded by the
+    // shrink actually applied; a hull too thin to shrink keeps its full size and is
+    // rounded by the margin instead (then it is margin-inflated).
+    btConvexHullComputer full, shrunk;
+    full.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), 0, 0);
+    const btScalar applied = shrunk.compute(coords.data(), int(3 * sizeof(double)),
+                                            int(mesh.vertices.size()), btScalar(margin), btScalar(0.3));
+    auto convex = std::make_unique<btConvexHullShape>();
+    for (int i = 0; i < full.vertices.size(); ++i) convex->addPoint(full.vertices[i], false);
+    if (full.vertices.size() == 0)
+        throw std::invalid_argument("collision shape mesh '" + shape.meshPath + "': no convex hull");
+    convex->recalcLocalAabb();
+    convex->setMargin(btScalar(margin));
+    const bool useShrunk = applied > btScalar(0.5 * margin) && shrunk.vertices.size() > 0;
+    const auto& hull = useShrunk ? shrunk : full;
+    core_.kind = ConvexCore::Kind::Polytope;
+    for (int i = 0; i < hull.vertices.size(); ++i)
+        core_.points.emplace_back(hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z());
+    core_.rounding = useShrunk ? double(applied) : margin;
+    shape_ = std::move(convex);
+    kind_ = BulletShapeKind::Convex;
+}
+
+void BulletShape::makeTriangleMesh(const geometry::Shape& shape, double margin) {
+    const geometry::TriangleMesh& mesh = requireMesh(shape);
+    if (mesh.triangles.empty())
+        throw std::invalid_argument("collision shape mesh '" + shape.meshPath +
+                                    "' has no triangles (a fixture mesh needs faces)");
+    vertices_.reserve(mesh.vertices.size() * 3);
+    for (const auto& v : mesh.vertices)
+        for (int i = 0; i < 3; ++i) vertices_.push_back(btScalar(v[i]));
+    indices_.reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles)
+        for (int i = 0; i < 3; ++i) {
+            if (t[std::size_t(i)] >= mesh.vertices.size())
+                throw std::invalid_argument("collision shape mesh '" + shape.meshPath +
+                                            "': triangle index out of range");
+            indices_.push_back(int(t[std::size_t(i)]));
+        }
+    meshInterface_ = std::make_unique<btTriangleIndexVertexArray>(
+        int(mesh.triangles.size()), indices_.data(), int(3 * sizeof(int)), int(mesh.vertices.size()),
+        vertices_.data(), int(3 * sizeof(btScalar)));
+    auto bvh = std::make_unique<btBvhTriangleMeshShape>(meshInterface_.get(), true, true);
+    bvh->setMargin(btScalar(margin));
+    shape_ = std::move(bvh);
+    kind_ = BulletShapeKind::Concave;
 }
 
 const btBoxShape* BulletShape::box() const {

@@ -37,6 +37,13 @@ public:
     void aabb(const btTransform& t, btVector3& lo, btVector3& hi) const { shape_->getAabb(t, lo, hi); }
 
 private:
+    void makeBox(const geometry::Shape& shape, double margin);
+    void makeCylinder(const geometry::Shape& shape, double margin);
+    void makeSphere(const geometry::Shape& shape);
+    void makeCapsule(const geometry::Shape& shape);
+    void makeConvexMesh(const geometry::Shape& shape, double margin);
+    void makeTriangleMesh(const geometry::Shape& shape, double margin);
+
     BulletShapeKind kind_ = BulletShapeKind::Convex;
     std::unique_ptr<btCollisionShape> shape_;
     std::unique_ptr<btTriangleIndexVertexArray> meshInterface_;

@@ -2,6 +2,7 @@ target_sources(hbf_core PRIVATE
   BulletShape.cpp
   ConvexCore.cpp
   CollisionWorld.cpp
+  CollisionWorldSegments.cpp
   PairTest.cpp
   RobotGeometry.cpp
   SweptVolume.cpp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "collision/RobotGeometry.h"
+#include "collision/Tuning.h"
 #include "geometry/Pose.h"
 #include "geometry/Shape.h"
 
@@ -64,10 +65,10 @@ struct CollisionOptions {
     // cylinders and hulls are rounded by it at their edges and corners (inside their true
     // surface), so answers there can err by at most margin·(√3−1) ≈ 0.22 mm; faces are exact.
     // Spheres and capsules are exact.
-    double margin = 0.0003;
+    double margin = tuning::kMargin;
     // Bodies collide when they interpenetrate by more than this (metres): touching is free, so an
     // object resting on the table or on another object is not in collision.
-    double tolerance = 1e-4;
+    double tolerance = tuning::kPenetrationTolerance;
 };
 
 // One collision world: static fixtures (any shape, triangle meshes kept as BVH meshes), movable
@@ -184,7 +185,13 @@ private:
     bool robotVsSelf(Scratch& s, std::vector<Contact>* contacts) const;
     bool robotVsObjects(Scratch& s, std::span<const ObjectPlacement> objects, int heldObject,
                         std::vector<Contact>* contacts) const;
+    // checkSegmentSamples' state: per-thread buffers, and one run over a segment
+    // (CollisionWorldSegments.cpp).
     struct SegmentScratch;
+    class SegmentRun;
+    void requireSegmentQuery(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                             const std::optional<Attachment>& held,
+                             std::span<const ObjectPlacement> objects, double resolution) const;
 
     CollisionOptions options_;
     std::vector<Fixture> fixtures_;

@@ -4,6 +4,7 @@
 // shared shapes.
 
 #include "collision/BulletShape.h"
+#include "collision/Tuning.h"
 
 #include <Eigen/Geometry>
 
@@ -22,7 +23,7 @@ struct PlacedShape {
 struct PairTestOptions {
     // Bodies collide when they interpenetrate by more than this (metres). Touching — an object
     // resting on the table — is not a collision.
-    double tolerance = 1e-4;
+    double tolerance = tuning::kPenetrationTolerance;
     // Route box–box pairs through the rounded cores instead of Bullet's exact box clipper (tests).
     bool forceCores = false;
 };

@@ -161,7 +161,9 @@ TEST(SegmentCheck, AgreesWithTestingEverySampleAndSkipsFreeOnes) {
             const SegmentCheck r = w.checkSegment(a, b, held, c.placed, res, withFixtures, interior);
             const int expected = firstHit(w, a, b, held, c.placed, res, withFixtures, interior);
             // Never misses a colliding sample; may find a graze between two samples earlier.
-            if (expected >= 0) ASSERT_FALSE(r.free) << name << " segment " << i;
+            if (expected >= 0) {
+                ASSERT_FALSE(r.free) << name << " segment " << i;
+            }
             if (r.hitSample != expected) {
                 ASSERT_FALSE(r.free);
                 ASSERT_TRUE(expected < 0 || r.hitSample < expected) << name << " segment " << i;
