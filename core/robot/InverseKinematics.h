@@ -2,6 +2,7 @@
 
 #include "geometry/Pose.h"
 #include "robot/RobotModel.h"
+#include "robot/Tuning.h"
 
 #include <Eigen/Core>
 
@@ -39,19 +40,20 @@ struct IkTarget {
 };
 
 struct IkOptions {
-    double positionTolerance = 1e-3;     // metres
-    double orientationTolerance = 1e-3;  // radians, the angle of the residual rotation
-    int maxIterations = 30;              // per attempt (tuned: more rarely helps, a restart does)
-    int maxAttempts = 30;                // the seed first, then uniform random restarts
+    double positionTolerance = tuning::kIkPositionTolerance;  // metres
+    // Radians, the angle of the residual rotation.
+    double orientationTolerance = tuning::kIkOrientationTolerance;
+    int maxIterations = tuning::kIkMaxIterations;  // per attempt
+    int maxAttempts = tuning::kIkMaxAttempts;      // the seed first, then uniform random restarts
     // Levenberg-Marquardt style damping of the least-squares step: grows when a step fails, shrinks
     // when it succeeds, so the solver is Gauss-Newton far from singularities and gradient descent
     // near them (Nakamura & Hanafusa 1986; Wampler 1986).
-    double initialDamping = 1e-3;
-    double maxDamping = 10.0;
-    double maxStep = 0.5;  // largest change of one joint per iteration (rad or m)
+    double initialDamping = tuning::kIkInitialDamping;
+    double maxDamping = tuning::kIkMaxDamping;
+    double maxStep = tuning::kIkMaxStep;  // largest change of one joint per iteration (rad or m)
     // Orientation error is weighted by this length (m per rad) in the least-squares step, so that a
     // radian counts like the reach of a hand, not like a metre.
-    double orientationWeight = 0.3;
+    double orientationWeight = tuning::kIkOrientationWeight;
     // Polled at every iteration; returning true stops the solve with Status::Cancelled.
     std::function<bool()> cancel;
 };

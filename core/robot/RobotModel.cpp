@@ -1,26 +1,16 @@
 #include "robot/RobotModel.h"
 
-#include "geometry/ConvexHull.h"
-#include "geometry/MeshLoader.h"
+#include "robot/UrdfReader.h"
 #include "util/Random.h"
-
-#include <console_bridge/console.h>
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
-#include <map>
-#include <mutex>
 #include <numbers>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
 #ifndef HBF_RESOURCES_DIR
 #define HBF_RESOURCES_DIR ""
@@ -33,158 +23,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 std::runtime_error loadError(const std::string& source, const std::string& what) {
-    return std::runtime_error("URDF " + source + ": " + what);
+    return UrdfReader::error(source, what);
 }
-
-geometry::Pose toPose(const urdf::Pose& p) {
-    double x = 0, y = 0, z = 0, w = 1;
-    p.rotation.getQuaternion(x, y, z, w);
-    return geometry::makePose(Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
-                              Eigen::Quaterniond(w, x, y, z));
-}
-
-// urdfdom reports why a parse failed through console_bridge, a process-wide logger: capture its
-// messages for the exception instead of letting them reach stderr. The handler is global, hence the
-// mutex (robots may be loaded from several threads).
-class CapturingHandler : public console_bridge::OutputHandler {
-  public:
-    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-        if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
-        if (!messages.empty()) messages += "; ";
-        messages += text;
-    }
-    std::string messages;
-};
-
-urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& messages) {
-    static std::mutex mutex;
-    const std::lock_guard<std::mutex> lock(mutex);
-    CapturingHandler handler;
-    console_bridge::useOutputHandler(&handler);
-    struct Restore {
-        ~Restore() { console_bridge::restorePreviousOutputHandler(); }
-    } restore;
-    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-    messages = handler.messages;
-    while (!messages.empty() && (messages.back() == '\n' || messages.back() == ' '))
-        messages.pop_back();
-    return model;
-}
-
-bool finite(const geometry::Pose& p) {
-    return p.matrix().allFinite();
-}
-
-// package://<package>/<rest>: URDFs here are not installed in a ROS workspace, so the package is
-// looked up next to the URDF (its folder, its parent) and then in the resources folder.
-std::filesystem::path resolveMeshPath(const std::string& uri, const std::filesystem::path& baseDir,
-                                      const std::string& source) {
-    namespace fs = std::filesystem;
-    const std::string packagePrefix = "package://";
-    const std::string filePrefix = "file://";
-    if (uri.rfind(packagePrefix, 0) == 0) {
-        const std::string rest = uri.substr(packagePrefix.size());
-        const auto slash = rest.find('/');
-        if (slash == std::string::npos || slash + 1 >= rest.size()) {
-            throw loadError(source, "mesh path '" + uri + "' has no file after the package name");
-        }
-        const std::string package = rest.substr(0, slash);
-        const fs::path relative = rest.substr(slash + 1);
-        std::vector<fs::path> candidates{
-            baseDir / relative, baseDir / package / relative, baseDir.parent_path() / relative,
-            baseDir.parent_path() / package / relative, resourcesDirectory() / relative};
-        for (const auto& c : candidates) {
-            std::error_code ec;
-            if (fs::is_regular_file(c, ec)) return c;
-        }
-        throw loadError(source, "mesh '" + uri + "' not found (looked in " +
-                                    candidates.front().string() + ", " + candidates[1].string() +
-                                    ", " + candidates[2].string() + ", " + candidates[4].string() +
-                                    ")");
-    }
-    fs::path p =
-        uri.rfind(filePrefix, 0) == 0 ? fs::path(uri.substr(filePrefix.size())) : fs::path(uri);
-    if (p.is_relative()) p = baseDir / p;
-    return p;
-}
-
-// URDF has no capsule: a cylinder plus a sphere of the same radius on each end of its axis is read
-// as one capsule (docs/robots.md). The spheres are consumed, anything else is left as it is.
-void mergeCapsules(std::vector<CollisionShape>& shapes) {
-    constexpr double tol = 1e-6;
-    std::vector<bool> used(shapes.size(), false);
-    std::vector<CollisionShape> merged;
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-        if (used[i] || shapes[i].shape.kind != geometry::ShapeKind::Cylinder) continue;
-        const CollisionShape& cyl = shapes[i];
-        const double r = cyl.shape.radius;
-        const double half = cyl.shape.length / 2;
-        const Eigen::Vector3d ends[2] = {cyl.origin * Eigen::Vector3d(0, 0, half),
-                                         cyl.origin * Eigen::Vector3d(0, 0, -half)};
-        int found[2] = {-1, -1};
-        for (int e = 0; e < 2; ++e) {
-            for (std::size_t k = 0; k < shapes.size(); ++k) {
-                if (k == i || used[k] || shapes[k].shape.kind != geometry::ShapeKind::Sphere)
-                    continue;
-                if (static_cast<int>(k) == found[0]) continue;
-                if (std::abs(shapes[k].shape.radius - r) > tol) continue;
-                if ((shapes[k].origin.translation() - ends[e]).norm() > tol) continue;
-                found[e] = static_cast<int>(k);
-                break;
-            }
-        }
-        if (found[0] < 0 || found[1] < 0) continue;
-        used[i] = used[static_cast<std::size_t>(found[0])] =
-            used[static_cast<std::size_t>(found[1])] = true;
-        CollisionShape capsule;
-        capsule.shape = geometry::Shape::capsule(r, cyl.shape.length);
-        capsule.origin = cyl.origin;
-        merged.push_back(capsule);
-    }
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-        if (!used[i]) merged.push_back(shapes[i]);
-    }
-    shapes = std::move(merged);
-}
-
-// SRDF-style <disable_collisions link1=".." link2=".."/> elements inside the URDF (urdfdom ignores
-// them). A light scan rather than a second XML parser: comments are stripped first.
-std::vector<std::pair<std::string, std::string>> disabledCollisionPairs(const std::string& xml) {
-    std::vector<std::pair<std::string, std::string>> out;
-    if (xml.find("disable_collisions") == std::string::npos) return out;
-    std::string text;
-    text.reserve(xml.size());
-    for (std::size_t pos = 0; pos < xml.size();) {
-        const std::size_t open = xml.find("<!--", pos);
-        text.append(xml, pos, open == std::string::npos ? std::string::npos : open - pos);
-        if (open == std::string::npos) break;
-        const std::size_t close = xml.find("-->", open + 4);
-        pos = close == std::string::npos ? xml.size() : close + 3;
-    }
-    // Attribute values only (short strings): libstdc++'s regex recurses per character.
-    auto attribute = [](const std::string& attrs, const std::string& key) -> std::string {
-        const std::regex re("\\b" + key + "\\s*=\\s*[\"']([^\"']*)[\"']");
-        std::smatch m;
-        return std::regex_search(attrs, m, re) ? m[1].str() : std::string();
-    };
-    const std::string tag = "<disable_collisions";
-    for (std::size_t pos = text.find(tag); pos != std::string::npos;
-         pos = text.find(tag, pos + 1)) {
-        const std::size_t close = text.find('>', pos);
-        const std::string attrs = text.substr(
-            pos + tag.size(), close == std::string::npos ? 0 : close - pos - tag.size());
-        out.emplace_back(attribute(attrs, "link1"), attribute(attrs, "link2"));
-    }
-    return out;
-}
-
-struct MeshCacheKey {
-    std::string path;
-    double sx, sy, sz;
-    bool operator<(const MeshCacheKey& o) const {
-        return std::tie(path, sx, sy, sz) < std::tie(o.path, o.sx, o.sy, o.sz);
-    }
-};
 
 // Moves frame t (the joint frame) by the joint value. Axis-aligned revolute axes (all of the
 // Panda's are z) take a fast path: two columns mixed by cos/sin instead of a rotation matrix
@@ -271,186 +111,29 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml,
                                       const std::filesystem::path& baseDirectory,
                                       const RobotLoadOptions& options,
                                       const std::string& sourceName) {
-    if (xml.empty()) throw loadError(sourceName, "the description is empty");
-    urdf::ModelInterfaceSharedPtr urdfModel;
-    std::string parserMessages;
-    try {
-        urdfModel = parseCapturing(xml, parserMessages);
-    } catch (const std::exception& e) {
-        throw loadError(sourceName, std::string("parse failed: ") + e.what());
-    }
-    if (!urdfModel) {
-        throw loadError(sourceName, "not a valid URDF: " + (parserMessages.empty()
-                                                                ? std::string("urdfdom rejected it")
-                                                                : parserMessages));
-    }
-    urdf::LinkConstSharedPtr root = urdfModel->getRoot();
-    if (!root) throw loadError(sourceName, "no root link");
-
+    UrdfReader::Contents contents = UrdfReader::read(xml, baseDirectory, sourceName);
     RobotModel model;
-    model.name_ = urdfModel->getName();
-    std::map<MeshCacheKey, std::shared_ptr<const geometry::TriangleMesh>> meshCache;
-
-    auto convertLink = [&](const urdf::Link& ul, int parent, int parentJoint) {
-        Link link;
-        link.name = ul.name;
-        link.parent = parent;
-        link.parentJoint = parentJoint;
-        for (const auto& col : ul.collision_array) {
-            if (!col || !col->geometry) continue;
-            CollisionShape cs;
-            cs.origin = toPose(col->origin);
-            if (!finite(cs.origin))
-                throw loadError(sourceName, "link '" + ul.name + "': non-finite collision origin");
-            const urdf::Geometry& g = *col->geometry;
-            switch (g.type) {
-                case urdf::Geometry::SPHERE: {
-                    const auto& s = static_cast<const urdf::Sphere&>(g);
-                    cs.shape = geometry::Shape::sphere(s.radius);
-                    break;
-                }
-                case urdf::Geometry::BOX: {
-                    const auto& b = static_cast<const urdf::Box&>(g);
-                    cs.shape = geometry::Shape::box(b.dim.x, b.dim.y, b.dim.z);
-                    break;
-                }
-                case urdf::Geometry::CYLINDER: {
-                    const auto& c = static_cast<const urdf::Cylinder&>(g);
-                    cs.shape = geometry::Shape::cylinder(c.radius, c.length);
-                    break;
-                }
-                case urdf::Geometry::MESH: {
-                    const auto& m = static_cast<const urdf::Mesh&>(g);
-                    const auto file = resolveMeshPath(m.filename, baseDirectory, sourceName);
-                    const MeshCacheKey key{file.string(), m.scale.x, m.scale.y, m.scale.z};
-                    auto it = meshCache.find(key);
-                    if (it == meshCache.end()) {
-                        geometry::MeshLoadOptions mo;
-                        mo.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
-                        geometry::TriangleMesh raw;
-                        try {
-                            raw = geometry::MeshLoader::load(file, mo);
-                        } catch (const geometry::MeshError& e) {
-                            throw loadError(sourceName, "link '" + ul.name + "': " + e.what());
-                        }
-                        // Robot links move, so they collide as their convex hull (docs/robots.md).
-                        geometry::ConvexHull hull = geometry::computeConvexHull(raw);
-                        if (hull.dimension < 3) {
-                            throw loadError(sourceName, "link '" + ul.name + "': mesh '" +
-                                                            m.filename + "' is flat or degenerate");
-                        }
-                        it = meshCache
-                                 .emplace(key, std::make_shared<const geometry::TriangleMesh>(
-                                                   std::move(hull.mesh)))
-                                 .first;
-                    }
-                    cs.shape = geometry::Shape::fromMesh(it->second, m.filename);
-                    break;
-                }
-                default:
-                    throw loadError(sourceName,
-                                    "link '" + ul.name + "': unknown collision geometry type");
-            }
-            const auto& s = cs.shape;
-            const bool bad = !s.size.allFinite() || !std::isfinite(s.radius) ||
-                             !std::isfinite(s.length) || s.size.minCoeff() < 0 || s.radius < 0 ||
-                             s.length < 0;
-            if (bad)
-                throw loadError(sourceName,
-                                "link '" + ul.name + "': negative or non-finite collision size");
-            link.collision.push_back(std::move(cs));
-        }
-        mergeCapsules(link.collision);
-        model.links_.push_back(std::move(link));
-    };
-
-    // Depth-first from the root, children in the parser's (name-sorted) order: deterministic, and
-    // parents precede children as the forward kinematics requires.
-    std::function<void(const urdf::Link&, int)> visit = [&](const urdf::Link& ul, int selfIndex) {
-        for (const auto& uj : ul.child_joints) {
-            if (!uj) continue;
-            const std::string& jn = uj->name;
-            urdf::LinkConstSharedPtr child = urdfModel->getLink(uj->child_link_name);
-            if (!child)
-                throw loadError(sourceName, "joint '" + jn + "' names a missing child link");
-            Joint joint;
-            joint.name = jn;
-            switch (uj->type) {
-                case urdf::Joint::REVOLUTE:
-                    joint.type = JointType::Revolute;
-                    break;
-                case urdf::Joint::CONTINUOUS:
-                    joint.type = JointType::Continuous;
-                    break;
-                case urdf::Joint::PRISMATIC:
-                    joint.type = JointType::Prismatic;
-                    break;
-                case urdf::Joint::FIXED:
-                    joint.type = JointType::Fixed;
-                    break;
-                case urdf::Joint::FLOATING:
-                case urdf::Joint::PLANAR:
-                    throw loadError(sourceName,
-                                    "joint '" + jn +
-                                        "': floating and planar joints are not "
-                                        "supported (model them as prismatic + revolute joints)");
-                default:
-                    throw loadError(sourceName, "joint '" + jn + "': unknown joint type");
-            }
-            if (uj->mimic && joint.type != JointType::Fixed) {
-                throw loadError(sourceName, "joint '" + jn + "': mimic joints are not supported");
-            }
-            joint.origin = toPose(uj->parent_to_joint_origin_transform);
-            if (!finite(joint.origin))
-                throw loadError(sourceName, "joint '" + jn + "': non-finite origin");
-            if (joint.type != JointType::Fixed) {
-                Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-                if (!axis.allFinite() || axis.norm() < 1e-9) {
-                    throw loadError(sourceName, "joint '" + jn + "': axis is zero or non-finite");
-                }
-                joint.axis = axis.normalized();
-            }
-            if (joint.type == JointType::Revolute || joint.type == JointType::Prismatic) {
-                if (!uj->limits) throw loadError(sourceName, "joint '" + jn + "': missing <limit>");
-                joint.lower = uj->limits->lower;
-                joint.upper = uj->limits->upper;
-                if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
-                    joint.lower > joint.upper) {
-                    throw loadError(sourceName, "joint '" + jn +
-                                                    "': limits must be finite with lower <= upper");
-                }
-            } else if (joint.type == JointType::Continuous) {
-                joint.lower = -kPi;
-                joint.upper = kPi;
-            }
-            if (uj->limits) {
-                joint.maxVelocity = uj->limits->velocity;
-                joint.maxEffort = uj->limits->effort;
-            }
-            joint.parentLink = selfIndex;
-            const int jointIndex = static_cast<int>(model.joints_.size());
-            joint.childLink = static_cast<int>(model.links_.size());
-            model.joints_.push_back(joint);
-            convertLink(*child, selfIndex, jointIndex);
-            visit(*child, joint.childLink);
-        }
-    };
-    convertLink(*root, -1, -1);
-    visit(*root, 0);
-
+    model.name_ = std::move(contents.name);
+    model.links_ = std::move(contents.links);
+    model.joints_ = std::move(contents.joints);
     model.finalise(options, sourceName);
-    for (const auto& [a, b] : disabledCollisionPairs(xml)) {
-        const int ia = model.linkIndex(a), ib = model.linkIndex(b);
-        if (ia < 0 || ib < 0 || ia == ib) {
-            throw loadError(sourceName, "<disable_collisions link1=\"" + a + "\" link2=\"" + b +
-                                            "\">: needs two different existing links");
-        }
-        model.adjacent_.emplace_back(std::min(ia, ib), std::max(ia, ib));
-    }
-    std::sort(model.adjacent_.begin(), model.adjacent_.end());
-    model.adjacent_.erase(std::unique(model.adjacent_.begin(), model.adjacent_.end()),
-                          model.adjacent_.end());
+    model.addDisabledCollisions(xml, sourceName);
     return model;
+}
+
+void RobotModel::addDisabledCollisions(const std::string& xml, const std::string& sourceName) {
+    for (const UrdfReader::DisabledPair& pair :
+         UrdfReader::disabledCollisionPairs(xml, sourceName)) {
+        const int ia = linkIndex(pair.link1), ib = linkIndex(pair.link2);
+        if (ia < 0 || ib < 0 || ia == ib) {
+            throw loadError(sourceName + ":" + std::to_string(pair.line),
+                            "<disable_collisions link1=\"" + pair.link1 + "\" link2=\"" +
+                                pair.link2 + "\">: needs two different existing links");
+        }
+        adjacent_.emplace_back(std::min(ia, ib), std::max(ia, ib));
+    }
+    std::sort(adjacent_.begin(), adjacent_.end());
+    adjacent_.erase(std::unique(adjacent_.begin(), adjacent_.end()), adjacent_.end());
 }
 
 void RobotModel::finalise(const RobotLoadOptions& options, const std::string& sourceName) {

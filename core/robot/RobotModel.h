@@ -133,6 +133,8 @@ class RobotModel {
 
   private:
     void finalise(const RobotLoadOptions& options, const std::string& sourceName);
+    // The pairs the URDF's SRDF-style <disable_collisions> elements list, into adjacent_.
+    void addDisabledCollisions(const std::string& xml, const std::string& sourceName);
 
     std::string name_;
     std::filesystem::path sourcePath_;
