@@ -116,7 +116,8 @@ class FixtureValidityChecker : public ob::StateValidityChecker {
 // CollisionWorld::checkSegmentSamples, which skips the samples its clearance bound proves free.
 class SegmentMotionValidator : public ob::MotionValidator {
   public:
-    SegmentMotionValidator(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
+    SegmentMotionValidator(const ob::SpaceInformationPtr& si,
+                           const collision::CollisionWorld& world,
                            const std::optional<collision::Attachment>& held, double resolution,
                            std::int64_t* checks)
         : ob::MotionValidator(si),
@@ -144,7 +145,8 @@ class SegmentMotionValidator : public ob::MotionValidator {
         // Every sample before the first hit is free.
         const int steps = std::max(1, int(std::ceil((b_ - a_).norm() / resolution_)));
         lastValid.second = double(r.hitSample - 1) / steps;
-        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        if (lastValid.first)
+            si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
         return false;
     }
 
@@ -180,7 +182,8 @@ struct SegmentChecker {
     // Every interior sample at `resolution`, skipping those a clearance bound proves free
     // (CollisionWorld::checkSegment); each tested sample counts as a check.
     bool interiorValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-        const collision::SegmentCheck r = world.checkSegment(a, b, held, {}, resolution, true, true);
+        const collision::SegmentCheck r =
+            world.checkSegment(a, b, held, {}, resolution, true, true);
         checks += r.tested;
         return r.free;
     }
@@ -292,7 +295,9 @@ bool MotionPlanner::isValid(const Eigen::VectorXd& q,
                             const std::optional<collision::Attachment>& held) const {
     const auto& robot = world_.robot();
     for (Eigen::Index i = 0; i < q.size() && i < robot.dof(); ++i)
-        if (q[i] < robot.lower[i] - 1e-9 || q[i] > robot.upper[i] + 1e-9) return false;
+        if (q[i] < robot.lower[i] - tuning::kLimitTolerance ||
+            q[i] > robot.upper[i] + tuning::kLimitTolerance)
+            return false;
     return !world_.robotCollidesWithFixtures(q, held);
 }
 
@@ -317,98 +322,139 @@ bool MotionPlanner::isTrajectoryValid(const Trajectory& trajectory,
     return true;
 }
 
-MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng,
-                                 const std::function<bool()>& cancel) const {
-    silenceOmpl();
-    const auto t0 = Clock::now();
-    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(options_.timeBudget));
-    Rng engine = rng.fork(0x4d4f54494f4eULL);  // "MOTION"
-    const collision::RobotGeometry& robot = world_.robot();
-    const int dof = robot.dof();
-    if (request.start.size() != dof || request.goal.size() != dof)
-        throw std::invalid_argument("MotionPlanner::plan: start has " +
-                                    std::to_string(request.start.size()) + " and goal " +
-                                    std::to_string(request.goal.size()) + " entries, robot '" +
-                                    robot.name + "' has " + std::to_string(dof) + " joints");
+namespace {
 
-    MotionResult result;
-    bool cancelled = false;
-    const std::function<bool()> stop = [&] {
-        if (cancelled) return true;
-        if (cancel && cancel()) return cancelled = true;
-        if (options_.checkBudget > 0 && result.stats.collisionChecks >= options_.checkBudget)
-            return true;
-        return options_.timeBudget > 0.0 && Clock::now() >= deadline;
-    };
-    const auto finish = [&](MotionStatus status) {
-        result.status = status;
-        result.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        return result;
-    };
+// One plan() call: the stop condition (cancel, check budget, time cap), the result being filled,
+// and the steps of the query.
+class MotionQuery {
+  public:
+    MotionQuery(const collision::CollisionWorld& world, const MotionOptions& options,
+                const MotionRequest& request, Rng& rng, const std::function<bool()>& cancel,
+                double certifiedResolution)
+        : world_(world),
+          options_(options),
+          request_(request),
+          cancel_(cancel),
+          t0_(Clock::now()),
+          deadline_(t0_ + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(options.timeBudget))),
+          engine_(rng.fork(0x4d4f54494f4eULL)),  // "MOTION"
+          dof_(world.robot().dof()),
+          check_{world, request.held, certifiedResolution, result_.stats.collisionChecks} {}
 
-    // Start and goal first: an invalid endpoint is reported with the bodies in the way.
-    for (int end = 0; end < 2; ++end) {
-        const Eigen::VectorXd& q = end == 0 ? request.start : request.goal;
-        const char* which = end == 0 ? "start" : "goal";
-        ++result.stats.collisionChecks;
-        const MotionStatus bad = end == 0 ? MotionStatus::InvalidStart : MotionStatus::InvalidGoal;
-        for (int i = 0; i < dof; ++i)
-            if (q[i] < robot.lower[i] - 1e-9 || q[i] > robot.upper[i] + 1e-9) {
-                result.message = std::string(which) + " configuration: joint " + std::to_string(i) +
-                                 " = " + std::to_string(q[i]) + " is outside [" +
-                                 std::to_string(robot.lower[i]) + ", " +
-                                 std::to_string(robot.upper[i]) + "]";
-                return finish(bad);
-            }
-        if (world_.robotCollidesWithFixtures(q, request.held)) {
-            result.message = std::string(which) + " configuration in collision: " +
-                             describeContacts(world_, q, request.held);
-            return finish(bad);
+    MotionResult run() {
+        // Start and goal first: an invalid endpoint is reported with the bodies in the way.
+        if (!endpointValid(request_.start, "start", MotionStatus::InvalidStart) ||
+            !endpointValid(request_.goal, "goal", MotionStatus::InvalidGoal))
+            return result_;
+        // The straight segment is tried before any search (cheap, and common on an open table).
+        if (check_.interiorValid(request_.start, request_.goal)) {
+            result_.stats.direct = true;
+            result_.stats.rawWaypoints = 2;
+            result_.stats.rawLength = (request_.goal - request_.start).norm();
+            result_.trajectory = Trajectory({request_.start, request_.goal});
+            return finish(MotionStatus::Solved);
         }
+        const ob::SpaceInformationPtr si = spaceInformation();
+        while (!stop()) {
+            std::vector<Eigen::VectorXd> path;
+            if (!searchPath(si, path)) break;
+            const auto ts = Clock::now();
+            const bool certified = simplifyAndCertify(path);
+            result_.stats.simplifySeconds +=
+                std::chrono::duration<double>(Clock::now() - ts).count();
+            if (certified && !cancelled_) {
+                result_.trajectory = Trajectory(std::move(path));
+                return finish(MotionStatus::Solved);
+            }
+        }
+        if (cancelled_)
+            result_.message = "cancelled";
+        else if (budgetSpent())
+            result_.message = "no path found within " + std::to_string(options_.checkBudget) +
+                              " collision checks";
+        else
+            result_.message = "no path found within " + std::to_string(options_.timeBudget) + " s";
+        return finish(cancelled_ ? MotionStatus::Cancelled : MotionStatus::Timeout);
     }
 
-    // Shortcuts and the final certification run at the validator's density.
-    const SegmentChecker check{world_, request.held, certifiedResolution(),
-                               result.stats.collisionChecks};
-    std::vector<Eigen::VectorXd> path;
-    // The straight segment is tried before any search (cheap, and common on an open table).
-    if (check.interiorValid(request.start, request.goal)) {
-        result.stats.direct = true;
-        result.stats.rawWaypoints = 2;
-        result.stats.rawLength = (request.goal - request.start).norm();
-        result.trajectory = Trajectory({request.start, request.goal});
-        return finish(MotionStatus::Solved);
+  private:
+    bool budgetSpent() const {
+        return options_.checkBudget > 0 && result_.stats.collisionChecks >= options_.checkBudget;
     }
 
-    auto space = std::make_shared<ob::RealVectorStateSpace>(unsigned(dof));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
-    for (int i = 0; i < dof; ++i) {
-        bounds.setLow(unsigned(i), robot.lower[i]);
-        // OMPL needs a non-empty interval; a joint locked by its limits gets a hair of room.
-        bounds.setHigh(unsigned(i), std::max(robot.upper[i], robot.lower[i] + 1e-9));
-    }
-    space->setBounds(bounds);
-    space->setStateSamplerAllocator([&engine](const ob::StateSpace* s) {
-        return std::make_shared<RngStateSampler>(s, &engine);
-    });
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<FixtureValidityChecker>(
-        si, world_, request.held, &result.stats.collisionChecks));
-    // OMPL's resolution is a fraction of the space's extent; ours is a joint-space distance.
-    si->setStateValidityCheckingResolution(
-        std::min(1.0, options_.resolution / space->getMaximumExtent()));
-    si->setMotionValidator(std::make_shared<SegmentMotionValidator>(
-        si, world_, request.held, options_.resolution, &result.stats.collisionChecks));
-    si->setup();
-    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-    for (int i = 0; i < dof; ++i) {
-        start[unsigned(i)] = request.start[i];
-        goal[unsigned(i)] = request.goal[i];
+    bool stop() {
+        if (cancelled_) return true;
+        if (cancel_ && cancel_()) return cancelled_ = true;
+        if (budgetSpent()) return true;
+        return options_.timeBudget > 0.0 && Clock::now() >= deadline_;
     }
 
-    while (!stop()) {
-        ++result.stats.attempts;
+    MotionResult finish(MotionStatus status) {
+        result_.status = status;
+        result_.stats.seconds = std::chrono::duration<double>(Clock::now() - t0_).count();
+        return result_;
+    }
+
+    // Within the limits and free of fixtures and self-collision; otherwise the result says why.
+    bool endpointValid(const Eigen::VectorXd& q, const char* which, MotionStatus bad) {
+        const collision::RobotGeometry& robot = world_.robot();
+        ++result_.stats.collisionChecks;
+        for (int i = 0; i < dof_; ++i)
+            if (q[i] < robot.lower[i] - tuning::kLimitTolerance ||
+                q[i] > robot.upper[i] + tuning::kLimitTolerance) {
+                result_.message = std::string(which) + " configuration: joint " +
+                                  std::to_string(i) + " = " + std::to_string(q[i]) +
+                                  " is outside [" + std::to_string(robot.lower[i]) + ", " +
+                                  std::to_string(robot.upper[i]) + "]";
+                finish(bad);
+                return false;
+            }
+        if (world_.robotCollidesWithFixtures(q, request_.held)) {
+            result_.message = std::string(which) + " configuration in collision: " +
+                              describeContacts(world_, q, request_.held);
+            finish(bad);
+            return false;
+        }
+        return true;
+    }
+
+    // The joint space with the robot's limits, sampled from engine_, checked against the fixtures
+    // at options_.resolution.
+    ob::SpaceInformationPtr spaceInformation() {
+        const collision::RobotGeometry& robot = world_.robot();
+        space_ = std::make_shared<ob::RealVectorStateSpace>(unsigned(dof_));
+        ob::RealVectorBounds bounds(static_cast<unsigned>(dof_));
+        for (int i = 0; i < dof_; ++i) {
+            bounds.setLow(unsigned(i), robot.lower[i]);
+            // OMPL needs a non-empty interval; a joint locked by its limits gets a hair of room.
+            bounds.setHigh(unsigned(i),
+                           std::max(robot.upper[i], robot.lower[i] + tuning::kLimitTolerance));
+        }
+        space_->setBounds(bounds);
+        space_->setStateSamplerAllocator([this](const ob::StateSpace* s) {
+            return std::make_shared<RngStateSampler>(s, &engine_);
+        });
+        auto si = std::make_shared<ob::SpaceInformation>(space_);
+        si->setStateValidityChecker(std::make_shared<FixtureValidityChecker>(
+            si, world_, request_.held, &result_.stats.collisionChecks));
+        // OMPL's resolution is a fraction of the space's extent; ours is a joint-space distance.
+        si->setStateValidityCheckingResolution(
+            std::min(1.0, options_.resolution / space_->getMaximumExtent()));
+        si->setMotionValidator(std::make_shared<SegmentMotionValidator>(
+            si, world_, request_.held, options_.resolution, &result_.stats.collisionChecks));
+        si->setup();
+        return si;
+    }
+
+    // One RRT-Connect run; false when it stopped without an exact solution.
+    bool searchPath(const ob::SpaceInformationPtr& si, std::vector<Eigen::VectorXd>& path) {
+        ob::ScopedState<ob::RealVectorStateSpace> start(space_), goal(space_);
+        for (int i = 0; i < dof_; ++i) {
+            start[unsigned(i)] = request_.start[i];
+            goal[unsigned(i)] = request_.goal[i];
+        }
+        ++result_.stats.attempts;
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
         pdef->setStartAndGoalStates(start, goal);
         auto planner = std::make_shared<og::RRTConnect>(si);
@@ -420,46 +466,67 @@ MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng,
         planner->setup();
 
         const auto tp = Clock::now();
-        const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition(stop));
-        result.stats.planSeconds += std::chrono::duration<double>(Clock::now() - tp).count();
-        if (status != ob::PlannerStatus::EXACT_SOLUTION) break;
-        path.clear();
+        const ob::PlannerStatus status =
+            planner->solve(ob::PlannerTerminationCondition([this] { return stop(); }));
+        result_.stats.planSeconds += std::chrono::duration<double>(Clock::now() - tp).count();
+        if (status != ob::PlannerStatus::EXACT_SOLUTION) return false;
         for (const ob::State* st : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) {
             const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
-            path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, dof));
+            path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, dof_));
         }
         // OMPL's path starts and ends on copies of our states; keep ours exactly.
-        path.front() = request.start;
-        path.back() = request.goal;
-        result.stats.rawWaypoints = int(path.size());
-        result.stats.rawLength = Trajectory(path).length();
+        path.front() = request_.start;
+        path.back() = request_.goal;
+        result_.stats.rawWaypoints = int(path.size());
+        result_.stats.rawLength = Trajectory(path).length();
+        return true;
+    }
 
-        const auto ts = Clock::now();
+    // Simplifies the path, then checks every segment at the validator's density. A tree edge that
+    // grazes an obstacle between its checks fails here, and the query is planned again (the
+    // engine has moved on, so the next run differs).
+    bool simplifyAndCertify(std::vector<Eigen::VectorXd>& path) {
+        const std::function<bool()> stop = [this] { return this->stop(); };
         if (options_.simplify && path.size() > 2) {
-            path = reduceVertices(path, check, stop);
-            path = shortcut(std::move(path), check, engine, options_.shortcutAttempts, stop);
-            path = reduceVertices(path, check, stop);
+            path = reduceVertices(path, check_, stop);
+            path = shortcut(std::move(path), check_, engine_, options_.shortcutAttempts, stop);
+            path = reduceVertices(path, check_, stop);
         }
-        // Certification: every segment at the validator's density. A tree edge that grazes an
-        // obstacle between its checks fails here, and the query is planned again (the engine has
-        // moved on, so the next run differs).
         bool certified = true;
         for (std::size_t i = 1; i < path.size() && certified; ++i)
-            certified = check.interiorValid(path[i - 1], path[i]);
-        result.stats.simplifySeconds += std::chrono::duration<double>(Clock::now() - ts).count();
-        if (certified && !cancelled) {
-            result.trajectory = Trajectory(std::move(path));
-            return finish(MotionStatus::Solved);
-        }
+            certified = check_.interiorValid(path[i - 1], path[i]);
+        return certified;
     }
-    if (cancelled)
-        result.message = "cancelled";
-    else if (options_.checkBudget > 0 && result.stats.collisionChecks >= options_.checkBudget)
-        result.message =
-            "no path found within " + std::to_string(options_.checkBudget) + " collision checks";
-    else
-        result.message = "no path found within " + std::to_string(options_.timeBudget) + " s";
-    return finish(cancelled ? MotionStatus::Cancelled : MotionStatus::Timeout);
+
+    const collision::CollisionWorld& world_;
+    const MotionOptions& options_;
+    const MotionRequest& request_;
+    const std::function<bool()>& cancel_;
+    const Clock::time_point t0_;
+    const Clock::time_point deadline_;
+    Rng engine_;
+    const int dof_;
+    MotionResult result_;
+    bool cancelled_ = false;
+    // Shortcuts and the final certification run at the validator's density.
+    const SegmentChecker check_;
+    std::shared_ptr<ob::RealVectorStateSpace> space_;
+};
+
+}  // namespace
+
+MotionResult MotionPlanner::plan(const MotionRequest& request, Rng& rng,
+                                 const std::function<bool()>& cancel) const {
+    silenceOmpl();
+    const collision::RobotGeometry& robot = world_.robot();
+    const int dof = robot.dof();
+    if (request.start.size() != dof || request.goal.size() != dof)
+        throw std::invalid_argument("MotionPlanner::plan: start has " +
+                                    std::to_string(request.start.size()) + " and goal " +
+                                    std::to_string(request.goal.size()) + " entries, robot '" +
+                                    robot.name + "' has " + std::to_string(dof) + " joints");
+    MotionQuery query(world_, options_, request, rng, cancel, certifiedResolution());
+    return query.run();
 }
 
 }  // namespace hbf::motion

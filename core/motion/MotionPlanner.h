@@ -2,6 +2,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "motion/Trajectory.h"
+#include "motion/Tuning.h"
 
 #include <Eigen/Core>
 
@@ -23,17 +24,17 @@ const char* toString(MotionStatus status);
 struct MotionOptions {
     // Joint-space (Euclidean) distance between consecutive collision checks along RRT-Connect's
     // tree edges, in the robot's joint units (radians, metres).
-    double resolution = 0.02;
+    double resolution = tuning::kResolution;
     // Returned trajectories are certified at resolution / certifyFactor — the density at which the
     // plan validator re-checks (4× denser) — since a path checked only at `resolution` can graze an
     // obstacle corner between two samples. Shortcuts are checked at this density too. Build swept
     // volumes at certifiedResolution() so CollisionFree sees the same samples the validator does.
-    int certifyFactor = 4;
+    int certifyFactor = tuning::kCertifyFactor;
     // Work budget for one query, in collision checks (RRT-Connect's tree extensions, shortcuts and
     // certification together); 0: unlimited. A count, not a clock, so a query ends at the same
     // point on an idle and on a loaded machine and the same seed gives the same result (DESIGN.md
-    // §6). 200 000 checks are about 0.5-1 s of one core for the Panda.
-    std::int64_t checkBudget = 200000;
+    // §6).
+    std::int64_t checkBudget = tuning::kCheckBudget;
     // Optional wall-clock cap for one query, seconds; 0: none (the default). A cap that is reached
     // makes the result depend on the machine's load — keep it off where determinism matters and
     // stop a query from outside through the cancel callback instead.
@@ -42,7 +43,7 @@ struct MotionOptions {
     // joint-space diagonal).
     double range = 0.0;
     // Random shortcut attempts after the vertex-reduction passes; 0 disables shortcutting.
-    int shortcutAttempts = 60;
+    int shortcutAttempts = tuning::kShortcutAttempts;
     bool simplify = true;
 };
 
