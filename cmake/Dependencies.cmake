@@ -7,7 +7,6 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(assimp REQUIRED)                 # assimp::assimp
 find_package(urdfdom REQUIRED)                # urdfdom_INCLUDE_DIRS / urdfdom_LIBRARIES
 find_package(tinyxml2 REQUIRED)               # tinyxml2::tinyxml2 (Debian ships its CMake package)
-find_package(nlohmann_json 3.10 REQUIRED)     # nlohmann_json::nlohmann_json
 
 # Interface targets so that consumers link one name, with include dirs as SYSTEM (no warnings from them).
 add_library(hbf_dep_bullet INTERFACE)

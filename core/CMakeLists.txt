@@ -6,9 +6,7 @@ add_library(hbf::core ALIAS hbf_core)
 target_include_directories(hbf_core
   BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/guard
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hbf_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hbf_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(hbf_core PUBLIC HBF_VERSION="${PROJECT_VERSION}")
 hbf_set_warnings(hbf_core)
 

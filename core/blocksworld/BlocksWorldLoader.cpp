@@ -1,6 +1,8 @@
 #include "blocksworld/BlocksWorldLoader.h"
 
-#include <nlohmann/json.hpp>
+#include "io/JsonReader.h"
+#include "io/JsonValue.h"
+#include "io/LocatedError.h"
 
 #include <fstream>
 #include <set>
@@ -9,92 +11,190 @@
 namespace hbf::blocksworld {
 namespace {
 
-using nlohmann::json;
+using io::JsonValue;
 
 std::string baseName(const std::string& path) {
     const auto slash = path.find_last_of('/');
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// Byte offset (1-based, as nlohmann reports it) -> line and column (1-based).
-std::pair<int, int> lineColumn(const std::string& text, std::size_t byte) {
-    int line = 1, column = 1;
-    const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return {line, column};
+// One error at one place of the file: "file:line:column: field: message", as the scene loader's.
+[[noreturn]] void fail(const std::string& source, io::SourcePos pos, const std::string& field,
+                       const std::string& message) {
+    const io::LocatedError located(source, pos.line, pos.column, field, message);
+    throw ProblemFileError(located.what(), source, static_cast<int>(pos.line),
+                           static_cast<int>(pos.column));
 }
 
-json parseJson(const std::string& text, const std::string& source) {
+JsonValue parseDocument(const std::string& text, const std::string& source) {
     try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
-        const auto [line, column] = lineColumn(text, e.byte);
-        std::string what = e.what();
-        // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line ...,
-        // column ...: "; keep only the reason.
-        if (auto pos = what.find(": "); pos != std::string::npos) {
-            if (auto pos2 = what.find(": ", pos + 2); pos2 != std::string::npos)
-                what = what.substr(pos2 + 2);
-            else
-                what = what.substr(pos + 2);
-        }
-        throw ProblemFileError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                                   ": JSON syntax error: " + what,
-                               source, line, column);
+        return io::parseJson(text);
+    } catch (const io::JsonSyntaxError& e) {
+        fail(source, e.pos(), e.path(), "malformed JSON: " + e.message());
     }
 }
 
-[[noreturn]] void fieldError(const std::string& source, const std::string& field,
-                             const std::string& what) {
-    throw ProblemFileError(source + ": field '" + field + "': " + what, source);
+// The document's top-level object.
+JsonValue parseObject(const std::string& text, const std::string& source) {
+    JsonValue root = parseDocument(text, source);
+    if (!root.isObject()) {
+        fail(source, root.pos(), "",
+             "the top level must be a JSON object, not " + io::describeType(root.type()));
+    }
+    return root;
 }
 
-std::string typeName(const json& j) {
-    return j.type_name();
-}
+// A block name as written, with where it was written.
+struct BlockName {
+    std::string name;
+    io::SourcePos pos;
+};
+using Stacks = std::vector<std::vector<BlockName>>;
 
-std::vector<std::vector<std::string>> readStacks(const json& root, const std::string& field,
-                                                 const std::string& source, bool required) {
-    std::vector<std::vector<std::string>> out;
-    auto it = root.find(field);
-    if (it == root.end()) {
-        if (required)
-            fieldError(source, field,
-                       "missing (a list of stacks, each a list of block names bottom to top)");
+class SpecReader {
+  public:
+    SpecReader(const JsonValue& root, const std::string& source) : root_(root), source_(source) {}
+
+    BlocksWorldSpec read() {
+        requireKnownFields();
+        requireKind();
+        BlocksWorldSpec spec;
+        spec.name = name();
+        if (const JsonValue* d = root_.find("description"); d != nullptr && !d->isString())
+            fail(source_, d->pos(), "description", "must be a string, not " + typeName(*d));
+        const Stacks initial = stacks("initial");
+        const Stacks goal = stacks("goal");
+        requireConsistent(initial, goal);
+        spec.initial = namesOf(initial);
+        spec.goal = namesOf(goal);
+        return spec;
+    }
+
+  private:
+    static std::string typeName(const JsonValue& v) { return io::describeType(v.type()); }
+
+    void requireKnownFields() const {
+        static const std::set<std::string> known = {"kind", "name", "description", "initial",
+                                                    "goal"};
+        for (const JsonValue& member : root_.children()) {
+            if (!known.count(member.key()))
+                fail(source_, member.keyPos(), member.key(),
+                     "unknown field (expected kind, name, description, initial, goal)");
+        }
+    }
+
+    void requireKind() const {
+        const JsonValue* kind = root_.find("kind");
+        if (kind == nullptr)
+            fail(source_, root_.pos(), "kind", "missing (must be \"blocksworld\")");
+        if (!kind->isString() || kind->stringValue() != "blocksworld") {
+            const std::string got =
+                kind->isString() ? "\"" + kind->stringValue() + "\"" : typeName(*kind);
+            fail(source_, kind->pos(), "kind", "must be \"blocksworld\", not " + got);
+        }
+    }
+
+    // "name", or the file's name without ".json".
+    std::string name() const {
+        if (const JsonValue* name = root_.find("name"); name != nullptr) {
+            if (!name->isString())
+                fail(source_, name->pos(), "name", "must be a string, not " + typeName(*name));
+            return name->stringValue();
+        }
+        std::string fromFile = baseName(source_);
+        if (auto dot = fromFile.rfind(".json");
+            dot != std::string::npos && dot + 5 == fromFile.size())
+            fromFile.resize(dot);
+        return fromFile;
+    }
+
+    Stacks stacks(const std::string& field) const {
+        Stacks out;
+        const JsonValue* list = root_.find(field);
+        if (list == nullptr) {
+            fail(source_, root_.pos(), field,
+                 "missing (a list of stacks, each a list of block names bottom to top)");
+        }
+        if (!list->isArray())
+            fail(source_, list->pos(), field, "must be a list of stacks, not " + typeName(*list));
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const JsonValue& stack = (*list)[i];
+            const std::string sf = field + "[" + std::to_string(i) + "]";
+            if (!stack.isArray())
+                fail(source_, stack.pos(), sf,
+                     "must be a list of block names, not " + typeName(stack));
+            if (stack.size() == 0) fail(source_, stack.pos(), sf, "an empty stack");
+            std::vector<BlockName> names;
+            for (std::size_t k = 0; k < stack.size(); ++k)
+                names.push_back(blockName(stack[k], sf + "[" + std::to_string(k) + "]"));
+            out.push_back(std::move(names));
+        }
         return out;
     }
-    if (!it->is_array())
-        fieldError(source, field, "must be a list of stacks, not " + typeName(*it));
-    for (std::size_t i = 0; i < it->size(); ++i) {
-        const json& stack = (*it)[i];
-        const std::string sf = field + "[" + std::to_string(i) + "]";
-        if (!stack.is_array())
-            fieldError(source, sf, "must be a list of block names, not " + typeName(stack));
-        if (stack.empty()) fieldError(source, sf, "an empty stack");
-        std::vector<std::string> names;
-        for (std::size_t k = 0; k < stack.size(); ++k) {
-            const json& b = stack[k];
-            const std::string bf = sf + "[" + std::to_string(k) + "]";
-            if (!b.is_string())
-                fieldError(source, bf, "a block name must be a string, not " + typeName(b));
-            const std::string name = b.get<std::string>();
-            if (name.empty()) fieldError(source, bf, "a block name must not be empty");
-            if (name == "table" || name == "held" || name == "none") {
-                fieldError(source, bf, "'" + name + "' is reserved and cannot name a block");
-            }
-            names.push_back(name);
-        }
-        out.push_back(std::move(names));
+
+    BlockName blockName(const JsonValue& b, const std::string& field) const {
+        if (!b.isString())
+            fail(source_, b.pos(), field, "a block name must be a string, not " + typeName(b));
+        const std::string& name = b.stringValue();
+        if (name.empty()) fail(source_, b.pos(), field, "a block name must not be empty");
+        if (name == "table" || name == "held" || name == "none")
+            fail(source_, b.pos(), field, "'" + name + "' is reserved and cannot name a block");
+        return {name, b.pos()};
     }
-    return out;
-}
+
+    // Every block once in `initial`, within the limit; `goal` names only those, each once.
+    void requireConsistent(const Stacks& initial, const Stacks& goal) const {
+        std::set<std::string> blocks;
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < initial.size(); ++i) {
+            for (std::size_t k = 0; k < initial[i].size(); ++k) {
+                const BlockName& b = initial[i][k];
+                if (!blocks.insert(b.name).second) {
+                    fail(source_, b.pos, element("initial", i, k),
+                         "block '" + b.name +
+                             "' appears twice (every block appears once in 'initial')");
+                }
+                ++count;
+            }
+        }
+        const io::SourcePos initialPos = root_.find("initial")->pos();
+        if (count == 0) fail(source_, initialPos, "initial", "has no blocks");
+        if (count > static_cast<std::size_t>(BlocksWorldLoader::kMaxBlocks)) {
+            fail(source_, initialPos, "initial",
+                 std::to_string(count) + " blocks; at most " +
+                     std::to_string(BlocksWorldLoader::kMaxBlocks) + " are supported");
+        }
+        std::set<std::string> inGoal;
+        for (std::size_t i = 0; i < goal.size(); ++i) {
+            for (std::size_t k = 0; k < goal[i].size(); ++k) {
+                const BlockName& b = goal[i][k];
+                if (!blocks.count(b.name))
+                    fail(source_, b.pos, element("goal", i, k),
+                         "block '" + b.name + "' is not in 'initial'");
+                if (!inGoal.insert(b.name).second)
+                    fail(source_, b.pos, element("goal", i, k),
+                         "block '" + b.name + "' appears twice in 'goal'");
+            }
+        }
+    }
+
+    static std::string element(const std::string& field, std::size_t i, std::size_t k) {
+        return field + "[" + std::to_string(i) + "][" + std::to_string(k) + "]";
+    }
+
+    static std::vector<std::vector<std::string>> namesOf(const Stacks& stacks) {
+        std::vector<std::vector<std::string>> out;
+        for (const auto& stack : stacks) {
+            std::vector<std::string> names;
+            for (const BlockName& b : stack) names.push_back(b.name);
+            out.push_back(std::move(names));
+        }
+        return out;
+    }
+
+    const JsonValue& root_;
+    const std::string& source_;
+};
 
 }  // namespace
 
@@ -108,79 +208,18 @@ std::string BlocksWorldLoader::readFile(const std::string& path) {
 }
 
 std::string BlocksWorldLoader::peekKind(const std::string& text, const std::string& source) {
-    const json root = parseJson(text, source);
-    if (!root.is_object())
-        throw ProblemFileError(
-            source + ": the top level must be a JSON object, not " + typeName(root), source);
-    auto it = root.find("kind");
-    if (it == root.end()) return {};
-    if (!it->is_string()) fieldError(source, "kind", "must be a string, not " + typeName(*it));
-    return it->get<std::string>();
+    const JsonValue root = parseObject(text, source);
+    const JsonValue* kind = root.find("kind");
+    if (kind == nullptr) return {};
+    if (!kind->isString())
+        fail(source, kind->pos(), "kind",
+             "must be a string, not " + io::describeType(kind->type()));
+    return kind->stringValue();
 }
 
 BlocksWorldSpec BlocksWorldLoader::parse(const std::string& text, const std::string& source) {
-    const json root = parseJson(text, source);
-    if (!root.is_object())
-        throw ProblemFileError(
-            source + ": the top level must be a JSON object, not " + typeName(root), source);
-    static const std::set<std::string> known = {"kind", "name", "description", "initial", "goal"};
-    for (auto it = root.begin(); it != root.end(); ++it) {
-        if (!known.count(it.key()))
-            fieldError(source, it.key(),
-                       "unknown field (expected kind, name, description, initial, goal)");
-    }
-    auto kind = root.find("kind");
-    if (kind == root.end()) fieldError(source, "kind", "missing (must be \"blocksworld\")");
-    if (!kind->is_string() || kind->get<std::string>() != "blocksworld") {
-        fieldError(source, "kind", "must be \"blocksworld\", not " + kind->dump());
-    }
-    BlocksWorldSpec spec;
-    if (auto name = root.find("name"); name != root.end()) {
-        if (!name->is_string())
-            fieldError(source, "name", "must be a string, not " + typeName(*name));
-        spec.name = name->get<std::string>();
-    } else {
-        spec.name = baseName(source);
-        if (auto dot = spec.name.rfind(".json");
-            dot != std::string::npos && dot + 5 == spec.name.size())
-            spec.name.resize(dot);
-    }
-    if (auto d = root.find("description"); d != root.end() && !d->is_string()) {
-        fieldError(source, "description", "must be a string, not " + typeName(*d));
-    }
-    spec.initial = readStacks(root, "initial", source, true);
-    spec.goal = readStacks(root, "goal", source, true);
-
-    std::set<std::string> blocks;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < spec.initial.size(); ++i) {
-        for (std::size_t k = 0; k < spec.initial[i].size(); ++k) {
-            const std::string& b = spec.initial[i][k];
-            if (!blocks.insert(b).second) {
-                fieldError(
-                    source, "initial[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                    "block '" + b + "' appears twice (every block appears once in 'initial')");
-            }
-            ++count;
-        }
-    }
-    if (count == 0) fieldError(source, "initial", "has no blocks");
-    if (count > static_cast<std::size_t>(kMaxBlocks)) {
-        fieldError(source, "initial",
-                   std::to_string(count) + " blocks; at most " + std::to_string(kMaxBlocks) +
-                       " are supported");
-    }
-    std::set<std::string> inGoal;
-    for (std::size_t i = 0; i < spec.goal.size(); ++i) {
-        for (std::size_t k = 0; k < spec.goal[i].size(); ++k) {
-            const std::string& b = spec.goal[i][k];
-            const std::string f = "goal[" + std::to_string(i) + "][" + std::to_string(k) + "]";
-            if (!blocks.count(b)) fieldError(source, f, "block '" + b + "' is not in 'initial'");
-            if (!inGoal.insert(b).second)
-                fieldError(source, f, "block '" + b + "' appears twice in 'goal'");
-        }
-    }
-    return spec;
+    const JsonValue root = parseObject(text, source);
+    return SpecReader(root, source).read();
 }
 
 BlocksWorldSpec BlocksWorldLoader::loadFile(const std::string& path) {

@@ -7,8 +7,9 @@
 
 namespace hbf::blocksworld {
 
-// A problem file that cannot be used. The message names the file, and the line and column for a
-// JSON syntax error or the field (e.g. "initial[1][0]") for a content error.
+// A problem file that cannot be used. what() is "file:line:column: field: message" (the field, e.g.
+// "initial[1][0]", left out when there is none; line and column left out when the file cannot be
+// read).
 class ProblemFileError : public std::runtime_error {
   public:
     ProblemFileError(const std::string& message, std::string file, int line = 0, int column = 0)

@@ -43,25 +43,34 @@ TEST(BlocksWorldLoader, SyntaxErrorNamesFileLineAndColumn) {
     int line = 0;
     const std::string e = loadError("syntax-error.json", &line);
     EXPECT_NE(e.find("syntax-error.json:4:"), std::string::npos) << e;
-    EXPECT_NE(e.find("JSON syntax error"), std::string::npos) << e;
+    EXPECT_NE(e.find("malformed JSON"), std::string::npos) << e;
     EXPECT_EQ(line, 4);
 }
 
+TEST(BlocksWorldLoader, ContentErrorNamesFileLineColumnAndField) {
+    int line = 0;
+    const std::string e = loadError("misplaced-number.json", &line);
+    EXPECT_NE(e.find("misplaced-number.json:5:11: initial[1][1]: a block name must be a string, "
+                     "not a number"),
+              std::string::npos)
+        << e;
+    EXPECT_EQ(line, 5);
+}
+
 TEST(BlocksWorldLoader, ContentErrorsNameTheField) {
-    EXPECT_NE(loadError("bad-block-name.json")
-                  .find("field 'initial[1][1]': a block name must be a string"),
-              std::string::npos);
-    EXPECT_NE(
-        loadError("duplicate-block.json").find("field 'initial[1][0]': block 'a' appears twice"),
-        std::string::npos);
-    EXPECT_NE(loadError("unknown-goal-block.json")
-                  .find("field 'goal[0][1]': block 'z' is not in 'initial'"),
-              std::string::npos);
-    EXPECT_NE(loadError("missing-goal.json").find("field 'goal': missing"), std::string::npos);
-    EXPECT_NE(loadError("unknown-field.json").find("field 'goals': unknown field"),
-              std::string::npos);
-    EXPECT_NE(loadError("unknown-kind.json").find("field 'kind'"), std::string::npos);
-    EXPECT_NE(loadError("empty.json").find("empty.json:1:1: JSON syntax error"), std::string::npos);
+    const auto expectError = [](const std::string& file, const std::string& text) {
+        const std::string e = loadError(file);
+        // file:line:column: field: message
+        EXPECT_EQ(e.rfind(kData + file + ":1:", 0), 0u) << e;
+        EXPECT_NE(e.find(text), std::string::npos) << e;
+    };
+    expectError("bad-block-name.json", "initial[1][1]: a block name must be a string");
+    expectError("duplicate-block.json", "initial[1][0]: block 'a' appears twice");
+    expectError("unknown-goal-block.json", "goal[0][1]: block 'z' is not in 'initial'");
+    expectError("missing-goal.json", "goal: missing");
+    expectError("unknown-field.json", "goals: unknown field");
+    expectError("unknown-kind.json", "kind: must be \"blocksworld\", not \"warehouse\"");
+    expectError("empty.json", "malformed JSON");
     EXPECT_NE(loadError("no-such-file.json").find("no-such-file.json: no such file"),
               std::string::npos);
 }
