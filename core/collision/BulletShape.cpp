@@ -104,21 +104,22 @@ void BulletShape::makeConvexMesh(const geometry::Shape& shape, double margin) {
     coords.reserve(mesh.vertices.size() * 3);
     for (const auto& v : mesh.vertices)
         for (int i = 0; i < 3; ++i) coords.push_back(v[i]);
-    // The core is the hull shrunk by the margin (faces moved inwards), rounded by the
-    // shrink actually applied; a hull too thin to shrink keeps its full size and is
-    // rounded by the margin instead (then it is margin-inflated).
-    btConvexHullComputer full, shrunk;
-    full.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), 0, 0);
-    const btScalar applied = shrunk.compute(coords.data(), int(3 * sizeof(double)),
-                                            int(mesh.vertices.size()), btScalar(margin), btScalar(0.3));
+    // Bullet's shape gives the bounds, and the points' bounds are their hull's: the points go in as
+    // they are (a robot link's mesh is its hull already). The core is the hull shrunk by the margin
+    // (faces moved inwards), rounded by the shrink actually applied; a hull too thin to shrink
+    // keeps its full size and is rounded by the margin instead (then it is margin-inflated).
     auto convex = std::make_unique<btConvexHullShape>();
-    for (int i = 0; i < full.vertices.size(); ++i) convex->addPoint(full.vertices[i], false);
-    if (full.vertices.size() == 0)
-        throw std::invalid_argument("collision shape mesh '" + shape.meshPath + "': no convex hull");
+    for (const auto& v : mesh.vertices)
+        convex->addPoint(btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())), false);
     convex->recalcLocalAabb();
     convex->setMargin(btScalar(margin));
-    const bool useShrunk = applied > btScalar(0.5 * margin) && shrunk.vertices.size() > 0;
-    const auto& hull = useShrunk ? shrunk : full;
+    btConvexHullComputer hull;
+    const btScalar applied = hull.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()),
+                                          btScalar(margin), btScalar(0.3));
+    const bool useShrunk = applied > btScalar(0.5 * margin) && hull.vertices.size() > 0;
+    if (!useShrunk) hull.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), 0, 0);
+    if (hull.vertices.size() == 0)
+        throw std::invalid_argument("collision shape mesh '" + shape.meshPath + "': no convex hull");
     core_.kind = ConvexCore::Kind::Polytope;
     for (int i = 0; i < hull.vertices.size(); ++i)
         core_.points.emplace_back(hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z());

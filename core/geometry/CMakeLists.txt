@@ -6,7 +6,8 @@ target_sources(hbf_core PRIVATE
   Pose.cpp
   Shape.cpp
 )
-target_link_libraries(hbf_core PRIVATE assimp::assimp)
+# Convex hulls are Bullet's (LinearMath's btConvexHullComputer).
+target_link_libraries(hbf_core PRIVATE assimp::assimp hbf_dep_bullet)
 
 # The child process that runs assimp for IsolatedMeshImporter (docs/reliability.md). Only the
 # reader's sources: it must not depend on hbf_core, which depends on it being built.

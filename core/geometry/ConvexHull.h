@@ -20,8 +20,11 @@ struct ConvexHull {
     bool contains(const Eigen::Vector3d& p, double tolerance = 1e-9) const;
 };
 
-// Quickhull (Barber, Dobkin, Huhdanpaa 1996) with a tolerance relative to the input's extent, so
-// duplicate, coplanar and collinear points are handled without producing slivers or flipped faces.
+// Bullet's btConvexHullComputer: exact integer arithmetic on a grid of 1/10216 of the points'
+// extent along each axis, so duplicate, coplanar and collinear points give no slivers or flipped
+// faces. The hull's vertices are Bullet's (on that grid), so every input point lies within about
+// 1/10000 of the extent of the hull, which is exactly convex up to float round-off. Non-finite
+// points are ignored; flatness (dimension < 3) is judged at 1e-9 of the extent.
 ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& points);
 ConvexHull computeConvexHull(const TriangleMesh& mesh);
 

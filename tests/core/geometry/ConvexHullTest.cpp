@@ -15,9 +15,20 @@ std::vector<Eigen::Vector3d> cubeCorners(double s = 1.0) {
     return c;
 }
 
+// Bullet computes the hull on a grid of 1/10216 of the points' extent along each axis: how far an
+// input point may lie outside the hull along direction d.
+double gridTolerance(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& d) {
+    Eigen::AlignedBox3d box;
+    for (const auto& p : pts) box.extend(p);
+    return d.cwiseAbs().dot(box.sizes()) / 10216.0;
+}
+double gridTolerance(const std::vector<Eigen::Vector3d>& pts) {
+    return gridTolerance(pts, Eigen::Vector3d::Ones());
+}
+
 // Closed, consistently wound, convex: every edge shared by exactly two faces in opposite
-// directions, and every hull vertex on or below every face plane.
-void expectValidHull(const ConvexHull& h, double tol = 1e-9) {
+// directions, and every hull vertex on or below every face plane (within float round-off).
+void expectValidHull(const ConvexHull& h, double tol = 1e-6) {
     ASSERT_EQ(h.dimension, 3);
     std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
     for (const auto& t : h.mesh.triangles) {
@@ -61,13 +72,14 @@ TEST(ConvexHullTest, RandomCloudsContainEveryInputPoint) {
             pts.push_back(p * 0.2 + Eigen::Vector3d(1.0, -2.0, 0.5));
         }
         const ConvexHull h = computeConvexHull(pts);
-        expectValidHull(h, 1e-9);
-        for (const auto& p : pts) EXPECT_TRUE(h.contains(p, 1e-9));
+        expectValidHull(h);
+        const double tol = gridTolerance(pts);
+        for (const auto& p : pts) EXPECT_TRUE(h.contains(p, tol));
     }
 }
 
 TEST(ConvexHullTest, GridOfCoplanarFacePointsStaysConvex) {
-    // Many exactly coplanar points on each face of a box: the classic trap for quickhull.
+    // Many exactly coplanar points on each face of a box: faces must merge, not split into slivers.
     std::vector<Eigen::Vector3d> pts;
     for (int i = 0; i <= 10; ++i)
         for (int j = 0; j <= 10; ++j)
@@ -75,7 +87,7 @@ TEST(ConvexHullTest, GridOfCoplanarFacePointsStaysConvex) {
                 if (i == 0 || i == 10 || j == 0 || j == 10 || k == 0 || k == 10)
                     pts.emplace_back(0.03 * i, 0.02 * j, 0.01 * k);
     const ConvexHull h = computeConvexHull(pts);
-    expectValidHull(h, 1e-9);
+    expectValidHull(h);
     EXPECT_EQ(h.mesh.vertices.size(), 8u);
 }
 
@@ -99,8 +111,14 @@ TEST(ConvexHullTest, DegenerateInputs) {
     for (auto& p : flat) p = r * p;
     const ConvexHull plane = computeConvexHull(flat);
     EXPECT_EQ(plane.dimension, 2);
-    EXPECT_EQ(plane.mesh.vertices.size(), 4u);
-    EXPECT_EQ(plane.mesh.triangles.size(), 4u);  // two triangles, both windings
+    // The polygon once each way; its corners are the square's (within Bullet's grid).
+    EXPECT_EQ(plane.mesh.triangles.size(), 2 * (plane.mesh.vertices.size() - 2));
+    for (int corner = 0; corner < 4; ++corner) {
+        double nearest = 1e300;
+        for (const auto& v : plane.mesh.vertices)
+            nearest = std::min(nearest, (v - flat[corner]).norm());
+        EXPECT_LE(nearest, gridTolerance(flat)) << "corner " << corner;
+    }
 
     // Non-finite points are ignored rather than poisoning the hull.
     auto withNan = cubeCorners();
@@ -114,13 +132,14 @@ TEST(ConvexHullTest, NearlyFlatBoxIsStillSolid) {
     for (auto p : pts)
         thin.emplace_back(p.x(), p.y(), p.z() * 1e-6);  // a 1 micrometre sheet of 1 m
     const ConvexHull h = computeConvexHull(thin);
-    expectValidHull(h, 1e-9);
+    expectValidHull(h, 1e-12);
     EXPECT_EQ(h.mesh.vertices.size(), 8u);
 }
 
 TEST(ConvexHullTest, ThinSlabsKeepEveryExtremePoint) {
     // Random points in a 6 m x 6 m x 30 um slab: sliver side faces. Whatever the triangulation,
-    // the hull's vertices must span the input (what collision uses): compare support functions.
+    // the hull's vertices must span the input (what collision uses) to Bullet's grid on each axis:
+    // compare support functions.
     Rng rng(8);
     for (int trial = 0; trial < 20; ++trial) {
         std::vector<Eigen::Vector3d> pts;
@@ -135,7 +154,7 @@ TEST(ConvexHullTest, ThinSlabsKeepEveryExtremePoint) {
             double in = -1e300, hull = -1e300;
             for (const auto& p : pts) in = std::max(in, d.dot(p));
             for (const auto& v : h.mesh.vertices) hull = std::max(hull, d.dot(v));
-            EXPECT_LE(in - hull, 1e-9);
+            EXPECT_LE(in - hull, gridTolerance(pts, d));
         }
     }
 }
