@@ -11,7 +11,8 @@ namespace hbf::geometry {
 namespace {
 
 // Points closer than this fraction of the input's extent to a line or a plane through it count as
-// on it: far below what a mesh's float coordinates can tell apart, far above round-off.
+// on it (round-off of double coordinates). A thicker set that Bullet's grid flattens (a tilted flat
+// mesh read as floats) is flat too: Bullet then gives it two faces.
 constexpr double kFlatness = 1e-9;
 
 // The directions of least spread of a point set, from its scatter matrix: col(2) the normal of the

@@ -139,6 +139,32 @@ TEST_F(UrdfLoadingTest, MeshesResolveRelativeAndPackagePaths) {
     EXPECT_NE(missing.find("file not found"), std::string::npos) << missing;
 }
 
+TEST_F(UrdfLoadingTest, LinkMeshesBecomeTheirHullAndFlatOnesAreRefused) {
+    // A tetrahedron with a point inside and one on an edge: the hull keeps the four corners.
+    write("meshes/cloud.obj",
+          "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nv 0.02 0.02 0.02\nv 0.05 0 0\n"
+          "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 5 6\n");
+    const RobotModel r = RobotModel::fromUrdfString(
+        oneLinkRobot(
+            R"(<collision><geometry><mesh filename="meshes/cloud.obj"/></geometry></collision>)"),
+        dir_);
+    const Link& arm = r.links()[static_cast<std::size_t>(r.linkIndex("arm"))];
+    ASSERT_EQ(arm.collision.size(), 1u);
+    EXPECT_EQ(arm.collision[0].shape.mesh->vertices.size(), 4u);
+    EXPECT_EQ(arm.collision[0].shape.mesh->triangles.size(), 4u);
+
+    // A square tilted out of every axis plane is flat, whatever the rounding of its coordinates.
+    write("meshes/flat.obj",
+          "v 0 0 0\nv 0.06 0.08 0\nv 0.06 0.08 0.1\nv 0 0 0.1\nf 1 2 3\nf 1 3 4\n");
+    const std::string flat = loadError(
+        oneLinkRobot(
+            R"(<collision><geometry><mesh filename="meshes/flat.obj"/></geometry></collision>)"),
+        dir_);
+    EXPECT_NE(flat.find("link 'arm': mesh 'meshes/flat.obj' is flat or degenerate"),
+              std::string::npos)
+        << flat;
+}
+
 TEST_F(UrdfLoadingTest, DisableCollisionsElementsAddFilteredPairs) {
     const std::string base = R"(<robot name="r"><link name="a"/><link name="b"/><link name="tcp"/>
         <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
@@ -151,9 +177,20 @@ TEST_F(UrdfLoadingTest, DisableCollisionsElementsAddFilteredPairs) {
         dir_);
     EXPECT_TRUE(
         filtered.isSelfCollisionFiltered(filtered.linkIndex("a"), filtered.linkIndex("tcp")));
+    // Errors name the file, the element's line and the element.
     const std::string msg =
-        loadError(base + R"(<disable_collisions link1="a" link2="ghost"/></robot>)", dir_);
-    EXPECT_NE(msg.find("ghost"), std::string::npos) << msg;
+        loadError(base + "\n\n<disable_collisions link1=\"a\" link2=\"ghost\"/></robot>", dir_);
+    EXPECT_NE(msg.find("test.urdf:5: <disable_collisions link1=\"a\" link2=\"ghost\">"),
+              std::string::npos)
+        << msg;
+    const std::string half = loadError(base + "\n<disable_collisions link1=\"a\"/></robot>", dir_);
+    EXPECT_NE(half.find("test.urdf:4: <disable_collisions>: missing attribute 'link2'"),
+              std::string::npos)
+        << half;
+    // Elements in CDATA or comments are text, not elements.
+    const RobotModel quoted = RobotModel::fromUrdfString(
+        base + R"(<![CDATA[<disable_collisions link1="a" link2="tcp"/>]]></robot>)", dir_);
+    EXPECT_FALSE(quoted.isSelfCollisionFiltered(quoted.linkIndex("a"), quoted.linkIndex("tcp")));
 }
 
 TEST_F(UrdfLoadingTest, ContinuousJointsWrapInsteadOfClamping) {
