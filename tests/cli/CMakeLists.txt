@@ -48,7 +48,7 @@ hbf_add_cli_test(plan_bad_max_iterations EXIT 2 STDERR "hbf plan: --max-iteratio
 hbf_add_cli_test(bench_bad_trials EXIT 2 STDERR "hbf bench: --trials: '0' is not a positive integer" ARGS bench scenes/blocksworld/sussman.json --trials 0)
 hbf_add_cli_test(bench_bad_jobs EXIT 2 STDERR "hbf bench: --jobs: '999' is not an integer from 1 to 256" ARGS bench scenes/blocksworld/sussman.json --jobs 999)
 hbf_add_cli_test(plan_syntax_error EXIT 2 STDERR "syntax-error\\.json:4:3: initial\\[0\\]: malformed JSON: expected ','" ARGS plan tests/data/blocksworld/syntax-error.json)
-hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "field 'initial\\[1\\]\\[1\\]': a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
+hbf_add_cli_test(plan_bad_field EXIT 2 STDERR "bad-block-name\\.json:1:[0-9]+: initial\\[1\\]\\[1\\]: a block name must be a string" ARGS plan tests/data/blocksworld/bad-block-name.json)
 hbf_add_cli_test(plan_unknown_kind EXIT 2 STDERR "unknown-kind\\.json:1:10: kind: unknown kind 'warehouse' \\(expected 'tabletop' or 'blocksworld'\\)" ARGS plan tests/data/blocksworld/unknown-kind.json)
 hbf_add_cli_test(plan_bad_heuristic EXIT 2 STDERR "unknown heuristic 'fast'" ARGS plan scenes/blocksworld/sussman.json --heuristic fast)
 
