@@ -3,5 +3,5 @@ hbf_core_library(blocksworld SOURCES
   BlocksWorldDomain.cpp
   BlocksWorldLoader.cpp
   PUBLIC hbf_planner
-  PRIVATE hbf_io nlohmann_json::nlohmann_json
+  PRIVATE hbf_io
 )

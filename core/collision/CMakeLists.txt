@@ -2,6 +2,7 @@ hbf_core_library(collision SOURCES
   BulletShape.cpp
   ConvexCore.cpp
   CollisionWorld.cpp
+  CollisionWorldSegments.cpp
   PairTest.cpp
   RobotGeometry.cpp
   SweptVolume.cpp

@@ -1,7 +1,8 @@
+# Convex hulls are Bullet's (LinearMath's btConvexHullComputer).
 hbf_core_library(geometry
   SOURCES ConvexHull.cpp IsolatedMeshImporter.cpp MeshBuffer.cpp MeshLoader.cpp Pose.cpp Shape.cpp
   PUBLIC Eigen3::Eigen
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp hbf_dep_bullet)
 
 # The child process that runs assimp for IsolatedMeshImporter (docs/reliability.md). Only the
 # reader's sources: it must not depend on hbf_geometry, which depends on it being built.
