@@ -1,6 +1,11 @@
 # The tabletop manipulation domain (DESIGN.md §3, docs/manipulation.md): world, constraints,
-# action templates, samplers and the independent plan validator.
+# action templates, the samplers and the stages they are composed of, and the independent plan
+# validator.
 target_sources(hbf_core PRIVATE
+  ApproachRetreat.cpp
+  AttributeSampler.cpp
+  DomainSampler.cpp
+  GraspGenerator.cpp
   LazySweep.cpp
   ManipulationConstraints.cpp
   ManipulationDomain.cpp
@@ -8,6 +13,17 @@ target_sources(hbf_core PRIVATE
   ManipulationPlanValidator.cpp
   ManipulationSamplers.cpp
   ManipulationWorld.cpp
+  MotionSampler.cpp
+  MotionStrategies.cpp
+  PathChecks.cpp
+  PickConfiguration.cpp
+  PickSampler.cpp
+  PlaceStage.cpp
+  PlacementGenerator.cpp
+  PushStage.cpp
+  PutDownSampler.cpp
+  RelocateSampler.cpp
+  SweepClearSampler.cpp
   TabletopPlanningProblem.cpp
   TabletopProblem.cpp
 )

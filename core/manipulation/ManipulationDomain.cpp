@@ -1,6 +1,7 @@
 #include "manipulation/ManipulationDomain.h"
 
 #include "manipulation/CollisionFreeConstraint.h"
+#include "manipulation/GraspGenerator.h"
 #include "manipulation/HandContextConstraint.h"
 #include "manipulation/InRegionConstraint.h"
 #include "manipulation/OnConstraint.h"
@@ -34,47 +35,6 @@ std::string call(const char* f, const std::string& a) {
 }
 
 }  // namespace
-
-std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int object) {
-    std::vector<geometry::Pose> out;
-    if (world.isPusher()) return out;
-    const Eigen::AlignedBox3d b = world.objectShape(object).localBounds();
-    const double top = b.max().z();
-    const double height = b.max().z() - b.min().z();
-    // Fingertips reach at most 2.5 cm (or half the height) below the top: clear of the support.
-    const double depth = std::min(0.5 * height, 0.025);
-    const geometry::ShapeKind kind = world.objectShape(object).kind;
-    const int yaws =
-        kind == geometry::ShapeKind::Cylinder || kind == geometry::ShapeKind::Sphere ? 4 : 2;
-    for (int k = 0; k < yaws; ++k) {
-        const double yaw = k * std::numbers::pi / yaws;
-        geometry::Pose g = geometry::Pose::Identity();
-        g.linear() = robot::IkTarget::topDownRotation(yaw);
-        g.translation() = Eigen::Vector3d(0, 0, top - depth);
-        if (world.fingersFit(object, g.linear().col(1))) out.push_back(g);
-    }
-    if (world.topGraspsOnly()) return out;
-    // Side grasps: the tool's z axis horizontal, pointing into the object from each of its four
-    // sides, fingers closing horizontally, at the height of the centre.
-    const double zc = 0.5 * (b.min().z() + b.max().z());
-    for (int k = 0; k < 4; ++k) {
-        const double a = k * std::numbers::pi / 2;
-        const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);  // approach direction
-        const double half = std::abs(dir.x()) > 0.5 ? b.max().x() : b.max().y();
-        Eigen::Matrix3d r;
-        const Eigen::Vector3d zAxis = dir;
-        const Eigen::Vector3d xAxis = Eigen::Vector3d::UnitZ();
-        const Eigen::Vector3d yAxis = zAxis.cross(xAxis);
-        r.col(0) = xAxis;
-        r.col(1) = yAxis;
-        r.col(2) = zAxis;
-        geometry::Pose g = geometry::Pose::Identity();
-        g.linear() = r;
-        g.translation() = -dir * (half - std::min(half, 0.025)) + Eigen::Vector3d(0, 0, zc);
-        if (world.fingersFit(object, g.linear().col(1))) out.push_back(g);
-    }
-    return out;
-}
 
 ManipulationDomain::ManipulationDomain(std::shared_ptr<const ManipulationWorld> world,
                                        planner::Problem& problem)
@@ -342,55 +302,6 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     if (r.solved()) out = r.q;
     ik_[std::move(key)] = IkEntry{out, options.maxAttempts};
     return out;
-}
-
-const std::vector<Eigen::VectorXd>& ManipulationDomain::retreat(const Eigen::VectorXd& q,
-                                                                const planner::Control& control) {
-    std::vector<double> key(q.data(), q.data() + q.size());
-    if (auto it = retreats_.find(key); it != retreats_.end()) return it->second;
-    const ManipulationWorld& w = *world_;
-    robot::IkOptions o = w.ik().options();
-    o.maxAttempts = 1;  // from the seed only: no random restarts, no use of the run's generator
-    o.positionTolerance = o.orientationTolerance = 1e-4;
-    o.cancel = [&control] { return control.shouldStop(); };
-    const robot::InverseKinematics solver(w.robot(), o);
-    Rng unused(0);
-    bool cancelled = false;
-    auto solveNear = [&](const geometry::Pose& t,
-                         const Eigen::VectorXd& seed) -> std::optional<Eigen::VectorXd> {
-        counters_->add(counters_->ikCalls);
-        const robot::IkResult r =
-            solver.solve(robot::IkTarget::fullPose(t), w.base(), seed, unused);
-        if (r.status == robot::IkResult::Status::Cancelled) cancelled = true;
-        if (!r.solved()) return std::nullopt;
-        return r.q;
-    };
-    // In steps of at most 2 cm, each seeded from the one before, and refused when a joint jumps
-    // more than kRetreatMaxJointStep between neighbours: the straight joint segment between two
-    // solutions on different IK branches swings the hand through what it just released (p3
-    // seed 6: the wrist turned 1.8 rad backing out of a side grasp, so every motion leaving that
-    // placement swept through the placed block and the block could never be left).
-    constexpr double kRetreatMaxJointStep = 0.3;
-    std::vector<Eigen::VectorXd> out;
-    Eigen::VectorXd at = q;
-    auto move = [&](const Eigen::Vector3d& by, int steps) {
-        geometry::Pose t = w.toolPose(at);
-        for (int k = 0; k < steps; ++k) {
-            t.translation() += by / steps;
-            const auto next = solveNear(t, at);
-            if (!next || (*next - at).cwiseAbs().maxCoeff() > kRetreatMaxJointStep) return false;
-            at = *next;
-        }
-        return true;
-    };
-    const Eigen::Vector3d back = -0.08 * w.toolPose(q).linear().col(2);
-    if (move(back, 4)) {
-        const Eigen::VectorXd backedOut = at;
-        if (move(Eigen::Vector3d(0, 0, 0.05), 3)) out = {backedOut, at};
-    }
-    static const std::vector<Eigen::VectorXd> kNone;
-    if (cancelled) return kNone;  // not memoised: the next call tries again
-    return retreats_.emplace(std::move(key), std::move(out)).first->second;
 }
 
 }  // namespace hbf::manipulation

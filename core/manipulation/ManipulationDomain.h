@@ -1,6 +1,7 @@
 #pragma once
 
 #include "collision/SweptVolume.h"
+#include "manipulation/ApproachRetreat.h"
 #include "manipulation/DomainCounters.h"
 #include "manipulation/LazySweep.h"
 #include "manipulation/ManipulationLayout.h"
@@ -142,14 +143,13 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng,
                                            const planner::Control& control, int attempts = 0);
 
-    // The retreat of configuration q (not for the pusher): the tool backed out 8 cm along its
-    // approach axis, then raised 5 cm, in IK steps of at most 2 cm each seeded from the one before
-    // (one attempt each, so deterministic in q), on one IK branch (no joint moves more than 0.3 rad
-    // between steps) -- the way a hand leaves or enters a grasp; searchMotion's detours and the
-    // motion estimates start or end with it. {backed out, raised}, or empty when IK finds none.
-    // Memoised by q's joint values (every motion from one state's configuration needs the same).
+    // The retreat of configuration q (ApproachRetreat; not for a robot that cannot grasp): the
+    // way a hand leaves or enters a grasp; the motion strategies' detours and the motion estimates
+    // start or end with it. {backed out, raised}, or empty when IK finds none.
     const std::vector<Eigen::VectorXd>& retreat(const Eigen::VectorXd& q,
-                                                const planner::Control& control);
+                                                const planner::Control& control) {
+        return retreat_.of(q, control);
+    }
 
     // The configuration that picks an object at one of its pose values with one grasp, once it
     // has been looked for (ManipulationSamplers' pickConfiguration): config is kNoId and
@@ -192,14 +192,10 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
         int attempts = 0;  // the restarts the answer was found (or not found) with
     };
     std::map<std::vector<double>, IkEntry> ik_;
-    std::map<std::vector<double>, std::vector<Eigen::VectorXd>> retreats_;
     std::map<std::tuple<int, planner::ValueId, planner::ValueId>, PickConfig> pickConfigs_;
     std::map<std::pair<planner::StateId, int>, std::vector<int>> clearRequests_;
     std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
+    ApproachRetreat retreat_{world_, counters_};
 };
-
-// The grasps the domain offers for an object (tool frame in the object frame): top grasps for
-// every robot, side grasps too for arms (docs/manipulation.md).
-std::vector<geometry::Pose> candidateGrasps(const ManipulationWorld& world, int object);
 
 }  // namespace hbf::manipulation
