@@ -5,6 +5,8 @@
 #include "planner/Control.h"
 #include "util/Random.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace hbf::manipulation {
@@ -20,7 +22,8 @@ const std::vector<Eigen::VectorXd>& ApproachRetreat::of(const Eigen::VectorXd& q
     const ManipulationWorld& w = *world_;
     robot::IkOptions o = w.ik().options();
     o.maxAttempts = 1;  // from the seed only: no random restarts, no use of the run's generator
-    o.positionTolerance = o.orientationTolerance = 1e-4;
+    const ManipulationParams& pm = w.params();
+    o.positionTolerance = o.orientationTolerance = pm.retreatTolerance;
     o.cancel = [&control] { return control.shouldStop(); };
     const robot::InverseKinematics solver(w.robot(), o);
     Rng unused(0);
@@ -34,24 +37,24 @@ const std::vector<Eigen::VectorXd>& ApproachRetreat::of(const Eigen::VectorXd& q
         if (!r.solved()) return std::nullopt;
         return r.q;
     };
-    // A joint that jumps more than this between neighbouring steps means another IK branch.
-    constexpr double kRetreatMaxJointStep = 0.3;
     std::vector<Eigen::VectorXd> out;
     Eigen::VectorXd at = q;
-    auto move = [&](const Eigen::Vector3d& by, int steps) {
+    // In steps of at most retreatStep (the round-off of an exact multiple is not a step more).
+    auto move = [&](const Eigen::Vector3d& by, double length) {
+        const int steps = std::max(1, static_cast<int>(std::ceil(length / pm.retreatStep - 1e-9)));
         geometry::Pose t = w.toolPose(at);
         for (int k = 0; k < steps; ++k) {
             t.translation() += by / steps;
             const auto next = solveNear(t, at);
-            if (!next || (*next - at).cwiseAbs().maxCoeff() > kRetreatMaxJointStep) return false;
+            if (!next || (*next - at).cwiseAbs().maxCoeff() > pm.ikMaxJointStep) return false;
             at = *next;
         }
         return true;
     };
-    const Eigen::Vector3d back = -0.08 * w.toolPose(q).linear().col(2);
-    if (move(back, 4)) {
+    const Eigen::Vector3d back = -pm.retreatBack * w.toolPose(q).linear().col(2);
+    if (move(back, pm.retreatBack)) {
         const Eigen::VectorXd backedOut = at;
-        if (move(Eigen::Vector3d(0, 0, 0.05), 3)) out = {backedOut, at};
+        if (move(Eigen::Vector3d(0, 0, pm.retreatLift), pm.retreatLift)) out = {backedOut, at};
     }
     static const std::vector<Eigen::VectorXd> kNone;
     if (cancelled) return kNone;  // not memoised: the next call tries again

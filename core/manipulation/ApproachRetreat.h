@@ -16,7 +16,8 @@ class ManipulationWorld;
 struct DomainCounters;
 
 // The approach/retreat stage: how a hand leaves (or, reversed, enters) a grasp. From configuration
-// q the tool backs out along its approach axis, then rises, in IK steps each seeded from the one
+// q the tool backs out along its approach axis (manip.retreat.back), then rises
+// (manip.retreat.lift), in IK steps each seeded from the one
 // before (one attempt each, so deterministic in q), on one IK branch (no joint moves more than a
 // bound between steps: the straight joint segment between two solutions on different branches
 // swings the hand through what it just released). The result is {backed out, raised}, or empty

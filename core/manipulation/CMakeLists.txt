@@ -9,6 +9,7 @@ target_sources(hbf_core PRIVATE
   LazySweep.cpp
   ManipulationConstraints.cpp
   ManipulationDomain.cpp
+  ManipulationParams.cpp
   ManipulationPayload.cpp
   ManipulationPlanValidator.cpp
   ManipulationSamplers.cpp

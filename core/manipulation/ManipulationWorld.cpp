@@ -12,6 +12,9 @@ namespace {
 // How far an object's bottom may sit from its support's top and still rest on it: the collision
 // world's penetration tolerance (touching is free, CollisionOptions::tolerance).
 constexpr double kRestTolerance = 1e-4;
+// A hand shape counts as a finger when it reaches within this of the tool frame's depth (the
+// fingertips are at the tool frame), m: a measurement of the hand's geometry.
+constexpr double kFingerReach = 0.01;
 
 Eigen::VectorXd toVector(const std::vector<double>& v) {
     Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
@@ -22,14 +25,14 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
 }  // namespace
 
 std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::Scene& scene,
-                                                                   ManipulationSettings settings) {
+                                                                   ManipulationParams params) {
     std::shared_ptr<ManipulationWorld> w(new ManipulationWorld());
     w->scene_ = scene;
-    w->settings_ = settings;
+    w->params_ = params;
     if (scene.planner.motionResolution)
-        w->settings_.motionResolution = *scene.planner.motionResolution;
+        w->params_.motionResolution = *scene.planner.motionResolution;
     if (scene.planner.samplesPerBatch) {
-        w->settings_.samplesPerBatch =
+        w->params_.samplesPerBatch =
             static_cast<int>(std::max<std::uint64_t>(1, *scene.planner.samplesPerBatch));
     }
     const scene::RobotSpec& spec = scene.robot;
@@ -76,16 +79,16 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     }
     w->collision_.setRobot(collision::RobotGeometry::fromModel(w->robot_, w->base_));
     motion::MotionOptions mo;
-    mo.resolution = w->settings_.motionResolution;
-    mo.checkBudget = w->settings_.motionCheckBudget;
+    mo.resolution = w->params_.motionResolution;
+    mo.checkBudget = w->params_.rrtCheckBudget;
     w->motion_ = std::make_unique<motion::MotionPlanner>(w->collision_, mo);
     // Tight tolerances: an object placed at Pose(q, o, g) must land on the sampled stable pose to
     // well under the collision tolerance (0.1 mm), or it would sink into its support.
     robot::IkOptions io;
-    io.positionTolerance = 1e-6;
-    io.orientationTolerance = 1e-6;
-    io.maxIterations = 40;
-    io.maxAttempts = w->pusher_ ? 3 : 12;
+    io.positionTolerance = w->params_.ikTolerance;
+    io.orientationTolerance = w->params_.ikTolerance;
+    io.maxIterations = w->params_.ikIterations;
+    io.maxAttempts = w->pusher_ ? w->params_.ikPositionOnlyRestarts : w->params_.ikRestarts;
     w->ik_ = std::make_unique<robot::InverseKinematics>(*w->robot_, io);
     // The hand in the tool frame, from the robot's geometry at home (the hand is rigid).
     {
@@ -101,8 +104,9 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
                 s.shape.worldBounds(toolInv * links[static_cast<size_t>(s.link)] * s.origin);
             w->handBoxes_.push_back(box);
             // Fingers are the shapes on one side of the closing axis that reach the tool's depth.
-            if (box.min().y() > 0.0 && box.max().z() > -0.01) left = std::min(left, box.min().y());
-            if (box.max().y() < 0.0 && box.max().z() > -0.01)
+            if (box.min().y() > 0.0 && box.max().z() > -kFingerReach)
+                left = std::min(left, box.min().y());
+            if (box.max().y() < 0.0 && box.max().z() > -kFingerReach)
                 right = std::min(right, -box.max().y());
         }
         if (left < 1e9 && right < 1e9) w->handOpening_ = left + right;
@@ -153,7 +157,7 @@ bool ManipulationWorld::fingersFit(int i, const Eigen::Vector3d& axis) const {
         width = std::abs(axis.x()) * size.x() + std::abs(axis.y()) * size.y() +
                 std::abs(axis.z()) * size.z();
     }
-    return width + 0.002 <= handOpening_;
+    return width + params_.fingerClearance <= handOpening_;
 }
 
 double ManipulationWorld::footprintRadius(int i) const {

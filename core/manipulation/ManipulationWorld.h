@@ -2,6 +2,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "geometry/Pose.h"
+#include "manipulation/ManipulationParams.h"
 #include "motion/MotionPlanner.h"
 #include "robot/InverseKinematics.h"
 #include "robot/RobotModel.h"
@@ -15,19 +16,6 @@
 
 namespace hbf::manipulation {
 
-// Knobs of the tabletop domain; the defaults are what the tests and `hbf plan` use
-// (docs/manipulation.md gives the reasons).
-struct ManipulationSettings {
-    double motionResolution = 0.02;  // joint-space distance between motion checks (m or rad)
-    // Collision checks per RRT-Connect query (motion::MotionOptions::checkBudget): a count, not a
-    // clock, so the same seed gives the same plan on a loaded machine.
-    std::int64_t motionCheckBudget = 100000;
-    int samplesPerBatch = 1;         // new values accepted per fresh sampler call
-    int triesPerSample = 12;         // rejection-sampling candidates per accepted value
-    double pushStandoff = 0.01;      // gap between the pusher and the object before a push, m
-    double relocationRadius = 0.35;  // how far a cleared-away object is sampled from its pose, m
-};
-
 // Everything the manipulation samplers, constraints and the plan validator share about one scene,
 // built once and never changed afterwards (the planner gets an immutable snapshot, DESIGN.md §5):
 // the robot, a collision world over the fixtures and movable objects, the motion planner and the
@@ -38,13 +26,14 @@ class ManipulationWorld {
     // Throws std::invalid_argument naming what cannot be modelled (an unknown robot, a movable
     // mesh without triangles, an initial configuration of the wrong size).
     static std::shared_ptr<const ManipulationWorld> create(const scene::Scene& scene,
-                                                           ManipulationSettings settings = {});
+                                                           ManipulationParams params = {});
 
     ManipulationWorld(const ManipulationWorld&) = delete;
     ManipulationWorld& operator=(const ManipulationWorld&) = delete;
 
     const scene::Scene& scene() const { return scene_; }
-    const ManipulationSettings& settings() const { return settings_; }
+    // The domain's tuning numbers (the scene's planner block applied).
+    const ManipulationParams& params() const { return params_; }
     const robot::RobotModel& robot() const { return *robot_; }
     const collision::CollisionWorld& collision() const { return collision_; }
     const motion::MotionPlanner& motionPlanner() const { return *motion_; }
@@ -108,7 +97,7 @@ class ManipulationWorld {
     ManipulationWorld() = default;
 
     scene::Scene scene_;
-    ManipulationSettings settings_;
+    ManipulationParams params_;
     std::shared_ptr<const robot::RobotModel> robot_;
     collision::CollisionWorld collision_;
     std::unique_ptr<motion::MotionPlanner> motion_;

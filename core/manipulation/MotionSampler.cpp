@@ -21,10 +21,6 @@ using planner::ValueId;
 
 namespace {
 
-// Motions between two values are recomputed at most this often (different states may need
-// different detours around the movable objects).
-constexpr int kMaxMotionsPerPair = 3;
-
 // Whether every object but the one the motion moves is clear of its sweeps in s (one held in s
 // counts as clear: the motion's condition on it asks for it to be put down out of the way, which
 // a new motion would ask too).
@@ -129,7 +125,7 @@ class MotionSampler final : public DomainSampler {
                     break;
                 }
             }
-            if (chosen < 0 && static_cast<int>(known.size()) < kMaxMotionsPerPair) {
+            if (chosen < 0 && static_cast<int>(known.size()) < w().params().motionsPerPair) {
                 std::optional<collision::Attachment> held;
                 if (tag.held >= 0) held = dom.grasp(tag.grasp).attachment();
                 // Holding v's object with v's grasp at the state's configuration may put the

@@ -19,6 +19,9 @@ using planner::SamplerContext;
 namespace {
 
 using Path = std::vector<Eigen::VectorXd>;
+
+// A joint axis whose z component exceeds this is vertical (a unit vector within 8 degrees of z).
+constexpr double kVerticalAxis = 0.99;
 using Objects = std::span<const collision::ObjectPlacement>;
 
 // One motion query, and what the earlier strategies leave for the later ones.
@@ -68,13 +71,15 @@ bool serves(Robots r, const ManipulationWorld& w) {
     return false;
 }
 
-// A random via point about `centre`: each joint moved by up to a quarter of its range (at most 1).
+// A random via point about `centre`: each joint moved by up to a share of its (capped) range.
 Eigen::VectorXd randomVia(MotionQuery& q, const Eigen::VectorXd& centre) {
     const robot::RobotModel& robot = q.w().robot();
+    const ManipulationParams& pm = q.w().params();
     Eigen::VectorXd via = centre;
     const Eigen::VectorXd range = robot.upperLimits() - robot.lowerLimits();
     for (int i = 0; i < via.size(); ++i)
-        via[i] += q.ctx.rng.uniform(-0.25, 0.25) * std::min(range[i], 4.0);
+        via[i] +=
+            q.ctx.rng.uniform(-pm.viaSpread, pm.viaSpread) * std::min(range[i], pm.viaRangeCap);
     return robot.clampToLimits(via);
 }
 
@@ -90,8 +95,9 @@ std::optional<Path> lift(MotionQuery& q, Objects objects) {
     bool lifted = false;
     for (int i = 0; i < robot.dof(); ++i) {
         const robot::Joint& j = robot.joints()[static_cast<size_t>(robot.movableJoint(i))];
-        if (j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) > 0.99) {
-            const double z = std::min(robot.upperLimits()[i], std::max(q.from[i], q.to[i]) + 0.2);
+        if (j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) > kVerticalAxis) {
+            const double z = std::min(robot.upperLimits()[i],
+                                      std::max(q.from[i], q.to[i]) + q.w().params().liftHeight);
             up1[i] = z;
             up2[i] = z;
             lifted = true;
@@ -112,7 +118,7 @@ std::optional<Path> retreatAndApproach(MotionQuery& q, Objects objects) {
     if (r1.empty() || r2.empty()) return std::nullopt;
     const Path cand{q.from, r1[0], r1[1], r2[1], r2[0], q.to};
     if (pathFree(q.w(), cand, q.held, objects)) return cand;
-    for (int k = 0; k < 2 && !q.ctx.control.shouldStop(); ++k) {
+    for (int k = 0; k < q.w().params().retreatViaTries && !q.ctx.control.shouldStop(); ++k) {
         const Eigen::VectorXd via = randomVia(q, 0.5 * (r1[1] + r2[1]));
         const Path c2{q.from, r1[0], r1[1], via, r2[1], r2[0], q.to};
         if (pathFree(q.w(), c2, q.held, objects)) return c2;
@@ -122,7 +128,7 @@ std::optional<Path> retreatAndApproach(MotionQuery& q, Objects objects) {
 
 // Random via points about the middle of the two ends.
 std::optional<Path> viaPoints(MotionQuery& q, Objects objects) {
-    for (int k = 0; k < 3 && !q.ctx.control.shouldStop(); ++k) {
+    for (int k = 0; k < q.w().params().viaTries && !q.ctx.control.shouldStop(); ++k) {
         const Eigen::VectorXd via = randomVia(q, 0.5 * (q.from + q.to));
         Path cand{q.from, via, q.to};
         if (pathFree(q.w(), cand, q.held, objects)) return cand;

@@ -86,7 +86,9 @@ class PickSampler final : public DomainSampler {
         const planner::ValueTable& t =
             dom.problem().variable(dom.layout().pose[static_cast<size_t>(object_)]).values;
         int offered = 0;
-        for (ValueId v = 0; v < t.size() && offered < 3 && !ctx.control.shouldStop(); ++v) {
+        for (ValueId v = 0;
+             v < t.size() && offered < wo.params().regraspKnownPoses && !ctx.control.shouldStop();
+             ++v) {
             if (v == hereValue || t.data(v).empty() || done_.count({v, grasp_})) continue;
             ++offered;
             if (const Action* a = pickAt(ctx, *dom.pose(object_, v), v, grasp_, batch.stats))
@@ -95,13 +97,13 @@ class PickSampler final : public DomainSampler {
         const int support = wo.supportUnder(object_, here);
         if (support < 0) return;
         const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
-        const double r = wo.settings().relocationRadius;
+        const double r = wo.params().relocationRadius;
         const Eigen::Vector2d c = here.translation().head<2>();
         const Eigen::Vector2d lo = (c.array() - r).max(box.min().head<2>().array());
         const Eigen::Vector2d hi = (c.array() + r).min(box.max().head<2>().array());
         int accepted = 0;
-        for (int k = 0;
-             k < wo.settings().triesPerSample && accepted < wo.settings().samplesPerBatch; ++k) {
+        for (int k = 0; k < wo.params().triesPerSample && accepted < wo.params().samplesPerBatch;
+             ++k) {
             if (ctx.control.shouldStop()) break;
             const geometry::Pose p =
                 geometry::makePose(ctx.rng.uniform(lo.x(), hi.x()), ctx.rng.uniform(lo.y(), hi.y()),
@@ -160,13 +162,14 @@ class PickSampler final : public DomainSampler {
                      dom.problem().variable(l.grasp).values.label(g)});
         a.args = {qv, object_, g, pv};
         a.preconditions = {dom.atConfig(qv), dom.handEmpty(), dom.poseIs(object_, pv)};
-        // Nothing may rest on the object when it is lifted: the volume of the object raised by
-        // 1 cm is a one-sample sweep, and every other object must be CollisionFree of it (an object
-        // stacked on top intersects it and has to be moved first, as in the paper's P4).
+        // Nothing may rest on the object when it is lifted: the volume of the object raised a
+        // little (manip.pick.lift_check) is a one-sample sweep, and every other object must be
+        // CollisionFree of it (an object stacked on top intersects it and has to be moved first, as
+        // in the paper's P4).
         if (w().objectCount() > 1) {
             const geometry::Pose tool = w().toolPose(q);
             geometry::Pose up = geometry::Pose::Identity();
-            up.translation().z() = 0.01;
+            up.translation().z() = w().params().pickLiftCheck;
             const collision::Attachment lifted{object_,
                                                tool.inverse() * up * tool * gi.attachment().grasp};
             MotionRecord lift;

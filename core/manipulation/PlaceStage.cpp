@@ -14,13 +14,6 @@ using planner::SamplerContext;
 using planner::ValueId;
 using Target = RelocationTarget;
 
-namespace {
-
-// IK restarts for a placement drawn at random (ManipulationDomain::solveIk; arms have 12).
-constexpr int kPlaceIkAttempts = 8;
-
-}  // namespace
-
 bool placeAt(ManipulationDomain& dom, SamplerContext& ctx, int object, const Target& target,
              const geometry::Pose& p, ValueId v, ValueId g, ValueId baseValue, SampleBatch& batch) {
     const ManipulationLayout& l = dom.layout();
@@ -28,7 +21,8 @@ bool placeAt(ManipulationDomain& dom, SamplerContext& ctx, int object, const Tar
     // Fewer IK restarts for a drawn placement: another draw replaces one that fails, and such
     // failures, each costing every restart, can be most of a crowded scene's IK. An exact pose
     // (a regrasp's, a pick's elsewhere) has no replacement: all of them.
-    const int attempts = target.kind == Target::Kind::ExactPose ? 0 : kPlaceIkAttempts;
+    const int attempts =
+        target.kind == Target::Kind::ExactPose ? 0 : dom.world().params().ikPlaceRestarts;
     const auto q = dom.solveIk(p * gi.toolInObject, ctx.rng, ctx.control, attempts);
     if (!q) {
         batch.stats.reject("no IK solution");

@@ -13,16 +13,9 @@ using planner::SamplerContext;
 using planner::ValueId;
 using Target = RelocationTarget;
 
-namespace {
-
-// How far free placements keep from an arm's base, horizontally, m.
-constexpr double kArmMinPlacementReach = 0.3;
-
-}  // namespace
-
 bool tooCloseToTheBase(const ManipulationWorld& w, const geometry::Pose& p) {
     if (w.isPusher() || w.topGraspsOnly()) return false;
-    return (p.translation() - w.base().translation()).head<2>().norm() < kArmMinPlacementReach;
+    return (p.translation() - w.base().translation()).head<2>().norm() < w.params().minBaseDistance;
 }
 
 bool PlacementGenerator::satisfies(ValueId v) const {
@@ -53,7 +46,7 @@ std::optional<geometry::Pose> PlacementGenerator::propose(
     if (pushes() && !current) yaw = 0.0;
     // Half the placements are axis-aligned: a box turned by an arbitrary yaw often does not fit
     // a narrow region (a 5 cm cube needs 7 cm at 45 degrees).
-    if (!pushes() && ctx.rng.uniform01() < 0.5)
+    if (!pushes() && ctx.rng.uniform01() < wo.params().axisAlignedShare)
         yaw = std::round(yaw / (std::numbers::pi / 2)) * (std::numbers::pi / 2);
     const double margin = pushes() ? wo.footprintRadius(object_) : 0.0;
     Eigen::Vector2d lo, hi;
@@ -76,7 +69,7 @@ std::optional<geometry::Pose> PlacementGenerator::propose(
         case Target::Kind::OnObject: {
             const Eigen::AlignedBox3d box = wo.objectShape(target_.base).worldBounds(*basePose);
             const Eigen::Vector2d c = basePose->translation().head<2>();
-            const Eigen::Vector2d half = 0.25 * (box.max() - box.min()).head<2>();
+            const Eigen::Vector2d half = wo.params().stackArea * (box.max() - box.min()).head<2>();
             lo = c - half;
             hi = c + half;
             top = box.max().z();
@@ -108,7 +101,7 @@ std::optional<geometry::Pose> PlacementGenerator::propose(
                 support = wo.supportFixtures().front();
             if (support < 0) return std::nullopt;
             const Eigen::AlignedBox3d box = wo.fixtureTopBox(support);
-            const double r = wo.settings().relocationRadius;
+            const double r = wo.params().relocationRadius;
             lo = (centre.array() - r).max(box.min().head<2>().array());
             hi = (centre.array() + r).min(box.max().head<2>().array());
             top = box.max().z();

@@ -20,15 +20,11 @@ using Target = RelocationTarget;
 
 namespace {
 
-// Gap kept between the pusher and the object it pushes: contact without interpenetration (the
-// collision world lets bodies touch up to 0.1 mm, CollisionOptions::tolerance).
-constexpr double kPushContactGap = 0.001;
-// Hand pushes (gripper, arm): the hand's lowest point this far above the object's bottom (clear of
-// the support), IK waypoints this far apart along the push, and the largest joint change allowed
-// between neighbouring waypoints (rad or m; a larger one means the IK jumped to another branch).
-constexpr double kHandPushClearance = 0.005;
-constexpr double kHandPushStep = 0.02;
-constexpr double kHandPushMaxJointStep = 0.3;
+// A push shorter than this moves nothing, m.
+constexpr double kMinPushLength = 1e-4;
+// A realised end pose within this of the requested one (m and rad) is the requested one: IK
+// round-off, not a different pose.
+constexpr double kSamePose = 1e-9;
 
 }  // namespace
 
@@ -39,10 +35,10 @@ bool PushStage::push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v,
     Eigen::Vector3d delta = p2.translation() - p1.translation();
     delta.z() = 0;
     const double dist = delta.norm();
-    if (dist < 1e-4) return false;
+    if (dist < kMinPushLength) return false;
     const Eigen::Vector3d dir = delta / dist;
     const double reach = objectReach(p1, dir);
-    const double contact = pusherRadius() + reach + kPushContactGap;
+    const double contact = pusherRadius() + reach + wo.params().pushContactGap;
     const double toolZ = wo.toolPose(wo.homeConfiguration()).translation().z();
     auto toolAt = [&](const Eigen::Vector3d& c) {
         geometry::Pose t = geometry::Pose::Identity();
@@ -50,8 +46,8 @@ bool PushStage::push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v,
         return t;
     };
     const auto q1 =
-        dom.solveIk(toolAt(p1.translation() - dir * (contact + wo.settings().pushStandoff)),
-                    ctx.rng, ctx.control);
+        dom.solveIk(toolAt(p1.translation() - dir * (contact + wo.params().pushStandoff)), ctx.rng,
+                    ctx.control);
     const auto qc = dom.solveIk(toolAt(p1.translation() - dir * contact), ctx.rng, ctx.control);
     const auto q2 = dom.solveIk(toolAt(p2.translation() - dir * contact), ctx.rng, ctx.control);
     if (!q1 || !qc || !q2) {
@@ -95,10 +91,10 @@ bool PushStage::pushAction(const planner::State& s, planner::SampleBatch& batch,
         return false;
     }
     batch.stats.accept();
-    const ValueId endValue =
-        target_.kind == Target::Kind::ExactPose && geometry::approxEqual(end, p2, 1e-9, 1e-9)
-            ? target_.pose
-            : dom.addPose(object_, end);
+    const ValueId endValue = target_.kind == Target::Kind::ExactPose &&
+                                     geometry::approxEqual(end, p2, kSamePose, kSamePose)
+                                 ? target_.pose
+                                 : dom.addPose(object_, end);
     if (target_.kind == Target::Kind::ExactPose && endValue != target_.pose) {
         // The realised pose missed the requested one by IK round-off: it does not achieve p_o =
         // v.
@@ -154,14 +150,14 @@ bool PushStage::handPush(SamplerContext& ctx, const geometry::Pose& p1, ValueId 
     Eigen::Vector3d delta = p2.translation() - p1.translation();
     delta.z() = 0;
     const double dist = delta.norm();
-    if (dist < 1e-4) return false;
+    if (dist < kMinPushLength) return false;
     const Eigen::Vector3d dir = delta / dist;
     const Eigen::AlignedBox3d ob = wo.objectShape(object_).worldBounds(p1);
     const double bottom = ob.min().z(), top = ob.max().z();
     double tip = -1e9;
     for (const Eigen::AlignedBox3d& b : wo.handBoxes()) tip = std::max(tip, b.max().z());
     // Tool z points down: a hand point at tool depth z is at world height toolZ - z.
-    const double toolZ = bottom + kHandPushClearance + tip;
+    const double toolZ = bottom + wo.params().handPushClearance + tip;
     double front = -1e9;
     for (const Eigen::AlignedBox3d& b : wo.handBoxes()) {
         if (toolZ - b.min().z() < bottom || toolZ - b.max().z() > top) continue;
@@ -171,7 +167,7 @@ bool PushStage::handPush(SamplerContext& ctx, const geometry::Pose& p1, ValueId 
         batch.stats.reject("the hand cannot reach the object's height");
         return false;
     }
-    const double contact = objectReach(p1, dir) + front + kPushContactGap;
+    const double contact = objectReach(p1, dir) + front + wo.params().pushContactGap;
     const double yaw = std::atan2(dir.y(), dir.x());
     auto toolAt = [&](const Eigen::Vector3d& c) {
         geometry::Pose t = geometry::Pose::Identity();
@@ -189,19 +185,18 @@ bool PushStage::handPush(SamplerContext& ctx, const geometry::Pose& p1, ValueId 
         const robot::IkResult r =
             near.solve(robot::IkTarget::fullPose(t, false), wo.base(), seed, ctx.rng);
         // A continuous chain: no joint jumps by more than this between neighbours.
-        if (!r.solved() || (r.q - seed).cwiseAbs().maxCoeff() > kHandPushMaxJointStep)
+        if (!r.solved() || (r.q - seed).cwiseAbs().maxCoeff() > wo.params().ikMaxJointStep)
             return std::nullopt;
         return r.q;
     };
     const Eigen::Vector3d c0 = p1.translation() - dir * contact;
-    const auto q1 =
-        dom.solveIk(toolAt(c0 - dir * wo.settings().pushStandoff), ctx.rng, ctx.control);
+    const auto q1 = dom.solveIk(toolAt(c0 - dir * wo.params().pushStandoff), ctx.rng, ctx.control);
     if (!q1) {
         batch.stats.reject("no IK solution");
         return false;
     }
     std::vector<Eigen::VectorXd> path{*q1};
-    const int steps = std::max(1, static_cast<int>(std::ceil(dist / kHandPushStep)));
+    const int steps = std::max(1, static_cast<int>(std::ceil(dist / wo.params().handPushStep)));
     for (int k = 0; k <= steps && !ctx.control.shouldStop(); ++k) {
         const auto q = solveNear(toolAt(c0 + dir * (dist * k / steps)), path.back());
         if (!q) {

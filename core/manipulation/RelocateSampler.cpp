@@ -65,8 +65,9 @@ class RelocateSampler final : public DomainSampler {
             if (clearOfOthers(v)) accepted += made;
         }
         if (target_.kind == Target::Kind::ExactPose) return batch;
-        const int wanted = w().settings().samplesPerBatch;
-        const int tries = wanted * w().settings().triesPerSample;
+        const int wanted = w().params().samplesPerBatch;
+        const int tries = wanted * w().params().triesPerSample;
+        const int firstDraws = static_cast<int>(tries * w().params().clearOthersShare);
         for (int k = 0; k < tries && accepted < wanted && !ctx.control.shouldStop(); ++k) {
             const auto p = placements_.propose(ctx, currentPose, basePose);
             if (!p) {
@@ -74,8 +75,8 @@ class RelocateSampler final : public DomainSampler {
                 break;
             }
             if (!placements_.check(*p, basePose, batch.stats)) continue;
-            // The first half of the draws must also clear the other sweeps (see clearRequests).
-            if (k < tries / 2 && !clearOfOthers(*p)) {
+            // The first draws must also clear the other sweeps (see clearRequests).
+            if (k < firstDraws && !clearOfOthers(*p)) {
                 batch.stats.reject("inside another swept volume it must clear");
                 continue;
             }
@@ -95,7 +96,9 @@ class RelocateSampler final : public DomainSampler {
         std::vector<int>& asked = d().clearRequests(ctx.stateId, object_);
         if (std::find(asked.begin(), asked.end(), target_.motion) == asked.end())
             asked.push_back(target_.motion);
-        for (auto it = asked.rbegin(); it != asked.rend() && others_.size() < 8; ++it)
+        for (auto it = asked.rbegin();
+             it != asked.rend() && static_cast<int>(others_.size()) < w().params().otherSweeps;
+             ++it)
             if (*it != target_.motion) others_.push_back(*it);
     }
 
@@ -115,7 +118,8 @@ class RelocateSampler final : public DomainSampler {
         const planner::ValueTable& t =
             d().problem().variable(d().layout().pose[static_cast<size_t>(object_)]).values;
         std::vector<ValueId> rest;
-        for (ValueId v = 0; v < t.size() && static_cast<int>(candidates.size()) < 3; ++v) {
+        const int known = w().params().knownPoses;
+        for (ValueId v = 0; v < t.size() && static_cast<int>(candidates.size()) < known; ++v) {
             if (v == current || t.data(v).empty() || offered_.count({current, v})) continue;
             if (!placements_.satisfies(v)) continue;
             if (clearOfOthers(v))
@@ -123,7 +127,7 @@ class RelocateSampler final : public DomainSampler {
             else
                 rest.push_back(v);
         }
-        for (size_t i = 0; i < rest.size() && candidates.size() < 3; ++i)
+        for (size_t i = 0; i < rest.size() && static_cast<int>(candidates.size()) < known; ++i)
             candidates.push_back(rest[i]);
         return candidates;
     }

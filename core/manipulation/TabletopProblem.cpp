@@ -7,14 +7,13 @@
 
 namespace hbf::manipulation {
 
-TabletopProblem buildTabletopProblem(const scene::Scene& scene,
-                                     const ManipulationSettings& settings) {
+TabletopProblem buildTabletopProblem(const scene::Scene& scene, const ManipulationParams& params) {
     TabletopProblem out;
     auto problem = std::make_unique<TabletopPlanningProblem>();
     TabletopPlanningProblem& p = *problem;
     out.problem = std::move(problem);
     p.name = scene.name.empty() ? "tabletop" : scene.name;
-    auto world = ManipulationWorld::create(scene, settings);
+    auto world = ManipulationWorld::create(scene, params);
     out.domain = std::make_shared<ManipulationDomain>(world, p);
     p.attach(world, out.domain->countersPtr());
     ManipulationDomain& d = *out.domain;
@@ -74,8 +73,8 @@ TabletopProblem buildTabletopProblem(const scene::Scene& scene,
 }
 
 std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene,
-                                               const ManipulationSettings& settings) {
-    return buildTabletopProblem(scene, settings).problem;
+                                               const ManipulationParams& params) {
+    return buildTabletopProblem(scene, params).problem;
 }
 
 }  // namespace hbf::manipulation

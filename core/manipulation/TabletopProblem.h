@@ -19,10 +19,10 @@ struct TabletopProblem {
 // Builds the variables, templates, initial state, goal and samplers of a loaded scene
 // (docs/manipulation.md). Throws std::invalid_argument naming what cannot be modelled.
 TabletopProblem buildTabletopProblem(const scene::Scene& scene,
-                                     const ManipulationSettings& settings = {});
+                                     const ManipulationParams& params = {});
 
 // The same, for callers that only run the planner (the `hbf plan` dispatch).
 std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene,
-                                               const ManipulationSettings& settings = {});
+                                               const ManipulationParams& params = {});
 
 }  // namespace hbf::manipulation
