@@ -290,8 +290,8 @@ std::optional<Eigen::VectorXd> ManipulationDomain::solveIk(const geometry::Pose&
     if (auto it = ik_.find(key);
         it != ik_.end() && (it->second.q || it->second.attempts >= options.maxAttempts))
         return it->second.q;
-    const robot::IkTarget target = w.isPusher() ? robot::IkTarget::position(tool.translation())
-                                                : robot::IkTarget::fullPose(tool, false);
+    const robot::IkTarget target = !w.canGrasp() ? robot::IkTarget::position(tool.translation())
+                                                 : robot::IkTarget::fullPose(tool, false);
     options.cancel = [&control] { return control.shouldStop(); };
     const robot::InverseKinematics solver(w.robot(), options);
     // Seeded from home: solutions near one configuration keep motions between them short.

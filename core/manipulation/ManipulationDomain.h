@@ -138,8 +138,8 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
                         int motion);
     // IK for a tool pose, cached by the pose's exact coordinates: a configuration, or nullopt when
     // none was found (also cached: the same target is not retried with as many attempts or
-    // fewer). `attempts` (0: the world's IK setting, manip.ik.restarts) bounds the random restarts; a
-    // failure cached with fewer attempts than a later call asks for is solved again.
+    // fewer). `attempts` (0: the world's IK setting, manip.ik.restarts) bounds the random restarts;
+    // a failure cached with fewer attempts than a later call asks for is solved again.
     std::optional<Eigen::VectorXd> solveIk(const geometry::Pose& tool, Rng& rng,
                                            const planner::Control& control, int attempts = 0);
 

@@ -43,17 +43,17 @@ void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
             if (eq.var() == l.config) return makeMotionSampler(dom, eq.value());
             if (eq.var() == l.holding) {
                 if (eq.value() == l.holdingNone)
-                    return w.isPusher() ? nullptr : makePutDownSampler(dom);
+                    return w.canGrasp() ? makePutDownSampler(dom) : nullptr;
                 const int o = indexOf(l.holdingObject, eq.value());
-                return w.isPusher() ? nullptr : makePickSampler(dom, o, kNoId);
+                return w.canGrasp() ? makePickSampler(dom, o, kNoId) : nullptr;
             }
             if (eq.var() == l.grasp) {
-                if (eq.value() == l.graspNone || w.isPusher()) return nullptr;
+                if (eq.value() == l.graspNone || !w.canGrasp()) return nullptr;
                 return makePickSampler(dom, dom->grasp(eq.value()).object, eq.value());
             }
             if (const int o = indexOf(l.pose, eq.var()); o >= 0) {
                 if (eq.value() == l.poseHeld[static_cast<size_t>(o)]) {
-                    return w.isPusher() ? nullptr : makePickSampler(dom, o, kNoId);
+                    return w.canGrasp() ? makePickSampler(dom, o, kNoId) : nullptr;
                 }
                 Target t;
                 t.kind = Target::Kind::ExactPose;
@@ -84,7 +84,7 @@ void registerSamplers(const std::shared_ptr<ManipulationDomain>& domain) {
                                const auto& k = static_cast<const OnConstraint&>(c);
                                Target t;
                                if (k.baseObject() >= 0) {
-                                   if (dom->world().isPusher()) return nullptr;
+                                   if (!dom->world().canGrasp()) return nullptr;
                                    t.kind = Target::Kind::OnObject;
                                    t.base = k.baseObject();
                                } else {

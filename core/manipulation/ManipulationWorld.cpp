@@ -56,15 +56,7 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
         throw std::invalid_argument("scene '" + scene.name +
                                     "': robot.home has the wrong number of values");
     }
-    // A robot whose joints are all prismatic and horizontal moves a tool of fixed orientation in
-    // the plane: the disk pusher.
-    bool planar = true;
-    for (int i = 0; i < model.dof(); ++i) {
-        const robot::Joint& j = model.joints()[static_cast<size_t>(model.movableJoint(i))];
-        planar = planar && j.type == robot::JointType::Prismatic && std::abs(j.axis.z()) < 1e-9;
-    }
-    w->pusher_ = planar;
-    w->topOnly_ = !planar && model.dof() <= 4;
+    w->capabilities_ = spec.effectiveCapabilities();
 
     for (const scene::Fixture& f : scene.fixtures)
         w->collision_.addFixture(f.id, f.shape.shape, f.pose.isometry());
@@ -88,7 +80,7 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     io.positionTolerance = w->params_.ikTolerance;
     io.orientationTolerance = w->params_.ikTolerance;
     io.maxIterations = w->params_.ikIterations;
-    io.maxAttempts = w->pusher_ ? w->params_.ikPositionOnlyRestarts : w->params_.ikRestarts;
+    io.maxAttempts = w->canGrasp() ? w->params_.ikRestarts : w->params_.ikPositionOnlyRestarts;
     w->ik_ = std::make_unique<robot::InverseKinematics>(*w->robot_, io);
     // The hand in the tool frame, from the robot's geometry at home (the hand is rigid).
     {
@@ -110,9 +102,10 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
                 right = std::min(right, -box.max().y());
         }
         if (left < 1e9 && right < 1e9) w->handOpening_ = left + right;
+        if (w->capabilities_.fingerGap) w->handOpening_ = *w->capabilities_.fingerGap;
     }
     for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
-        w->pushOnly_.push_back(!w->pusher_ && w->handOpening_ > 0.0 &&
+        w->pushOnly_.push_back(w->canGrasp() && w->handOpening_ > 0.0 &&
                                !w->fingersFit(o, Eigen::Vector3d::UnitX()) &&
                                !w->fingersFit(o, Eigen::Vector3d::UnitY()));
     }

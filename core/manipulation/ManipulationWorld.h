@@ -42,11 +42,12 @@ class ManipulationWorld {
     const Eigen::VectorXd& initialConfiguration() const { return initial_; }
     const Eigen::VectorXd& homeConfiguration() const { return home_; }
 
-    // The disk pusher (its tool has a fixed orientation and position-only IK) pushes; every other
-    // robot picks and places.
-    bool isPusher() const { return pusher_; }
-    // Robots that can only hold the tool pointing down (the floating x-y-z-yaw gripper).
-    bool topGraspsOnly() const { return topOnly_; }
+    // What the robot can do, as declared (scene::RobotSpec::effectiveCapabilities): whether it
+    // grasps (a robot that cannot pushes with its tool, whose orientation does not matter:
+    // position-only IK), pushes, from which directions, and whether it is an articulated arm.
+    const scene::RobotCapabilities& capabilities() const { return capabilities_; }
+    bool canGrasp() const { return capabilities_.grasp; }
+    bool articulated() const { return capabilities_.articulated; }
 
     int objectCount() const { return static_cast<int>(scene_.objects.size()); }
     const scene::MovableObject& object(int i) const {
@@ -83,12 +84,15 @@ class ManipulationWorld {
     // collision shape (z along the approach axis, y the fingers' closing axis). Empty for robots
     // without a hand link (the pusher).
     const std::vector<Eigen::AlignedBox3d>& handBoxes() const { return handBoxes_; }
-    // The free gap between the fingers along the tool's y axis, m (0 for the pusher): an object
-    // wider than this across a grasp's closing axis cannot be grasped that way.
+    // The free gap between the fingers along the tool's y axis, m (0 without fingers): declared,
+    // or measured from the hand's geometry. An object wider than this across a grasp's closing
+    // axis cannot be grasped that way.
     double handOpening() const { return handOpening_; }
-    // Whether the object is relocated by pushing it with the hand (a prehensile robot, but no
-    // grasp fits the object: too wide for the fingers) — the pusher pushes everything.
-    bool pushesObject(int i) const { return pusher_ || pushOnly_.at(static_cast<size_t>(i)); }
+    // Whether the object is relocated by pushing: by a robot that pushes and cannot grasp (with
+    // its tool), or that grasps, but no grasp fits the object (with its hand).
+    bool pushesObject(int i) const {
+        return capabilities_.push && (!capabilities_.grasp || pushOnly_.at(static_cast<size_t>(i)));
+    }
     // Whether the fingers close around the object along `axis` (a unit vector in the object's
     // frame): its extent along the axis plus 2 mm of clearance fits the opening.
     bool fingersFit(int i, const Eigen::Vector3d& axis) const;
@@ -104,8 +108,7 @@ class ManipulationWorld {
     std::unique_ptr<robot::InverseKinematics> ik_;
     geometry::Pose base_ = geometry::Pose::Identity();
     Eigen::VectorXd initial_, home_;
-    bool pusher_ = false;
-    bool topOnly_ = false;
+    scene::RobotCapabilities capabilities_;
     std::vector<geometry::Shape> shapes_;
     std::vector<int> supports_;
     std::vector<Eigen::AlignedBox3d> handBoxes_;

@@ -166,7 +166,7 @@ class MotionSampler final : public DomainSampler {
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         ValueId source = kNoId;
-        if (tag.held >= 0 && !w().isPusher() && !w().topGraspsOnly()) {
+        if (tag.held >= 0 && w().articulated()) {
             const ValueId pv = ctx.state[l.pose[static_cast<size_t>(tag.held)]];
             if (const auto p = dom.pose(tag.held, pv))
                 source = pickConfiguration(dom, ctx, tag.held, *p, pv, tag.grasp, nullptr);
@@ -179,7 +179,7 @@ class MotionSampler final : public DomainSampler {
         rec.held = tag.held >= 0 ? std::optional(dom.grasp(tag.grasp).attachment()) : std::nullopt;
         rec.moved = tag.held;
         std::vector<Eigen::VectorXd> into{q};
-        if (!w().isPusher()) {
+        if (w().canGrasp()) {
             const auto& r = dom.retreat(q, ctx.control);
             if (ctx.control.shouldStop()) return nullptr;
             if (!r.empty()) into = {r[1], r[0], q};

@@ -57,16 +57,15 @@ enum class Robots {
 };
 
 bool serves(Robots r, const ManipulationWorld& w) {
-    const bool arm = !w.isPusher() && !w.topGraspsOnly();
     switch (r) {
         case Robots::All:
             return true;
         case Robots::HandMovesStraight:
-            return !arm;
+            return !w.articulated();
         case Robots::Grasping:
-            return !w.isPusher();
+            return w.canGrasp();
         case Robots::Articulated:
-            return arm;
+            return w.articulated();
     }
     return false;
 }

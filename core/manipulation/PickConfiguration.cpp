@@ -14,7 +14,7 @@ bool handCanLeave(ManipulationDomain& d, const Eigen::VectorXd& q, int object,
                   const geometry::Pose& p, const collision::Attachment& grasp,
                   const planner::Control& control) {
     const ManipulationWorld& w = d.world();
-    if (w.isPusher() || w.topGraspsOnly()) return true;
+    if (!w.articulated()) return true;
     const auto& r = d.retreat(q, control);
     if (r.empty()) return false;
     const collision::ObjectPlacement self{object, p};

@@ -14,7 +14,7 @@ using planner::ValueId;
 using Target = RelocationTarget;
 
 bool tooCloseToTheBase(const ManipulationWorld& w, const geometry::Pose& p) {
-    if (w.isPusher() || w.topGraspsOnly()) return false;
+    if (!w.articulated()) return false;
     return (p.translation() - w.base().translation()).head<2>().norm() < w.params().minBaseDistance;
 }
 

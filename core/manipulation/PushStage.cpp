@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace hbf::manipulation {
 
@@ -26,17 +28,25 @@ constexpr double kMinPushLength = 1e-4;
 // round-off, not a different pose.
 constexpr double kSamePose = 1e-9;
 
+// The length and the horizontal direction of a push from p1 to p2; nullopt when too short.
+std::optional<std::pair<double, Eigen::Vector3d>> pushLine(const geometry::Pose& p1,
+                                                           const geometry::Pose& p2) {
+    Eigen::Vector3d delta = p2.translation() - p1.translation();
+    delta.z() = 0;
+    const double dist = delta.norm();
+    if (dist < kMinPushLength) return std::nullopt;
+    return std::make_pair(dist, Eigen::Vector3d(delta / dist));
+}
+
 }  // namespace
 
 bool PushStage::push(SamplerContext& ctx, const geometry::Pose& p1, ValueId p1v,
                      const geometry::Pose& p2, SampleBatch& batch) {
     ManipulationDomain& dom = d_;
     const ManipulationWorld& wo = d_.world();
-    Eigen::Vector3d delta = p2.translation() - p1.translation();
-    delta.z() = 0;
-    const double dist = delta.norm();
-    if (dist < kMinPushLength) return false;
-    const Eigen::Vector3d dir = delta / dist;
+    const auto line = pushLine(p1, p2);
+    if (!line) return false;
+    const auto [dist, dir] = *line;
     const double reach = objectReach(p1, dir);
     const double contact = pusherRadius() + reach + wo.params().pushContactGap;
     const double toolZ = wo.toolPose(wo.homeConfiguration()).translation().z();
@@ -147,11 +157,9 @@ bool PushStage::handPush(SamplerContext& ctx, const geometry::Pose& p1, ValueId 
                          const geometry::Pose& p2, SampleBatch& batch) {
     ManipulationDomain& dom = d_;
     const ManipulationWorld& wo = d_.world();
-    Eigen::Vector3d delta = p2.translation() - p1.translation();
-    delta.z() = 0;
-    const double dist = delta.norm();
-    if (dist < kMinPushLength) return false;
-    const Eigen::Vector3d dir = delta / dist;
+    const auto line = pushLine(p1, p2);
+    if (!line) return false;
+    const auto [dist, dir] = *line;
     const Eigen::AlignedBox3d ob = wo.objectShape(object_).worldBounds(p1);
     const double bottom = ob.min().z(), top = ob.max().z();
     double tip = -1e9;

@@ -43,11 +43,11 @@ class RelocateSampler final : public DomainSampler {
         const planner::State& s = ctx.state;
         const ValueId current = s[l.pose[static_cast<size_t>(object_)]];
         const auto currentPose = dom.pose(object_, current);
+        if (!pushes() && !w().canGrasp()) return batch;  // neither grasps nor pushes
         if (pushes() && !currentPose) return batch;
         if (pushes() && target_.kind == Target::Kind::OnObject)
             return batch;  // no stacking by push
-        if (!w().isPusher() && target_.kind == Target::Kind::PutDown &&
-            dom.heldObject(s) != object_)
+        if (w().canGrasp() && target_.kind == Target::Kind::PutDown && dom.heldObject(s) != object_)
             return batch;
         std::optional<geometry::Pose> basePose;
         ValueId baseValue = kNoId;
@@ -146,7 +146,7 @@ class RelocateSampler final : public DomainSampler {
     // Yields the actions that put the object at p (value v); returns 1 when at least one was made.
     int relocate(SamplerContext& ctx, const std::optional<geometry::Pose>& from, ValueId fromValue,
                  const geometry::Pose& p, ValueId v, ValueId baseValue, SampleBatch& batch) {
-        if (w().isPusher()) return pushStage_.push(ctx, *from, fromValue, p, batch) ? 1 : 0;
+        if (!w().canGrasp()) return pushStage_.push(ctx, *from, fromValue, p, batch) ? 1 : 0;
         if (pushes()) return pushStage_.handPush(ctx, *from, fromValue, p, batch) ? 1 : 0;
         const auto& grasps = d().graspsOf(object_);
         if (target_.kind == Target::Kind::ExactPose) {

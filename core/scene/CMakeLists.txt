@@ -1,4 +1,5 @@
 target_sources(hbf_core PRIVATE
+  RobotCapabilities.cpp
   RobotJointCount.cpp
   Scene.cpp
   SceneLoader.cpp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "scene/RobotCapabilities.h"
 #include "scene/ScenePose.h"
 
 #include <filesystem>
@@ -18,6 +19,12 @@ struct RobotSpec {
     ScenePose base;
     std::vector<double> initial;  // joint values, metres or radians per joint
     std::optional<std::vector<double>> home;
+    // The scene's `capabilities` block, completed with the model's own for the fields it leaves
+    // out; nullopt when the scene declares none.
+    std::optional<RobotCapabilities> capabilities;
+
+    // The declared capabilities, else the built-in model's, else a URDF robot's default.
+    RobotCapabilities effectiveCapabilities() const;
 
     bool operator==(const RobotSpec& other) const;
 };

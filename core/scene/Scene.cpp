@@ -26,7 +26,12 @@ bool ShapeSpec::operator==(const ShapeSpec& other) const {
 
 bool RobotSpec::operator==(const RobotSpec& other) const {
     return model == other.model && urdf == other.urdf && base == other.base &&
-           initial == other.initial && home == other.home;
+           initial == other.initial && home == other.home && capabilities == other.capabilities;
+}
+
+RobotCapabilities RobotSpec::effectiveCapabilities() const {
+    if (capabilities) return *capabilities;
+    return model.empty() ? defaultUrdfCapabilities() : builtInCapabilities(model);
 }
 
 const std::vector<std::string>& builtInRobotModels() {

@@ -393,8 +393,54 @@ class Loader {
         return out;
     }
 
+    // robot.capabilities: every field optional, the others the model's (built-in or URDF default).
+    RobotCapabilities capabilities(const JsonValue& v, const std::string& path,
+                                   RobotCapabilities c) const {
+        Obj o(*this, v, path, {"grasp", "push", "grasp_directions", "articulated", "finger_gap"},
+              "robot capabilities");
+        if (const JsonValue* g = o.opt("grasp")) c.grasp = boolean(*g, o.at("grasp"));
+        if (const JsonValue* p = o.opt("push")) c.push = boolean(*p, o.at("push"));
+        if (const JsonValue* a = o.opt("articulated"))
+            c.articulated = boolean(*a, o.at("articulated"));
+        const JsonValue* dirs = o.opt("grasp_directions");
+        if (dirs) {
+            const std::string at = o.at("grasp_directions");
+            if (!dirs->isArray())
+                fail(*dirs, at,
+                     "must be a list of 'top', 'side', 'diagonal', got " +
+                         io::describeType(dirs->type()));
+            c.graspDirections.clear();
+            for (std::size_t i = 0; i < dirs->size(); ++i) {
+                const std::string name = choice((*dirs)[i], index(at, i), graspDirectionNames());
+                const auto d = static_cast<GraspDirection>(
+                    std::find(graspDirectionNames().begin(), graspDirectionNames().end(), name) -
+                    graspDirectionNames().begin());
+                if (std::find(c.graspDirections.begin(), c.graspDirections.end(), d) !=
+                    c.graspDirections.end())
+                    fail((*dirs)[i], index(at, i), "'" + name + "' is listed twice");
+                c.graspDirections.push_back(d);
+            }
+        }
+        if (!c.grasp && dirs && dirs->size() > 0)
+            fail(*dirs, o.at("grasp_directions"),
+                 "a robot that cannot grasp has no grasp directions");
+        if (!c.grasp) c.graspDirections.clear();
+        if (c.grasp && c.graspDirections.empty())
+            fail(dirs ? *dirs : v, dirs ? o.at("grasp_directions") : path,
+                 "a robot that grasps needs at least one grasp direction");
+        if (const JsonValue* f = o.opt("finger_gap")) {
+            const double gap = number(*f, o.at("finger_gap"));
+            if (!(gap > 0.0) || gap > 1.0)
+                fail(*f, o.at("finger_gap"),
+                     "must be more than 0 and at most 1 m, got " + num(gap));
+            c.fingerGap = gap;
+        }
+        return c;
+    }
+
     RobotSpec robot(const JsonValue& v, const std::string& path) const {
-        Obj o(*this, v, path, {"model", "urdf", "base", "initial", "home"}, "a robot");
+        Obj o(*this, v, path, {"model", "urdf", "base", "initial", "home", "capabilities"},
+              "a robot");
         RobotSpec r;
         const JsonValue* model = o.opt("model");
         const JsonValue* urdf = o.opt("urdf");
@@ -407,6 +453,8 @@ class Loader {
             r.urdfFile = file(*urdf, o.at("urdf"), {"urdf"}, SceneLimits::kMaxFileBytes);
             r.urdf = urdf->stringValue();
         }
+        if (const JsonValue* c = o.opt("capabilities"))
+            r.capabilities = capabilities(*c, o.at("capabilities"), r.effectiveCapabilities());
         if (const JsonValue* base = o.opt("base")) r.base = pose(*base, o.at("base"));
         const JsonValue& initial = o.req("initial");
         r.initial = joints(initial, o.at("initial"));
@@ -700,8 +748,12 @@ class Loader {
                      "'robot_at_home' needs the robot's 'home' configuration; robot.home is not "
                      "given");
             }
-            if (g.type == GoalConstraint::Type::Holding && scene.robot.model == "pusher") {
-                fail(c, p, "the pusher robot cannot hold objects");
+            if (g.type == GoalConstraint::Type::Holding &&
+                !scene.robot.effectiveCapabilities().grasp) {
+                fail(c, p,
+                     (scene.robot.model.empty() ? std::string("the robot")
+                                                : "the " + scene.robot.model + " robot") +
+                         " cannot hold objects");
             }
             for (std::size_t j = 0; j < scene.goal.size(); ++j) {
                 const GoalConstraint& h = scene.goal[j];

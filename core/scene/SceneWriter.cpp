@@ -74,6 +74,18 @@ JsonValue shape(const ShapeSpec& spec) {
     return o;
 }
 
+JsonValue capabilities(const RobotCapabilities& c) {
+    JsonValue caps = JsonValue::object();
+    caps.set("grasp", JsonValue::boolean(c.grasp));
+    caps.set("push", JsonValue::boolean(c.push));
+    JsonValue dirs = JsonValue::array();
+    for (const GraspDirection d : c.graspDirections) dirs.push(str(toString(d)));
+    caps.set("grasp_directions", std::move(dirs));
+    caps.set("articulated", JsonValue::boolean(c.articulated));
+    if (c.fingerGap) caps.set("finger_gap", JsonValue::number(*c.fingerGap));
+    return caps;
+}
+
 JsonValue toJson(const Scene& scene) {
     JsonValue root = JsonValue::object();
     root.set("version", JsonValue::integer(Scene::kFormatVersion));
@@ -91,6 +103,8 @@ JsonValue toJson(const Scene& scene) {
     robot.set("base", pose(scene.robot.base));
     robot.set("initial", numbers(scene.robot.initial));
     if (scene.robot.home) robot.set("home", numbers(*scene.robot.home));
+    if (scene.robot.capabilities)
+        robot.set("capabilities", capabilities(*scene.robot.capabilities));
     root.set("robot", std::move(robot));
 
     JsonValue fixtures = JsonValue::array();
