@@ -18,8 +18,8 @@ class ManipulationWorld;
 // test against bounding balls of the robot's shapes at the samples answers first, and only the
 // samples an object comes close to get the exact robot-versus-object test. (Building a
 // collision::SweptVolume for every motion dominated planning time: 45-70 %, measured with perf.
-// One ball per shape, 45 for the Panda, made a motion's sweep ~0.9 MB and its construction a
-// quarter of p3's run time, mostly page faults: one ball per link now.)
+// One ball per collision shape made an arm's sweeps large and their construction costly, mostly
+// page faults: one ball per link.)
 //
 // A sweep keeps its path and the sampling step, not the samples (a motion has hundreds), and
 // computes its balls on the first test: many motions are never tested against any pose but the

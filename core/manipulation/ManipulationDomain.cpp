@@ -135,7 +135,7 @@ ValueId ManipulationDomain::addConfig(const Eigen::VectorXd& q, const ConfigTag&
     // same joint values sampled with the hand empty (the Pick at the pose that Place makes): with
     // one shared value, the relaxation (facts never deleted) reached a Place configuration by an
     // empty-handed Move and then "placed" the object it had put down elsewhere, and the search
-    // stalled on that plan (p6). The tag follows the joint values in the value's data;
+    // stalls on such a plan. The tag follows the joint values in the value's data;
     // config() reads the joint values only.
     std::vector<double> data = toData(q);
     if (tag.held >= 0) {

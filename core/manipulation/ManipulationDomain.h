@@ -164,10 +164,9 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
 
     // The motions an object has been asked to keep clear of (by CollisionFree(o, m) and
     // SweepClear(m) relocations) in the growths of one state, oldest first. A relocation drawn for
-    // one of them prefers poses clear of the others: one placement out of every way (p3: blue must
-    // clear the hand's approach to green, its palm at the grasp and green's way out; three
-    // placements, each out of one of them, left blue in the way of another and the search on a
-    // plateau).
+    // one of them prefers poses clear of the others: one placement out of every way (an object
+    // that must clear the hand's way in, the palm at a grasp and the held object's way out, moved
+    // out of one at a time, is left in the way of another and the search on a plateau).
     std::vector<int>& clearRequests(planner::StateId state, int object) {
         return clearRequests_[{state, object}];
     }
