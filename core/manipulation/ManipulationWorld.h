@@ -2,6 +2,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "geometry/Pose.h"
+#include "manipulation/ManipulationParams.h"
 #include "motion/MotionPlanner.h"
 #include "robot/InverseKinematics.h"
 #include "robot/RobotModel.h"
@@ -15,19 +16,6 @@
 
 namespace hbf::manipulation {
 
-// Knobs of the tabletop domain; the defaults are what the tests and `hbf plan` use
-// (docs/manipulation.md gives the reasons).
-struct ManipulationSettings {
-    double motionResolution = 0.02;  // joint-space distance between motion checks (m or rad)
-    // Collision checks per RRT-Connect query (motion::MotionOptions::checkBudget): a count, not a
-    // clock, so the same seed gives the same plan on a loaded machine.
-    std::int64_t motionCheckBudget = 100000;
-    int samplesPerBatch = 1;         // new values accepted per fresh sampler call
-    int triesPerSample = 12;         // rejection-sampling candidates per accepted value
-    double pushStandoff = 0.01;      // gap between the pusher and the object before a push, m
-    double relocationRadius = 0.35;  // how far a cleared-away object is sampled from its pose, m
-};
-
 // Everything the manipulation samplers, constraints and the plan validator share about one scene,
 // built once and never changed afterwards (the planner gets an immutable snapshot):
 // the robot, a collision world over the fixtures and movable objects, the motion planner and the
@@ -38,13 +26,14 @@ class ManipulationWorld {
     // Throws std::invalid_argument naming what cannot be modelled (an unknown robot, a movable
     // mesh without triangles, an initial configuration of the wrong size).
     static std::shared_ptr<const ManipulationWorld> create(const scene::Scene& scene,
-                                                           ManipulationSettings settings = {});
+                                                           ManipulationParams params = {});
 
     ManipulationWorld(const ManipulationWorld&) = delete;
     ManipulationWorld& operator=(const ManipulationWorld&) = delete;
 
     const scene::Scene& scene() const { return scene_; }
-    const ManipulationSettings& settings() const { return settings_; }
+    // The domain's tuning numbers (the scene's planner block applied).
+    const ManipulationParams& params() const { return params_; }
     const robot::RobotModel& robot() const { return *robot_; }
     const collision::CollisionWorld& collision() const { return collision_; }
     const motion::MotionPlanner& motionPlanner() const { return *motion_; }
@@ -53,11 +42,12 @@ class ManipulationWorld {
     const Eigen::VectorXd& initialConfiguration() const { return initial_; }
     const Eigen::VectorXd& homeConfiguration() const { return home_; }
 
-    // The disk pusher (its tool has a fixed orientation and position-only IK) pushes; every other
-    // robot picks and places.
-    bool isPusher() const { return pusher_; }
-    // Robots that can only hold the tool pointing down (the floating x-y-z-yaw gripper).
-    bool topGraspsOnly() const { return topOnly_; }
+    // What the robot can do, as declared (scene::RobotSpec::effectiveCapabilities): whether it
+    // grasps (a robot that cannot pushes with its tool, whose orientation does not matter:
+    // position-only IK), pushes, from which directions, and whether it is an articulated arm.
+    const scene::RobotCapabilities& capabilities() const { return capabilities_; }
+    bool canGrasp() const { return capabilities_.grasp; }
+    bool articulated() const { return capabilities_.articulated; }
 
     int objectCount() const { return static_cast<int>(scene_.objects.size()); }
     const scene::MovableObject& object(int i) const {
@@ -94,12 +84,15 @@ class ManipulationWorld {
     // collision shape (z along the approach axis, y the fingers' closing axis). Empty for robots
     // without a hand link (the pusher).
     const std::vector<Eigen::AlignedBox3d>& handBoxes() const { return handBoxes_; }
-    // The free gap between the fingers along the tool's y axis, m (0 for the pusher): an object
-    // wider than this across a grasp's closing axis cannot be grasped that way.
+    // The free gap between the fingers along the tool's y axis, m (0 without fingers): declared,
+    // or measured from the hand's geometry. An object wider than this across a grasp's closing
+    // axis cannot be grasped that way.
     double handOpening() const { return handOpening_; }
-    // Whether the object is relocated by pushing it with the hand (a prehensile robot, but no
-    // grasp fits the object: too wide for the fingers) — the pusher pushes everything.
-    bool pushesObject(int i) const { return pusher_ || pushOnly_.at(static_cast<size_t>(i)); }
+    // Whether the object is relocated by pushing: by a robot that pushes and cannot grasp (with
+    // its tool), or that grasps, but no grasp fits the object (with its hand).
+    bool pushesObject(int i) const {
+        return capabilities_.push && (!capabilities_.grasp || pushOnly_.at(static_cast<size_t>(i)));
+    }
     // Whether the fingers close around the object along `axis` (a unit vector in the object's
     // frame): its extent along the axis plus 2 mm of clearance fits the opening.
     bool fingersFit(int i, const Eigen::Vector3d& axis) const;
@@ -108,15 +101,14 @@ class ManipulationWorld {
     ManipulationWorld() = default;
 
     scene::Scene scene_;
-    ManipulationSettings settings_;
+    ManipulationParams params_;
     std::shared_ptr<const robot::RobotModel> robot_;
     collision::CollisionWorld collision_;
     std::unique_ptr<motion::MotionPlanner> motion_;
     std::unique_ptr<robot::InverseKinematics> ik_;
     geometry::Pose base_ = geometry::Pose::Identity();
     Eigen::VectorXd initial_, home_;
-    bool pusher_ = false;
-    bool topOnly_ = false;
+    scene::RobotCapabilities capabilities_;
     std::vector<geometry::Shape> shapes_;
     std::vector<int> supports_;
     std::vector<Eigen::AlignedBox3d> handBoxes_;

@@ -1,4 +1,5 @@
 hbf_core_library(scene SOURCES
+  RobotCapabilities.cpp
   RobotJointCount.cpp
   Scene.cpp
   SceneLoader.cpp
