@@ -138,8 +138,9 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         if (!n) return kExitBadInput;
         iterations = *n;
     }
-    if (parser.isSet(greedy)) options.greedyGrowth = true;  // unset: the problem's preference
-    if (parser.isSet(fullGrowth)) options.greedyGrowth = false;
+    // Unset: the domain's preset decides (planner::Problem::preset).
+    if (parser.isSet(greedy)) options.set("search.greedy_growth", 1.0);
+    if (parser.isSet(fullGrowth)) options.set("search.greedy_growth", 0.0);
 
     const std::string path = files.front().toStdString();
     planio::LoadedProblem loaded;

@@ -16,7 +16,7 @@ void planScene(benchmark::State& state, const char* file, bool greedy) {
     for (auto _ : state) {
         auto problem = hbf::manipulation::buildProblem(scene);
         hbf::planner::PlannerOptions options;
-        options.greedyGrowth = greedy;
+        options.with("search.greedy_growth", greedy ? 1.0 : 0.0);
         hbf::planner::Control control;
         control.setTimeLimit(30.0);
         const hbf::planner::Result r = hbf::planner::Planner(options).solve(*problem, control);

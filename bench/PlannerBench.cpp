@@ -15,7 +15,7 @@ static void BM_Restack(benchmark::State& state) {
     options.search = state.range(2) == 0 ? SearchKind::GreedyBestFirst : SearchKind::HillClimbing;
     options.heuristic = state.range(3) == 0 ? HeuristicKind::Ff : HeuristicKind::Zero;
     options.seed = 1;
-    options.greedyGrowth = state.range(4) == 1;
+    options.with("search.greedy_growth", state.range(4) == 1 ? 1.0 : 0.0);
     const BlocksWorldDomain domain(restackSpec(n, h));
     Result last;
     for (auto _ : state) {
@@ -31,7 +31,7 @@ static void BM_Restack(benchmark::State& state) {
     state.counters["expanded"] = static_cast<double>(last.stats.statesExpanded);
     state.counters["graph_actions"] = static_cast<double>(last.stats.graphActions);
     state.SetLabel(std::string(toString(options.search)) + "/" + toString(options.heuristic) +
-                   (options.greedyGrowth.value_or(false) ? "/greedy-growth" : ""));
+                   (state.range(4) == 1 ? "/greedy-growth" : ""));
 }
 
 // Args: N, H, search (0 gbfs, 1 hill), heuristic (0 ff, 1 zero), growth (0 default, 1 greedy).

@@ -115,7 +115,7 @@ class AchieverSampler final : public Sampler {
 
     SampleBatch next(SamplerContext& ctx) override {
         SampleBatch batch;
-        batch.exhausted = true;
+        batch.status = SampleStatus::Exhausted;
         const Layout& l = *layout_;
         Problem& p = ctx.problem;
         const auto [role, b] = l.varRole[static_cast<size_t>(var_)];

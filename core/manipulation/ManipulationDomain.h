@@ -61,6 +61,15 @@ struct MotionRecord {
 // interns the domain's values and constraints, and holds what the samplers share (grasps, the
 // hand context of sampled configurations, motions, an IK cache). One per Problem; the Problem's
 // samplers and constraints keep it alive.
+// What the domain notes about one forward state, kept in the planner's slot for that state
+// (SamplerContext::stateData). clearRequests: per object, the motions it has been asked to keep
+// clear of (by CollisionFree(o, m) and SweepClear(m) relocations) in the state's growths, oldest
+// first; a relocation drawn for one of them prefers poses clear of the others, so that one
+// placement gets the object out of every way at once.
+struct StateNotes {
+    std::map<int, std::vector<int>> clearRequests;
+};
+
 class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomain> {
   public:
     ManipulationDomain(std::shared_ptr<const ManipulationWorld> world, planner::Problem& problem);
@@ -162,16 +171,6 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
         return pickConfigs_;
     }
 
-    // The motions an object has been asked to keep clear of (by CollisionFree(o, m) and
-    // SweepClear(m) relocations) in the growths of one state, oldest first. A relocation drawn for
-    // one of them prefers poses clear of the others: one placement out of every way (p3: blue must
-    // clear the hand's approach to green, its palm at the grasp and green's way out; three
-    // placements, each out of one of them, left blue in the way of another and the search on a
-    // plateau).
-    std::vector<int>& clearRequests(planner::StateId state, int object) {
-        return clearRequests_[{state, object}];
-    }
-
   private:
     void declare();
 
@@ -194,7 +193,6 @@ class ManipulationDomain : public std::enable_shared_from_this<ManipulationDomai
     std::map<std::vector<double>, IkEntry> ik_;
     std::map<std::vector<double>, std::vector<Eigen::VectorXd>> retreats_;
     std::map<std::tuple<int, planner::ValueId, planner::ValueId>, PickConfig> pickConfigs_;
-    std::map<std::pair<planner::StateId, int>, std::vector<int>> clearRequests_;
     std::shared_ptr<DomainCounters> counters_ = std::make_shared<DomainCounters>();
 };
 

@@ -204,22 +204,33 @@ ValueId pickConfiguration(ManipulationDomain& d, planner::SamplerContext& ctx, i
 }
 
 // Samplers share this: the domain, and the schedule that decides which calls draw new samples
-// (docs/algorithm.md, item 14): in a search, once per growth of the backward search
-// (SamplerContext::growth) -- a later call of the same growth is idle, and the search drops the
-// sampler until its next growth; the growth's budget counts the draws, not the calls. Outside a
-// search (growth 0: tests, plan replay) the calls for one state back off: fresh values on the 1st,
+// (docs/algorithm.md, item 14). Every sampler of this domain draws fresh values at most once per
+// growth of the backward search (its draws cost IK and motion planning): it declares so, and the
+// search calls it once per growth; the growth's budget counts the draws. Outside a search (tests,
+// plan replay: an unscheduled context) the calls for one state back off: fresh values on the 1st,
 // 16th, 256th, ... call, nothing new on the others.
 class DomainSampler : public planner::Sampler {
+  public:
+    planner::SamplerSchedule schedule() const override {
+        return planner::SamplerSchedule::OncePerGrowth;
+    }
+    // A call of this domain that tried nothing and yielded nothing had nothing to do for the
+    // state now: it says so (idle), and the search does not count it.
+    SampleBatch next(SamplerContext& ctx) final {
+        SampleBatch batch = draw(ctx);
+        if (batch.status == planner::SampleStatus::Produced && batch.actions.empty() &&
+            batch.stats.tried == 0)
+            batch.status = planner::SampleStatus::Idle;
+        return batch;
+    }
+
   protected:
     explicit DomainSampler(std::shared_ptr<ManipulationDomain> domain)
         : domain_(std::move(domain)) {}
+    virtual SampleBatch draw(SamplerContext& ctx) = 0;
 
     bool freshCall(const SamplerContext& ctx) {
-        if (ctx.growth > 0) {
-            if (ctx.growth == lastGrowth_) return false;
-            lastGrowth_ = ctx.growth;
-            return true;
-        }
+        if (ctx.scheduled) return true;  // the search calls it once per growth
         int& n = calls_[ctx.stateId];
         ++n;
         // n is a power of 16.
@@ -231,8 +242,7 @@ class DomainSampler : public planner::Sampler {
     std::shared_ptr<ManipulationDomain> domain_;
 
   private:
-    std::map<StateId, int> calls_;
-    std::int64_t lastGrowth_ = 0;
+    std::map<StateId, int> calls_;  // unscheduled calls only
 };
 
 // --- motions -------------------------------------------------------------------------------------
@@ -468,7 +478,7 @@ class MotionSampler final : public DomainSampler {
         : DomainSampler(std::move(domain)), target_(target) {}
     std::string name() const override { return "motion"; }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
@@ -602,7 +612,7 @@ class PickSampler final : public DomainSampler {
         : DomainSampler(std::move(domain)), object_(object), grasp_(grasp) {}
     std::string name() const override { return "pick"; }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();
@@ -797,11 +807,11 @@ class RelocateSampler final : public DomainSampler {
         return pushes() ? "push" : "place";
     }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         others_.clear();
         if (target_.kind == Target::Kind::OutOfSweep) {
-            std::vector<int>& asked = d().clearRequests(ctx.stateId, object_);
+            std::vector<int>& asked = ctx.stateData<StateNotes>().clearRequests[object_];
             if (std::find(asked.begin(), asked.end(), target_.motion) == asked.end())
                 asked.push_back(target_.motion);
             for (auto it = asked.rbegin(); it != asked.rend() && others_.size() < 8; ++it)
@@ -1363,7 +1373,7 @@ class SweepClearSampler final : public DomainSampler {
                       std::vector<int> objects)
         : DomainSampler(std::move(domain)), motion_(motion), objects_(std::move(objects)) {}
     std::string name() const override { return "sweep-clear"; }
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         const ManipulationDomain& dom = d();
         for (int o : objects_) {
@@ -1401,7 +1411,7 @@ class PutDownSampler final : public DomainSampler {
         }
     }
     std::string name() const override { return "put-down"; }
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         const int held = d().heldObject(ctx.state);
         if (held < 0) return {};
         return perObject_[static_cast<size_t>(held)]->next(ctx);
@@ -1418,9 +1428,9 @@ class AttributeSampler final : public DomainSampler {
     AttributeSampler(std::shared_ptr<ManipulationDomain> domain, int object, bool cook)
         : DomainSampler(std::move(domain)), object_(object), cook_(cook) {}
     std::string name() const override { return cook_ ? "cook" : "clean"; }
-    SampleBatch next(SamplerContext&) override {
+    SampleBatch draw(SamplerContext&) override {
         SampleBatch batch;
-        batch.exhausted = true;
+        batch.status = planner::SampleStatus::Exhausted;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const auto role = cook_ ? scene::RegionRole::Stove : scene::RegionRole::Sink;

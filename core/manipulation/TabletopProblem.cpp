@@ -65,12 +65,16 @@ TabletopProblem buildTabletopProblem(const scene::Scene& scene,
         }
     }
     registerSamplers(out.domain);
+    p.setPreset(tabletopPreset());
+    p.check();
+    return out;
+}
+
+planner::OptionPreset tabletopPreset() {
     // Greedy growth (stop growing once the goal is reachable): the tabletop samplers are expensive
     // and never exhaust, and full growth spends the whole sampling budget at every expansion
     // (docs/algorithm.md, choice 6, gives the measurements).
-    p.prefersGreedyGrowth = true;
-    p.check();
-    return out;
+    return {"tabletop", {{"search.greedy_growth", "true"}}};
 }
 
 std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene,

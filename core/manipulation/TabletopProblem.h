@@ -2,6 +2,7 @@
 
 #include "manipulation/ManipulationDomain.h"
 #include "manipulation/ManipulationWorld.h"
+#include "planner/model/OptionPreset.h"
 #include "planner/model/Problem.h"
 #include "scene/Scene.h"
 
@@ -20,6 +21,9 @@ struct TabletopProblem {
 // (docs/manipulation.md). Throws std::invalid_argument naming what cannot be modelled.
 TabletopProblem buildTabletopProblem(const scene::Scene& scene,
                                      const ManipulationSettings& settings = {});
+
+// The option preset the tabletop domain is tuned for (set on every problem it builds).
+planner::OptionPreset tabletopPreset();
 
 // The same, for callers that only run the planner (the `hbf plan` dispatch).
 std::unique_ptr<planner::Problem> buildProblem(const scene::Scene& scene,

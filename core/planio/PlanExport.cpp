@@ -73,7 +73,8 @@ PlanFile exportPlan(const planner::Problem& problem, const planner::Result& resu
     f.settings.seed = options.seed;
     f.settings.timeoutS = origin.timeoutS;
     f.settings.maxIterations = origin.maxIterations;
-    f.settings.greedyGrowth = options.greedyGrowth;
+    if (const auto greedy = options.explicitValue("search.greedy_growth"))
+        f.settings.greedyGrowth = *greedy != 0.0;  // absent: the domain's preset decides
     f.status = planner::toString(result.status);
     f.cost = result.cost;
     const planner::SearchStatistics& s = result.stats;

@@ -154,7 +154,7 @@ std::vector<planner::Action> replayDiscrete(const PlanFile& plan, planner::Probl
                             break;
                         }
                     }
-                    if (batch.exhausted) break;
+                    if (batch.exhausted()) break;
                 }
                 if (found) break;
             }

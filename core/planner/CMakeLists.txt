@@ -11,9 +11,12 @@ target_sources(hbf_core PRIVATE
   model/ActionTable.cpp
   model/ConstraintRegistry.cpp
   model/Control.cpp
+  model/PlannerOptions.cpp
   model/PlanValidator.cpp
   model/Problem.cpp
+  model/Sampler.cpp
   model/SamplerRegistry.cpp
+  model/SearchParams.cpp
   model/StateRegistry.cpp
   model/ValueTable.cpp
   events/SearchEvent.cpp

@@ -60,8 +60,6 @@ std::optional<SearchKind> parseSearch(std::string_view name) {
 
 namespace {
 
-constexpr size_t kMaxFrontier = 12;
-
 SamplerReport reportOf(const SamplerRecord& rec) {
     return SamplerReport{rec.name, rec.calls, rec.exhausted, rec.total};
 }
@@ -70,6 +68,8 @@ SamplerReport reportOf(const SamplerRecord& rec) {
 // the unreachable constraints at the end of its backward cone (from the initial state) and what
 // their samplers did.
 FailureDiagnosis diagnose(SearchCore& core) {
+    const auto maxFrontier = static_cast<size_t>(core.params().diagnosisFrontier);
+    const auto maxCone = static_cast<size_t>(core.params().diagnosisCone);
     FailureDiagnosis d;
     Problem& problem = core.problem();
     BackwardSearch& bw = core.backward();
@@ -87,7 +87,7 @@ FailureDiagnosis diagnose(SearchCore& core) {
         std::vector<std::uint8_t> seenA(static_cast<size_t>(problem.actions().size()), 0);
         std::deque<ConstraintId> work{g};
         seenC[static_cast<size_t>(g)] = 1;
-        while (!work.empty() && cone.size() < 10000) {
+        while (!work.empty() && cone.size() < maxCone) {
             const ConstraintId c = work.front();
             work.pop_front();
             if (!graph.hasConstraint(c) || graph.reached(c)) continue;
@@ -109,7 +109,7 @@ FailureDiagnosis diagnose(SearchCore& core) {
         }
         if (frontier.empty())
             frontier = cone;  // every candidate achiever waits on another: a cycle
-        if (frontier.size() > kMaxFrontier) frontier.resize(kMaxFrontier);
+        if (frontier.size() > maxFrontier) frontier.resize(maxFrontier);
         text << "goal '" << u.text << "' never became reachable";
         for (ConstraintId c : frontier) {
             FrontierConstraint f{

@@ -8,15 +8,18 @@ namespace {
 const std::vector<int> kNoSamplers;
 }
 
-BackwardSearch::BackwardSearch(Problem& problem, const PlannerOptions& options, Control& control,
-                               SearchObserver* observer)
+// The backward search's random stream within the run's seed (the forward search has its own).
+constexpr std::uint64_t kBackwardStream = 0x5A4D;
+
+BackwardSearch::BackwardSearch(Problem& problem, const SearchParams& params, std::uint64_t seed,
+                               Control& control, SearchObserver* observer)
     : problem_(problem),
-      options_(options),
+      params_(params),
       control_(control),
       observer_(observer),
-      rng_(Rng(options.seed).fork(0x5A4D)),
+      rng_(Rng(seed).fork(kBackwardStream)),
       graph_(problem, observer) {
-    greedy_ = options.greedyGrowth.value_or(problem.prefersGreedyGrowth);
+    greedy_ = params.greedyGrowth;
     graph_.setGoal(problem.goal());
     graph_.setControl(&control_);
 }
@@ -38,6 +41,7 @@ void BackwardSearch::ensureSamplers(ConstraintId c) {
     for (auto& s : created) {
         SamplerRecord rec;
         rec.name = s->name();
+        rec.schedule = s->schedule();
         rec.sampler = std::move(s);
         rec.constraint = c;
         // Forked in creation order, which is deterministic: every sampler has its own stream.
@@ -115,7 +119,7 @@ void BackwardSearch::drainActivation() {
     workHead_ = 0;
 }
 
-GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
+BackwardSearch::Growth BackwardSearch::beginGrowth(const State& s, int generation) {
     ++stamp_;
     ++growths_;
     graph_.setState(s);
@@ -127,13 +131,14 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
     // greedy walk that empties its queue without reaching the goal, having skipped reached
     // constraints, falls back to the whole cone (their samplers may yield what is missing), so
     // that "exhausted" -- and so "infeasible" -- is only ever concluded from a full walk.
-    const bool regrowth = greedy_ && generation >= 2 && options_.regrowthCallsPerExpansion > 0;
-    const bool stopAtReachability = greedy_ && !regrowth;
-    greedyWalk_ = stopAtReachability;
+    Growth g;
+    g.regrowth = greedy_ && generation >= 2 && params_.regrowthCallsPerExpansion > 0;
+    g.stopAtReachability = greedy_ && !g.regrowth;
+    greedyWalk_ = g.stopAtReachability;
     greedyCut_ = false;
-    for (ConstraintId g : graph_.goal()) activateConstraint(g);
+    for (ConstraintId goal : graph_.goal()) activateConstraint(goal);
     drainActivation();
-    if (regrowth) {
+    if (g.regrowth) {
         // A regrowth's small budget goes to the samplers that have waited longest (the least
         // recently working first), so successive regrowths cover the whole cone (item 14).
         std::stable_sort(queue_.begin(), queue_.end(), [&](int a, int b) {
@@ -141,37 +146,49 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
                    samplers_[static_cast<size_t>(b)].lastWork;
         });
     }
-
     const std::int64_t perExpansion =
-        regrowth ? options_.regrowthCallsPerExpansion : options_.samplerCallsPerExpansion;
-    const int rounds = regrowth ? generation - 1 : std::max(1, generation);
-    const std::int64_t budget = perExpansion > 0 ? perExpansion * rounds : -1;
+        g.regrowth ? params_.regrowthCallsPerExpansion : params_.samplerCallsPerExpansion;
+    const int rounds = g.regrowth ? generation - 1 : std::max(1, generation);
+    g.budget = perExpansion > 0 ? perExpansion * rounds : -1;
+    return g;
+}
+
+bool BackwardSearch::walkWholeCone(Growth& g) {
+    if (!greedyWalk_ || !greedyCut_ || graph_.goalReached()) return false;
+    // The greedy walk found nothing more; walk the whole cone before giving up.
+    greedyWalk_ = false;
+    greedyCut_ = false;
+    g.skippedLive = false;
+    ++stamp_;
+    for (ConstraintId goal : graph_.goal()) activateConstraint(goal);
+    drainActivation();
+    return true;
+}
+
+StateSlot& BackwardSearch::slot(StateId id) {
+    if (id < 0) throw std::invalid_argument("BackwardSearch: negative state id");
+    if (slots_.size() <= static_cast<size_t>(id)) slots_.resize(static_cast<size_t>(id) + 1);
+    return slots_[static_cast<size_t>(id)];
+}
+
+GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
+    Growth g = beginGrowth(s, generation);
     GrowthResult result;
-    bool budgetHit = false;
-    bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
-    bool droppedIdle = false;  // a live sampler answered idle and was dropped for this growth
     for (;;) {
         if (queue_.empty()) {
-            if (!greedyWalk_ || !greedyCut_ || graph_.goalReached()) break;
-            // The greedy walk found nothing more; walk the whole cone before giving up.
-            greedyWalk_ = false;
-            greedyCut_ = false;
-            skippedLive = false;
-            ++stamp_;
-            for (ConstraintId g : graph_.goal()) activateConstraint(g);
-            drainActivation();
-            continue;
+            if (walkWholeCone(g)) continue;
+            break;
         }
         if (control_.shouldStop()) {
             result.stopped = true;
             break;
         }
-        if (stopAtReachability && graph_.goalReached()) {
-            skippedLive = true;
+        if (g.stopAtReachability && graph_.goalReached()) {
+            g.skippedLive = true;
             break;
         }
-        if (budget >= 0 && result.workingCalls >= budget) {
-            budgetHit = true;
+        if (g.budget >= 0 && result.workingCalls >= g.budget) {
+            g.budgetHit = true;
             break;
         }
         const int index = queue_.front();
@@ -180,74 +197,92 @@ GrowthResult BackwardSearch::grow(const State& s, StateId id, int generation) {
         SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
         rec.queuedStamp = -1;
         if (greedyWalk_ && graph_.reached(rec.constraint)) {
-            skippedLive = true;
+            g.skippedLive = true;
+            continue;
+        }
+        if (rec.schedule == SamplerSchedule::OncePerGrowth && rec.lastCall == growths_) {
+            g.deferred = true;  // it drew in this growth already: it waits for the next one
             continue;
         }
         if (!control_.awaitSamplerCall()) {
             result.stopped = true;
             break;
         }
-        SamplerContext ctx{problem_, s, id, rec.rng, control_, growths_};
-        SampleBatch batch = rec.sampler->next(ctx);
-        const bool idle = batch.actions.empty() && batch.stats.tried == 0 && !batch.exhausted;
-        if (!idle) {
-            ++result.workingCalls;
-            rec.lastWork = growths_;
-        }
-        ++result.samplerCalls;
-        ++samplerCalls_;
-        ++rec.calls;
-        samplesTried_ += batch.stats.tried;
-        samplesAccepted_ += batch.stats.accepted;
-        rec.total.merge(batch.stats);
-        rec.exhausted = batch.exhausted;
-
-        int newActions = 0;
-        const int yielded = static_cast<int>(batch.actions.size());
-        const ConstraintId served = rec.constraint;
-        for (Action& action : batch.actions) {
-            // Each new action is tested against every test constraint that reads what it writes
-            // (CollisionFree: a swept-volume check each), so a batch can take longer than the
-            // 100 ms cancel bound: stop between actions (docs/reliability.md).
-            if (control_.shouldStop()) {
-                result.stopped = true;
-                break;
-            }
-            const ActionId a = problem_.actions().add(std::move(action)).first;
-            graph_.clearNewLinks();
-            if (graph_.addAction(a, served)) ++newActions;
-            for (const auto& [la, lc] : graph_.newLinks()) {
-                if (static_cast<size_t>(lc) < activeC_.size() &&
-                    activeC_[static_cast<size_t>(lc)] == stamp_)
-                    activateAction(la);
-            }
-            drainActivation();
-        }
-        graph_.clearNewLinks();
-        // Adding actions may have created samplers (and moved the records): look it up again.
-        SamplerRecord& after = samplers_[static_cast<size_t>(index)];
-        if (observer_) {
-            observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats,
-                                             yielded, newActions, after.exhausted});
-        }
-        if (idle) {
-            // Nothing to do for this state in this growth (e.g. it drew once already): calling it
-            // again would give nothing, so it waits for the next growth.
-            droppedIdle = true;
-        } else if (!after.exhausted && after.queuedStamp != stamp_) {
-            after.queuedStamp = stamp_;
-            queue_.push_back(index);
-        }
+        callSampler(index, s, id, g, result);
     }
     result.goalReachable = graph_.goalReached();
     // Exhausted means no sampler relevant from s can add anything: the whole cone was walked and
     // its queue emptied. A greedy walk that skipped reached constraints (or stopped at
     // reachability) did not look at their samplers, which may still yield achievers of the
     // unreached ones (e.g. a pose sampled for one constraint that satisfies a test of another):
-    // it is never exhausted, so "infeasible" is only reported after a full walk.
-    result.exhausted = queue_.empty() && !budgetHit && !result.stopped && !skippedLive &&
-                       !greedyCut_ && !droppedIdle;
+    // it is never exhausted, so "infeasible" is only reported after a full walk. Neither is a
+    // growth in which a live sampler waits for the next growth.
+    result.exhausted = queue_.empty() && !g.budgetHit && !result.stopped && !g.skippedLive &&
+                       !greedyCut_ && !g.deferred;
     return result;
+}
+
+void BackwardSearch::callSampler(int index, const State& s, StateId id, Growth& g,
+                                 GrowthResult& result) {
+    SamplerRecord& rec = samplers_[static_cast<size_t>(index)];
+    SamplerContext ctx{problem_, s, id, rec.rng, control_, &slot(id), true};
+    SampleBatch batch = rec.sampler->next(ctx);
+    const bool idle = batch.status == SampleStatus::Idle;
+    if (idle && !batch.actions.empty())
+        throw std::logic_error("sampler '" + rec.name + "' returned actions in an idle batch");
+    rec.lastCall = growths_;
+    if (!idle) {
+        ++result.workingCalls;
+        rec.lastWork = growths_;
+    }
+    ++result.samplerCalls;
+    ++samplerCalls_;
+    ++rec.calls;
+    samplesTried_ += batch.stats.tried;
+    samplesAccepted_ += batch.stats.accepted;
+    rec.total.merge(batch.stats);
+    rec.exhausted = batch.exhausted();
+
+    int newActions = 0;
+    const int yielded = static_cast<int>(batch.actions.size());
+    addActions(batch.actions, rec.constraint, newActions, result);
+    // Adding actions may have created samplers (and moved the records): look it up again.
+    SamplerRecord& after = samplers_[static_cast<size_t>(index)];
+    if (observer_) {
+        observer_->onEvent(SamplerCalled{index, after.name, after.constraint, id, batch.stats,
+                                         yielded, newActions, after.exhausted});
+    }
+    if (after.exhausted) return;
+    if (idle || after.schedule == SamplerSchedule::OncePerGrowth) {
+        // Nothing more to do for this state in this growth: it waits for the next growth.
+        g.deferred = true;
+    } else if (after.queuedStamp != stamp_) {
+        after.queuedStamp = stamp_;
+        queue_.push_back(index);
+    }
+}
+
+void BackwardSearch::addActions(std::vector<Action>& actions, ConstraintId served,
+                                int& newActions, GrowthResult& result) {
+    for (Action& action : actions) {
+        // Each new action is tested against every test constraint that reads what it writes
+        // (CollisionFree: a swept-volume check each), so a batch can take longer than the
+        // 100 ms cancel bound: stop between actions (docs/reliability.md).
+        if (control_.shouldStop()) {
+            result.stopped = true;
+            break;
+        }
+        const ActionId a = problem_.actions().add(std::move(action)).first;
+        graph_.clearNewLinks();
+        if (graph_.addAction(a, served)) ++newActions;
+        for (const auto& [la, lc] : graph_.newLinks()) {
+            if (static_cast<size_t>(lc) < activeC_.size() &&
+                activeC_[static_cast<size_t>(lc)] == stamp_)
+                activateAction(la);
+        }
+        drainActivation();
+    }
+    graph_.clearNewLinks();
 }
 
 }  // namespace hbf::planner

@@ -1,10 +1,11 @@
 #pragma once
 
 #include "planner/model/Control.h"
-#include "planner/model/PlannerOptions.h"
 #include "planner/model/Problem.h"
 #include "planner/backward/RelaxedConnectivityGraph.h"
 #include "planner/model/Sampler.h"
+#include "planner/model/SearchParams.h"
+#include "planner/model/StateSlot.h"
 #include "planner/events/SearchObserver.h"
 #include "util/Random.h"
 
@@ -22,8 +23,10 @@ struct SamplerRecord {
     std::string name;
     ConstraintId constraint = kNoId;
     Rng rng;
+    SamplerSchedule schedule = SamplerSchedule::EveryCall;
     bool exhausted = false;
     std::int64_t calls = 0;
+    std::int64_t lastCall = 0;  // the last growth in which it was called
     SamplerStats total;
     std::int64_t queuedStamp = -1;
     std::int64_t lastWork = 0;  // the last growth in which a call did work (tried or yielded)
@@ -46,11 +49,13 @@ struct GrowthResult {
 // active constraint, are activated too. Reachability from s is kept up to date as the graph grows.
 class BackwardSearch {
   public:
-    BackwardSearch(Problem& problem, const PlannerOptions& options, Control& control,
-                   SearchObserver* observer);
+    // `params` must outlive the search; `seed` seeds the samplers' random streams.
+    BackwardSearch(Problem& problem, const SearchParams& params, std::uint64_t seed,
+                   Control& control, SearchObserver* observer);
 
     // `generation` is 1 for the first expansion of a state, k for its k-th: the sampler-call budget
-    // is generation * options.samplerCallsPerExpansion (the resampling schedule).
+    // is generation * params.samplerCallsPerExpansion (the resampling schedule). Samplers are
+    // called as their schedule() says and their batches' status tells (Sampler.h).
     GrowthResult grow(const State& s, StateId id, int generation);
 
     bool greedy() const { return greedy_; }
@@ -64,14 +69,31 @@ class BackwardSearch {
     std::int64_t samplesAccepted() const { return samplesAccepted_; }
 
   private:
+    // One growth's bookkeeping (grow's loop and its helpers).
+    struct Growth {
+        bool regrowth = false;            // greedy regeneration over the whole cone
+        bool stopAtReachability = false;  // greedy: stop once the goal is reachable
+        std::int64_t budget = -1;         // working calls allowed (-1: no limit)
+        bool budgetHit = false;
+        bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
+        bool deferred = false;     // a live sampler waits for the next growth (idle, or called once)
+    };
+    Growth beginGrowth(const State& s, int generation);
+    bool walkWholeCone(Growth& g);  // after an empty greedy queue; false: the growth is over
+    // Calls the sampler at queue_ position `index` and adds its batch's actions to the graph.
+    void callSampler(int index, const State& s, StateId id, Growth& g, GrowthResult& result);
+    void addActions(std::vector<Action>& actions, ConstraintId served, int& newActions,
+                    GrowthResult& result);
+    StateSlot& slot(StateId id);
+
     void activateConstraint(ConstraintId c);
     void activateAction(ActionId a);
     void drainActivation();
     void ensureSamplers(ConstraintId c);
 
     Problem& problem_;
-    const PlannerOptions& options_;
-    bool greedy_ = false;       // options.greedyGrowth, or the problem's preference when unset
+    const SearchParams& params_;
+    bool greedy_ = false;       // params.greedyGrowth
     bool greedyWalk_ = false;   // this growth's activation walk skips reached constraints
     bool greedyCut_ = false;    // ... and it did skip one: the growth cannot be exhausted
     Control& control_;
@@ -83,6 +105,7 @@ class BackwardSearch {
     std::vector<std::vector<int>> samplersOf_;
     std::vector<std::uint8_t> samplersCreated_;
     std::deque<int> queue_;
+    std::vector<StateSlot> slots_;  // per forward state, for the samplers (SamplerContext::slot)
     std::int64_t stamp_ = 0;
     std::int64_t growths_ = 0;
     std::vector<std::int64_t> activeC_, activeA_;

@@ -65,7 +65,7 @@ SearchRun GreedyBestFirstSearch::run(SearchCore& core) {
         // of it (docs/algorithm.md, choice 15 as amended 2026-12-16). Helpful successors get
         // the parent's h (deferred evaluation).
         const double h = r.goalReachable ? r.h : kInfinity;
-        const double penalty = core.options().regenerationPenalty;
+        const double penalty = core.params().regenerationPenalty;
         for (size_t i = 0; i < r.newSuccessors.size(); ++i) {
             const double p = i < r.helpfulSuccessors ? h : h + penalty * r.generation;
             open.emplace(p, order++, r.newSuccessors[i]);

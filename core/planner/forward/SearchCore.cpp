@@ -18,9 +18,10 @@ SearchCore::SearchCore(Problem& problem, const PlannerOptions& options, Control&
                        SearchObserver* observer)
     : problem_(problem),
       options_(options),
+      params_(SearchParams::read(options.resolve(problem.preset()))),
       control_(control),
       observer_(observer),
-      backward_(problem, options, control, observer),
+      backward_(problem, params_, options.seed, control, observer),
       heuristic_(problem, options.heuristic),
       helpful_(problem),
       goalEverReached_(problem.goal().size(), false) {
@@ -75,7 +76,7 @@ ExpansionResult SearchCore::expand(StateId id) {
         RelaxedPlan plan;
         r.h = heuristic_.evaluate(graph, plan);
         if (observer_) observer_->onEvent(ApproximatePlan{id, plan.actions, r.h});
-        successors = helpful_.compute(plan, s, options_.macroActions);
+        successors = helpful_.compute(plan, s, params_.macroActions);
         helpfulCount = successors.size();
         if (generation >= 2) {
             // Regeneration also proposes every applicable action of the (grown) graph: the helpful

@@ -4,6 +4,7 @@
 #include "planner/model/Control.h"
 #include "planner/heuristics/HelpfulActions.h"
 #include "planner/model/PlannerOptions.h"
+#include "planner/model/SearchParams.h"
 #include "planner/model/Problem.h"
 #include "planner/heuristics/RelaxedPlanHeuristic.h"
 #include "planner/events/SearchObserver.h"
@@ -41,6 +42,8 @@ class SearchCore {
     BackwardSearch& backward() { return backward_; }
     Control& control() { return control_; }
     const PlannerOptions& options() const { return options_; }
+    // The run's search.* parameters (the options resolved over the problem's preset).
+    const SearchParams& params() const { return params_; }
     Problem& problem() { return problem_; }
     SearchObserver* observer() const { return observer_; }
 
@@ -59,6 +62,7 @@ class SearchCore {
   private:
     Problem& problem_;
     const PlannerOptions& options_;
+    SearchParams params_;  // before backward_, which keeps a reference to it
     Control& control_;
     SearchObserver* observer_;
     SearchSpace space_;

@@ -3,6 +3,7 @@
 #include "planner/model/ActionTable.h"
 #include "planner/model/ActionTemplate.h"
 #include "planner/model/ConstraintRegistry.h"
+#include "planner/model/OptionPreset.h"
 #include "planner/model/SamplerRegistry.h"
 #include "planner/model/State.h"
 #include "planner/model/Variable.h"
@@ -51,9 +52,12 @@ class Problem {
     bool isGoal(const State& s) const;
 
     std::string name;
-    // The growth mode the domain is tuned for, used when PlannerOptions::greedyGrowth is unset:
-    // domains with expensive samplers that never exhaust (the tabletop) want greedy growth.
-    bool prefersGreedyGrowth = false;
+
+    // The option preset of the domain this problem was built by (e.g. "tabletop": greedy growth,
+    // for expensive samplers that never exhaust); the planner applies it under the caller's
+    // explicit settings (PlannerOptions::resolve). None by default: the declared defaults.
+    void setPreset(OptionPreset preset) { preset_ = std::move(preset); }
+    const OptionPreset& preset() const { return preset_; }
 
     // Throws std::invalid_argument naming what is inconsistent (initial state size or value ids,
     // goal ids). Called by the planner before a run.
@@ -75,6 +79,7 @@ class Problem {
     SamplerRegistry samplers_;
     State initial_;
     std::vector<ConstraintId> goal_;
+    OptionPreset preset_;
 };
 
 }  // namespace hbf::planner

@@ -63,7 +63,7 @@ TEST(BlocksWorldPlan, Restack40Of20VisitsTheReferenceStateCount) {
 
 TEST(BlocksWorldPlan, GreedyGrowthGivesTheSamePlanWithASmallerGraph) {
     PlannerOptions greedy;
-    greedy.greedyGrowth = true;
+    greedy.with("search.greedy_growth", 1.0);
     Result a = plan(restackSpec(20, 10), {});
     Result b = plan(restackSpec(20, 10), greedy);
     ASSERT_TRUE(a.solved());

@@ -37,7 +37,7 @@ std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c
             planner::SampleBatch b = sampler->next(ctx);
             if (stats) stats->merge(b.stats);
             for (auto& a : b.actions) out.push_back(std::move(a));
-            if (b.exhausted) break;
+            if (b.exhausted()) break;
         }
     }
     return out;

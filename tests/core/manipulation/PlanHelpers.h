@@ -34,12 +34,14 @@ inline PlanRun planScene(const scene::Scene& scene, std::uint64_t seed = 1, doub
     run.problem = buildTabletopProblem(scene);
     planner::PlannerOptions options;
     options.seed = seed;
-    options.greedyGrowth = greedy;
-    if (const char* g = std::getenv("HBF_GREEDY")) options.greedyGrowth = std::atoi(g) != 0;
+    if (greedy) options.with("search.greedy_growth", *greedy ? 1.0 : 0.0);
+    if (const char* g = std::getenv("HBF_GREEDY"))
+        options.with("search.greedy_growth", std::atoi(g) != 0 ? 1.0 : 0.0);
     if (std::getenv("HBF_HILL")) options.search = planner::SearchKind::HillClimbing;
-    if (const char* b = std::getenv("HBF_BUDGET")) options.samplerCallsPerExpansion = std::atoi(b);
+    if (const char* b = std::getenv("HBF_BUDGET"))
+        options.with("search.sampler_calls_per_expansion", std::atoi(b));
     if (const char* b = std::getenv("HBF_REGROWTH"))
-        options.regrowthCallsPerExpansion = std::atoi(b);
+        options.with("search.regrowth_calls_per_expansion", std::atoi(b));
     planner::Control control;
     control.setTimeLimit(timeLimit);
     const auto t0 = std::chrono::steady_clock::now();

@@ -134,7 +134,7 @@ class MoveSampler final : public Sampler {
         a.effects = {{ids_.q, target_}};
         b.actions.push_back(std::move(a));
         b.stats.accept();
-        b.exhausted = true;
+        b.status = SampleStatus::Exhausted;
         return b;
     }
 

@@ -22,7 +22,7 @@ class ListSampler final : public Sampler {
     std::string name() const override { return match_ == Match::Value ? "list" : "other-value"; }
     SampleBatch next(SamplerContext&) override {
         SampleBatch b;
-        b.exhausted = true;
+        b.status = SampleStatus::Exhausted;
         for (const Action& a : *actions_) {
             for (const Effect& e : a.effects) {
                 if (e.var == var_ && (e.value == value_) == (match_ == Match::Value)) {
@@ -139,7 +139,7 @@ class WanderSampler final : public Sampler {
         SampleBatch b;
         if (first_) b = list_.next(ctx);
         first_ = false;
-        b.exhausted = false;
+        b.status = SampleStatus::Produced;
         const std::string place = "far" + std::to_string(++count_);
         const ValueId from = ctx.problem.values(var_).addDiscrete(place);
         Action a;

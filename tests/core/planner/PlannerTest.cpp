@@ -191,7 +191,7 @@ TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
     Control control;
     control.setIterationLimit(5);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 3;
+    o.with("search.sampler_calls_per_expansion", 3);
     const Result r = Planner(o).solve(*p, control);
     EXPECT_EQ(r.status, PlanStatus::Timeout);  // never "infeasible": the sampler can still produce
     EXPECT_EQ(r.stats.expansions, 5);
@@ -208,12 +208,12 @@ TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
 }
 
 TEST(Planner, ResamplingGrowsWithRegeneration) {
-    // The k-th expansion of a state may make k * samplerCallsPerExpansion calls.
+    // The k-th expansion of a state may make k * search.sampler_calls_per_expansion calls.
     auto p = regionProblem(20.0, 30.0);
     Control control;
     control.setIterationLimit(3);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 2;
+    o.with("search.sampler_calls_per_expansion", 2);
     const Result r = Planner(o).solve(*p, control);
     EXPECT_EQ(r.stats.samplerCalls, 2 + 4 + 6);
 }
@@ -226,8 +226,8 @@ TEST(Planner, RegenerationWaitsBehindAnUphillStep) {
     auto solve = [](double penalty) {
         auto p = plateauProblem();
         PlannerOptions o;
-        o.samplerCallsPerExpansion = 2;
-        o.regenerationPenalty = penalty;
+        o.with("search.sampler_calls_per_expansion", 2);
+        o.with("search.regeneration_penalty", penalty);
         Control control;
         control.setIterationLimit(40);
         return Planner(o).solve(*p, control);
@@ -283,7 +283,7 @@ TEST(Planner, SamplerBugBecomesErrorResult) {
             Action a;
             a.name = "noop";
             b.actions.push_back(a);
-            b.exhausted = true;
+            b.status = SampleStatus::Exhausted;
             return b;
         }
     };
@@ -304,7 +304,7 @@ TEST(Determinism, SameSeedSameEventLogAndPlan) {
         EventLog log;
         PlannerOptions o;
         o.seed = seed;
-        o.samplerCallsPerExpansion = 3;
+        o.with("search.sampler_calls_per_expansion", 3);
         Planner planner(o);
         planner.setObserver(&log);
         Control control;
@@ -384,7 +384,7 @@ class ExpansionCounter : public SearchObserver {
 TEST(Control, NSingleStepsGiveNExpansions) {
     auto p = regionProblem(20.0, 30.0);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 2;
+    o.with("search.sampler_calls_per_expansion", 2);
     Planner planner(o);
     ExpansionCounter counter;
     planner.setObserver(&counter);
@@ -416,7 +416,7 @@ TEST(Control, PauseAndResumeGiveTheSamePlan) {
         EventLog log;
         PlannerOptions o;
         o.seed = 3;
-        o.samplerCallsPerExpansion = 3;
+        o.with("search.sampler_calls_per_expansion", 3);
         Planner planner(o);
         planner.setObserver(&log);
         Control control;
