@@ -262,8 +262,8 @@ void BackwardSearch::callSampler(int index, const State& s, StateId id, Growth& 
     }
 }
 
-void BackwardSearch::addActions(std::vector<Action>& actions, ConstraintId served,
-                                int& newActions, GrowthResult& result) {
+void BackwardSearch::addActions(std::vector<Action>& actions, ConstraintId served, int& newActions,
+                                GrowthResult& result) {
     for (Action& action : actions) {
         // Each new action is tested against every test constraint that reads what it writes
         // (CollisionFree: a swept-volume check each), so a batch can take longer than the

@@ -1,12 +1,12 @@
 #pragma once
 
+#include "planner/backward/RelaxedConnectivityGraph.h"
+#include "planner/events/SearchObserver.h"
 #include "planner/model/Control.h"
 #include "planner/model/Problem.h"
-#include "planner/backward/RelaxedConnectivityGraph.h"
 #include "planner/model/Sampler.h"
 #include "planner/model/SearchParams.h"
 #include "planner/model/StateSlot.h"
-#include "planner/events/SearchObserver.h"
 #include "util/Random.h"
 
 #include <cstdint>
@@ -75,8 +75,8 @@ class BackwardSearch {
         bool stopAtReachability = false;  // greedy: stop once the goal is reachable
         std::int64_t budget = -1;         // working calls allowed (-1: no limit)
         bool budgetHit = false;
-        bool skippedLive = false;  // greedy growth dropped a live sampler whose constraint is reached
-        bool deferred = false;     // a live sampler waits for the next growth (idle, or called once)
+        bool skippedLive = false;  // greedy: dropped a live sampler whose constraint is reached
+        bool deferred = false;     // a live sampler waits for the next growth (idle, called once)
     };
     Growth beginGrowth(const State& s, int generation);
     bool walkWholeCone(Growth& g);  // after an empty greedy queue; false: the growth is over
@@ -93,9 +93,9 @@ class BackwardSearch {
 
     Problem& problem_;
     const SearchParams& params_;
-    bool greedy_ = false;       // params.greedyGrowth
-    bool greedyWalk_ = false;   // this growth's activation walk skips reached constraints
-    bool greedyCut_ = false;    // ... and it did skip one: the growth cannot be exhausted
+    bool greedy_ = false;      // params.greedyGrowth
+    bool greedyWalk_ = false;  // this growth's activation walk skips reached constraints
+    bool greedyCut_ = false;   // ... and it did skip one: the growth cannot be exhausted
     Control& control_;
     SearchObserver* observer_;
     Rng rng_;

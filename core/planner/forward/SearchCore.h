@@ -1,15 +1,15 @@
 #pragma once
 
 #include "planner/backward/BackwardSearch.h"
-#include "planner/model/Control.h"
-#include "planner/heuristics/HelpfulActions.h"
-#include "planner/model/PlannerOptions.h"
-#include "planner/model/SearchParams.h"
-#include "planner/model/Problem.h"
-#include "planner/heuristics/RelaxedPlanHeuristic.h"
 #include "planner/events/SearchObserver.h"
-#include "planner/forward/SearchSpace.h"
 #include "planner/events/SearchStatistics.h"
+#include "planner/forward/SearchSpace.h"
+#include "planner/heuristics/HelpfulActions.h"
+#include "planner/heuristics/RelaxedPlanHeuristic.h"
+#include "planner/model/Control.h"
+#include "planner/model/PlannerOptions.h"
+#include "planner/model/Problem.h"
+#include "planner/model/SearchParams.h"
 
 #include <vector>
 

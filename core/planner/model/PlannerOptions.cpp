@@ -44,7 +44,8 @@ std::optional<std::string> applyPresetValues(ParamSet& params, const OptionPrese
 ParamSet PlannerOptions::resolve(const OptionPreset& preset) const {
     ParamSet params = searchParams();
     // The preset may also set the domain's parameters; the planner reads its own.
-    if (auto error = applyPresetValues(params, preset, "search.")) throw std::invalid_argument(*error);
+    if (auto error = applyPresetValues(params, preset, "search."))
+        throw std::invalid_argument(*error);
     for (const auto& [name, value] : settings_) {
         if (auto error = params.set(name, value)) throw std::invalid_argument(*error);
     }

@@ -60,8 +60,8 @@ struct SamplerContext {
     // run); null outside a search (a test or a plan replay calling a sampler directly), where
     // stateData() falls back to ownSlot, which lives as long as this context.
     StateSlot* slot = nullptr;
-    // True when the caller honours Sampler::schedule() (the backward search does): a once-per-growth
-    // sampler is then only called when it should draw fresh values.
+    // True when the caller honours Sampler::schedule() (the backward search does): a
+    // once-per-growth sampler is then only called when it should draw fresh values.
     bool scheduled = false;
     StateSlot ownSlot = {};
 

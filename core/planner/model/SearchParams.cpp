@@ -12,8 +12,9 @@ void declareParams(ParamSet& p) {
     p.declare({"search.regeneration_penalty", ParamType::Real, "", 0, 1e6, 1.0,
                "greedy best-first: a state expanded k times is queued again at h + k * this "
                "(0: the author's plain re-push with h)"});
-    p.declare({"search.macro_actions", ParamType::Boolean, "", 0, 1, 1,
-               "chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted)"});
+    p.declare(
+        {"search.macro_actions", ParamType::Boolean, "", 0, 1, 1,
+         "chain helpful actions into macro-actions (the author's ha_achieving_macro_sorted)"});
     p.declare({"search.greedy_growth", ParamType::Boolean, "", 0, 1, 0,
                "stop growing the relaxed graph once the goal is reachable from the state (the "
                "author's greedy=True); off: grow until the queue empties or the budget is used"});

@@ -1,9 +1,9 @@
 // A small hybrid pick-and-place domain in the shape of the tabletop one (DESIGN.md §3): continuous
 // robot configuration and object pose, a held flag, test goals on the pose, samplers that read the
 // current state (Pick from where the object is) and reject samples with reasons.
+#include "planner/Planner.h"
 #include "planner/events/EventLog.h"
 #include "planner/model/PlanValidator.h"
-#include "planner/Planner.h"
 #include "planner/model/Sampler.h"
 #include "util/Random.h"
 

@@ -1,8 +1,8 @@
 #include "MockDomains.h"
 
+#include "planner/Planner.h"
 #include "planner/events/EventLog.h"
 #include "planner/model/PlanValidator.h"
-#include "planner/Planner.h"
 
 #include <gtest/gtest.h>
 
@@ -111,8 +111,8 @@ TEST(Planner, EstimatesInformTheHeuristicButAreNeverApplied) {
     EventLog log;
     const Result r = solveLogged(*p, HeuristicKind::Ff, log);
     ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock",
-                                                       "move(r1,r2)"}));
+    EXPECT_EQ(names(r.plan),
+              (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
     bool sawRoot = false;
     for (const SearchEvent& e : log.events()) {
         if (const auto* x = std::get_if<StateExpanded>(&e); x && !sawRoot) {
