@@ -2,4 +2,6 @@ hbf_add_core_test(planner_tests
   MockDomains.cpp
   HybridDomainTest.cpp
   PlannerTest.cpp
+  SamplerContractTest.cpp
+  SearchParamsTest.cpp
 )
