@@ -20,11 +20,12 @@ using namespace hbf::manipulation::test;
 namespace {
 
 // Calls every sampler registered for constraint c `calls` times from state s and returns the
-// actions they yielded, and their merged statistics.
+// actions they yielded, and their merged statistics. `slot`: the state's slot, as a search keeps
+// one per state across calls (none: each call has its own).
 std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c,
                                     const planner::State& s, int calls,
                                     planner::SamplerStats* stats = nullptr,
-                                    std::uint64_t seed = 7) {
+                                    std::uint64_t seed = 7, planner::StateSlot* slot = nullptr) {
     planner::Problem& p = *tp.problem;
     auto samplers = p.samplers().create(c, p.constraints().get(c), p);
     EXPECT_FALSE(samplers.empty()) << p.describe(c);
@@ -33,7 +34,7 @@ std::vector<planner::Action> sample(TabletopProblem& tp, planner::ConstraintId c
     std::vector<planner::Action> out;
     for (auto& sampler : samplers) {
         for (int k = 0; k < calls; ++k) {
-            planner::SamplerContext ctx{p, s, 0, rng, control};
+            planner::SamplerContext ctx{p, s, 0, rng, control, slot};
             planner::SampleBatch b = sampler->next(ctx);
             if (stats) stats->merge(b.stats);
             for (auto& a : b.actions) out.push_back(std::move(a));
@@ -705,16 +706,18 @@ TEST(ManipulationSampler, ARelocationPrefersPosesClearOfTheOtherSweepsItMustClea
     ManipulationDomain& d = *r.tp.domain;
     const planner::Problem& p = *r.tp.problem;
     const planner::State s = p.initialState();
-    const auto estimates = sample(r.tp, d.atConfig(r.placeConfig), s, 1);
+    planner::StateSlot slot;  // the state's, across the calls
+    const auto asked = [&] { return slot.get<StateNotes>().clearRequests[r.blue]; };
+    const auto estimates = sample(r.tp, d.atConfig(r.placeConfig), s, 1, nullptr, 7, &slot);
     ASSERT_EQ(estimates.size(), 1u);
     const auto exit = collisionFreeOf(p, estimates.front(), r.blue);
     ASSERT_FALSE(exit.empty());
-    const auto first = sample(r.tp, exit.front(), s, 1);
+    const auto first = sample(r.tp, exit.front(), s, 1, nullptr, 7, &slot);
     ASSERT_FALSE(first.empty());
     const planner::Action& placed = first.front();
     ASSERT_EQ(placed.actionTemplate, d.layout().place);
     EXPECT_TRUE(achieves(p, placed, exit.front(), s));
-    EXPECT_EQ(d.clearRequests(0, r.blue),
+    EXPECT_EQ(asked(),
               std::vector<int>{static_cast<const CollisionFreeConstraint&>(
                                    p.constraints().get(exit.front()))
                                    .motion()});
@@ -728,12 +731,12 @@ TEST(ManipulationSampler, ARelocationPrefersPosesClearOfTheOtherSweepsItMustClea
     const int m = d.addMotion(std::move(spot), s);
     const planner::ConstraintId off = d.collisionFree(r.blue, m);
     EXPECT_FALSE(achieves(p, placed, off, s));
-    sample(r.tp, off, s, 1);
-    ASSERT_EQ(d.clearRequests(0, r.blue).size(), 2u);
+    sample(r.tp, off, s, 1, nullptr, 7, &slot);
+    ASSERT_EQ(asked().size(), 2u);
 
     // The placements known by now (the first one, those out of the spot) are offered again,
     // those clear of both first.
-    const auto again = sample(r.tp, exit.front(), s, 1);
+    const auto again = sample(r.tp, exit.front(), s, 1, nullptr, 7, &slot);
     ASSERT_FALSE(again.empty());
     for (const planner::Action& a : again) EXPECT_TRUE(achieves(p, a, exit.front(), s)) << a.name;
     EXPECT_TRUE(achieves(p, again.front(), off, s)) << again.front().name;
