@@ -109,8 +109,9 @@ std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLinePars
                                                   QStringLiteral("a non-negative integer"));
     if (!seed) return std::nullopt;
     options.seed = *seed;
-    if (parser.isSet(o.greedy)) options.greedyGrowth = true;  // unset: the problem's preference
-    if (parser.isSet(o.fullGrowth)) options.greedyGrowth = false;
+    // Unset: the domain's preset decides (planner::Problem::preset).
+    if (parser.isSet(o.greedy)) options.set("search.greedy_growth", 1.0);
+    if (parser.isSet(o.fullGrowth)) options.set("search.greedy_growth", 0.0);
     return options;
 }
 

@@ -18,9 +18,9 @@ class AttributeSampler final : public DomainSampler {
     AttributeSampler(std::shared_ptr<ManipulationDomain> domain, int object, bool cook)
         : DomainSampler(std::move(domain)), object_(object), cook_(cook) {}
     std::string name() const override { return cook_ ? "cook" : "clean"; }
-    SampleBatch next(SamplerContext&) override {
+    SampleBatch draw(SamplerContext&) override {
         SampleBatch batch;
-        batch.exhausted = true;
+        batch.status = planner::SampleStatus::Exhausted;
         ManipulationDomain& dom = d();
         const ManipulationLayout& l = dom.layout();
         const auto role = cook_ ? scene::RegionRole::Stove : scene::RegionRole::Sink;

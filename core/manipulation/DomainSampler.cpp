@@ -4,12 +4,16 @@
 
 namespace hbf::manipulation {
 
+planner::SampleBatch DomainSampler::next(planner::SamplerContext& ctx) {
+    planner::SampleBatch batch = draw(ctx);
+    if (batch.status == planner::SampleStatus::Produced && batch.actions.empty() &&
+        batch.stats.tried == 0)
+        batch.status = planner::SampleStatus::Idle;
+    return batch;
+}
+
 bool DomainSampler::freshCall(const planner::SamplerContext& ctx) {
-    if (ctx.growth > 0) {
-        if (ctx.growth == lastGrowth_) return false;
-        lastGrowth_ = ctx.growth;
-        return true;
-    }
+    if (ctx.scheduled) return true;  // the search calls it once per growth
     int& n = calls_[ctx.stateId];
     ++n;
     // n is a power of 16.

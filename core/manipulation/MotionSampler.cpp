@@ -86,7 +86,7 @@ class MotionSampler final : public DomainSampler {
         : DomainSampler(std::move(domain)), target_(target) {}
     std::string name() const override { return "motion"; }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();

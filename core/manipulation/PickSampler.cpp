@@ -29,7 +29,7 @@ class PickSampler final : public DomainSampler {
         : DomainSampler(std::move(domain)), object_(object), grasp_(grasp) {}
     std::string name() const override { return "pick"; }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         if (!freshCall(ctx)) return batch;
         ManipulationDomain& dom = d();

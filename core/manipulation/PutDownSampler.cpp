@@ -21,7 +21,7 @@ class PutDownSampler final : public DomainSampler {
         }
     }
     std::string name() const override { return "put-down"; }
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         const int held = d().heldObject(ctx.state);
         if (held < 0) return {};
         return perObject_[static_cast<size_t>(held)]->next(ctx);

@@ -34,7 +34,7 @@ class RelocateSampler final : public DomainSampler {
         return pushes() ? "push" : "place";
     }
 
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         noteClearRequest(ctx);
         if (!freshCall(ctx)) return batch;
@@ -89,11 +89,11 @@ class RelocateSampler final : public DomainSampler {
 
   private:
     // Out of a sweep, the object prefers poses clear of the other sweeps it has been asked to
-    // clear in the same state (ManipulationDomain::clearRequests): one placement out of every way.
+    // clear in the same state (StateNotes::clearRequests): one placement out of every way.
     void noteClearRequest(const SamplerContext& ctx) {
         others_.clear();
         if (target_.kind != Target::Kind::OutOfSweep) return;
-        std::vector<int>& asked = d().clearRequests(ctx.stateId, object_);
+        std::vector<int>& asked = ctx.stateData<StateNotes>().clearRequests[object_];
         if (std::find(asked.begin(), asked.end(), target_.motion) == asked.end())
             asked.push_back(target_.motion);
         for (auto it = asked.rbegin();

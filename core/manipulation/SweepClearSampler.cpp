@@ -21,7 +21,7 @@ class SweepClearSampler final : public DomainSampler {
                       std::vector<int> objects)
         : DomainSampler(std::move(domain)), motion_(motion), objects_(std::move(objects)) {}
     std::string name() const override { return "sweep-clear"; }
-    SampleBatch next(SamplerContext& ctx) override {
+    SampleBatch draw(SamplerContext& ctx) override {
         SampleBatch batch;
         const ManipulationDomain& dom = d();
         for (int o : objects_) {

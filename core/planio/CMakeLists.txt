@@ -1,6 +1,7 @@
 # Plan files (docs/plan-format.md): the CLI writes and re-validates them, the GUI exports them.
 hbf_core_library(planio SOURCES
   MotionFields.cpp
+  ParamCatalogue.cpp
   PlanExport.cpp
   PlanReader.cpp
   PlanReplay.cpp

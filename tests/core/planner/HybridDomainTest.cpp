@@ -1,9 +1,9 @@
 // A small hybrid pick-and-place domain in the shape of the tabletop one: continuous
 // robot configuration and object pose, a held flag, test goals on the pose, samplers that read the
 // current state (Pick from where the object is) and reject samples with reasons.
+#include "planner/Planner.h"
 #include "planner/events/EventLog.h"
 #include "planner/model/PlanValidator.h"
-#include "planner/Planner.h"
 #include "planner/model/Sampler.h"
 #include "util/Random.h"
 
@@ -134,7 +134,7 @@ class MoveSampler final : public Sampler {
         a.effects = {{ids_.q, target_}};
         b.actions.push_back(std::move(a));
         b.stats.accept();
-        b.exhausted = true;
+        b.status = SampleStatus::Exhausted;
         return b;
     }
 

@@ -1,8 +1,8 @@
 #include "MockDomains.h"
 
+#include "planner/Planner.h"
 #include "planner/events/EventLog.h"
 #include "planner/model/PlanValidator.h"
-#include "planner/Planner.h"
 
 #include <gtest/gtest.h>
 
@@ -111,8 +111,8 @@ TEST(Planner, EstimatesInformTheHeuristicButAreNeverApplied) {
     EventLog log;
     const Result r = solveLogged(*p, HeuristicKind::Ff, log);
     ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_EQ(names(r.plan), (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock",
-                                                       "move(r1,r2)"}));
+    EXPECT_EQ(names(r.plan),
+              (std::vector<std::string>{"move(r0,r1)", "pick-key", "unlock", "move(r1,r2)"}));
     bool sawRoot = false;
     for (const SearchEvent& e : log.events()) {
         if (const auto* x = std::get_if<StateExpanded>(&e); x && !sawRoot) {
@@ -197,7 +197,7 @@ TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
     Control control;
     control.setIterationLimit(5);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 3;
+    o.with("search.sampler_calls_per_expansion", 3);
     const Result r = Planner(o).solve(*p, control);
     EXPECT_EQ(r.status, PlanStatus::Timeout);  // never "infeasible": the sampler can still produce
     EXPECT_EQ(r.stats.expansions, 5);
@@ -214,12 +214,12 @@ TEST(Planner, BudgetEndsUnreachableRegionWithRejectionReasons) {
 }
 
 TEST(Planner, ResamplingGrowsWithRegeneration) {
-    // The k-th expansion of a state may make k * samplerCallsPerExpansion calls.
+    // The k-th expansion of a state may make k * search.sampler_calls_per_expansion calls.
     auto p = regionProblem(20.0, 30.0);
     Control control;
     control.setIterationLimit(3);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 2;
+    o.with("search.sampler_calls_per_expansion", 2);
     const Result r = Planner(o).solve(*p, control);
     EXPECT_EQ(r.stats.samplerCalls, 2 + 4 + 6);
 }
@@ -232,8 +232,8 @@ TEST(Planner, RegenerationWaitsBehindAnUphillStep) {
     auto solve = [](double penalty) {
         auto p = plateauProblem();
         PlannerOptions o;
-        o.samplerCallsPerExpansion = 2;
-        o.regenerationPenalty = penalty;
+        o.with("search.sampler_calls_per_expansion", 2);
+        o.with("search.regeneration_penalty", penalty);
         Control control;
         control.setIterationLimit(40);
         return Planner(o).solve(*p, control);
@@ -289,7 +289,7 @@ TEST(Planner, SamplerBugBecomesErrorResult) {
             Action a;
             a.name = "noop";
             b.actions.push_back(a);
-            b.exhausted = true;
+            b.status = SampleStatus::Exhausted;
             return b;
         }
     };
@@ -310,7 +310,7 @@ TEST(Determinism, SameSeedSameEventLogAndPlan) {
         EventLog log;
         PlannerOptions o;
         o.seed = seed;
-        o.samplerCallsPerExpansion = 3;
+        o.with("search.sampler_calls_per_expansion", 3);
         Planner planner(o);
         planner.setObserver(&log);
         Control control;
@@ -390,7 +390,7 @@ class ExpansionCounter : public SearchObserver {
 TEST(Control, NSingleStepsGiveNExpansions) {
     auto p = regionProblem(20.0, 30.0);
     PlannerOptions o;
-    o.samplerCallsPerExpansion = 2;
+    o.with("search.sampler_calls_per_expansion", 2);
     Planner planner(o);
     ExpansionCounter counter;
     planner.setObserver(&counter);
@@ -422,7 +422,7 @@ TEST(Control, PauseAndResumeGiveTheSamePlan) {
         EventLog log;
         PlannerOptions o;
         o.seed = 3;
-        o.samplerCallsPerExpansion = 3;
+        o.with("search.sampler_calls_per_expansion", 3);
         Planner planner(o);
         planner.setObserver(&log);
         Control control;
