@@ -9,6 +9,6 @@ hbf_core_library(planio SOURCES
   PlanCheck.cpp
   ProblemFile.cpp
   SceneHash.cpp
-  PUBLIC hbf_io hbf_planner
-  PRIVATE hbf_blocksworld hbf_manipulation hbf_scene hbf_util
+  PUBLIC hbf_io hbf_planner hbf_scene hbf_util
+  PRIVATE hbf_blocksworld hbf_manipulation
 )

@@ -1,5 +1,6 @@
 #include "planio/ParamCatalogue.h"
 
+#include "manipulation/ManipulationParams.h"
 #include "manipulation/TabletopProblem.h"
 #include "planner/model/PlannerOptions.h"
 #include "planner/model/SearchParams.h"
@@ -12,6 +13,7 @@ ParamSet allParams() {
     ParamSet params;
     planner::declareParams(params);
     // Each domain declares its own parameters here, after the search's (one call per domain).
+    manipulation::declareManipulationParams(params);
     return params;
 }
 
