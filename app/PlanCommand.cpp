@@ -8,6 +8,7 @@
 #include "io/JsonValue.h"
 #include "io/JsonWriter.h"
 #include "manipulation/ManipulationPlanValidator.h"
+#include "planio/ParamCatalogue.h"
 #include "planio/PlanExport.h"
 #include "planio/PlanWriter.h"
 #include "planio/ProblemFile.h"
@@ -36,6 +37,7 @@ const QString kCommand = QStringLiteral("plan");
 struct PlanArguments {
     QString file;
     planner::PlannerOptions options;
+    ParamSet params = planio::allParams();  // with the --set values (search.* also in options)
     double timeoutS = 60;
     std::int64_t maxIterations = -1;  // -1: no budget of expansions
     bool json = false;
@@ -75,6 +77,14 @@ struct PlanOptions {
     QCommandLineOption printPlan{
         QStringLiteral("print-plan"),
         QStringLiteral("After the summary line, print the plan, one action a line.")};
+    QCommandLineOption set{QStringLiteral("set"),
+                           QStringLiteral("Set a declared parameter (repeatable; see "
+                                          "--list-params)."),
+                           QStringLiteral("name=value")};
+    QCommandLineOption listParams{
+        QStringLiteral("list-params"),
+        QStringLiteral("List every declared parameter (name, type, unit, range, default, what it "
+                       "does) and exit.")};
     QCommandLineOption progress{
         QStringLiteral("progress"),
         QStringLiteral("Draw a live progress line on stderr (visited, samples, best h, elapsed) "
@@ -82,7 +92,7 @@ struct PlanOptions {
 
     void addTo(QCommandLineParser& parser) const {
         parser.addOptions({heuristic, search, seed, timeout, maxIterations, greedy, fullGrowth,
-                           json, out, printPlan, progress});
+                           json, out, printPlan, progress, set, listParams});
     }
 };
 
@@ -115,6 +125,22 @@ std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLinePars
     return options;
 }
 
+// Applies each --set name=value to the declared parameters (search.* also to the planner's
+// options); false after printing the first bad one.
+bool applySettings(const QStringList& settings, PlanArguments& a) {
+    for (const QString& setting : settings) {
+        const std::string text = setting.toStdString();
+        if (const auto error = a.params.assign(text)) {
+            printError(kCommand, QStringLiteral("--set: %1").arg(QString::fromStdString(*error)));
+            return false;
+        }
+        const std::size_t eq = text.find('=');
+        const std::string name = text.substr(0, eq);
+        if (name.rfind("search.", 0) == 0) (void)a.options.set(name, a.params.value(name));
+    }
+    return true;
+}
+
 // Parses and checks the command line into `a`: nullopt, or the exit code to return now (--help,
 // or a bad value, printed).
 std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a) {
@@ -125,6 +151,10 @@ std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a)
     const PlanOptions o;
     o.addTo(parser);
     if (const auto done = parseArguments(parser, args, kCommand)) return *done;
+    if (parser.isSet(o.listParams)) {
+        printOut(QString::fromStdString(listParams(a.params)));
+        return kExitOk;
+    }
     const QStringList files = parser.positionalArguments();
     if (files.size() != 1) {
         printError(
@@ -136,6 +166,7 @@ std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a)
     const auto options = readPlannerOptions(parser, o);
     if (!options) return kExitBadInput;
     a.options = *options;
+    if (!applySettings(parser.values(o.set), a)) return kExitBadInput;
     const auto seconds = numberOption<double>(parser, o.timeout, kCommand,
                                               QStringLiteral("a positive number of seconds"),
                                               [](double s) { return s > 0; });
@@ -327,7 +358,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
 
     planio::LoadedProblem loaded;
     try {
-        loaded = planio::loadProblemFile(a.file.toStdString());
+        loaded = planio::loadProblemFile(a.file.toStdString(), a.params);
     } catch (const blocksworld::ProblemFileError& e) {
         printError(kCommand, QString::fromStdString(e.what()));
         return kExitBadInput;

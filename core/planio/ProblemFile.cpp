@@ -3,12 +3,14 @@
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
 #include "io/FileIo.h"
+#include "manipulation/ManipulationParams.h"
 #include "manipulation/TabletopProblem.h"
 #include "planio/SceneHash.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
 
+#include <cstdint>
 #include <stdexcept>
 
 namespace hbf::planio {
@@ -19,7 +21,24 @@ const manipulation::ManipulationWorld* LoadedProblem::world() const {
     return domain ? &domain->world() : nullptr;
 }
 
-LoadedProblem loadProblemFile(const std::string& path) {
+namespace {
+
+// The tabletop problem of `scene` with the domain's parameters of `params`. The scene's planner
+// block sets two of them itself (ManipulationWorld applies it); a caller's explicit value for one
+// of those is written into that block, so that the caller wins over the scene.
+manipulation::TabletopProblem buildTabletop(scene::Scene scene, const ParamSet& params) {
+    if (params.empty()) return manipulation::buildTabletopProblem(scene);
+    for (const auto& [name, value] : params.changed()) {
+        if (name == "manip.motion.resolution") scene.planner.motionResolution = value;
+        if (name == "manip.samples.per_batch")
+            scene.planner.samplesPerBatch = static_cast<std::uint64_t>(value);
+    }
+    return manipulation::buildTabletopProblem(scene, manipulation::manipulationParamsFrom(params));
+}
+
+}  // namespace
+
+LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params) {
     LoadedProblem out;
     out.path = path;
     try {
@@ -31,8 +50,8 @@ LoadedProblem loadProblemFile(const std::string& path) {
                 blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::loadFile(path))
                     .makeProblem();
         } else {
-            manipulation::TabletopProblem t = manipulation::buildTabletopProblem(
-                scene::loadScene(path, scene::fullLoadOptions()));
+            manipulation::TabletopProblem t =
+                buildTabletop(scene::loadScene(path, scene::fullLoadOptions()), params);
             out.problem = std::move(t.problem);
             out.domain = std::move(t.domain);
         }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planner/model/Problem.h"
+#include "util/Params.h"
 
 #include <memory>
 #include <string>
@@ -26,6 +27,8 @@ struct LoadedProblem {
 // Loads a problem file of either kind with every check the planner relies on (the scene's
 // fullLoadOptions(), the blocksworld loader). Every problem is one blocksworld::ProblemFileError
 // whose what() names the file, and where the loader knows them, line, column and field.
-LoadedProblem loadProblemFile(const std::string& path);
+// `params` (allParams(), with the caller's settings) sets the domain's declared parameters; empty:
+// their defaults. A manip.* value set there overrides the scene's own planner block.
+LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params = {});
 
 }  // namespace hbf::planio
