@@ -688,8 +688,11 @@ bool SceneDocument::addGoal(const scene::GoalConstraint& g, QString* error) {
             tr("'robot at home' needs the robot's home configuration (robot.home in the "
                "scene file); this scene has none"));
     }
-    if (g.type == T::Holding && scene_.robot.model == "pusher") {
-        return fail(tr("the pusher robot cannot hold objects"));
+    if (g.type == T::Holding && !scene_.robot.effectiveCapabilities().grasp) {
+        const QString who = scene_.robot.model.empty()
+                                ? tr("the robot")
+                                : tr("the %1 robot").arg(QString::fromStdString(scene_.robot.model));
+        return fail(tr("%1 cannot hold objects").arg(who));
     }
     for (std::size_t j = 0; j < scene_.goal.size(); ++j) {
         const scene::GoalConstraint& h = scene_.goal[j];
