@@ -90,7 +90,7 @@ class RelocateSampler final : public DomainSampler {
   private:
     // Out of a sweep, the object prefers poses clear of the other sweeps it has been asked to
     // clear in the same state (StateNotes::clearRequests): one placement out of every way.
-    void noteClearRequest(const SamplerContext& ctx) {
+    void noteClearRequest(SamplerContext& ctx) {
         others_.clear();
         if (target_.kind != Target::Kind::OutOfSweep) return;
         std::vector<int>& asked = ctx.stateData<StateNotes>().clearRequests[object_];
