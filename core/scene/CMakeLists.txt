@@ -2,6 +2,7 @@ hbf_core_library(scene SOURCES
   RobotCapabilities.cpp
   RobotJointCount.cpp
   Scene.cpp
+  SceneFieldReader.cpp
   SceneLoader.cpp
   ScenePose.cpp
   SceneWriter.cpp

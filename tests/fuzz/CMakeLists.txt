@@ -19,7 +19,8 @@ if(HBF_FUZZ)
   add_library(hbf_fuzz_loaders STATIC
     ${core}/io/FileIo.cpp ${core}/io/LocatedError.cpp ${core}/io/JsonReader.cpp ${core}/io/JsonValue.cpp
     ${core}/io/JsonWriter.cpp ${core}/io/NumberFormat.cpp
-    ${core}/scene/Scene.cpp ${core}/scene/SceneLoader.cpp
+    ${core}/scene/RobotCapabilities.cpp ${core}/scene/Scene.cpp ${core}/scene/SceneFieldReader.cpp
+    ${core}/scene/SceneLoader.cpp
     ${core}/scene/ScenePose.cpp ${core}/scene/SceneWriter.cpp ${core}/util/Suggest.cpp
     ${core}/geometry/MeshBuffer.cpp ${core}/geometry/MeshLoader.cpp ${core}/geometry/Pose.cpp
     ${core}/geometry/Shape.cpp
