@@ -27,3 +27,8 @@ hbf_layering_probe(robot_may_include_geometry allowed_include.cpp hbf_robot buil
 set_tests_properties(layering_core_has_no_qt_or_osg layering_geometry_cannot_include_planner
                      layering_core_cannot_include_osg layering_robot_may_include_geometry
                      PROPERTIES LABELS core)
+
+# The size limits of the code (scripts/code-limits): no function in core/, widgets/ or app/ over
+# 120 lines, no file in core/ over 700.
+add_test(NAME code_limits COMMAND ${PROJECT_SOURCE_DIR}/scripts/code-limits)
+set_tests_properties(code_limits PROPERTIES LABELS core)
