@@ -6,7 +6,8 @@
 # - Qt's headers are on no core library's include path, and core/guard/ comes first on each with
 #   #error stubs for the OpenSceneGraph headers (which Debian installs in the default path);
 # - ctest's layering_* tests prove both (tests/layering/).
-set(HBF_CORE_GUARD ${CMAKE_CURRENT_SOURCE_DIR}/guard)
+# Cached so that tests/layering/ gives its probes the same guard.
+set(HBF_CORE_GUARD ${CMAKE_CURRENT_SOURCE_DIR}/guard CACHE INTERNAL "core/guard: the OSG #error stubs")
 set(HBF_CORE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/core-include)
 
 # hbf_core_library(<folder> SOURCES <files...> [PUBLIC <libs...>] [PRIVATE <libs...>])

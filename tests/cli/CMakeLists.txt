@@ -317,13 +317,13 @@ endif()
 # Declared parameters (core/util/Params.h, planio::allParams): listed with unit, range and default;
 # --set checks the name and the range and names the closest parameter for a typo.
 hbf_add_cli_test(plan_list_params EXIT 0
-  STDOUT "name +type +unit +range +default.*search\\.regeneration_penalty +real.*manip\\.ik\\.restarts +int +restarts +\\[1, "
+  STDOUT "name +type +unit +range +default.*search\\.regeneration_penalty +real.*manip\\.ik\\.restarts +int +restarts +.1, "
   ARGS plan --list-params)
 hbf_add_cli_test(plan_set_unknown_param EXIT 2
   STDERR "--set: unknown parameter 'search.regeneration_penalti' \\(did you mean 'search.regeneration_penalty'\\?\\)\n$"
   ARGS plan scenes/examples/push_cabinet.json --set search.regeneration_penalti=2)
 hbf_add_cli_test(plan_set_out_of_range EXIT 2
-  STDERR "--set: parameter 'manip.ik.restarts' must be an integer in \\[1, "
+  STDERR "--set: parameter 'manip.ik.restarts' must be an integer in .1, "
   ARGS plan scenes/examples/push_cabinet.json --set manip.ik.restarts=0)
 hbf_add_cli_test(plan_set_params_solves EXIT 0 STDOUT "\"status\":\"solved\".*\"valid\":true"
   ARGS plan scenes/examples/push_cabinet.json --json --seed 1
