@@ -10,6 +10,7 @@
 #include "bench/BenchmarkRunner.h"
 #include "blocksworld/BlocksWorldLoader.h"
 #include "io/FileIo.h"
+#include "planio/ParamCatalogue.h"
 #include "planner/model/PlannerOptions.h"
 
 #include <QCommandLineParser>
@@ -60,6 +61,13 @@ struct BenchOptions {
                              QStringLiteral("Seconds a trial may run past --timeout before it is "
                                             "killed as hung (default 10 + timeout/4)."),
                              QStringLiteral("S")};
+    QCommandLineOption set{QStringLiteral("set"),
+                           QStringLiteral("Run every trial with this declared parameter (repeatable; "
+                                          "hbf plan --set)."),
+                           QStringLiteral("name=value")};
+    QCommandLineOption listParams{
+        QStringLiteral("list-params"),
+        QStringLiteral("List every declared parameter (as hbf plan --list-params) and exit.")};
     QCommandLineOption plot{
         QStringLiteral("plot"),
         QStringLiteral("Write the rows to DIR/bench.csv and chart them as PNG in DIR/<problem>/ "
@@ -85,7 +93,7 @@ void describe(QCommandLineParser& parser, const BenchOptions& o) {
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Problem file(s)."),
                                  QStringLiteral("FILE..."));
     parser.addOptions({o.trials, o.timeout, o.heuristics, o.search, o.jobs, o.seedBase, o.csv,
-                       o.json, o.grace, o.plot});
+                       o.json, o.grace, o.plot, o.set, o.listParams});
 }
 
 // The numeric options; false (the error printed) when one is out of range.
@@ -143,12 +151,31 @@ bool readNames(const QCommandLineParser& parser, const BenchOptions& o, bench::B
     return true;
 }
 
+// The --set values, each checked against the declared parameters; false after printing the first
+// bad one. The trials get them as they are.
+bool readSettings(const QCommandLineParser& parser, const BenchOptions& o,
+                  bench::BenchmarkConfig& c) {
+    ParamSet params = planio::allParams();
+    for (const QString& setting : parser.values(o.set)) {
+        if (const auto error = params.assign(setting.toStdString())) {
+            printError(kCommand, QStringLiteral("--set: %1").arg(QString::fromStdString(*error)));
+            return false;
+        }
+        c.settings.push_back(setting.toStdString());
+    }
+    return true;
+}
+
 // Parses the command line into `request`; a value when the command is done (help, bad input).
 std::optional<int> parseRequest(const QStringList& args, BenchRequest& request) {
     QCommandLineParser parser;
     const BenchOptions o;
     describe(parser, o);
     if (const auto done = parseArguments(parser, args, kCommand)) return *done;
+    if (parser.isSet(o.listParams)) {
+        printOut(QString::fromStdString(listParams(planio::allParams())));
+        return kExitOk;
+    }
 #ifndef HBF_WITH_GUI
     if (parser.isSet(o.plot)) {
         printError(kCommand, QStringLiteral("--plot: this hbf was built without the GUI "
@@ -160,7 +187,8 @@ std::optional<int> parseRequest(const QStringList& args, BenchRequest& request) 
         printError(kCommand, QStringLiteral("expected a FILE (see hbf bench --help)"));
         return kExitBadInput;
     }
-    if (!readNumbers(parser, o, request.config) || !readNames(parser, o, request.config))
+    if (!readNumbers(parser, o, request.config) || !readNames(parser, o, request.config) ||
+        !readSettings(parser, o, request.config))
         return kExitBadInput;
     for (const QString& f : parser.positionalArguments())
         request.config.files.push_back(f.toStdString());

@@ -28,6 +28,9 @@ struct BenchmarkConfig {
     double graceS = -1.0;    // seconds past the budget before a kill; < 0: defaultGrace()
     int jobs = 1;            // trials at a time, 1 .. kMaxJobs
     std::string executable;  // the `hbf` executable (or a stand-in speaking its protocol)
+    // Declared parameters every trial runs with, "name=value" (hbf plan --set), checked by the
+    // caller against the declaration; the same in every trial.
+    std::vector<std::string> settings;
 
     double grace() const;
     static double defaultGrace(double timeoutS);

@@ -77,7 +77,7 @@ std::string BenchmarkRunner::planPath(std::size_t index) const {
 
 std::vector<std::string> BenchmarkRunner::childArguments(const Trial& t,
                                                          const std::string& plan) const {
-    return {config_.executable,
+    std::vector<std::string> args{config_.executable,
             "plan",
             config_.files[t.file],
             "--json",
@@ -91,6 +91,11 @@ std::vector<std::string> BenchmarkRunner::childArguments(const Trial& t,
             std::to_string(t.seed),
             "--timeout",
             formatSeconds(config_.timeoutS)};
+    for (const std::string& s : config_.settings) {
+        args.push_back("--set");
+        args.push_back(s);
+    }
+    return args;
 }
 
 void BenchmarkRunner::makeWorkFolder() {

@@ -328,3 +328,9 @@ hbf_add_cli_test(plan_set_out_of_range EXIT 2
 hbf_add_cli_test(plan_set_params_solves EXIT 0 STDOUT "\"status\":\"solved\".*\"valid\":true"
   ARGS plan scenes/examples/push_cabinet.json --json --seed 1
        --set search.regeneration_penalty=2 --set manip.samples.per_batch=2)
+hbf_add_cli_test(bench_list_params EXIT 0 STDOUT "search\\.regeneration_penalty.*manip\\.ik\\.restarts"
+  ARGS bench --list-params)
+hbf_add_cli_test(bench_set_unknown_param EXIT 2 STDERR "--set: unknown parameter 'manip.ik.restart' \\(did you mean 'manip.ik.restarts'\\?\\)\n$"
+  ARGS bench scenes/examples/push_cabinet.json --set manip.ik.restart=3)
+hbf_add_cli_test(bench_set_param_runs EXIT 0 STDOUT "push_cabinet +ff +100 %"
+  ARGS bench scenes/examples/push_cabinet.json --trials 2 --heuristics ff --set manip.samples.per_batch=2)
