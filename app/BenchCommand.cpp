@@ -156,13 +156,8 @@ bool readNames(const QCommandLineParser& parser, const BenchOptions& o, bench::B
 bool readSettings(const QCommandLineParser& parser, const BenchOptions& o,
                   bench::BenchmarkConfig& c) {
     ParamSet params = planio::allParams();
-    for (const QString& setting : parser.values(o.set)) {
-        if (const auto error = params.assign(setting.toStdString())) {
-            printError(kCommand, QStringLiteral("--set: %1").arg(QString::fromStdString(*error)));
-            return false;
-        }
-        c.settings.push_back(setting.toStdString());
-    }
+    if (!assignSettings(kCommand, parser.values(o.set), params)) return false;
+    for (const QString& setting : parser.values(o.set)) c.settings.push_back(setting.toStdString());
     return true;
 }
 

@@ -1,9 +1,21 @@
 #include "Cli.h"
 
+#include "util/Params.h"
+
 #include <QByteArray>
 #include <QRegularExpression>
 
 namespace hbf::cli {
+
+bool assignSettings(const QString& command, const QStringList& settings, ParamSet& params) {
+    for (const QString& setting : settings) {
+        if (const auto error = params.assign(setting.toStdString())) {
+            printError(command, QStringLiteral("--set: %1").arg(QString::fromStdString(*error)));
+            return false;
+        }
+    }
+    return true;
+}
 
 void printError(const QString& command, const QString& message) {
     const QString prefix =

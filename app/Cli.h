@@ -10,6 +10,10 @@
 #include <optional>
 #include <type_traits>
 
+namespace hbf {
+class ParamSet;
+}
+
 namespace hbf::cli {
 
 // Exit codes shared by every sub-command (docs/cli.md keeps the table).
@@ -22,6 +26,10 @@ enum ExitCode : int {
 
 // Writes one line to stderr, prefixed with "hbf: " (or "hbf <command>: ").
 void printError(const QString& command, const QString& message);
+
+// Applies each --set "name=value" to the declared parameters `params`; false after printing the
+// first bad one ("--set: unknown parameter ..."), which the caller turns into kExitBadInput.
+bool assignSettings(const QString& command, const QStringList& settings, ParamSet& params);
 void printOut(const QString& text);  // stdout, no newline added
 
 // The parser's help text with its usage line naming the sub-command ("Usage: hbf plan [options]

@@ -128,14 +128,10 @@ std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLinePars
 // Applies each --set name=value to the declared parameters (search.* also to the planner's
 // options); false after printing the first bad one.
 bool applySettings(const QStringList& settings, PlanArguments& a) {
+    if (!assignSettings(kCommand, settings, a.params)) return false;
     for (const QString& setting : settings) {
         const std::string text = setting.toStdString();
-        if (const auto error = a.params.assign(text)) {
-            printError(kCommand, QStringLiteral("--set: %1").arg(QString::fromStdString(*error)));
-            return false;
-        }
-        const std::size_t eq = text.find('=');
-        const std::string name = text.substr(0, eq);
+        const std::string name = text.substr(0, text.find('='));
         if (name.rfind("search.", 0) == 0) (void)a.options.set(name, a.params.value(name));
     }
     return true;
