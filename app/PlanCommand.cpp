@@ -37,9 +37,15 @@ const QString kCommand = QStringLiteral("plan");
 struct PlanArguments {
     QString file;
     planner::PlannerOptions options;
-    ParamSet params = planio::allParams();  // with the --set values (search.* also in options)
+    ParamSet params = planio::allParams();  // checks the --set values
+    // The explicit parameter settings (--greedy-growth/--full-growth, then each --set), in order;
+    // search.* are also in options. They win over the scene's planner block (planio::runParams).
+    planio::ParamSettings settings;
+    planio::GivenSettings given;  // which of heuristic/search/seed the command line set
     double timeoutS = 60;
+    bool timeoutGiven = false;
     std::int64_t maxIterations = -1;  // -1: no budget of expansions
+    bool maxIterationsGiven = false;
     bool json = false;
     std::optional<QString> out;  // the plan file to write
     bool printPlan = false;
@@ -49,19 +55,19 @@ struct PlanArguments {
 // The options `hbf plan` declares (docs/cli.md lists them).
 struct PlanOptions {
     QCommandLineOption heuristic{QStringLiteral("heuristic"),
-                                 QStringLiteral("ff (default), zero, add or max."),
+                                 QStringLiteral("ff, zero, add or max (default: the scene's planner.heuristic, else ff)."),
                                  QStringLiteral("name"), QStringLiteral("ff")};
     QCommandLineOption search{QStringLiteral("search"),
-                              QStringLiteral("gbfs (deferred greedy best-first, default) or hill."),
+                              QStringLiteral("gbfs (deferred greedy best-first) or hill (default: the scene's, else gbfs)."),
                               QStringLiteral("name"), QStringLiteral("gbfs")};
-    QCommandLineOption seed{QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."),
+    QCommandLineOption seed{QStringLiteral("seed"), QStringLiteral("Random seed (default: the scene's planner.seed, else 1)."),
                             QStringLiteral("N"), QStringLiteral("1")};
     QCommandLineOption timeout{QStringLiteral("timeout"),
-                               QStringLiteral("Wall-time budget in seconds (default 60)."),
+                               QStringLiteral("Wall-time budget in seconds (default: the scene's planner.timeout_s, else 60)."),
                                QStringLiteral("S"), QStringLiteral("60")};
     QCommandLineOption maxIterations{
         QStringLiteral("max-iterations"),
-        QStringLiteral("Budget of forward expansions (default: none)."), QStringLiteral("N")};
+        QStringLiteral("Budget of forward expansions (default: the scene's planner.max_iterations, else none)."), QStringLiteral("N")};
     QCommandLineOption greedy{QStringLiteral("greedy-growth"),
                               QStringLiteral("Stop growing the backward graph once the goal is "
                                              "reachable (default for tabletop scenes).")};
@@ -98,8 +104,12 @@ struct PlanOptions {
 
 // The search settings of the command line, or nullopt after printing the first bad one.
 std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLineParser& parser,
-                                                          const PlanOptions& o) {
+                                                          const PlanOptions& o,
+                                                          PlanArguments& a) {
     planner::PlannerOptions options;
+    a.given.heuristic = parser.isSet(o.heuristic);
+    a.given.search = parser.isSet(o.search);
+    a.given.seed = parser.isSet(o.seed);
     const auto h = planner::parseHeuristic(parser.value(o.heuristic).toStdString());
     if (!h) {
         printError(kCommand,
@@ -119,9 +129,12 @@ std::optional<planner::PlannerOptions> readPlannerOptions(const QCommandLinePars
                                                   QStringLiteral("a non-negative integer"));
     if (!seed) return std::nullopt;
     options.seed = *seed;
-    // Unset: the domain's preset decides (planner::Problem::preset).
-    if (parser.isSet(o.greedy)) options.set("search.greedy_growth", 1.0);
-    if (parser.isSet(o.fullGrowth)) options.set("search.greedy_growth", 0.0);
+    // Unset: the scene's planner.params, else the domain's preset decides (planio::runParams).
+    for (const auto& [flag, value] : {std::pair{&o.greedy, 1.0}, std::pair{&o.fullGrowth, 0.0}}) {
+        if (!parser.isSet(*flag)) continue;
+        (void)options.set("search.greedy_growth", value);
+        a.settings.emplace_back("search.greedy_growth", value);
+    }
     return options;
 }
 
@@ -132,6 +145,7 @@ bool applySettings(const QStringList& settings, PlanArguments& a) {
     for (const QString& setting : settings) {
         const std::string text = setting.toStdString();
         const std::string name = text.substr(0, text.find('='));
+        a.settings.emplace_back(name, a.params.value(name));
         if (name.rfind("search.", 0) == 0) (void)a.options.set(name, a.params.value(name));
     }
     return true;
@@ -159,7 +173,7 @@ std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a)
         return kExitBadInput;
     }
     a.file = files.front();
-    const auto options = readPlannerOptions(parser, o);
+    const auto options = readPlannerOptions(parser, o, a);
     if (!options) return kExitBadInput;
     a.options = *options;
     if (!applySettings(parser.values(o.set), a)) return kExitBadInput;
@@ -168,6 +182,8 @@ std::optional<int> parsePlanArguments(const QStringList& args, PlanArguments& a)
                                               [](double s) { return s > 0; });
     if (!seconds) return kExitBadInput;
     a.timeoutS = *seconds;
+    a.timeoutGiven = parser.isSet(o.timeout);
+    a.maxIterationsGiven = parser.isSet(o.maxIterations);
     if (parser.isSet(o.maxIterations)) {
         const auto n = numberOption<std::int64_t>(parser, o.maxIterations, kCommand,
                                                   QStringLiteral("a non-negative integer"),
@@ -233,6 +249,7 @@ std::optional<int> writePlanFile(const planio::LoadedProblem& loaded, const Plan
     origin.timeoutS = a.timeoutS;
     if (a.maxIterations >= 0) origin.maxIterations = a.maxIterations;
     origin.extraStatistics = run.domainStatistics;
+    origin.params = loaded.params.changed();
     planio::PlanFile file;
     try {
         file = planio::exportPlan(*loaded.problem, run.result, a.options, origin, loaded.world());
@@ -311,6 +328,11 @@ io::JsonValue summaryJson(const planio::LoadedProblem& loaded, const PlanArgumen
     m["heuristic"] = jsonString(planner::toString(a.options.heuristic));
     m["search"] = jsonString(planner::toString(a.options.search));
     m["statistics"] = statisticsJson(r.stats, run.domainStatistics);
+    // The non-default declared parameters of the run (defaults, preset, scene, --set).
+    io::JsonValue params = io::JsonValue::object();
+    for (const auto& [name, value] : loaded.params.changed())
+        params.set(name, io::JsonValue::string(loaded.params.format(name)));
+    m["params"] = std::move(params);
     if (r.solved()) {
         m["valid"] = io::JsonValue::boolean(validation.valid);
         m["validation"] = jsonString(validation.message);
@@ -354,11 +376,18 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
 
     planio::LoadedProblem loaded;
     try {
-        loaded = planio::loadProblemFile(a.file.toStdString(), a.params);
+        loaded = planio::loadProblemFile(a.file.toStdString(), a.settings);
+        a.options = planio::layeredOptions(loaded.planner, a.options, a.given);
     } catch (const blocksworld::ProblemFileError& e) {
         printError(kCommand, QString::fromStdString(e.what()));
         return kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+        printError(kCommand, QString::fromStdString(a.file.toStdString() + ": " + e.what()));
+        return kExitBadInput;
     }
+    if (!a.timeoutGiven && loaded.planner.timeoutS) a.timeoutS = *loaded.planner.timeoutS;
+    if (!a.maxIterationsGiven && loaded.planner.maxIterations)
+        a.maxIterations = static_cast<std::int64_t>(*loaded.planner.maxIterations);
     const PlanRun run = solve(*loaded.problem, a);
     const planner::Result& result = run.result;
     if (result.status == planner::PlanStatus::Error) {

@@ -38,7 +38,7 @@ QString validateFile(const std::string& path) {
             .arg(quoted(spec.name), count(blocks, "block", "blocks"),
                  count(spec.goal.size(), "goal stack", "goal stacks"));
     }
-    const scene::Scene s = scene::loadScene(path, scene::fullLoadOptions());
+    const scene::Scene s = scene::loadScene(path, planio::problemLoadOptions());
     const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
     return QStringLiteral("tabletop scene%1: robot %2 (%3), %4, %5, %6, %7")
         .arg(quoted(s.name), QString::fromStdString(robot),

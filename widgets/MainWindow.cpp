@@ -17,6 +17,7 @@
 #include "SceneView.h"
 #include "Settings.h"
 #include "manipulation/TabletopProblem.h"
+#include "planio/ProblemFile.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -178,7 +179,7 @@ void MainWindow::updatePlannerProblem() {
         tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr,
            int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
-        [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
+        [snapshot] { return planio::tabletopProblem(*snapshot); }, snapshot);
     bench_->setProblem(
         tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()), snapshot);
 }

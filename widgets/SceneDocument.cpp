@@ -2,6 +2,7 @@
 
 #include "EntityId.h"
 #include "SceneEditCommand.h"
+#include "planio/ProblemFile.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
 #include "scene/SceneWriter.h"
@@ -101,7 +102,7 @@ SceneDocument::SceneDocument(scene::Scene scene, const QString& filePath, QObjec
 SceneDocument::~SceneDocument() = default;
 
 scene::SceneLoadOptions SceneDocument::loadOptions() {
-    scene::SceneLoadOptions options = scene::fullLoadOptions();
+    scene::SceneLoadOptions options = planio::problemLoadOptions();
     // Unlike the headless commands, the window opens a scene whose robot cannot be loaded: the
     // robot's own error is reported when it is drawn.
     options.robotJointCount = [](const scene::RobotSpec& spec) -> std::optional<std::size_t> {

@@ -110,6 +110,7 @@ const Column kColumns[] = {
     {"collision_checks", &Trial::collisionChecks},
     {"motion_share", &Trial::motionShare},
     {"wall_s", &Trial::wallS},
+    {"params", &Trial::params},
 };
 constexpr int kCsvColumns = static_cast<int>(std::size(kColumns));
 
@@ -259,7 +260,8 @@ std::vector<Trial> readTrialsCsv(const std::string& path) {
         std::vector<std::string> fields = splitCsvLine(line);
         if (fields.size() != std::size(kColumns))
             throw io::LocatedError(path, number, 1, "",
-                                   "expected 13 fields, got " + std::to_string(fields.size()));
+                                   "expected " + std::to_string(std::size(kColumns)) +
+                                       " fields, got " + std::to_string(fields.size()));
         trials.push_back(readRow(CsvRow(path, number, std::move(fields))));
     }
     if (trials.empty()) throw io::LocatedError(path, 0, 0, "", "no trial rows");

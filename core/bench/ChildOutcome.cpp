@@ -88,6 +88,12 @@ void recordSummary(Trial& t, const io::JsonValue& o, const ChildExit& exit) {
     t.collisionChecks = integerOf(stats, "collision_checks");
     const double motion = numberOf(stats, "motion_planning_s");
     if (!std::isnan(motion) && t.timeS > 0) t.motionShare = motion / t.timeS;
+    if (const io::JsonValue* params = o.find("params"); params && params->isObject()) {
+        for (const io::JsonValue& p : params->children()) {
+            if (!p.isString()) continue;
+            t.params += (t.params.empty() ? "" : " ") + p.key() + "=" + p.stringValue();
+        }
+    }
     const int code = WEXITSTATUS(exit.waitStatus);
     if (t.status == TrialStatus::Solved && code != kPlanSolved) {
         // hbf plan's own check refused its plan: keep it loud.

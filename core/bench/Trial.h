@@ -46,7 +46,10 @@ struct Trial {
     double wallS = kNoValue;  // the child process's wall time, loading included
     std::int64_t length = -1, visited = -1, expanded = -1, samples = -1, collisionChecks = -1;
     double motionShare = kNoValue;  // motion_planning_s / time_s
-    std::string message;            // why it failed, one line
+    // The run's non-default declared parameters as `hbf plan --json` reports them ("params"),
+    // "name=value" separated by spaces in declaration order; empty when all are defaults.
+    std::string params;
+    std::string message;  // why it failed, one line
 
     // A trial still to run.
     static Trial planned(std::size_t file, std::string problem, std::string heuristic,

@@ -29,12 +29,6 @@ std::shared_ptr<const ManipulationWorld> ManipulationWorld::create(const scene::
     std::shared_ptr<ManipulationWorld> w(new ManipulationWorld());
     w->scene_ = scene;
     w->params_ = params;
-    if (scene.planner.motionResolution)
-        w->params_.motionResolution = *scene.planner.motionResolution;
-    if (scene.planner.samplesPerBatch) {
-        w->params_.samplesPerBatch =
-            static_cast<int>(std::max<std::uint64_t>(1, *scene.planner.samplesPerBatch));
-    }
     const scene::RobotSpec& spec = scene.robot;
     if (!spec.model.empty()) {
         w->robot_ =

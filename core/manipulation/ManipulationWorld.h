@@ -32,7 +32,8 @@ class ManipulationWorld {
     ManipulationWorld& operator=(const ManipulationWorld&) = delete;
 
     const scene::Scene& scene() const { return scene_; }
-    // The domain's tuning numbers (the scene's planner block applied).
+    // The domain's tuning numbers, as the caller resolved them (planio::runParams: defaults,
+    // preset, the scene's planner.params, the caller's settings).
     const ManipulationParams& params() const { return params_; }
     const robot::RobotModel& robot() const { return *robot_; }
     const collision::CollisionWorld& collision() const { return collision_; }

@@ -75,6 +75,7 @@ PlanFile exportPlan(const planner::Problem& problem, const planner::Result& resu
     f.settings.maxIterations = origin.maxIterations;
     if (const auto greedy = options.explicitValue("search.greedy_growth"))
         f.settings.greedyGrowth = *greedy != 0.0;  // absent: the domain's preset decides
+    f.settings.params = origin.params;
     f.status = planner::toString(result.status);
     f.cost = result.cost;
     const planner::SearchStatistics& s = result.stats;

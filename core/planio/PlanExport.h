@@ -25,6 +25,8 @@ struct PlanOrigin {
     std::string sceneHash;
     std::optional<double> timeoutS;
     std::optional<std::int64_t> maxIterations;
+    // The run's non-default declared parameters (LoadedProblem::params.changed()).
+    std::vector<std::pair<std::string, double>> params;
     // Counters beyond the search's own (e.g. the domain's collision checks), appended in order.
     std::vector<std::pair<std::string, double>> extraStatistics;
 };

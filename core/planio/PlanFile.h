@@ -76,6 +76,9 @@ struct PlanSettings {
     std::optional<double> timeoutS;
     std::optional<std::int64_t> maxIterations;
     std::optional<bool> greedyGrowth;  // absent: the domain's default (docs/algorithm.md)
+    // Every declared parameter (hbf plan --list-params) whose value in the run differed from its
+    // default, in declaration order; a boolean is 0 or 1.
+    std::vector<std::pair<std::string, double>> params;
     bool operator==(const PlanSettings&) const = default;
 };
 

@@ -3,6 +3,7 @@
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "planio/MotionFields.h"
+#include "planio/ParamCatalogue.h"
 #include "planio/PlanFileError.h"
 #include "util/Suggest.h"
 
@@ -104,6 +105,19 @@ class Reader {
         } catch (const std::exception&) {
         }
         fail(v.pos(), field, "integer out of range: " + v.numberToken());
+    }
+
+    // planner.params: each a declared parameter, its value checked against the declaration.
+    void readParams(const JsonValue& v, PlanSettings& settings) const {
+        expectType(v, JsonValue::Type::Object, "planner.params", "an object");
+        static const ParamSet declared = allParams();
+        ParamSet check = declared;
+        for (const JsonValue& m : v.children()) {
+            const std::string field = join("planner.params", m.key());
+            const double value = m.isBool() ? (m.boolValue() ? 1.0 : 0.0) : number(m, field);
+            if (const auto error = check.set(m.key(), value)) fail(m.pos(), field, *error);
+            settings.params.emplace_back(m.key(), value);
+        }
     }
 
     bool boolean(const JsonValue& v, const std::string& field) const {
@@ -308,7 +322,8 @@ class Reader {
 
         const JsonValue& planner = *root.find("planner");
         checkKeys(planner, "planner",
-                  {"heuristic", "search", "seed", "timeout_s", "max_iterations", "greedy_growth"},
+                  {"heuristic", "search", "seed", "timeout_s", "max_iterations", "greedy_growth",
+                   "params"},
                   {"heuristic", "search", "seed"});
         static const char* const kHeuristics[] = {"ff", "zero", "add", "max"};
         static const char* const kSearches[] = {"gbfs", "hill"};
@@ -328,6 +343,7 @@ class Reader {
         }
         if (const JsonValue* g = planner.find("greedy_growth"))
             p.settings.greedyGrowth = boolean(*g, "planner.greedy_growth");
+        if (const JsonValue* params = planner.find("params")) readParams(*params, p.settings);
 
         p.status = oneOf(*root.find("status"), "status", kStatuses);
         p.cost = nonNegative(*root.find("cost"), "cost");

@@ -2,6 +2,7 @@
 
 #include "io/FileIo.h"
 #include "io/JsonWriter.h"
+#include "planio/ParamCatalogue.h"
 
 namespace hbf::planio {
 namespace {
@@ -92,6 +93,17 @@ std::string writePlan(const PlanFile& plan) {
     if (s.timeoutS) planner.set("timeout_s", JsonValue::number(*s.timeoutS));
     if (s.maxIterations) planner.set("max_iterations", JsonValue::integer(*s.maxIterations));
     if (s.greedyGrowth) planner.set("greedy_growth", JsonValue::boolean(*s.greedyGrowth));
+    if (!s.params.empty()) {
+        static const ParamSet declared = allParams();
+        JsonValue params = JsonValue::object();
+        for (const auto& [name, value] : s.params) {
+            const ParamSpec* spec = declared.find(name);
+            params.set(name, spec && spec->type == ParamType::Boolean
+                                 ? JsonValue::boolean(value != 0.0)
+                                 : JsonValue::number(value));
+        }
+        planner.set("params", std::move(params));
+    }
     root.set("planner", std::move(planner));
 
     root.set("status", JsonValue::string(plan.status));

@@ -5,6 +5,7 @@
 #include "io/FileIo.h"
 #include "manipulation/ManipulationParams.h"
 #include "manipulation/TabletopProblem.h"
+#include "planio/ParamCatalogue.h"
 #include "planio/SceneHash.h"
 #include "scene/RobotJointCount.h"
 #include "scene/SceneError.h"
@@ -21,24 +22,58 @@ const manipulation::ManipulationWorld* LoadedProblem::world() const {
     return domain ? &domain->world() : nullptr;
 }
 
-namespace {
-
-// The tabletop problem of `scene` with the domain's parameters of `params`. The scene's planner
-// block sets two of them itself (ManipulationWorld applies it); a caller's explicit value for one
-// of those is written into that block, so that the caller wins over the scene.
-manipulation::TabletopProblem buildTabletop(scene::Scene scene, const ParamSet& params) {
-    if (params.empty()) return manipulation::buildTabletopProblem(scene);
-    for (const auto& [name, value] : params.changed()) {
-        if (name == "manip.motion.resolution") scene.planner.motionResolution = value;
-        if (name == "manip.samples.per_batch")
-            scene.planner.samplesPerBatch = static_cast<std::uint64_t>(value);
-    }
-    return manipulation::buildTabletopProblem(scene, manipulation::manipulationParamsFrom(params));
+scene::SceneLoadOptions problemLoadOptions() {
+    static const ParamSet declared = allParams();
+    scene::SceneLoadOptions options = scene::fullLoadOptions();
+    options.declaredParams = &declared;
+    return options;
 }
 
-}  // namespace
+ParamSet runParams(scene::SceneKind kind, const scene::PlannerSettings& scene,
+                   const ParamSettings& caller) {
+    ParamSet params = allParams();
+    if (const auto error = planner::applyPresetValues(params, presetFor(kind)))
+        throw std::invalid_argument(*error);
+    for (const scene::SceneParam& p : scene.params) {
+        if (const auto error = params.set(p.name, p.value))
+            throw std::invalid_argument("planner.params: " + *error);
+    }
+    for (const auto& [name, value] : caller) {
+        if (const auto error = params.set(name, value)) throw std::invalid_argument(*error);
+    }
+    return params;
+}
 
-LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params) {
+planner::PlannerOptions layeredOptions(const scene::PlannerSettings& scene,
+                                       const planner::PlannerOptions& caller,
+                                       const GivenSettings& given) {
+    planner::PlannerOptions options;
+    options.heuristic = caller.heuristic;
+    options.search = caller.search;
+    options.seed = caller.seed;
+    if (!given.heuristic && scene.heuristic) {
+        if (const auto h = planner::parseHeuristic(*scene.heuristic)) options.heuristic = *h;
+    }
+    if (!given.search && scene.search) {
+        if (const auto s = planner::parseSearch(*scene.search)) options.search = *s;
+    }
+    if (!given.seed && scene.seed) options.seed = *scene.seed;
+    for (const scene::SceneParam& p : scene.params) {
+        if (p.name.rfind("search.", 0) != 0) continue;
+        if (const auto error = options.set(p.name, p.value))
+            throw std::invalid_argument("planner.params: " + *error);
+    }
+    for (const auto& [name, value] : caller.settings()) (void)options.set(name, value);
+    return options;
+}
+
+std::unique_ptr<planner::Problem> tabletopProblem(const scene::Scene& scene,
+                                                  const ParamSettings& settings) {
+    const ParamSet params = runParams(scene::SceneKind::Tabletop, scene.planner, settings);
+    return manipulation::buildProblem(scene, manipulation::manipulationParamsFrom(params));
+}
+
+LoadedProblem loadProblemFile(const std::string& path, const ParamSettings& settings) {
     LoadedProblem out;
     out.path = path;
     try {
@@ -46,12 +81,16 @@ LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params) {
         out.kind = scene::toString(kind);
         out.hash = sceneFileHash(path);
         if (kind == scene::SceneKind::Blocksworld) {
+            out.params = runParams(kind, {}, settings);
             out.problem =
                 blocksworld::BlocksWorldDomain(blocksworld::BlocksWorldLoader::loadFile(path))
                     .makeProblem();
         } else {
-            manipulation::TabletopProblem t =
-                buildTabletop(scene::loadScene(path, scene::fullLoadOptions()), params);
+            const scene::Scene scene = scene::loadScene(path, problemLoadOptions());
+            out.planner = scene.planner;
+            out.params = runParams(kind, scene.planner, settings);
+            manipulation::TabletopProblem t = manipulation::buildTabletopProblem(
+                scene, manipulation::manipulationParamsFrom(out.params));
             out.problem = std::move(t.problem);
             out.domain = std::move(t.domain);
         }

@@ -145,8 +145,24 @@ std::optional<GoalConstraint::Type> goalTypeFromString(const std::string& name) 
 }
 
 bool PlannerSettings::empty() const {
-    return !search && !heuristic && !seed && !timeoutS && !maxIterations && !samplesPerBatch &&
-           !motionResolution;
+    return !search && !heuristic && !seed && !timeoutS && !maxIterations && params.empty();
+}
+
+const SceneParam* PlannerSettings::findParam(const std::string& name) const {
+    for (const SceneParam& p : params)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+void PlannerSettings::setParam(const std::string& name, double value, bool boolean) {
+    for (SceneParam& p : params) {
+        if (p.name == name) {
+            p.value = value;
+            p.boolean = boolean;
+            return;
+        }
+    }
+    params.push_back({name, value, boolean});
 }
 
 const char* toString(SceneKind kind) {

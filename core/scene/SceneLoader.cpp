@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 
 namespace hbf::scene {
@@ -364,7 +365,7 @@ class Loader : public detail::FieldReader {
 
     PlannerSettings planner(const JsonValue& v) const {
         Obj o(*this, v, "planner",
-              {"search", "heuristic", "seed", "timeout_s", "max_iterations", "sampler"},
+              {"search", "heuristic", "seed", "timeout_s", "max_iterations", "params", "sampler"},
               "planner settings");
         PlannerSettings s;
         if (const JsonValue* x = o.opt("search"))
@@ -383,24 +384,61 @@ class Loader : public detail::FieldReader {
         }
         if (const JsonValue* x = o.opt("max_iterations"))
             s.maxIterations = unsignedInteger(*x, o.at("max_iterations"), 1);
-        if (const JsonValue* x = o.opt("sampler")) {
-            Obj so(*this, *x, o.at("sampler"), {"samples_per_batch", "motion_resolution"},
-                   "sampler settings");
-            if (const JsonValue* y = so.opt("samples_per_batch")) {
-                s.samplesPerBatch = unsignedInteger(*y, so.at("samples_per_batch"), 1);
-                if (*s.samplesPerBatch > 1'000'000)
-                    fail(*y, so.at("samples_per_batch"), "must be at most 1000000");
-            }
-            if (const JsonValue* y = so.opt("motion_resolution")) {
-                const double r = number(*y, so.at("motion_resolution"));
-                if (r <= 0) fail(*y, so.at("motion_resolution"), "must be positive, got " + num(r));
-                if (r < 1e-5 || r > 1)
-                    fail(*y, so.at("motion_resolution"),
-                         "must be within [1e-05, 1], got " + num(r));
-                s.motionResolution = r;
-            }
-        }
+        if (const JsonValue* x = o.opt("sampler")) samplerSettings(*x, o.at("sampler"), s);
+        if (const JsonValue* x = o.opt("params")) params(*x, o.at("params"), s);
         return s;
+    }
+
+    // The older spelling of two declared parameters: sampler.samples_per_batch and
+    // sampler.motion_resolution are manip.samples.per_batch and manip.motion.resolution.
+    void samplerSettings(const JsonValue& v, const std::string& path, PlannerSettings& s) const {
+        Obj so(*this, v, path, {"samples_per_batch", "motion_resolution"}, "sampler settings");
+        if (const JsonValue* y = so.opt("samples_per_batch"))
+            param(*y, so.at("samples_per_batch"), "manip.samples.per_batch", s);
+        if (const JsonValue* y = so.opt("motion_resolution"))
+            param(*y, so.at("motion_resolution"), "manip.motion.resolution", s);
+    }
+
+    // planner.params: {"name": value, ...}, each a declared parameter (checked against the
+    // declaration when the caller gives one, SceneLoadOptions::declaredParams).
+    void params(const JsonValue& v, const std::string& path, PlannerSettings& s) const {
+        if (!v.isObject())
+            fail(v, path,
+                 "must be an object of declared parameters (name: value; see hbf plan "
+                 "--list-params), got " +
+                     io::describeType(v.type()));
+        for (const JsonValue& member : v.children()) {
+            const std::string at = join(path, member.key());
+            if (s.findParam(member.key()))
+                fail(member.keyPos(), at, "parameter '" + member.key() + "' is set twice");
+            param(member, at, member.key(), s, member.keyPos());
+        }
+    }
+
+    void param(const JsonValue& v, const std::string& path, const std::string& name,
+               PlannerSettings& s, std::optional<io::SourcePos> namePos = std::nullopt) const {
+        if (!v.isNumber() && !v.isBool())
+            fail(v, path, "must be a number or true/false, got " + io::describeType(v.type()));
+        const double value = v.isBool() ? (v.boolValue() ? 1.0 : 0.0) : v.numberValue();
+        if (const ParamSet* declared = options_.declaredParams) {
+            const ParamSpec* spec = declared->find(name);
+            if (!spec) {
+                const std::string message = *ParamSet(*declared).set(name, value);
+                if (namePos) fail(*namePos, path, message);
+                fail(v, path, message);
+            }
+            const bool wantsBool = spec->type == ParamType::Boolean;
+            if (wantsBool != v.isBool()) {
+                fail(v, path,
+                     "parameter '" + name + "' " +
+                         (wantsBool ? "is true or false" : "is a number in " +
+                                                               ParamSet::rangeText(*spec)) +
+                         ", got " + io::describeType(v.type()));
+            }
+            ParamSet check(*declared);
+            if (const auto error = check.set(name, value)) fail(v, path, *error);
+        }
+        s.setParam(name, value, v.isBool());
     }
 
   private:

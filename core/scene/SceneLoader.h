@@ -4,6 +4,7 @@
 #include "io/JsonValue.h"
 #include "scene/Scene.h"
 #include "scene/SceneKind.h"
+#include "util/Params.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -24,6 +25,9 @@ struct SceneLoadOptions {
     // The number of joints of a robot (nullopt: unknown); when set, "initial" and "home" must
     // have that many values.
     std::function<std::optional<std::size_t>(const RobotSpec&)> robotJointCount;
+    // The declared parameters (planio::allParams()) that planner.params is checked against: name,
+    // type and range, with the line of a bad one. Null: any name with a number or boolean is kept.
+    const ParamSet* declaredParams = nullptr;
 };
 
 // Reads and checks a tabletop scene file. Every problem is one SceneError naming the file, the

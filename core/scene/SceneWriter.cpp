@@ -176,13 +176,13 @@ JsonValue toJson(const Scene& scene) {
         if (p.seed) o.set("seed", JsonValue::unsignedInteger(*p.seed));
         if (p.timeoutS) o.set("timeout_s", JsonValue::number(*p.timeoutS));
         if (p.maxIterations) o.set("max_iterations", JsonValue::unsignedInteger(*p.maxIterations));
-        if (p.samplesPerBatch || p.motionResolution) {
-            JsonValue s = JsonValue::object();
-            if (p.samplesPerBatch)
-                s.set("samples_per_batch", JsonValue::unsignedInteger(*p.samplesPerBatch));
-            if (p.motionResolution)
-                s.set("motion_resolution", JsonValue::number(*p.motionResolution));
-            o.set("sampler", std::move(s));
+        if (!p.params.empty()) {
+            JsonValue params = JsonValue::object();
+            for (const SceneParam& param : p.params) {
+                params.set(param.name, param.boolean ? JsonValue::boolean(param.value != 0.0)
+                                                     : JsonValue::number(param.value));
+            }
+            o.set("params", std::move(params));
         }
         root.set("planner", std::move(o));
     }

@@ -16,13 +16,14 @@ if(NOT n EQUAL 3)
   message(FATAL_ERROR "expected a header and 2 rows in ${CSV}, got ${n}:\n${rows}")
 endif()
 list(GET rows 0 header)
-if(NOT header STREQUAL "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,collision_checks,motion_share,wall_s")
+if(NOT header STREQUAL "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,collision_checks,motion_share,wall_s,params")
   message(FATAL_ERROR "unexpected CSV header: ${header}")
 endif()
 foreach(i 1 2)
   list(GET rows ${i} row)
-  # Every column filled: a solved tabletop trial has samples, collision checks and a motion share.
-  if(NOT row MATCHES "^push_cabinet,ff,gbfs,${i},solved,[0-9.e-]+,[1-9][0-9]*,[1-9][0-9]*,[1-9][0-9]*,[0-9]+,[1-9][0-9]*,[0-9.e-]+,[0-9.e-]+$")
+  # Every column filled: a solved tabletop trial has samples, collision checks, a motion share and
+  # the tabletop preset's greedy growth among its non-default parameters.
+  if(NOT row MATCHES "^push_cabinet,ff,gbfs,${i},solved,[0-9.e-]+,[1-9][0-9]*,[1-9][0-9]*,[1-9][0-9]*,[0-9]+,[1-9][0-9]*,[0-9.e-]+,[0-9.e-]+,search.greedy_growth=true$")
     message(FATAL_ERROR "CSV row ${i} is not a solved trial with seed ${i}: ${row}")
   endif()
 endforeach()

@@ -142,7 +142,7 @@ TEST(BenchmarkReport, TheCsvHeaderIsTheDocumentedOne) {
     // docs/cli.md and the files already written by `hbf bench --csv` name these columns.
     EXPECT_EQ(trialsCsvHeader(),
               "problem,heuristic,search,seed,status,time_s,length,visited,expanded,samples,"
-              "collision_checks,motion_share,wall_s");
+              "collision_checks,motion_share,wall_s,params");
 }
 
 TEST(BenchmarkReport, CsvRowsReadBackAsWritten) {

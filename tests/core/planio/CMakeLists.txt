@@ -1,3 +1,4 @@
 hbf_add_core_test(planio_tests
   PlanIoTest.cpp
+  RunParamsTest.cpp
 )

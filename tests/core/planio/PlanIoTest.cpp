@@ -38,6 +38,7 @@ PlanFile sampleTabletopPlan() {
     p.settings.timeoutS = 2.5;
     p.settings.maxIterations = 100;
     p.settings.greedyGrowth = true;
+    p.settings.params = {{"search.greedy_growth", 1.0}, {"manip.ik.restarts", 7.0}};
     p.status = "solved";
     p.cost = 3;
     p.statistics = {{"visited", 4}, {"expanded", 3}, {"motion_planning_s", 0.1 + 0.2}};
@@ -137,6 +138,7 @@ TEST(PlanFormat, OptionalMembersAreLeftOutWhenUnset) {
     p.settings.timeoutS.reset();
     p.settings.maxIterations.reset();
     p.settings.greedyGrowth.reset();
+    p.settings.params.clear();
     const std::string text = writePlan(p);
     EXPECT_EQ(text.find("timeout_s"), std::string::npos);
     EXPECT_EQ(text.find("greedy_growth"), std::string::npos);
@@ -173,6 +175,10 @@ TEST(PlanFormat, EveryReaderErrorNamesLineAndField) {
          "must be positive"},
         {"greedy not bool", "\"greedy_growth\": true", "\"greedy_growth\": 1",
          "planner.greedy_growth", "true or false"},
+        {"unknown parameter", "\"manip.ik.restarts\"", "\"manip.ik.restart\"",
+         "planner.params.manip.ik.restart", "did you mean 'manip.ik.restarts'"},
+        {"parameter out of range", "\"manip.ik.restarts\": 7", "\"manip.ik.restarts\": 0",
+         "planner.params.manip.ik.restarts", "must be an integer in [1, 1000]"},
         {"unknown status", "\"status\": \"solved\"", "\"status\": \"done\"", "status",
          "unknown value 'done'"},
         {"length disagrees", "\"length\": 4", "\"length\": 5", "length", "says 5 actions"},

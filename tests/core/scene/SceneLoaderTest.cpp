@@ -277,8 +277,13 @@ TEST(SceneLoader, LoadsEveryFieldOfTheFormat) {
     EXPECT_EQ(s.planner.seed, 18446744073709551615ull);
     EXPECT_EQ(s.planner.timeoutS, 30.0);
     EXPECT_EQ(s.planner.maxIterations, 5000u);
-    EXPECT_EQ(s.planner.samplesPerBatch, 4u);
-    EXPECT_EQ(s.planner.motionResolution, 0.01);
+    ASSERT_NE(s.planner.findParam("manip.samples.per_batch"), nullptr);
+    EXPECT_EQ(s.planner.findParam("manip.samples.per_batch")->value, 4.0);
+    ASSERT_NE(s.planner.findParam("manip.motion.resolution"), nullptr);
+    EXPECT_EQ(s.planner.findParam("manip.motion.resolution")->value, 0.01);
+    ASSERT_NE(s.planner.findParam("search.greedy_growth"), nullptr);
+    EXPECT_TRUE(s.planner.findParam("search.greedy_growth")->boolean);
+    EXPECT_EQ(s.planner.findParam("search.greedy_growth")->value, 0.0);
 }
 
 TEST(SceneLoader, MeshImporterIsCalledAndItsMeshScaled) {

@@ -90,7 +90,8 @@ Scene awkwardScene() {
     s.goal.push_back(GoalConstraint::inRegion("A", "r1"));
     s.goal.push_back(GoalConstraint::robotAtHome());
     s.planner.seed = 12345678901234567890ull;
-    s.planner.motionResolution = 0.005;
+    s.planner.setParam("manip.motion.resolution", 0.005);
+    s.planner.setParam("search.greedy_growth", 1.0, true);
     return s;
 }
 
