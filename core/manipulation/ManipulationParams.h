@@ -109,9 +109,17 @@ struct ManipulationParams {
     int knownPoses = 3;
     int regraspKnownPoses = 3;
     // A relocation out of a sweep prefers poses clear of up to this many other sweeps the object
-    // was asked to clear in the same state (0..100), for this share of its draws (0..1).
+    // was asked to clear in the same state (0..100).
     int otherSweeps = 8;
-    double clearOthersShare = 0.5;
+    // Placement scoring (PlacementGenerator::score): a relocation draws this many candidates that
+    // pass the checks (1..100) and relocates the best first. A candidate's score is the number of
+    // those other sweeps it lies in, plus reachWeight (1/m, 0..10) times its horizontal distance
+    // from an articulated arm's base, minus clearanceWeight (1/m, 0..100) times its clearance from
+    // the other objects, capped at clearanceCap (m, 0..1); lower is better.
+    int placementPool = 6;
+    double reachWeight = 0.0;
+    double clearanceWeight = 0.0;
+    double clearanceCap = 0.05;
 
     // --- pushes ---
     // Gap between the pusher and the object before a push, m (0..0.2).

@@ -4,6 +4,7 @@
 #include "planner/model/Sampler.h"
 #include "util/Random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -143,6 +144,31 @@ bool PlacementGenerator::check(const geometry::Pose& p,
         return false;
     }
     return true;
+}
+
+double PlacementGenerator::score(const geometry::Pose& p, const planner::State& state,
+                                 const std::vector<int>& otherSweeps) const {
+    const ManipulationWorld& wo = d_.world();
+    const ManipulationParams& pm = wo.params();
+    double score = 0.0;
+    for (int m : otherSweeps)
+        if (!d_.poseClearOf(m, object_, p)) score += 1.0;
+    const Eigen::Vector2d at = p.translation().head<2>();
+    if (pm.reachWeight > 0 && wo.articulated())
+        score += pm.reachWeight * (at - wo.base().translation().head<2>()).norm();
+    if (pm.clearanceWeight > 0 && pm.clearanceCap > 0) {
+        double clearance = pm.clearanceCap;
+        const double own = wo.footprintRadius(object_);
+        for (int j = 0; j < wo.objectCount() && clearance > 0; ++j) {
+            if (j == object_) continue;
+            const auto q = d_.pose(j, state[d_.layout().pose[static_cast<size_t>(j)]]);
+            if (!q) continue;  // held: it moves with the hand
+            const double gap = (q->translation().head<2>() - at).norm() - own - wo.footprintRadius(j);
+            clearance = std::min(clearance, std::max(0.0, gap));
+        }
+        score -= pm.clearanceWeight * clearance;
+    }
+    return score;
 }
 
 bool PlacementGenerator::pushes() const {

@@ -3,8 +3,10 @@
 #include "geometry/Pose.h"
 #include "manipulation/RelocationTarget.h"
 #include "planner/model/Ids.h"
+#include "planner/model/State.h"
 
 #include <optional>
+#include <vector>
 
 namespace hbf::planner {
 struct SamplerContext;
@@ -39,6 +41,13 @@ class PlacementGenerator {
     // the target region, out of the target sweep, and not too close to the base.
     bool check(const geometry::Pose& p, const std::optional<geometry::Pose>& basePose,
                planner::SamplerStats& stats) const;
+    // How good a checked pose is in `state` (lower is better): the number of `otherSweeps` it lies
+    // in, plus manip.placement.reach_weight times its horizontal distance from an arm's base, minus
+    // manip.placement.clearance_weight times its horizontal clearance from the other objects
+    // standing in the state (capped at manip.placement.clearance_cap). A pose in one sweep fewer
+    // always wins while the two weighted terms stay under one together.
+    double score(const geometry::Pose& p, const planner::State& state,
+                 const std::vector<int>& otherSweeps) const;
 
   private:
     bool pushes() const;

@@ -67,22 +67,31 @@ class RelocateSampler final : public DomainSampler {
         if (target_.kind == Target::Kind::ExactPose) return batch;
         const int wanted = w().params().samplesPerBatch;
         const int tries = wanted * w().params().triesPerSample;
-        const int firstDraws = static_cast<int>(tries * w().params().clearOthersShare);
-        for (int k = 0; k < tries && accepted < wanted && !ctx.control.shouldStop(); ++k) {
-            const auto p = placements_.propose(ctx, currentPose, basePose);
-            if (!p) {
-                batch.stats.reject("no support surface near the object");
-                break;
+        const auto pool = static_cast<std::size_t>(w().params().placementPool);
+        int k = 0;
+        bool noSupport = false;
+        while (k < tries && accepted < wanted && !noSupport && !ctx.control.shouldStop()) {
+            // Up to a pool of checked candidates, then relocated best first (scored placements).
+            std::vector<std::pair<double, geometry::Pose>> candidates;
+            while (k < tries && candidates.size() < pool) {
+                ++k;
+                const auto p = placements_.propose(ctx, currentPose, basePose);
+                if (!p) {
+                    batch.stats.reject("no support surface near the object");
+                    noSupport = true;
+                    break;
+                }
+                if (placements_.check(*p, basePose, batch.stats))
+                    candidates.emplace_back(placements_.score(*p, s, others_), *p);
             }
-            if (!placements_.check(*p, basePose, batch.stats)) continue;
-            // The first draws must also clear the other sweeps (see clearRequests).
-            if (k < firstDraws && !clearOfOthers(*p)) {
-                batch.stats.reject("inside another swept volume it must clear");
-                continue;
+            std::stable_sort(candidates.begin(), candidates.end(),
+                             [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (const auto& [score, p] : candidates) {
+                if (accepted >= wanted || ctx.control.shouldStop()) break;
+                const ValueId v = dom.addPose(object_, p);
+                offered_.insert({current, v});
+                accepted += relocate(ctx, currentPose, current, p, v, baseValue, batch);
             }
-            const ValueId v = dom.addPose(object_, *p);
-            offered_.insert({current, v});
-            accepted += relocate(ctx, currentPose, current, *p, v, baseValue, batch);
         }
         return batch;
     }
