@@ -8,6 +8,7 @@
 #include "io/JsonValue.h"
 #include "io/JsonWriter.h"
 #include "manipulation/ManipulationPlanValidator.h"
+#include "planio/ActionWords.h"
 #include "planio/ParamCatalogue.h"
 #include "planio/PlanExport.h"
 #include "planio/PlanWriter.h"
@@ -323,8 +324,20 @@ io::JsonValue summaryJson(const planio::LoadedProblem& loaded, const PlanArgumen
     return jsonObject(std::move(m));
 }
 
+// With --print-plan, one line an action: its words (planio::describePlan), then its planner name
+// in brackets; `file` is the run's plan as exportPlan makes it.
+void printPlanWords(const planio::PlanFile& file, const planio::LoadedProblem& loaded) {
+    const std::vector<planio::ActionWords> words = planio::describePlan(file, loaded.world());
+    for (std::size_t i = 0; i < words.size(); ++i)
+        printOut(QStringLiteral("%1. %2  [%3]\n")
+                     .arg(i + 1, 3)
+                     .arg(QString::fromStdString(words[i].text),
+                          QString::fromStdString(file.actions[i].name)));
+}
+
 // The summary line, then with --print-plan the plan, or why there is none.
-void printSummary(const PlanArguments& a, const planner::Result& r) {
+void printSummary(const PlanArguments& a, const planio::LoadedProblem& loaded,
+                  const planner::Result& r) {
     const QString line =
         QStringLiteral("%1: %2 actions, %3 visited, %4 expanded, %5 s (%6/%7, seed %8)")
             .arg(QString::fromLatin1(planner::toString(r.status)))
@@ -336,11 +349,17 @@ void printSummary(const PlanArguments& a, const planner::Result& r) {
                  QString::fromLatin1(planner::toString(a.options.heuristic)))
             .arg(a.options.seed);
     printOut(line + QLatin1Char('\n'));
-    if (a.printPlan) {
-        int step = 0;
-        for (const planner::Action& action : r.plan)
-            printOut(
-                QStringLiteral("%1. %2\n").arg(++step, 3).arg(QString::fromStdString(action.name)));
+    if (a.printPlan && r.solved()) {
+        try {
+            printPlanWords(planio::exportPlan(*loaded.problem, r, a.options, {}, loaded.world()),
+                           loaded);
+        } catch (const std::invalid_argument& e) {  // an action without its motion: names only
+            printError(kCommand, QStringLiteral("internal error: cannot describe the plan: %1")
+                                     .arg(QString::fromUtf8(e.what())));
+            for (std::size_t i = 0; i < r.plan.size(); ++i)
+                printOut(QStringLiteral("%1. %2\n").arg(i + 1, 3).arg(
+                    QString::fromStdString(r.plan[i].name)));
+        }
     }
     if (!r.solved() && !r.diagnosis.summary.empty())
         printOut(QString::fromStdString(r.diagnosis.summary));
@@ -376,7 +395,7 @@ int runPlan(int& /*argc*/, char** /*argv*/, const QStringList& args) {
         printOut(
             QString::fromStdString(io::writeJsonLine(summaryJson(loaded, a, run, validation))));
     else
-        printSummary(a, result);
+        printSummary(a, loaded, result);
     if (result.solved() && !validation.valid) {
         printError(kCommand, QStringLiteral("plan failed validation: %1")
                                  .arg(QString::fromStdString(validation.message)));

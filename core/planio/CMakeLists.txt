@@ -1,5 +1,6 @@
 # Plan files (docs/plan-format.md): the CLI writes and re-validates them, the GUI exports them.
 hbf_core_library(planio SOURCES
+  ActionWords.cpp
   MotionFields.cpp
   ParamCatalogue.cpp
   PlanExport.cpp
