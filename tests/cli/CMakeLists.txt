@@ -334,3 +334,15 @@ hbf_add_cli_test(bench_set_unknown_param EXIT 2 STDERR "--set: unknown parameter
   ARGS bench scenes/examples/push_cabinet.json --set manip.ik.restart=3)
 hbf_add_cli_test(bench_set_param_runs EXIT 0 STDOUT "push_cabinet +ff +100 %"
   ARGS bench scenes/examples/push_cabinet.json --trials 2 --heuristics ff --set manip.samples.per_batch=2)
+
+# --print-plan: each action in words (planio::describePlan), its planner name in brackets (every
+# '[' of a pattern closed by its ']': CMake reads an open bracket as grouping the argument list).
+hbf_add_cli_test(plan_print_plan_push_words EXIT 0
+  STDOUT "^solved: 2 actions[^\n]*\n  1\\. Move to push block  \\[Move\\(q0, q[0-9]+\\)\\]\n  2\\. Push block [0-9]+ cm towards \\+y \\(into goal\\)  \\[Push\\(q[0-9]+, q[0-9]+, block, p[0-9]+, p[0-9]+\\)\\]\n$"
+  ARGS plan scenes/paper/p1_push.json --seed 1 --print-plan)
+hbf_add_cli_test(plan_print_plan_stack_words EXIT 0
+  STDOUT "\\. Pick [a-z]+ \\((top|side|diagonal) grasp[^\n]*\\)  \\[Pick\\(q[0-9]+, [a-z]+, [a-z]+/g[0-9]+\\)\\].*\\. Carry black over blue  \\[MoveHolding\\(q[0-9]+, q[0-9]+, black, black/g[0-9]+\\)\\]\n.*\\. Stack black on blue  \\[Stack\\(q[0-9]+, black, black/g[0-9]+, blue\\)\\]\n$"
+  ARGS plan scenes/paper/p4_stacking.json --seed 2 --print-plan)
+hbf_add_cli_test(plan_print_plan_blocksworld_words EXIT 0
+  STDOUT "^solved: 8 actions[^\n]*\n  1\\. Unstack c from a  \\[unstack\\(c, a\\)\\]\n.*Put [a-z] down on the table  \\[place\\([a-z]\\)\\].*Pick up [a-z] from the table  \\[pick\\([a-z]\\)\\]"
+  ARGS plan scenes/blocksworld/sussman.json --print-plan)

@@ -1,3 +1,7 @@
 hbf_add_core_test(planio_tests
   PlanIoTest.cpp
 )
+
+hbf_add_core_test(planio_words_tests
+  ActionWordsTest.cpp
+)
