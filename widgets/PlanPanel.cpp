@@ -3,6 +3,7 @@
 #include "SceneView.h"
 #include "manipulation/TabletopProblem.h"
 #include "planio/PlanExport.h"
+#include "planio/PlanReader.h"
 #include "planio/PlanWriter.h"
 #include "planio/SceneHash.h"
 
@@ -14,9 +15,11 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -33,9 +36,18 @@ QString clockText(double s) {
 PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(view) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
-    list_ = new QListWidget(this);
+    auto* split = new QSplitter(Qt::Vertical, this);
+    list_ = new QListWidget(split);
     list_->setObjectName(QStringLiteral("planList"));
-    layout->addWidget(list_, 1);
+    details_ = new QPlainTextEdit(split);
+    details_->setObjectName(QStringLiteral("planDetails"));
+    details_->setReadOnly(true);
+    details_->setPlaceholderText(tr("Select an action: its planner name and values show here."));
+    split->addWidget(list_);
+    split->addWidget(details_);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 1);
+    layout->addWidget(split, 1);
     layout->addLayout(createPlaybackBar());
     layout->addLayout(createExportBar());
     timer_.setInterval(kTickMs);
@@ -109,6 +121,7 @@ void PlanPanel::connectPlayback() {
     connect(speedBox_, &QComboBox::currentIndexChanged, this,
             [this](int i) { setSpeed(speedBox_->itemData(i).toDouble()); });
     connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
+        showDetails(row);
         if (!animation_ || row < 0 || row >= animation_->actionCount()) return;
         if (animation_->actionAt(time_) != row) seek(animation_->actionStart(row));
     });
@@ -156,8 +169,11 @@ void PlanPanel::clear(const QString& text) {
     animation_.reset();
     result_.reset();
     resultScene_.reset();
+    resultProblem_.reset();
     source_ = {};
     time_ = 0;
+    words_.clear();
+    details_->clear();
     list_->clear();
     list_->addItem(text.isEmpty() ? tr("No plan yet: run the planner (F5); its plan is listed and "
                                        "played here.")
@@ -194,33 +210,81 @@ void PlanPanel::setResult(const planner::Result& result, std::shared_ptr<const s
             emit message(tr("the plan cannot be animated: %1").arg(QString::fromUtf8(e.what())));
         }
     }
-    for (std::size_t i = 0; i < result.plan.size(); ++i)
-        list_->addItem(
-            QStringLiteral("%1. %2").arg(i + 1).arg(QString::fromStdString(result.plan[i].name)));
-    fillList();
+    words_ = describeResult();
+    std::vector<std::string> names;
+    for (const planner::Action& a : result.plan) names.push_back(a.name);
+    fillList(names);
     updateControls();
 }
 
-void PlanPanel::setAnimation(std::unique_ptr<PlanAnimation> animation) {
+// The run's plan in words, from its plan file as exportPlan makes it (the problem rebuilt from the
+// run's scene, or by the run's factory); empty, with a message, when it cannot be made.
+std::vector<planio::ActionWords> PlanPanel::describeResult() {
+    try {
+        if (resultScene_) {
+            resultProblem_ = std::make_unique<manipulation::TabletopProblem>(
+                manipulation::buildTabletopProblem(*resultScene_));
+            const manipulation::ManipulationWorld& world = resultProblem_->domain->world();
+            return planio::describePlan(
+                planio::exportPlan(*resultProblem_->problem, *result_, source_.options, {}, &world),
+                &world);
+        }
+        if (source_.factory) {
+            const std::unique_ptr<planner::Problem> problem = source_.factory();
+            return planio::describePlan(
+                planio::exportPlan(*problem, *result_, source_.options, {}));
+        }
+    } catch (const std::exception& e) {
+        emit message(tr("the plan cannot be put in words: %1").arg(QString::fromUtf8(e.what())));
+    }
+    return {};
+}
+
+std::vector<planio::ActionWords> PlanPanel::describePlanFile(const scene::Scene& scene,
+                                                             const std::string& planFile) {
+    const manipulation::TabletopProblem tp = manipulation::buildTabletopProblem(scene);
+    return planio::describePlan(planio::loadPlan(planFile), &tp.domain->world());
+}
+
+void PlanPanel::setAnimation(std::unique_ptr<PlanAnimation> animation,
+                             std::vector<planio::ActionWords> words) {
     clear();
     animation_ = std::move(animation);
     list_->clear();
     if (!animation_) return;
     layer_ = std::make_unique<PlaybackLayer>(*animation_);
-    for (int i = 0; i < animation_->actionCount(); ++i)
-        list_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(
-            QString::fromStdString(animation_->actionName(i))));
-    fillList();
+    if (static_cast<int>(words.size()) == animation_->actionCount()) words_ = std::move(words);
+    std::vector<std::string> names;
+    for (int i = 0; i < animation_->actionCount(); ++i) names.push_back(animation_->actionName(i));
+    fillList(names);
     updateControls();
 }
 
-void PlanPanel::fillList() {
-    if (!animation_) return;
-    for (int i = 0; i < animation_->actionCount() && i < list_->count(); ++i) {
-        list_->item(i)->setToolTip(tr("starts at %1, lasts %2")
-                                       .arg(clockText(animation_->actionStart(i)),
-                                            clockText(animation_->actionDuration(i))));
+// One row an action: its words (its planner name when there are none), with the raw name and
+// values and its moment in the animation as the tooltip.
+void PlanPanel::fillList(const std::vector<std::string>& names) {
+    const bool inWords = words_.size() == names.size();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string& text = inWords ? words_[i].text : names[i];
+        auto* item = new QListWidgetItem(
+            QStringLiteral("%1. %2").arg(i + 1).arg(QString::fromStdString(text)), list_);
+        QString tip = QString::fromStdString(inWords ? words_[i].details : names[i]);
+        const int a = static_cast<int>(i);
+        if (animation_ && a < animation_->actionCount())
+            tip += QLatin1Char('\n') + tr("starts at %1, lasts %2")
+                                          .arg(clockText(animation_->actionStart(a)),
+                                               clockText(animation_->actionDuration(a)));
+        item->setToolTip(tip);
     }
+}
+
+void PlanPanel::showDetails(int row) {
+    if (row >= 0 && row < static_cast<int>(words_.size()))
+        details_->setPlainText(QString::fromStdString(words_[static_cast<std::size_t>(row)].details));
+    else if (row >= 0 && row < list_->count())
+        details_->setPlainText(list_->item(row)->toolTip());
+    else
+        details_->clear();
 }
 
 void PlanPanel::updateControls() {
@@ -264,6 +328,7 @@ void PlanPanel::applyFrame() {
     if (f.action >= 0 && list_->currentRow() != f.action) {
         const QSignalBlocker block(list_);
         list_->setCurrentRow(f.action);
+        showDetails(f.action);
     }
     view_->requestFrame();
     updateControls();
@@ -349,10 +414,11 @@ QString PlanPanel::exportJson(const QString& path) {
         planio::PlanFile file;
         if (resultScene_) {
             // The problem is rebuilt from the run's scene: the same templates, names and world.
-            const manipulation::TabletopProblem tp =
-                manipulation::buildTabletopProblem(*resultScene_);
-            file = planio::exportPlan(*tp.problem, *result_, source_.options, origin,
-                                      &tp.domain->world());
+            if (!resultProblem_)
+                resultProblem_ = std::make_unique<manipulation::TabletopProblem>(
+                    manipulation::buildTabletopProblem(*resultScene_));
+            file = planio::exportPlan(*resultProblem_->problem, *result_, source_.options, origin,
+                                      &resultProblem_->domain->world());
         } else if (source_.factory) {
             const std::unique_ptr<planner::Problem> problem = source_.factory();
             file = planio::exportPlan(*problem, *result_, source_.options, origin);

@@ -3,6 +3,8 @@
 #include "PlanAnimation.h"
 #include "PlannerRunner.h"
 #include "SceneView.h"
+#include "manipulation/TabletopProblem.h"
+#include "planio/ActionWords.h"
 #include "planner/model/PlannerOptions.h"
 #include "planner/Result.h"
 #include "scene/Scene.h"
@@ -21,6 +23,7 @@ class QComboBox;
 class QHBoxLayout;
 class QLabel;
 class QListWidget;
+class QPlainTextEdit;
 class QPushButton;
 class QSlider;
 class QSpinBox;
@@ -41,7 +44,9 @@ struct PlanSource {
     PlannerRunner::ProblemFactory factory;
 };
 
-// The Plan dock: the final plan as a list and a timeline — play, pause, step to the next
+// The Plan dock: the final plan as a list of actions in words (planio::describePlan: "Push B 18 cm
+// towards +y", "Pick A (top grasp)"), the selected action's raw name and values in a details pane
+// and in the list's tooltips, and a timeline — play, pause, step to the next
 // action, scrub, speed — that plays it in the 3D view: the robot follows its trajectories, a held
 // object follows the hand, a pushed object slides (PlanAnimation). While it plays (or after a
 // scrub) the view shows the run's scene with the playback's robot and objects instead of the
@@ -59,13 +64,23 @@ class PlanPanel : public QWidget {
     // blocksworld problem, which is listed but not animated).
     void setResult(const planner::Result& result, std::shared_ptr<const scene::Scene> scene,
                    PlanSource source);
-    // A plan from elsewhere (a plan file): listed and animated; nothing to export.
-    void setAnimation(std::unique_ptr<PlanAnimation> animation);
+    // A plan from elsewhere (a plan file): listed (in `words`, when given) and animated; nothing
+    // to export.
+    void setAnimation(std::unique_ptr<PlanAnimation> animation,
+                      std::vector<planio::ActionWords> words = {});
+    // The words of a tabletop plan file planned in `scene` (for setAnimation). Throws what the plan
+    // reader and the domain builder throw.
+    static std::vector<planio::ActionWords> describePlanFile(const scene::Scene& scene,
+                                                             const std::string& planFile);
     void clear(const QString& text = {});
 
     const PlanAnimation* animation() const { return animation_.get(); }
     const planner::Result* result() const { return result_ ? result_.get() : nullptr; }
     QListWidget* list() const { return list_; }
+    // The listed plan's actions in words (empty without a plan).
+    const std::vector<planio::ActionWords>& words() const { return words_; }
+    // The details pane: the raw name and values of the selected action.
+    QPlainTextEdit* details() const { return details_; }
     QPushButton* button(const QString& objectName) const;
     QSlider* scrubber() const { return scrub_; }
 
@@ -109,10 +124,17 @@ class PlanPanel : public QWidget {
     void showPlayback(bool on);
     void applyFrame();
     void updateControls();
-    void fillList();
+    void fillList(const std::vector<std::string>& names);
+    void showDetails(int row);
+    std::vector<planio::ActionWords> describeResult();
 
     QPointer<SceneView> view_;  // the window's view may go first when the window is destroyed
     QListWidget* list_ = nullptr;
+    QPlainTextEdit* details_ = nullptr;
+    std::vector<planio::ActionWords> words_;
+    // The run's tabletop problem rebuilt from its scene (names, templates and world of the plan
+    // file and of the words); null for a blocksworld run.
+    std::unique_ptr<manipulation::TabletopProblem> resultProblem_;
     QPushButton* play_ = nullptr;
     QPushButton* step_ = nullptr;
     QPushButton* stop_ = nullptr;

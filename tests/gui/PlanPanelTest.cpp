@@ -8,6 +8,10 @@
 #include "SurfaceFormat.h"
 #include "manipulation/ManipulationPayload.h"
 #include "manipulation/TabletopProblem.h"
+#include "blocksworld/BlocksWorldDomain.h"
+#include "blocksworld/BlocksWorldLoader.h"
+#include "planio/ActionWords.h"
+#include "planio/PlanExport.h"
 #include "planio/PlanReader.h"
 #include "planner/Planner.h"
 
@@ -15,6 +19,7 @@
 #include <QDir>
 #include <QImage>
 #include <QListWidget>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -244,6 +249,11 @@ class PlanPanelTest : public QObject {
             QStringLiteral(HBF_SOURCE_DIR "/tests/data/gui/push_cabinet.plan.json")));
         QCOMPARE(window.planPanel()->animation()->actionCount(), 4);
         QCOMPARE(window.planPanel()->list()->count(), 4);
+        // The file's actions read as words too: two moves to a push, two pushes.
+        QCOMPARE(window.planPanel()->words().size(), std::size_t(4));
+        QVERIFY(window.planPanel()->list()->item(0)->text().startsWith(
+            QStringLiteral("1. Move to push ")));
+        QVERIFY(window.planPanel()->list()->item(3)->text().contains(QStringLiteral(" cm towards ")));
         window.planPanel()->seek(1.0);
         QVERIFY(window.planPanel()->isShowing());
         // A plan of another scene is refused with the reason; the dock keeps what it had.
@@ -252,6 +262,63 @@ class PlanPanelTest : public QObject {
         QVERIFY(!window.openPlan(
             QStringLiteral(HBF_SOURCE_DIR "/tests/data/gui/push_cabinet.plan.json")));
         QVERIFY2(shown.contains(QStringLiteral("scene_hash")), qPrintable(shown));
+    }
+
+    // The words the panel lists for a run of `scene` (seed `seed`) are describePlan's of the
+    // headless plan file; the tooltip and the details pane give the planner's name and values.
+    static void checkWords(const QString& scenePath, std::uint64_t seed) {
+        const auto scene =
+            std::make_shared<const hbf::scene::Scene>(hbf::gui::SceneDocument::readFile(scenePath));
+        const hbf::manipulation::TabletopProblem tp = hbf::manipulation::buildTabletopProblem(*scene);
+        hbf::planner::PlannerOptions options;
+        options.seed = seed;
+        hbf::planner::Control control;
+        const auto result = hbf::planner::Planner(options).solve(*tp.problem, control);
+        QVERIFY(result.solved());
+        const auto expected = hbf::planio::describePlan(
+            hbf::planio::exportPlan(*tp.problem, result, options, {}, &tp.domain->world()),
+            &tp.domain->world());
+        hbf::gui::SceneView view;
+        hbf::gui::PlanPanel panel(&view);
+        hbf::gui::PlanSource source;
+        source.options = options;
+        panel.setResult(result, scene, source);
+        QCOMPARE(panel.list()->count(), int(result.plan.size()));
+        QCOMPARE(panel.words().size(), result.plan.size());
+        for (int i = 0; i < panel.list()->count(); ++i) {
+            const std::string& name = result.plan[std::size_t(i)].name;
+            const auto& words = expected[std::size_t(i)];
+            QCOMPARE(panel.list()->item(i)->text(),
+                     QStringLiteral("%1. %2").arg(i + 1).arg(QString::fromStdString(words.text)));
+            QVERIFY(words.text != name);
+            QVERIFY(panel.list()->item(i)->toolTip().startsWith(QString::fromStdString(name)));
+            QVERIFY(panel.list()->item(i)->toolTip().contains(QStringLiteral("starts at")));
+            panel.list()->setCurrentRow(i);
+            QCOMPARE(panel.details()->toPlainText(), QString::fromStdString(words.details));
+        }
+    }
+
+    void listsEachActionInWords() {
+        for (std::uint64_t seed : {1, 2, 3}) {
+            checkWords(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p1_push.json"), seed);
+            checkWords(QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p4_stacking.json"), seed);
+        }
+        // A blocksworld run (no scene): words from the names, through the run's factory.
+        const auto spec = hbf::blocksworld::BlocksWorldLoader::loadFile(
+            HBF_SOURCE_DIR "/scenes/blocksworld/sussman.json");
+        hbf::gui::PlanSource source;
+        source.factory = [spec] { return hbf::blocksworld::BlocksWorldDomain(spec).makeProblem(); };
+        auto problem = source.factory();
+        hbf::planner::Control control;
+        const auto result =
+            hbf::planner::Planner(hbf::planner::PlannerOptions{}).solve(*problem, control);
+        QVERIFY(result.solved());
+        hbf::gui::SceneView view;
+        hbf::gui::PlanPanel panel(&view);
+        panel.setResult(result, nullptr, source);
+        QCOMPARE(panel.words().size(), result.plan.size());
+        QCOMPARE(panel.list()->item(0)->text(), QStringLiteral("1. Unstack c from a"));
+        QVERIFY(panel.list()->item(0)->toolTip().startsWith(QStringLiteral("unstack(c, a)")));
     }
 
     void noPlanMeansNothingToPlay() {
