@@ -36,6 +36,8 @@ add_library(hbf_widgets STATIC
   MainWindowFiles.cpp
   PlanAnimation.cpp
   PlanAnimation.h
+  ParamEditor.cpp
+  ParamEditor.h
   PlanPanel.cpp
   PlanPanel.h
   PlannerPanel.cpp

@@ -7,6 +7,7 @@
 #include "BenchmarkPanel.h"
 #include "EntityId.h"
 #include "GoalsPanel.h"
+#include "ParamEditor.h"
 #include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -17,6 +18,8 @@
 #include "SceneView.h"
 #include "Settings.h"
 #include "manipulation/TabletopProblem.h"
+#include "planio/ParamCatalogue.h"
+#include "planio/ProblemFile.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -174,11 +177,16 @@ void MainWindow::updatePlannerProblem() {
     }
     const QString name =
         QString::fromStdString(snapshot->name.empty() ? std::string("untitled") : snapshot->name);
+    planner_->paramEditor()->setPreset(planio::presetFor(scene::SceneKind::Tabletop));
     planner_->setProblem(
         tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr,
            int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
-        [snapshot] { return manipulation::buildProblem(*snapshot); }, snapshot);
+        // The Planner dock's parameters, copied now: manip.* as `hbf plan --set` gives them.
+        [snapshot, params = planner_->paramEditor()->params()] {
+            return planio::tabletopProblem(*snapshot, params).problem;
+        },
+        snapshot);
     bench_->setProblem(
         tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()), snapshot);
 }

@@ -8,6 +8,7 @@
 #include "ForwardSearchModel.h"
 #include "GhostController.h"
 #include "GoalsPanel.h"
+#include "ParamEditor.h"
 #include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -117,6 +118,10 @@ void MainWindow::createPlannerDock() {
     addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_, Qt::RightDockWidgetArea);
     connect(planner_, &PlannerPanel::message, this,
             [this](const QString& text) { log(LogPanel::Level::Info, text); });
+    // The problem's factory carries the parameters: a changed one makes a new factory.
+    connect(planner_->paramEditor(), &ParamEditor::changed, this, [this] {
+        if (document_ && planner_->scene()) updatePlannerProblem();  // a tabletop scene
+    });
     // The status bar's "Planner: ..." label.
     connect(planner_->runner(), &PlannerRunner::stateChanged, this,
             [this](PlannerRunner::RunState state) {

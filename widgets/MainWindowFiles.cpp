@@ -4,12 +4,14 @@
 
 #include "Autosave.h"
 #include "BenchmarkPanel.h"
+#include "ParamEditor.h"
 #include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "RecentFiles.h"
 #include "SceneDocument.h"
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
+#include "planio/ParamCatalogue.h"
 #include "robot/RobotModel.h"
 #include "scene/SceneLoader.h"
 
@@ -119,7 +121,8 @@ bool MainWindow::openPlan(const QString& path) {
         const QString sceneFile = document_->isModified() ? QString() : document_->filePath();
         plan_->setAnimation(
             loadPlanAnimation(std::make_shared<const scene::Scene>(document_->scene()),
-                              sceneFile.toStdString(), path.toStdString()));
+                              sceneFile.toStdString(), path.toStdString()),
+            PlanPanel::describePlanFile(document_->scene(), path.toStdString()));
     } catch (const std::exception& e) {
         showError(tr("Cannot open plan"), QString::fromUtf8(e.what()));
         return false;
@@ -186,6 +189,7 @@ void MainWindow::showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec
                                         const QString& path) {
     std::size_t blocks = 0;
     for (const auto& stack : spec.initial) blocks += stack.size();
+    planner_->paramEditor()->setPreset(planio::presetFor(scene::SceneKind::Blocksworld));
     planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
                              .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
                          [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });

@@ -1,5 +1,7 @@
 #include "PlannerPanel.h"
 
+#include "ParamEditor.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -22,6 +24,9 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     problem_->setObjectName(QStringLiteral("plannerProblem"));
     layout->addWidget(problem_);
     layout->addWidget(createSettings());
+    params_ = new ParamEditor(this);
+    layout->addWidget(params_);
+    connect(params_, &ParamEditor::message, this, &PlannerPanel::message);
     layout->addLayout(createButtons());
     stats_ = new QLabel(this);
     stats_->setObjectName(QStringLiteral("plannerStatistics"));
@@ -129,6 +134,7 @@ planner::PlannerOptions PlannerPanel::options() const {
     o.search = planner::SearchKind(search_->currentData().toInt());
     o.heuristic = planner::HeuristicKind(heuristic_->currentData().toInt());
     o.seed = static_cast<std::uint64_t>(seed_->value());
+    params_->applySearchOptions(o);
     return o;
 }
 
@@ -194,6 +200,7 @@ void PlannerPanel::updateButtons() {
     step_->setEnabled(factory_ && (!active || state == PlannerRunner::RunState::Paused));
     stepSampler_->setEnabled(step_->isEnabled());
     cancel_->setEnabled(active);
+    params_->setLocked(active);
     for (QWidget* w :
          std::initializer_list<QWidget*>{search_, heuristic_, seed_, timeLimit_, iterations_}) {
         w->setEnabled(!active);

@@ -16,6 +16,8 @@ class QSpinBox;
 
 namespace hbf::gui {
 
+class ParamEditor;
+
 // The Planner dock: what will be planned, the planner's settings (search, heuristic, seed, time
 // and expansion budgets), Run / Pause / Resume / Step / Step sampler / Cancel, and live
 // statistics (elapsed, expansions, states visited, sampler calls, graph size, best h). The run
@@ -35,6 +37,7 @@ class PlannerPanel : public QWidget {
     // The scene of the current (or last) run, fixed when it started; null when it had none.
     std::shared_ptr<const scene::Scene> runScene() const { return runScene_; }
     bool hasProblem() const { return static_cast<bool>(factory_); }
+    std::shared_ptr<const scene::Scene> scene() const { return scene_; }  // of the next run
     // The factory and budgets of the current (or last) run, fixed when it started (plan export).
     PlannerRunner::ProblemFactory runFactory() const { return runFactory_; }
     planner::PlannerOptions runOptions() const { return runOptions_; }
@@ -42,6 +45,9 @@ class PlannerPanel : public QWidget {
     std::int64_t runIterationLimit() const { return runIterations_; }  // <= 0 for none
 
     planner::PlannerOptions options() const;
+    // The declared parameters of the next run (a collapsible section; its search.* values are in
+    // options(), its manip.* values go into the problem the factory builds).
+    ParamEditor* paramEditor() const { return params_; }
     QPushButton* button(const QString& objectName) const;
     QString statisticsText() const;
 
@@ -83,6 +89,7 @@ class PlannerPanel : public QWidget {
     QPushButton* step_ = nullptr;
     QPushButton* stepSampler_ = nullptr;
     QPushButton* cancel_ = nullptr;
+    ParamEditor* params_ = nullptr;
     QLabel* stats_ = nullptr;
     QLabel* status_ = nullptr;
 };

@@ -21,12 +21,10 @@ const manipulation::ManipulationWorld* LoadedProblem::world() const {
     return domain ? &domain->world() : nullptr;
 }
 
-namespace {
-
-// The tabletop problem of `scene` with the domain's parameters of `params`. The scene's planner
-// block sets two of them itself (ManipulationWorld applies it); a caller's explicit value for one
-// of those is written into that block, so that the caller wins over the scene.
-manipulation::TabletopProblem buildTabletop(scene::Scene scene, const ParamSet& params) {
+// The scene's planner block sets two of the domain's parameters itself (ManipulationWorld applies
+// it); a caller's explicit value for one of those is written into that block, so that the caller
+// wins over the scene.
+manipulation::TabletopProblem tabletopProblem(scene::Scene scene, const ParamSet& params) {
     if (params.empty()) return manipulation::buildTabletopProblem(scene);
     for (const auto& [name, value] : params.changed()) {
         if (name == "manip.motion.resolution") scene.planner.motionResolution = value;
@@ -35,8 +33,6 @@ manipulation::TabletopProblem buildTabletop(scene::Scene scene, const ParamSet& 
     }
     return manipulation::buildTabletopProblem(scene, manipulation::manipulationParamsFrom(params));
 }
-
-}  // namespace
 
 LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params) {
     LoadedProblem out;
@@ -51,7 +47,7 @@ LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params) {
                     .makeProblem();
         } else {
             manipulation::TabletopProblem t =
-                buildTabletop(scene::loadScene(path, scene::fullLoadOptions()), params);
+                tabletopProblem(scene::loadScene(path, scene::fullLoadOptions()), params);
             out.problem = std::move(t.problem);
             out.domain = std::move(t.domain);
         }

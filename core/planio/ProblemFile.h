@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planner/model/Problem.h"
+#include "scene/Scene.h"
 #include "util/Params.h"
 
 #include <memory>
@@ -9,6 +10,7 @@
 namespace hbf::manipulation {
 class ManipulationDomain;
 class ManipulationWorld;
+struct TabletopProblem;  // manipulation/TabletopProblem.h
 }  // namespace hbf::manipulation
 
 namespace hbf::planio {
@@ -30,5 +32,10 @@ struct LoadedProblem {
 // `params` (allParams(), with the caller's settings) sets the domain's declared parameters; empty:
 // their defaults. A manip.* value set there overrides the scene's own planner block.
 LoadedProblem loadProblemFile(const std::string& path, const ParamSet& params = {});
+
+// The tabletop problem of a loaded scene with the domain's (manip.*) parameters of `params`
+// (allParams(), with the caller's settings; empty: their defaults), as loadProblemFile builds it:
+// the GUI plans its open scene through this, so that the same settings give the same plan.
+manipulation::TabletopProblem tabletopProblem(scene::Scene scene, const ParamSet& params);
 
 }  // namespace hbf::planio

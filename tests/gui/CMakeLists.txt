@@ -6,6 +6,7 @@ hbf_add_gui_test(gui_planner_runner PlannerRunnerTest.cpp)
 hbf_add_gui_test(gui_goals_panel GoalsPanelTest.cpp)
 hbf_add_gui_test(gui_drag DragTest.cpp)
 hbf_add_gui_test(gui_plan_panel PlanPanelTest.cpp)
+hbf_add_gui_test(gui_param_editor ParamEditorTest.cpp)
 hbf_add_gui_test(gui_why_it_failed WhyItFailedTest.cpp)
 
 # hbf render: no display is exit 2 with a clear message; under a virtual X server, a scene image

@@ -1,0 +1,101 @@
+#pragma once
+
+#include "planner/model/OptionPreset.h"
+#include "planner/model/PlannerOptions.h"
+#include "util/Params.h"
+
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+
+#include <map>
+#include <optional>
+#include <string>
+
+class QLabel;
+class QPushButton;
+class QToolButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace hbf::gui {
+
+// The planner's declared parameters (planio::allParams(): search.* and manip.*), shown and set
+// from their declaration, as `hbf plan --list-params` and `--set name=value` do: a tree grouped by
+// prefix, one row a parameter with its value, unit, range and default, the one-line description as
+// its tooltip. A typed value is checked against the declaration; a bad one turns its cell red with
+// the reason and is not applied. Values that differ from their default are bold, with a Reset per
+// row and a Reset all. The defaults are the declared ones with the domain's option preset applied
+// (tabletop: greedy growth), so a row is "changed" exactly when it changes the run. Locked (read
+// only) while a run is active. The section is collapsible ("Parameters"), closed at first.
+//
+// The values persist in the application settings (group "plannerParameters", only the changed
+// ones, by name; docs/decisions/0110-planner-parameters-in-app-settings.md).
+class ParamEditor : public QWidget {
+    Q_OBJECT
+  public:
+    enum Column { NameColumn, ValueColumn, UnitColumn, RangeColumn, DefaultColumn, ResetColumn };
+
+    explicit ParamEditor(QWidget* parent = nullptr);
+
+    // The current values: every declared parameter, the edits applied. manip.* go into the
+    // problem the run builds (planio::buildTabletopProblem), search.* into the run's options.
+    const ParamSet& params() const { return params_; }
+    // The declared defaults with the preset applied: what "changed" is measured against.
+    const ParamSet& defaults() const { return defaults_; }
+    // A domain's preset for the defaults (values changed by the user stay as they are).
+    void setPreset(const planner::OptionPreset& preset);
+
+    // Sets every search.* value that differs from its default into `options`, as `hbf plan --set`
+    // does for the ones it is given.
+    void applySearchOptions(planner::PlannerOptions& options) const;
+    // The changed values as `--set` arguments ("manip.ik.restarts=20"), in declaration order.
+    QStringList setArguments() const;
+
+    // Sets a value from text, as typing it in the Value cell does. Returns the reason it was
+    // refused (the row then shows it in red), or nothing when it was applied.
+    std::optional<QString> setValue(const std::string& name, const QString& text);
+    void reset(const std::string& name);
+    void resetAll();
+    bool isChanged(const std::string& name) const;
+    // The reason the last text typed for a row was refused; empty when the row is fine.
+    QString error(const std::string& name) const;
+
+    void setLocked(bool locked);
+    bool isLocked() const { return locked_; }
+    void setExpanded(bool expanded);
+    bool isExpanded() const;
+
+    QTreeWidget* tree() const { return tree_; }
+    QTreeWidgetItem* row(const std::string& name) const;
+    QToolButton* resetButton(const std::string& name) const;
+
+  signals:
+    // A value was applied or reset (the next run plans with it).
+    void changed();
+    // One line for the log: a stored value that no longer fits the declaration, dropped.
+    void message(const QString& text);
+
+  private:
+    void buildTree();
+    void refreshRow(const std::string& name);
+    void refreshAll();
+    void onItemChanged(QTreeWidgetItem* item, int column);
+    void applied();
+    void save() const;
+    void restore();
+
+    ParamSet params_;
+    ParamSet defaults_;
+    std::map<std::string, QTreeWidgetItem*> rows_;
+    std::map<std::string, QToolButton*> resets_;
+    std::map<std::string, QString> errors_;
+    QToolButton* toggle_ = nullptr;
+    QWidget* body_ = nullptr;
+    QTreeWidget* tree_ = nullptr;
+    QLabel* status_ = nullptr;
+    QPushButton* resetAll_ = nullptr;
+    bool locked_ = false;
+};
+
+}  // namespace hbf::gui
