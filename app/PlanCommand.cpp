@@ -357,8 +357,9 @@ void printSummary(const PlanArguments& a, const planio::LoadedProblem& loaded,
             printError(kCommand, QStringLiteral("internal error: cannot describe the plan: %1")
                                      .arg(QString::fromUtf8(e.what())));
             for (std::size_t i = 0; i < r.plan.size(); ++i)
-                printOut(QStringLiteral("%1. %2\n").arg(i + 1, 3).arg(
-                    QString::fromStdString(r.plan[i].name)));
+                printOut(QStringLiteral("%1. %2\n")
+                             .arg(i + 1, 3)
+                             .arg(QString::fromStdString(r.plan[i].name)));
         }
     }
     if (!r.solved() && !r.diagnosis.summary.empty())

@@ -40,8 +40,9 @@ ParamEditor::ParamEditor(QWidget* parent)
     toggle_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     toggle_->setArrowType(Qt::RightArrow);
     toggle_->setAutoRaise(true);
-    toggle_->setToolTip(tr("The declared tuning parameters of the search and the tabletop domain "
-                           "(hbf plan --list-params)"));
+    toggle_->setToolTip(
+        tr("The declared tuning parameters of the search and the tabletop domain "
+           "(hbf plan --list-params)"));
     layout->addWidget(toggle_);
     body_ = new QWidget(this);
     auto* bodyLayout = new QVBoxLayout(body_);
@@ -153,8 +154,7 @@ void ParamEditor::refreshAll() {
         refreshRow(name);
         if (isChanged(name)) ++changed;
     }
-    toggle_->setText(changed ? tr("Parameters (%n changed)", nullptr, changed)
-                             : tr("Parameters"));
+    toggle_->setText(changed ? tr("Parameters (%n changed)", nullptr, changed) : tr("Parameters"));
     resetAll_->setEnabled(!locked_ && (changed > 0 || !errors_.empty()));
     if (!errors_.empty())
         status_->setText(errors_.begin()->second);
@@ -173,10 +173,11 @@ void ParamEditor::onItemChanged(QTreeWidgetItem* item, int column) {
         refreshAll();
         return;
     }
-    const QString text = spec->type == ParamType::Boolean
-                             ? (item->checkState(ValueColumn) == Qt::Checked ? QStringLiteral("true")
-                                                                             : QStringLiteral("false"))
-                             : item->text(ValueColumn).trimmed();
+    const QString text =
+        spec->type == ParamType::Boolean
+            ? (item->checkState(ValueColumn) == Qt::Checked ? QStringLiteral("true")
+                                                            : QStringLiteral("false"))
+            : item->text(ValueColumn).trimmed();
     (void)setValue(name, text);
 }
 

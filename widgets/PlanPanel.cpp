@@ -272,15 +272,16 @@ void PlanPanel::fillList(const std::vector<std::string>& names) {
         const int a = static_cast<int>(i);
         if (animation_ && a < animation_->actionCount())
             tip += QLatin1Char('\n') + tr("starts at %1, lasts %2")
-                                          .arg(clockText(animation_->actionStart(a)),
-                                               clockText(animation_->actionDuration(a)));
+                                           .arg(clockText(animation_->actionStart(a)),
+                                                clockText(animation_->actionDuration(a)));
         item->setToolTip(tip);
     }
 }
 
 void PlanPanel::showDetails(int row) {
     if (row >= 0 && row < static_cast<int>(words_.size()))
-        details_->setPlainText(QString::fromStdString(words_[static_cast<std::size_t>(row)].details));
+        details_->setPlainText(
+            QString::fromStdString(words_[static_cast<std::size_t>(row)].details));
     else if (row >= 0 && row < list_->count())
         details_->setPlainText(list_->item(row)->toolTip());
     else

@@ -24,9 +24,6 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     problem_->setObjectName(QStringLiteral("plannerProblem"));
     layout->addWidget(problem_);
     layout->addWidget(createSettings());
-    params_ = new ParamEditor(this);
-    layout->addWidget(params_);
-    connect(params_, &ParamEditor::message, this, &PlannerPanel::message);
     layout->addLayout(createButtons());
     stats_ = new QLabel(this);
     stats_->setObjectName(QStringLiteral("plannerStatistics"));
@@ -36,6 +33,10 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     status_->setWordWrap(true);
     status_->setObjectName(QStringLiteral("plannerStatus"));
     layout->addWidget(status_);
+    // Below the buttons, so that opening it never moves them.
+    params_ = new ParamEditor(this);
+    layout->addWidget(params_);
+    connect(params_, &ParamEditor::message, this, &PlannerPanel::message);
     layout->addStretch(1);
 
     connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);

@@ -157,11 +157,11 @@ class TabletopWords {
         if (!m.objectBefore || !m.objectAfter) return "Push " + m.object;
         const double dx = m.objectAfter->xyz[0] - m.objectBefore->xyz[0];
         const double dy = m.objectAfter->xyz[1] - m.objectBefore->xyz[1];
-        std::string out = "Push " + m.object + " " + lengthText(std::hypot(dx, dy)) +
-                          " towards " + planeDirection(dx, dy);
-        const double turn = std::remainder(geometry::yawOf(toPose(*m.objectAfter)) -
-                                               geometry::yawOf(toPose(*m.objectBefore)),
-                                           2 * std::numbers::pi);
+        std::string out = "Push " + m.object + " " + lengthText(std::hypot(dx, dy)) + " towards " +
+                          planeDirection(dx, dy);
+        const double turn = std::remainder(
+            geometry::yawOf(toPose(*m.objectAfter)) - geometry::yawOf(toPose(*m.objectBefore)),
+            2 * std::numbers::pi);
         if (std::abs(turn) > kTurnWorthSaying) out += ", turning it " + degrees(std::abs(turn));
         const std::string before = placeWords(world_, m.object, *m.objectBefore);
         const std::string after = placeWords(world_, m.object, *m.objectAfter);
@@ -183,8 +183,8 @@ std::string tabletopDetails(const PlanMotion& m) {
     if (m.objectBefore) out += "object before: " + poseText(*m.objectBefore) + "\n";
     if (m.objectAfter) out += "object after: " + poseText(*m.objectAfter) + "\n";
     if (m.held)
-        out += "grasp of " + m.held->object + " (object in tool frame): " + poseText(m.held->grasp) +
-               "\n";
+        out += "grasp of " + m.held->object +
+               " (object in tool frame): " + poseText(m.held->grasp) + "\n";
     if (!m.path.empty()) {
         out += "path: " + std::to_string(m.path.size()) + " configuration(s), ends at (";
         for (std::size_t j = 0; j < m.path.back().size(); ++j)

@@ -94,7 +94,8 @@ class ParamEditorTest : public QObject {
         // Typed into the cell, as a user does.
         QTreeWidgetItem* row = editor.row("manip.ik.restarts");
         row->setText(ParamEditor::ValueColumn, QStringLiteral("0"));
-        QVERIFY(editor.error("manip.ik.restarts").contains(QStringLiteral("must be an integer in [1, 1000]")));
+        QVERIFY(editor.error("manip.ik.restarts")
+                    .contains(QStringLiteral("must be an integer in [1, 1000]")));
         QCOMPARE(row->background(ParamEditor::ValueColumn).color(), QColor(255, 190, 190));
         QCOMPARE(row->toolTip(ParamEditor::ValueColumn), editor.error("manip.ik.restarts"));
         QCOMPARE(row->text(ParamEditor::ValueColumn), QStringLiteral("0"));  // kept, in red
@@ -194,11 +195,12 @@ class ParamEditorTest : public QObject {
             hbf::ParamSet params = hbf::planio::allParams();
             for (const QString& s : sets) QVERIFY(!params.assign(s.toStdString()));
             const auto loaded = hbf::planio::loadProblemFile(kP4.toStdString(), params);
-            const auto fromGui =
-                hbf::planio::exportPlan(*loaded.problem, gui, planner->runOptions(), {}, loaded.world());
+            const auto fromGui = hbf::planio::exportPlan(*loaded.problem, gui,
+                                                         planner->runOptions(), {}, loaded.world());
             const auto headless = headlessPlan(kP4, seed, sets);
             QCOMPARE(fromGui.actions.size(), headless.actions.size());
-            QVERIFY2(fromGui.actions == headless.actions, qPrintable(QStringLiteral("seed %1").arg(seed)));
+            QVERIFY2(fromGui.actions == headless.actions,
+                     qPrintable(QStringLiteral("seed %1").arg(seed)));
             const auto plain = headlessPlan(kP4, seed, {});
             QVERIFY2(!(plain.actions == headless.actions),
                      "the setting should change p4's plan on these seeds");

@@ -253,7 +253,8 @@ class PlanPanelTest : public QObject {
         QCOMPARE(window.planPanel()->words().size(), std::size_t(4));
         QVERIFY(window.planPanel()->list()->item(0)->text().startsWith(
             QStringLiteral("1. Move to push ")));
-        QVERIFY(window.planPanel()->list()->item(3)->text().contains(QStringLiteral(" cm towards ")));
+        QVERIFY(
+            window.planPanel()->list()->item(3)->text().contains(QStringLiteral(" cm towards ")));
         window.planPanel()->seek(1.0);
         QVERIFY(window.planPanel()->isShowing());
         // A plan of another scene is refused with the reason; the dock keeps what it had.
@@ -269,7 +270,8 @@ class PlanPanelTest : public QObject {
     static void checkWords(const QString& scenePath, std::uint64_t seed) {
         const auto scene =
             std::make_shared<const hbf::scene::Scene>(hbf::gui::SceneDocument::readFile(scenePath));
-        const hbf::manipulation::TabletopProblem tp = hbf::manipulation::buildTabletopProblem(*scene);
+        const hbf::manipulation::TabletopProblem tp =
+            hbf::manipulation::buildTabletopProblem(*scene);
         hbf::planner::PlannerOptions options;
         options.seed = seed;
         hbf::planner::Control control;

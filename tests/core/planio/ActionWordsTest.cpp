@@ -6,6 +6,8 @@
 #include "planio/ProblemFile.h"
 #include "planner/Planner.h"
 
+#include "SolvedPlan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,24 +22,12 @@ using namespace hbf::planio;
 
 namespace {
 
-const std::string kSource = HBF_SOURCE_DIR;
 constexpr std::uint64_t kSeeds[] = {1, 2, 3};
 
-struct Solved {
-    LoadedProblem problem;
-    PlanFile plan;
-};
+using Solved = test::SolvedPlan;
 
 Solved solve(const std::string& relative, std::uint64_t seed) {
-    Solved s{loadProblemFile(kSource + "/" + relative), {}};
-    planner::PlannerOptions options;
-    options.seed = seed;
-    planner::Control control;
-    control.setTimeLimit(30.0);
-    const planner::Result r = planner::Planner(options).solve(*s.problem.problem, control);
-    EXPECT_TRUE(r.solved()) << relative << ", seed " << seed << ": " << r.message;
-    s.plan = exportPlan(*s.problem.problem, r, options, {}, s.problem.world());
-    return s;
+    return test::solvePlan(relative, seed, 30.0);
 }
 
 bool startsWith(const std::string& s, const std::string& prefix) {
@@ -50,8 +40,8 @@ bool contains(const std::string& s, const std::string& part) {
 
 // The verb each tabletop kind's words start with.
 const std::map<std::string, std::string> kVerb = {
-    {"move", "Move"},   {"move_holding", "Carry "}, {"pick", "Pick "}, {"place", "Place "},
-    {"stack", "Stack "}, {"push", "Push "},         {"clean", "Clean "}, {"cook", "Cook "}};
+    {"move", "Move"},    {"move_holding", "Carry "}, {"pick", "Pick "},   {"place", "Place "},
+    {"stack", "Stack "}, {"push", "Push "},          {"clean", "Clean "}, {"cook", "Cook "}};
 
 // Checks the words of one tabletop action against its motion; returns the kind.
 std::string checkTabletopAction(const PlanAction& a, const ActionWords& w, const PlanAction* next,
@@ -105,15 +95,15 @@ const ActionWords* lastPlacing(const PlanFile& plan, const std::vector<ActionWor
 
 TEST(ActionWords, EveryTabletopKindOfThePaperScenesReadsAsWords) {
     const std::vector<std::string> scenes = {
-        "scenes/paper/p1_push.json",      "scenes/paper/p2_distractors.json",
-        "scenes/paper/p3_regrasp.json",   "scenes/paper/p4_stacking.json",
-        "scenes/paper/p5_crowded.json",   "scenes/paper/p6_separate.json",
-        "scenes/examples/kitchen.json",   "scenes/examples/push_cabinet.json"};
+        "scenes/paper/p1_push.json",    "scenes/paper/p2_distractors.json",
+        "scenes/paper/p3_regrasp.json", "scenes/paper/p4_stacking.json",
+        "scenes/paper/p5_crowded.json", "scenes/paper/p6_separate.json",
+        "scenes/examples/kitchen.json", "scenes/examples/push_cabinet.json"};
     std::set<std::string> kinds;
     for (const std::string& scene : scenes) {
         for (std::uint64_t seed : kSeeds) {
             const Solved s = solve(scene, seed);
-            const std::vector<ActionWords> words = describePlan(s.plan, s.problem.world());
+            const std::vector<ActionWords> words = describePlan(s.plan, s.scene.world());
             ASSERT_EQ(words.size(), s.plan.actions.size());
             ASSERT_FALSE(words.empty()) << scene;
             const std::string where = scene + " seed " + std::to_string(seed);
@@ -122,7 +112,7 @@ TEST(ActionWords, EveryTabletopKindOfThePaperScenesReadsAsWords) {
                 kinds.insert(checkTabletopAction(s.plan.actions[i], words[i], next, where));
             }
             // Where a goal puts an object in a region, the plan's last placing of it names it.
-            for (const scene::GoalConstraint& g : s.problem.world()->scene().goal) {
+            for (const scene::GoalConstraint& g : s.scene.world()->scene().goal) {
                 if (g.type != scene::GoalConstraint::Type::InRegion) continue;
                 const ActionWords* last = lastPlacing(s.plan, words, g.object);
                 ASSERT_NE(last, nullptr) << where << ": nothing places " << g.object;
@@ -143,7 +133,8 @@ TEST(ActionWords, BlocksWorldActionsReadAsWords) {
         {"unstack", std::regex("^Unstack \\w+ from \\w+$")},
         {"stack", std::regex("^Stack \\w+ on \\w+$")}};
     std::set<std::string> seen;
-    for (const char* scene : {"scenes/blocksworld/sussman.json", "scenes/blocksworld/restack-10-5.json"}) {
+    for (const char* scene :
+         {"scenes/blocksworld/sussman.json", "scenes/blocksworld/restack-10-5.json"}) {
         for (std::uint64_t seed : kSeeds) {
             const Solved s = solve(scene, seed);
             const std::vector<ActionWords> words = describePlan(s.plan);
@@ -180,22 +171,31 @@ TEST(ActionWords, DirectionsAndLengths) {
 
 namespace {
 
-PlanPose pose(double x, double y, double z, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+PlanPose pose(double x, double y, double z,
+              const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
     PlanPose p;
     p.xyz = {x, y, z};
     p.quat = {q.w(), q.x(), q.y(), q.z()};
     return p;
 }
 
+// An action of a tabletop plan: its planner name and the kind and object of its motion.
+PlanAction motionAction(const std::string& name, const std::string& kind,
+                        const std::string& object = {}) {
+    PlanAction a;
+    a.name = name;
+    a.motion = PlanMotion{};
+    a.motion->kind = kind;
+    a.motion->object = object;
+    return a;
+}
+
 // A pick of A at the origin, the tool's approach axis (its z) along `axis` in the world.
 PlanAction pickWithAxis(const Eigen::Vector3d& axis) {
-    PlanAction a;
-    a.name = "Pick(q1, A, A/g0)";
-    a.motion = PlanMotion{};
-    a.motion->kind = "pick";
-    a.motion->object = "A";
+    PlanAction a = motionAction("Pick(q1, A, A/g0)", "pick", "A");
     a.motion->objectBefore = pose(0, 0, 0);
-    const Eigen::Quaterniond tool = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
+    const Eigen::Quaterniond tool =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
     // grasp = the object in the tool frame = inverse(tool pose), the object being at the origin
     a.motion->held = PlanGrasp{"A", pose(0, 0, 0, tool.inverse())};
     a.motion->path = {{0.0}};
@@ -217,33 +217,19 @@ TEST(ActionWords, GraspKindFollowsTheApproachAxis) {
 
 TEST(ActionWords, PushAndPlacesWithoutAWorldAreCoordinates) {
     PlanFile plan;
-    PlanAction push;
-    push.name = "Push(q1, q2, B, p1, p2)";
-    push.motion = PlanMotion{};
-    push.motion->kind = "push";
-    push.motion->object = "B";
+    PlanAction push = motionAction("Push(q1, q2, B, p1, p2)", "push", "B");
     push.motion->objectBefore = pose(0.4, 0.1, 0.75);
     push.motion->objectAfter =
         pose(0.4, 0.28, 0.75, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ())));
     push.motion->path = {{0.0}, {1.0}};
-    PlanAction carry;
-    carry.name = "MoveHolding(q2, q3, B, B/g0)";
-    carry.motion = PlanMotion{};
-    carry.motion->kind = "move_holding";
+    PlanAction carry = motionAction("MoveHolding(q2, q3, B, B/g0)", "move_holding");
     carry.motion->held = PlanGrasp{"B", pose(0, 0, 0)};
     carry.motion->path = {{1.0}, {0.0}};
-    PlanAction place;
-    place.name = "Place(q3, B, B/g0)";
-    place.motion = PlanMotion{};
-    place.motion->kind = "place";
-    place.motion->object = "B";
+    PlanAction place = motionAction("Place(q3, B, B/g0)", "place", "B");
     place.motion->objectAfter = pose(-0.25, 0.5, 0.75);
     place.motion->held = PlanGrasp{"B", pose(0, 0, 0)};
     place.motion->path = {{0.0}};
-    PlanAction unknown;
-    unknown.name = "Open(D)";
-    unknown.motion = PlanMotion{};
-    unknown.motion->kind = "open";
+    const PlanAction unknown = motionAction("Open(D)", "open");
     plan.actions = {push, carry, place, unknown};
     const std::vector<ActionWords> w = describePlan(plan);
     ASSERT_EQ(w.size(), 4u);
@@ -261,10 +247,7 @@ TEST(ActionWords, AMoveThatEndsWhereThePlanBeganGoesBackToTheStart) {
     for (const std::vector<std::vector<double>>& path :
          std::vector<std::vector<std::vector<double>>>{{{0.0, 0.0}, {1.0, 0.5}},
                                                        {{1.0, 0.5}, {0.0, 0.0}}}) {
-        PlanAction m;
-        m.name = "Move";
-        m.motion = PlanMotion{};
-        m.motion->kind = "move";
+        PlanAction m = motionAction("Move", "move");
         m.motion->path = path;
         plan.actions.push_back(m);
     }

@@ -13,6 +13,8 @@
 #include "planner/model/PlanValidator.h"
 #include "planner/Planner.h"
 
+#include "SolvedPlan.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -268,25 +270,13 @@ TEST(SceneHash, FileHashIsTheHashOfItsBytesAndSeesOneByte) {
 
 namespace {
 
-struct Solved {
-    LoadedProblem scene;
-    PlanFile plan;
-};
+using Solved = test::SolvedPlan;
 
 // The seeds the export tests plan on (docs/decisions/0060-test-seeds.md): each must solve.
 constexpr std::uint64_t kSeeds[] = {1, 2, 3};
 
 Solved solve(const std::string& relative, std::uint64_t seed = 1) {
-    Solved s{loadProblemFile(kSource + "/" + relative), {}};
-    planner::PlannerOptions options;
-    options.seed = seed;
-    planner::Control control;
-    control.setTimeLimit(20.0);
-    const planner::Result r = planner::Planner(options).solve(*s.scene.problem, control);
-    EXPECT_TRUE(r.solved()) << relative << ", seed " << seed << ": " << r.message;
-    PlanOrigin origin{relative, s.scene.kind, s.scene.hash, 20.0, std::nullopt, {}};
-    s.plan = exportPlan(*s.scene.problem, r, options, origin, s.scene.world());
-    return s;
+    return test::solvePlan(relative, seed);
 }
 
 }  // namespace
