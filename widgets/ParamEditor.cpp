@@ -112,13 +112,14 @@ void ParamEditor::buildTree() {
 }
 
 void ParamEditor::setPreset(const planner::OptionPreset& preset) {
-    defaults_ = planio::allParams();
+    ParamSet next = planio::allParams();
     // Only the search's values of a preset change a run (planner::PlannerOptions::resolve).
-    (void)planner::applyPresetValues(defaults_, preset, "search.");
+    (void)planner::applyPresetValues(next, preset, "search.");
+    // A value at the old default follows the new one; a value the user changed stays.
     for (const ParamSpec& spec : params_.specs()) {
-        if (params_.value(spec.name) == spec.defaultValue)
-            (void)params_.set(spec.name, defaults_.value(spec.name));
+        if (!isChanged(spec.name)) (void)params_.set(spec.name, next.value(spec.name));
     }
+    defaults_ = std::move(next);
     refreshAll();
 }
 

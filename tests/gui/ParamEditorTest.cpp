@@ -86,6 +86,10 @@ class ParamEditorTest : public QObject {
         QVERIFY(editor.defaults().flag("search.greedy_growth"));
         QCOMPARE(editor.row("search.greedy_growth")->checkState(ParamEditor::ValueColumn),
                  Qt::Checked);
+        // A blocksworld problem's preset is the declared defaults: the unchanged row follows it.
+        editor.setPreset(hbf::planio::presetFor(hbf::scene::SceneKind::Blocksworld));
+        QVERIFY(!editor.params().flag("search.greedy_growth"));
+        QVERIFY(!editor.isChanged("search.greedy_growth"));
     }
 
     void aBadValueIsRedWithTheReasonAndNotApplied() {
@@ -127,6 +131,10 @@ class ParamEditorTest : public QObject {
         greedy->setCheckState(ParamEditor::ValueColumn, Qt::Unchecked);
         QVERIFY(!editor.params().flag("search.greedy_growth"));
         QVERIFY(greedy->font(ParamEditor::NameColumn).bold());
+        // The window sets the open problem's preset again after every edit: a changed value stays.
+        editor.setPreset(hbf::planio::presetFor(hbf::scene::SceneKind::Tabletop));
+        QVERIFY(!editor.params().flag("search.greedy_growth"));
+        QVERIFY(editor.isChanged("search.greedy_growth"));
         QCOMPARE(editor.setArguments(),
                  QStringList({QStringLiteral("search.greedy_growth=false"),
                               QStringLiteral("manip.placement.relocation_radius=0.5")}));
