@@ -36,7 +36,8 @@ QString clockText(double s) {
 PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(view) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
-    auto* split = new QSplitter(Qt::Vertical, this);
+    // Side by side: the dock is wide and low at the bottom of the window.
+    auto* split = new QSplitter(Qt::Horizontal, this);
     list_ = new QListWidget(split);
     list_->setObjectName(QStringLiteral("planList"));
     details_ = new QPlainTextEdit(split);
@@ -46,7 +47,7 @@ PlanPanel::PlanPanel(SceneView* view, QWidget* parent) : QWidget(parent), view_(
     split->addWidget(list_);
     split->addWidget(details_);
     split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 1);
+    split->setStretchFactor(1, 2);
     layout->addWidget(split, 1);
     layout->addLayout(createPlaybackBar());
     layout->addLayout(createExportBar());
