@@ -7,6 +7,7 @@
 #include "BenchmarkPanel.h"
 #include "EntityId.h"
 #include "GoalsPanel.h"
+#include "ParamEditor.h"
 #include "PlanPanel.h"
 #include "PlannerPanel.h"
 #include "PropertiesPanel.h"
@@ -17,6 +18,7 @@
 #include "SceneView.h"
 #include "Settings.h"
 #include "manipulation/TabletopProblem.h"
+#include "planio/ParamCatalogue.h"
 #include "planio/ProblemFile.h"
 
 #include <QAction>
@@ -175,11 +177,19 @@ void MainWindow::updatePlannerProblem() {
     }
     const QString name =
         QString::fromStdString(snapshot->name.empty() ? std::string("untitled") : snapshot->name);
+    // The parameters' baseline is what the scene itself asks for (defaults, preset, its
+    // planner.params); the editor's changes go over it, as `hbf plan --set` goes over the file.
+    planner_->paramEditor()->setBaseline(
+        planio::runParams(scene::SceneKind::Tabletop, snapshot->planner));
     planner_->setProblem(
         tr("Tabletop scene \"%1\" (%2): %n goal constraint(s).", nullptr,
            int(snapshot->goal.size()))
             .arg(name, document_->displayName()),
-        [snapshot] { return planio::tabletopProblem(*snapshot); }, snapshot);
+        // The Planner dock's changed parameters, copied now: as `hbf plan --set` gives them.
+        [snapshot, settings = planner_->paramEditor()->settings()] {
+            return planio::tabletopProblem(*snapshot, settings);
+        },
+        snapshot);
     bench_->setProblem(
         tr("Trials of \"%1\" (%2), as it is now.").arg(name, document_->displayName()), snapshot);
 }

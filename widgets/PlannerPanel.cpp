@@ -1,5 +1,7 @@
 #include "PlannerPanel.h"
 
+#include "ParamEditor.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -31,6 +33,10 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     status_->setWordWrap(true);
     status_->setObjectName(QStringLiteral("plannerStatus"));
     layout->addWidget(status_);
+    // Below the buttons, so that opening it never moves them.
+    params_ = new ParamEditor(this);
+    layout->addWidget(params_);
+    connect(params_, &ParamEditor::message, this, &PlannerPanel::message);
     layout->addStretch(1);
 
     connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);
@@ -129,6 +135,7 @@ planner::PlannerOptions PlannerPanel::options() const {
     o.search = planner::SearchKind(search_->currentData().toInt());
     o.heuristic = planner::HeuristicKind(heuristic_->currentData().toInt());
     o.seed = static_cast<std::uint64_t>(seed_->value());
+    params_->applySearchOptions(o);
     return o;
 }
 
@@ -194,6 +201,7 @@ void PlannerPanel::updateButtons() {
     step_->setEnabled(factory_ && (!active || state == PlannerRunner::RunState::Paused));
     stepSampler_->setEnabled(step_->isEnabled());
     cancel_->setEnabled(active);
+    params_->setLocked(active);
     for (QWidget* w :
          std::initializer_list<QWidget*>{search_, heuristic_, seed_, timeLimit_, iterations_}) {
         w->setEnabled(!active);

@@ -16,6 +16,7 @@
 namespace hbf::manipulation {
 class ManipulationDomain;
 class ManipulationWorld;
+struct TabletopProblem;  // manipulation/TabletopProblem.h
 }  // namespace hbf::manipulation
 
 namespace hbf::planio {
