@@ -153,12 +153,8 @@ void BackwardSearchPanel::connectViews() {
 void BackwardSearchPanel::attach(PlannerRunner* runner) {
     runner_ = runner;
     connect(runner, &PlannerRunner::started, this, [this] {
-        model_->clear();
-        failure_->removeRows(0, failure_->rowCount());
-        failureSummary_.clear();
-        haveFinalDiagnosis_ = false;
+        clear();
         failureHeading_->setText(tr("The run is going: pause it to see what blocks the goal so far."));
-        emit nodeSelected(BackwardSearchModel::Kind::Constraint, planner::kNoId);
     });
     connect(runner, &PlannerRunner::eventsReady, model_, &BackwardSearchModel::addEvents);
     connect(runner, &PlannerRunner::stateChanged, this, [this](PlannerRunner::RunState state) {
@@ -183,6 +179,15 @@ void BackwardSearchPanel::attach(PlannerRunner* runner) {
                                        .arg(QString::fromLatin1(planner::toString(r.status))));
         setMode(Mode::WhyFailed);
     });
+}
+
+void BackwardSearchPanel::clear() {
+    model_->clear();
+    failure_->removeRows(0, failure_->rowCount());
+    failureSummary_.clear();
+    haveFinalDiagnosis_ = false;
+    failureHeading_->setText(tr("Nothing to report: no run of this scene yet."));
+    emit nodeSelected(BackwardSearchModel::Kind::Constraint, planner::kNoId);
 }
 
 void BackwardSearchPanel::setScene(std::shared_ptr<const scene::Scene> scene) { scene_ = std::move(scene); }

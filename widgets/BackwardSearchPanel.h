@@ -42,6 +42,8 @@ public:
     void attach(PlannerRunner* runner);
     // The scene the run plans (to name objects and regions in the failure report); may be null.
     void setScene(std::shared_ptr<const scene::Scene> scene);
+    // Forgets the run shown: an empty graph and report (a new run, or another scene opened).
+    void clear();
 
     BackwardSearchModel* model() const { return model_; }
     QSortFilterProxyModel* proxy() const { return proxy_; }

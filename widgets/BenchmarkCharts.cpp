@@ -5,6 +5,7 @@
 #include <QBarSet>
 #include <QChart>
 #include <QDir>
+#include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QPainter>
@@ -34,6 +35,9 @@ QChart* barChart(const QString& title, QBarSeries* series, const QStringList& ca
                  const QString& yTitle, double yMax) {
     auto* chart = new QChart;
     chart->setTitle(title);
+    // Tight margins: in a dock a few hundred pixels high the plot keeps most of the room.
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    chart->layout()->setContentsMargins(0, 0, 0, 0);
     chart->addSeries(series);
     auto* x = new QBarCategoryAxis;
     x->append(categories);
@@ -46,7 +50,8 @@ QChart* barChart(const QString& title, QBarSeries* series, const QStringList& ca
     chart->addAxis(y, Qt::AlignLeft);
     series->attachAxis(y);
     chart->legend()->setVisible(series->count() > 1);
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    // At the right, the legend takes no height from a plot a dock high.
+    chart->legend()->setAlignment(Qt::AlignRight);
     chart->setAnimationOptions(QChart::NoAnimation);
     return chart;
 }
@@ -78,9 +83,10 @@ QChart* makeRuntimeChart(const std::vector<bench::Trial>& rows) {
     for (const bench::Trial& r : rows)
         if (r.success()) slowest = std::max(slowest, r.timeS);
     const double width = slowest > 0 ? slowest / kRuntimeBins : 1.0;
+    // Each bin is labelled by its upper edge in seconds (two significant digits), short enough
+    // that ten labels fit under a chart a dock wide.
     QStringList bins;
-    for (int b = 0; b < kRuntimeBins; ++b)
-        bins << QStringLiteral("%1–%2").arg(b * width, 0, 'g', 2).arg((b + 1) * width, 0, 'g', 2);
+    for (int b = 0; b < kRuntimeBins; ++b) bins << QString::number((b + 1) * width, 'g', 2);
     auto* series = new QBarSeries;
     double tallest = 0;
     for (const QString& h : hs) {
@@ -99,6 +105,8 @@ QChart* makeRuntimeChart(const std::vector<bench::Trial>& rows) {
     }
     QChart* chart = barChart(QObject::tr("Runtime of the solved trials (s)"), series, bins,
                              QObject::tr("trials"), tallest);
+    // Upright labels need a bin's width each; turned, ten fit under a chart 250 px wide.
+    for (QAbstractAxis* axis : chart->axes(Qt::Horizontal)) axis->setLabelsAngle(-90);
     chart->legend()->setVisible(true);
     return chart;
 }

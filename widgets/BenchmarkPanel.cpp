@@ -15,10 +15,14 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -57,66 +61,91 @@ BenchmarkPanel::~BenchmarkPanel() {
     if (!snapshotFile_.isEmpty() && !snapshotDir_) QFile::remove(snapshotFile_);
 }
 
+// The settings and buttons in a narrow column on the left, the charts beside them: the charts get
+// the dock's whole height, and the dock's minimum width stays that of the column.
 void BenchmarkPanel::buildControls() {
-    auto* layout = new QVBoxLayout(this);
+    auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
-    problem_ = new QLabel(tr("Nothing to benchmark: open a scene."), this);
-    problem_->setWordWrap(true);
-    layout->addWidget(problem_);
-    auto* bar = new QHBoxLayout;
-    auto spin = [&](const QString& label, const char* name, int max, int value,
-                    const QString& tip) {
-        bar->addWidget(new QLabel(label, this));
-        auto* box = new QSpinBox(this);
-        box->setObjectName(QLatin1String(name));
-        box->setRange(1, max);
-        box->setValue(value);
-        box->setToolTip(tip);
-        bar->addWidget(box);
-        return box;
-    };
-    trials_ =
-        spin(tr("Trials"), "benchmarkTrials", 1000, 10, tr("Runs per heuristic, with seeds 1..N"));
-    bar->addWidget(new QLabel(tr("Time limit"), this));
-    timeLimit_ = new QDoubleSpinBox(this);
-    timeLimit_->setObjectName(QStringLiteral("benchmarkTimeLimit"));
-    timeLimit_->setRange(0.1, 3600);
-    timeLimit_->setValue(30);
-    timeLimit_->setSuffix(tr(" s"));
-    bar->addWidget(timeLimit_);
-    jobs_ = spin(tr("Jobs"), "benchmarkJobs", std::max(1, QThread::idealThreadCount()), 1,
-                 tr("Trials run at a time, each its own process"));
-    for (const char* h : {"ff", "add", "max", "zero"}) {
-        auto* box = new QCheckBox(QString::fromLatin1(h), this);
-        box->setObjectName(QStringLiteral("benchmarkHeuristic_%1").arg(QString::fromLatin1(h)));
-        box->setChecked(QLatin1String(h) == QLatin1String("ff") ||
-                        QLatin1String(h) == QLatin1String("zero"));
-        heuristics_.push_back(box);
-        bar->addWidget(box);
-    }
-    auto button = [&](const QString& text, const char* name) {
-        auto* b = new QPushButton(text, this);
-        b->setObjectName(QLatin1String(name));
-        bar->addWidget(b);
-        return b;
-    };
-    run_ = button(tr("Run Trials"), "benchmarkRun");
-    cancel_ = button(tr("Cancel"), "benchmarkCancel");
-    save_ = button(tr("Save Charts…"), "benchmarkSave");
-    bar->addStretch(1);
-    layout->addLayout(bar);
-    summary_ = new QLabel(tr("No trials yet."), this);
-    summary_->setObjectName(QStringLiteral("benchmarkSummary"));
-    layout->addWidget(summary_);
+    // The column scrolls when the dock is lower than it, so it never sets the dock's height.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(buildSettings());
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setFixedWidth(kSettingsWidth + scroll->verticalScrollBar()->sizeHint().width() + 8);
+    layout->addWidget(scroll);
     tabs_ = new QTabWidget(this);
     for (const QString& name :
          {tr("Success rate"), tr("Runtime histogram"), tr("States visited")}) {
         auto* view = new QChartView(this);
         view->setRenderHint(QPainter::Antialiasing);
+        view->setMinimumSize(kChartMinimumWidth, kChartMinimumHeight);
         views_.push_back(view);
         tabs_->addTab(view, name);
     }
     layout->addWidget(tabs_, 1);
+}
+
+// Top to bottom: the buttons and the summary (always in view), then the settings, then what is
+// benchmarked.
+QWidget* BenchmarkPanel::buildSettings() {
+    auto* column = new QWidget(this);
+    auto* form = new QFormLayout(column);
+    form->setContentsMargins(0, 0, 0, 0);
+    auto button = [&](const QString& text, const char* name) {
+        auto* b = new QPushButton(text, column);
+        b->setObjectName(QLatin1String(name));
+        return b;
+    };
+    run_ = button(tr("Run Trials"), "benchmarkRun");
+    cancel_ = button(tr("Cancel"), "benchmarkCancel");
+    save_ = button(tr("Save Charts…"), "benchmarkSave");
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(run_);
+    buttons->addWidget(cancel_);
+    form->addRow(buttons);
+    form->addRow(save_);
+    summary_ = new QLabel(tr("No trials yet."), column);
+    summary_->setObjectName(QStringLiteral("benchmarkSummary"));
+    summary_->setWordWrap(true);
+    summary_->setFixedWidth(kSettingsWidth);
+    form->addRow(summary_);
+    auto spin = [&](const QString& label, const char* name, int max, int value,
+                    const QString& tip) {
+        auto* box = new QSpinBox(column);
+        box->setObjectName(QLatin1String(name));
+        box->setRange(1, max);
+        box->setValue(value);
+        box->setToolTip(tip);
+        form->addRow(label, box);
+        return box;
+    };
+    trials_ =
+        spin(tr("Trials"), "benchmarkTrials", 1000, 10, tr("Runs per heuristic, with seeds 1..N"));
+    timeLimit_ = new QDoubleSpinBox(column);
+    timeLimit_->setObjectName(QStringLiteral("benchmarkTimeLimit"));
+    timeLimit_->setRange(0.1, 3600);
+    timeLimit_->setValue(30);
+    timeLimit_->setSuffix(tr(" s"));
+    form->addRow(tr("Time limit"), timeLimit_);
+    jobs_ = spin(tr("Jobs"), "benchmarkJobs", std::max(1, QThread::idealThreadCount()), 1,
+                 tr("Trials run at a time, each its own process"));
+    auto* grid = new QGridLayout;
+    for (const char* h : {"ff", "add", "max", "zero"}) {
+        auto* box = new QCheckBox(QString::fromLatin1(h), column);
+        box->setObjectName(QStringLiteral("benchmarkHeuristic_%1").arg(QString::fromLatin1(h)));
+        box->setChecked(QLatin1String(h) == QLatin1String("ff") ||
+                        QLatin1String(h) == QLatin1String("zero"));
+        const int i = int(heuristics_.size());
+        grid->addWidget(box, i / 2, i % 2);
+        heuristics_.push_back(box);
+    }
+    form->addRow(tr("Heuristics"), grid);
+    problem_ = new QLabel(tr("Nothing to benchmark: open a scene."), column);
+    problem_->setWordWrap(true);
+    problem_->setFixedWidth(kSettingsWidth);
+    form->addRow(problem_);
+    return column;
 }
 
 void BenchmarkPanel::connectWorker() {
@@ -227,6 +256,7 @@ bool BenchmarkPanel::start(int trials, const QStringList& heuristics, double tim
     config.jobs = std::clamp(jobs, 1, bench::BenchmarkConfig::kMaxJobs);
     config.executable = executable_.toStdString();
     rows_.clear();
+    trialsScene_ = scene_;
     shown_ = std::size_t(-1);
     total_ = trials * int(heuristics.size());
     running_ = true;
@@ -242,6 +272,19 @@ bool BenchmarkPanel::start(int trials, const QStringList& heuristics, double tim
 
 void BenchmarkPanel::cancel() {
     if (running_) worker_->cancel();
+}
+
+void BenchmarkPanel::clearTrials() {
+    if (running_) {
+        worker_->cancel();
+        waitForFinished(10000);
+    }
+    rows_.clear();
+    last_ = {};
+    trialsScene_.reset();
+    total_ = 0;
+    shown_ = std::size_t(-1);
+    refresh();
 }
 
 bool BenchmarkPanel::waitForFinished(int milliseconds) {

@@ -42,6 +42,10 @@ class BenchmarkPanel : public QWidget {
     Q_OBJECT
   public:
     static constexpr int kRefreshMs = 250;  // charts redraw at most this often while trials run
+    // The settings column's width, and the smallest chart that keeps its axes readable (px).
+    static constexpr int kSettingsWidth = 160;
+    static constexpr int kChartMinimumWidth = 320;
+    static constexpr int kChartMinimumHeight = 160;
 
     explicit BenchmarkPanel(QWidget* parent = nullptr);
     ~BenchmarkPanel() override;
@@ -59,6 +63,10 @@ class BenchmarkPanel : public QWidget {
     // nothing to run, or when the scene cannot be written for the children (message() says why).
     bool start(int trials, const QStringList& heuristics, double timeLimitSeconds, int jobs = 1);
     void cancel();
+    // Cancels a run and forgets every trial (another scene was opened): the charts go empty.
+    void clearTrials();
+    // The scene the trials shown ran on (null when there are none, or for a problem file).
+    std::shared_ptr<const scene::Scene> trialsScene() const { return trialsScene_; }
     bool isRunning() const { return running_; }
     // Processes events until the run has finished (or `milliseconds` have passed).
     bool waitForFinished(int milliseconds);
@@ -82,6 +90,7 @@ class BenchmarkPanel : public QWidget {
 
   private:
     void buildControls();
+    QWidget* buildSettings();
     void connectWorker();
     bool writeSnapshot(QString* error);
     bool hasProblem() const { return scene_ || !problemFile_.isEmpty(); }
@@ -93,7 +102,7 @@ class BenchmarkPanel : public QWidget {
     void refresh();
     void updateButtons();
 
-    std::shared_ptr<const scene::Scene> scene_;
+    std::shared_ptr<const scene::Scene> scene_, trialsScene_;
     QString problemFile_;
     QString executable_;
     QLabel* problem_ = nullptr;

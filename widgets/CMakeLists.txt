@@ -34,6 +34,7 @@ add_library(hbf_widgets STATIC
   MainWindowActions.cpp
   MainWindowDocks.cpp
   MainWindowFiles.cpp
+  MainWindowRun.cpp
   PlanAnimation.cpp
   PlanAnimation.h
   PlanPanel.cpp
@@ -70,3 +71,6 @@ target_include_directories(hbf_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbf_widgets
   PUBLIC hbf_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts hbf_dep_osg)
 hbf_set_warnings(hbf_widgets)
+# The Help menu's user guide (resources/help), compiled in as qrc:/help/.
+qt_add_resources(hbf_widgets "hbf_help" PREFIX "/help" BASE ${PROJECT_SOURCE_DIR}/resources/help
+                 FILES ${PROJECT_SOURCE_DIR}/resources/help/guide.html)

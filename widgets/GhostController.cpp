@@ -26,7 +26,7 @@ GhostController::GhostController(PlannerPanel* planner, BackwardSearchPanel* bac
     connect(planner_->runner(), &PlannerRunner::started, this, [this] {
         layer_->setScene(planner_->runScene());
         backward_->setScene(planner_->runScene());
-        view_->requestFrame();
+        drawn();
     });
     connect(backward_, &BackwardSearchPanel::nodeSelected, this, &GhostController::showBackwardNode);
     if (forwardView) {
@@ -46,7 +46,17 @@ GhostController::~GhostController() = default;
 
 void GhostController::clear() {
     layer_->clear();
+    drawn();
+}
+
+void GhostController::forgetRun() {
+    layer_->setScene({});
+    drawn();
+}
+
+void GhostController::drawn() {
     view_->requestFrame();
+    emit ghostsChanged(layer_->robotGhosts(), layer_->objectGhosts());
 }
 
 void GhostController::showBackwardNode(BackwardSearchModel::Kind kind, std::int32_t id) {
@@ -63,14 +73,14 @@ void GhostController::showBackwardNode(BackwardSearchModel::Kind kind, std::int3
         keep.push_back(std::move(p));
     }
     layer_->showActions(payloads);
-    view_->requestFrame();
+    drawn();
 }
 
 void GhostController::showAction(planner::ActionId id) {
     const auto payload = backward_->model()->payload(id);
     if (payload) layer_->showAction(payload.get());
     else layer_->clear();
-    view_->requestFrame();
+    drawn();
 }
 
 void GhostController::showForwardState(planner::StateId state) {
@@ -84,7 +94,7 @@ void GhostController::showForwardState(planner::StateId state) {
         keep.push_back(std::move(p));
     }
     layer_->showState(path);
-    view_->requestFrame();
+    drawn();
 }
 
 }  // namespace hbf::gui

@@ -40,8 +40,16 @@ public:
     void showForwardState(planner::StateId state);
     void showAction(planner::ActionId id);
     void clear();
+    // Clears the ghosts and drops the run's scene (another scene was opened).
+    void forgetRun();
+
+signals:
+    // After every change: how many robot and object ghosts are drawn (the status bar's legend).
+    void ghostsChanged(int robots, int objects);
 
 private:
+    void drawn();
+
     PlannerPanel* planner_;
     BackwardSearchPanel* backward_;
     ForwardSearchModel* forward_;

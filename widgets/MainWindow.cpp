@@ -19,6 +19,7 @@
 #include "manipulation/TabletopProblem.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QItemSelectionModel>
@@ -47,6 +48,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setDockNestingEnabled(true);
     createDocks();
     createActions();
+    ghostLegend_ = new QLabel(this);
+    ghostLegend_->setObjectName(QStringLiteral("ghostLegend"));
+    ghostLegend_->setToolTip(
+        tr("The translucent cyan robots and the translucent objects in the 3D view are ghosts: the "
+           "sampled values behind what is selected in the Backward search, Approximate plan or "
+           "Forward search dock (a whole state for a forward state). They are drawn in the run's "
+           "scene and go when the selection is cleared, the plan plays or the scene is edited."));
+    ghostLegend_->hide();
+    connectRunOwnership();
+    connect(properties_, &PropertiesPanel::fieldEntered, view_,
+            [this] { view_->setFocus(Qt::OtherFocusReason); });
+    qApp->installEventFilter(this);
     connect(view_, &SceneView::entityClicked, this, [this](const QString& entity) {
         if (document_) document_->setSelection(entity);
     });
@@ -66,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setDocument(new SceneDocument(SceneDocument::defaultScene(), {}, this));
     resize(1280, 800);
     plannerStatus_ = new QLabel(tr("Planner: idle"), this);
+    statusBar()->addPermanentWidget(ghostLegend_);
     statusBar()->addPermanentWidget(plannerStatus_);
     statusBar()->showMessage(tr("Ready"));
     defaultLayout_ = saveState(kLayoutVersion);
@@ -132,8 +146,10 @@ void MainWindow::setDocument(SceneDocument* document) {
             tree_->selectionModel()->clearSelection();
         }
         updateEditActions();
-        if (!entity.isEmpty()) statusBar()->showMessage(tr("Selected %1").arg(entity), 4000);
+        if (!entity.isEmpty())
+            statusBar()->showMessage(tr("Selected %1").arg(describeEntity(entity)), 4000);
     });
+    connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::updateStaleness);
     view_->setSelectedEntity({});
     plan_->stopPlayback();
     updatePlannerProblem();
@@ -142,6 +158,7 @@ void MainWindow::setDocument(SceneDocument* document) {
     updateTitle();
     updateEditActions();
     if (old) {
+        forgetRun();  // the docks showed the old document's run
         undoGroup_->removeStack(old->undoStack());
         // Nothing may hear from it again: its undo stack still signals while it is destroyed,
         // which can be inside ~MainWindow when the deferred deletion has not run.
@@ -222,13 +239,22 @@ void MainWindow::restoreLayout() {
     const QByteArray geometry = settings->value(kGeometryKey).toByteArray();
     if (!geometry.isEmpty()) restoreGeometry(geometry);
     const QByteArray state = settings->value(kStateKey).toByteArray();
-    if (!state.isEmpty()) restoreState(state, kLayoutVersion);
+    if (!state.isEmpty() && restoreState(state, kLayoutVersion)) sizeDocksOnShow_ = false;
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (!sizeDocksOnShow_) return;
+    sizeDocksOnShow_ = false;
+    sizeDocks();
 }
 
 void MainWindow::resetLayout() {
     for (QDockWidget* d : dockOrder_) d->setFloating(false);
     restoreState(defaultLayout_, kLayoutVersion);
     for (QDockWidget* d : dockOrder_) d->show();
+    if (isVisible()) sizeDocks();
+    else sizeDocksOnShow_ = true;
 }
 
 }  // namespace hbf::gui

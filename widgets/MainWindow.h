@@ -14,6 +14,7 @@
 #include <memory>
 
 class QAction;
+class QDialog;
 class QDockWidget;
 class QLabel;
 class QListView;
@@ -56,7 +57,15 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     // Bumped whenever the set of docks changes, so that an old saved layout is ignored.
-    static constexpr int kLayoutVersion = 1;
+    static constexpr int kLayoutVersion = 2;
+    // The default layout (px): the side columns' widths, the heights of the Scene tree, the
+    // Planner dock and the bottom tabs; the padding of a table cell sized to its content.
+    static constexpr int kLeftColumnWidth = 240;
+    static constexpr int kRightColumnWidth = 430;
+    static constexpr int kSceneTreeHeight = 260;
+    static constexpr int kPlannerHeight = 370;
+    static constexpr int kBottomHeight = 230;
+    static constexpr int kCellPadding = 14;
 
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -129,6 +138,18 @@ class MainWindow : public QMainWindow {
     void log(LogPanel::Level level, const QString& message);
     RecentFiles* recentFiles() const { return recent_; }
 
+    // One document, one run: what the run-derived docks (Planner, Backward search, Approximate
+    // plan, Forward search, Plan, and the ghosts) and the Benchmark dock show belongs to the open
+    // document. Opening another scene clears them; an edit after a run marks them stale, with a
+    // banner in each ("from the scene before your last edit"), until the next run or an undo back.
+    bool runIsStale() const { return runStale_; }
+    bool trialsAreStale() const { return trialsStale_; }
+    // The Help menu's dialogs (non-modal, kept; returned for tests).
+    QDialog* showUserGuide();
+    QDialog* showShortcuts();
+    // How the status bar names an entity: "object B", "goal 2 (A in region target)", "the robot".
+    QString describeEntity(const QString& entity) const;
+
     // Writes the dock layout and geometry to the settings (also done on close).
     void saveLayout() const;
     // Puts every dock back where a fresh install has it.
@@ -140,6 +161,11 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    // The first show sizes the docks (unless a saved layout was restored): resizeDocks() before
+    // the window is laid out is scaled away.
+    void showEvent(QShowEvent* event) override;
+    // Undo and Redo reach the document from a focused spin box (its typed value committed first).
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     // The docks (MainWindowDocks.cpp), one function per dock.
@@ -154,6 +180,13 @@ class MainWindow : public QMainWindow {
     void createForwardSearchDock();
     void createPlanDock();
     void arrangeDocks();
+    void sizeDocks();
+    // A dock's content under a banner that says when it shows a stale run (MainWindowRun.cpp).
+    QWidget* withBanner(QWidget* content, bool trials);
+    void forgetRun();
+    void updateStaleness();
+    void connectRunOwnership();
+    void commitFocusedField();
 
     // The menus and the toolbar (MainWindowActions.cpp), one function per menu.
     QAction* makeAction(const QString& text, const QString& objectName,
@@ -193,6 +226,15 @@ class MainWindow : public QMainWindow {
     QMenu* recentMenu_ = nullptr;
     QMenu* docksMenu_ = nullptr;
     QLabel* plannerStatus_ = nullptr;
+    QLabel* ghostLegend_ = nullptr;
+    QLabel* approximateCaption_ = nullptr;
+    QList<QLabel*> runBanners_, trialBanners_;
+    // The scene of the run the docks show (null: none, or a problem without a scene).
+    std::shared_ptr<const scene::Scene> shownRunScene_;
+    bool runStale_ = false;
+    bool trialsStale_ = false;
+    QDialog* guide_ = nullptr;
+    QDialog* shortcuts_ = nullptr;
     QHash<QString, QDockWidget*> docks_;
     QList<QDockWidget*> dockOrder_;
     QByteArray defaultLayout_;
@@ -222,6 +264,7 @@ class MainWindow : public QMainWindow {
     QString loadingPath_;
     bool loadingAsCopy_ = false;
     bool fitOnNextBuild_ = true;
+    bool sizeDocksOnShow_ = true;
 };
 
 }  // namespace hbf::gui

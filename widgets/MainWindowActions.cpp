@@ -6,19 +6,51 @@
 #include "SceneDocument.h"
 #include "SceneTreeModel.h"
 #include "SceneView.h"
+#include "Settings.h"
 #include "geometry/Shape.h"
 #include "util/Version.h"
 
 #include <QAction>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QMenuBar>
+#include <QTableWidget>
+#include <QTextBrowser>
 #include <QToolBar>
+#include <QVBoxLayout>
 #include <QTreeView>
 #include <QUndoGroup>
 
 #include <initializer_list>
 
 namespace hbf::gui {
+
+namespace {
+const QString kInvertWheelKey = QStringLiteral("view/invertWheelZoom");
+
+// The platform's keys for a standard command, or `fallback` where the platform has none: a plain
+// X11 session (no GNOME or KDE theme) binds no key to Save As.
+QList<QKeySequence> standardKeys(QKeySequence::StandardKey key, const QKeySequence& fallback) {
+    QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    if (keys.isEmpty()) keys << fallback;
+    return keys;
+}
+
+// A dialog that stays open beside the window (Help), created once.
+QDialog* helpDialog(QWidget* parent, const QString& title, QWidget* content, QSize size) {
+    auto* dialog = new QDialog(parent);
+    dialog->setWindowTitle(title);
+    auto* layout = new QVBoxLayout(dialog);
+    layout->addWidget(content);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+    layout->addWidget(buttons);
+    dialog->resize(size);
+    return dialog;
+}
+}  // namespace
 
 QAction* MainWindow::makeAction(const QString& text, const QString& objectName,
                                 const QKeySequence& key) {
@@ -39,13 +71,15 @@ void MainWindow::createActions() {
 
 void MainWindow::createFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* newScene = makeAction(tr("&New Scene"), QStringLiteral("fileNew"), QKeySequence::New);
+    QAction* newScene = makeAction(tr("&New Scene"), QStringLiteral("fileNew"));
+    newScene->setShortcuts(standardKeys(QKeySequence::New, QKeySequence(Qt::CTRL | Qt::Key_N)));
     connect(newScene, &QAction::triggered, this, &MainWindow::newScene);
     file->addAction(newScene);
     QMenu* examples = file->addMenu(tr("New From &Example"));
     examples->menuAction()->setObjectName(QStringLiteral("fileExamples"));
     connect(examples, &QMenu::aboutToShow, this, [this, examples] { fillExamplesMenu(examples); });
-    QAction* open = makeAction(tr("&Open…"), QStringLiteral("fileOpen"), QKeySequence::Open);
+    QAction* open = makeAction(tr("&Open…"), QStringLiteral("fileOpen"));
+    open->setShortcuts(standardKeys(QKeySequence::Open, QKeySequence(Qt::CTRL | Qt::Key_O)));
     connect(open, &QAction::triggered, this, &MainWindow::chooseAndOpenFile);
     file->addAction(open);
     QAction* openPlanAction = makeAction(tr("Open &Plan…"), QStringLiteral("fileOpenPlan"));
@@ -57,15 +91,18 @@ void MainWindow::createFileMenu() {
     connect(recent_, &RecentFiles::changed, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
     file->addSeparator();
-    QAction* saveAction = makeAction(tr("&Save"), QStringLiteral("fileSave"), QKeySequence::Save);
+    QAction* saveAction = makeAction(tr("&Save"), QStringLiteral("fileSave"));
+    saveAction->setShortcuts(standardKeys(QKeySequence::Save, QKeySequence(Qt::CTRL | Qt::Key_S)));
     connect(saveAction, &QAction::triggered, this, &MainWindow::save);
     file->addAction(saveAction);
-    QAction* saveAsAction =
-        makeAction(tr("Save &As…"), QStringLiteral("fileSaveAs"), QKeySequence::SaveAs);
+    QAction* saveAsAction = makeAction(tr("Save &As…"), QStringLiteral("fileSaveAs"));
+    saveAsAction->setShortcuts(
+        standardKeys(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
     connect(saveAsAction, &QAction::triggered, this, &MainWindow::saveAs);
     file->addAction(saveAsAction);
     file->addSeparator();
-    QAction* quit = makeAction(tr("&Quit"), QStringLiteral("fileQuit"), QKeySequence::Quit);
+    QAction* quit = makeAction(tr("&Quit"), QStringLiteral("fileQuit"));
+    quit->setShortcuts(standardKeys(QKeySequence::Quit, QKeySequence(Qt::CTRL | Qt::Key_Q)));
     connect(quit, &QAction::triggered, this, &QWidget::close);
     file->addAction(quit);
 }
@@ -74,10 +111,14 @@ void MainWindow::createEditMenu() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
     undo->setObjectName(QStringLiteral("editUndo"));
-    undo->setShortcut(QKeySequence::Undo);
+    undo->setShortcuts(standardKeys(QKeySequence::Undo, QKeySequence(Qt::CTRL | Qt::Key_Z)));
     QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
     redo->setObjectName(QStringLiteral("editRedo"));
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    QList<QKeySequence> redoKeys =
+        standardKeys(QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    redo->setShortcuts(redoKeys);
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -151,7 +192,11 @@ void MainWindow::createPlannerMenu() {
     };
     for (const PlannerAction& p : plannerActions) {
         QAction* a = makeAction(tr(p.text), QString::fromLatin1(p.name), p.key);
-        connect(a, &QAction::triggered, planner_, p.slot);
+        const auto slot = p.slot;
+        connect(a, &QAction::triggered, this, [this, slot] {
+            commitFocusedField();  // a value typed into Properties is part of what is planned
+            (planner_->*slot)();
+        });
         plannerMenu->addAction(a);
     }
 }
@@ -175,6 +220,15 @@ void MainWindow::createViewMenu() {
     axes->setChecked(true);
     connect(axes, &QAction::toggled, view_, &SceneView::setAxesVisible);
     view->addAction(axes);
+    QAction* invert = makeAction(tr("&Invert Wheel Zoom"), QStringLiteral("viewInvertWheel"));
+    invert->setCheckable(true);
+    invert->setChecked(openSettings()->value(kInvertWheelKey, false).toBool());
+    view_->setWheelZoomInverted(invert->isChecked());
+    connect(invert, &QAction::toggled, this, [this](bool on) {
+        view_->setWheelZoomInverted(on);
+        openSettings()->setValue(kInvertWheelKey, on);
+    });
+    view->addAction(invert);
     view->addSeparator();
     docksMenu_ = view->addMenu(tr("&Docks"));
     for (QDockWidget* d : dockOrder_) docksMenu_->addAction(d->toggleViewAction());
@@ -185,6 +239,14 @@ void MainWindow::createViewMenu() {
 
 void MainWindow::createHelpMenu() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* guide = makeAction(tr("&User Guide"), QStringLiteral("helpGuide"));
+    guide->setShortcuts(standardKeys(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
+    connect(guide, &QAction::triggered, this, &MainWindow::showUserGuide);
+    help->addAction(guide);
+    QAction* keys = makeAction(tr("&Keyboard Shortcuts"), QStringLiteral("helpShortcuts"));
+    connect(keys, &QAction::triggered, this, &MainWindow::showShortcuts);
+    help->addAction(keys);
+    help->addSeparator();
     QAction* about = makeAction(tr("&About HBF Workbench"), QStringLiteral("helpAbout"));
     connect(about, &QAction::triggered, this, [this] {
         QMessageBox::about(this, tr("About HBF Workbench"),
@@ -193,6 +255,50 @@ void MainWindow::createHelpMenu() {
                                .arg(QString::fromUtf8(hbf::versionString())));
     });
     help->addAction(about);
+}
+
+QDialog* MainWindow::showUserGuide() {
+    if (!guide_) {
+        auto* text = new QTextBrowser;
+        text->setObjectName(QStringLiteral("userGuide"));
+        text->setOpenExternalLinks(true);
+        text->setSource(QUrl(QStringLiteral("qrc:/help/guide.html")));
+        guide_ = helpDialog(this, tr("HBF Workbench — User Guide"), text, QSize(640, 600));
+    }
+    guide_->show();
+    guide_->raise();
+    return guide_;
+}
+
+// The shortcuts as the actions have them now (so the list cannot go out of date), menu by menu.
+QDialog* MainWindow::showShortcuts() {
+    if (!shortcuts_) {
+        auto* table = new QTableWidget(0, 3);
+        table->setObjectName(QStringLiteral("shortcutTable"));
+        table->setHorizontalHeaderLabels({tr("menu"), tr("command"), tr("keys")});
+        table->verticalHeader()->hide();
+        table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        for (QAction* m : menuBar()->actions()) {
+            if (!m->menu()) continue;
+            for (QAction* a : m->menu()->actions()) {
+                if (a->shortcuts().isEmpty()) continue;
+                QStringList keys;
+                for (const QKeySequence& k : a->shortcuts())
+                    keys << k.toString(QKeySequence::NativeText);
+                const int row = table->rowCount();
+                table->insertRow(row);
+                table->setItem(row, 0, new QTableWidgetItem(m->text().remove(QLatin1Char('&'))));
+                table->setItem(row, 1, new QTableWidgetItem(a->text().remove(QLatin1Char('&'))));
+                table->setItem(row, 2, new QTableWidgetItem(keys.join(QStringLiteral(", "))));
+            }
+        }
+        table->resizeColumnsToContents();
+        table->horizontalHeader()->setStretchLastSection(true);
+        shortcuts_ = helpDialog(this, tr("Keyboard Shortcuts"), table, QSize(520, 560));
+    }
+    shortcuts_->show();
+    shortcuts_->raise();
+    return shortcuts_;
 }
 
 void MainWindow::createToolBar() {
@@ -204,6 +310,8 @@ void MainWindow::createToolBar() {
         {"editUndo", "editRedo"},
         {"editAddBox", "editAddCylinder", "editAddSphere", "editDuplicate", "editDelete"},
         {"viewFit", "viewGrid"},
+        // The run's controls stay at hand when the Planner dock is scrolled, tabbed or closed.
+        {"plannerRunAction", "plannerPauseAction", "plannerStepAction", "plannerCancelAction"},
     };
     bool first = true;
     for (const auto& group : groups) {

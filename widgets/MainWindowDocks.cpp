@@ -16,14 +16,45 @@
 
 #include <QDockWidget>
 #include <QHeaderView>
+#include <QHelpEvent>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QListView>
+#include <QScrollArea>
 #include <QTableView>
+#include <QToolTip>
 #include <QTreeView>
 #include <QVBoxLayout>
 
 namespace hbf::gui {
+
+namespace {
+
+// Shows a cell's whole text as its tooltip when the view elides it (and the model gives none).
+class ElidedTextToolTip : public QObject {
+  public:
+    explicit ElidedTextToolTip(QAbstractItemView* view) : QObject(view), view_(view) {
+        view->viewport()->installEventFilter(this);
+    }
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() != QEvent::ToolTip || watched != view_->viewport()) return false;
+        const auto* help = static_cast<QHelpEvent*>(event);
+        const QModelIndex index = view_->indexAt(help->pos());
+        if (!index.isValid() || index.data(Qt::ToolTipRole).isValid()) return false;
+        const QString text = index.data(Qt::DisplayRole).toString();
+        const int room = view_->visualRect(index).width() - 8;  // the delegate's margins
+        if (view_->fontMetrics().horizontalAdvance(text) > room)
+            QToolTip::showText(help->globalPos(), text, view_->viewport());
+        else
+            QToolTip::hideText();
+        return true;
+    }
+
+  private:
+    QAbstractItemView* view_;
+};
+
+}  // namespace
 
 QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName, QWidget* content,
                                  Qt::DockWidgetArea area) {
@@ -49,7 +80,8 @@ void MainWindow::createDocks() {
     createSearchDocks();
     createPlanDock();
     bench_ = new BenchmarkPanel(this);
-    addDock(tr("Benchmark"), QStringLiteral("benchmarkDock"), bench_, Qt::BottomDockWidgetArea);
+    addDock(tr("Benchmark"), QStringLiteral("benchmarkDock"), withBanner(bench_, true),
+            Qt::BottomDockWidgetArea);
     connect(bench_, &BenchmarkPanel::message, this,
             [this](const QString& text) { log(LogPanel::Level::Info, text); });
     log_ = new LogPanel(this);
@@ -57,9 +89,12 @@ void MainWindow::createDocks() {
     arrangeDocks();
 }
 
-// The default layout: Scene above Properties and Goals on the left; Planner above the three
-// search docks on the right; Log, Plan and Benchmark as tabs at the bottom.
+// The default layout: Scene above Properties and Goals on the left, Planner above the three
+// search docks on the right, both columns the window's full height; Log, Plan and Benchmark as
+// tabs under the 3D view. The search docks get the height: they are read while a run goes.
 void MainWindow::arrangeDocks() {
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     QDockWidget* scene = dock(QStringLiteral("sceneDock"));
     QDockWidget* properties = dock(QStringLiteral("propertiesDock"));
     QDockWidget* plannerDock = dock(QStringLiteral("plannerDock"));
@@ -77,8 +112,16 @@ void MainWindow::arrangeDocks() {
     tabifyDockWidget(logDock, plan);
     tabifyDockWidget(plan, dock(QStringLiteral("benchmarkDock")));
     logDock->raise();
-    resizeDocks({scene, plannerDock}, {260, 300}, Qt::Horizontal);
-    resizeDocks({logDock}, {150}, Qt::Vertical);
+}
+
+// The default sizes, once the window has its size (before, the layout scales them away).
+void MainWindow::sizeDocks() {
+    resizeDocks({dock(QStringLiteral("sceneDock")), dock(QStringLiteral("plannerDock"))},
+                {kLeftColumnWidth, kRightColumnWidth}, Qt::Horizontal);
+    resizeDocks({dock(QStringLiteral("sceneDock")), dock(QStringLiteral("plannerDock")),
+                 dock(QStringLiteral("logDock"))},
+                {kSceneTreeHeight, kPlannerHeight, std::max(kBottomHeight, height() / 4)},
+                Qt::Vertical);
 }
 
 void MainWindow::createSceneDock() {
@@ -91,6 +134,7 @@ void MainWindow::createSceneDock() {
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     tree_->header()->setStretchLastSection(false);
     tree_->setUniformRowHeights(true);
+    new ElidedTextToolTip(tree_);
     connect(treeModel_, &SceneTreeModel::renameRefused, this,
             [this](const QString& why) { log(LogPanel::Level::Warning, why); });
     // Clicks in the tree select in the document (whose signal selects in the 3D view).
@@ -114,7 +158,16 @@ void MainWindow::createSceneDock() {
 
 void MainWindow::createPlannerDock() {
     planner_ = new PlannerPanel(this);
-    addDock(tr("Planner"), QStringLiteral("plannerDock"), planner_, Qt::RightDockWidgetArea);
+    // In a scroll area: the panel's own minimum height would stop the splitter under it, and a
+    // statistics line growing during a run would widen the column.
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("plannerScroll"));
+    scroll->setWidget(planner_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    addDock(tr("Planner"), QStringLiteral("plannerDock"), withBanner(scroll, false),
+            Qt::RightDockWidgetArea);
     connect(planner_, &PlannerPanel::message, this,
             [this](const QString& text) { log(LogPanel::Level::Info, text); });
     // The status bar's "Planner: ..." label.
@@ -157,8 +210,14 @@ void MainWindow::createBackwardSearchDock() {
     connect(backward_, &BackwardSearchPanel::entityRequested, this, [this](const QString& entity) {
         if (document_) document_->setSelection(entity);
     });
-    addDock(tr("Backward search"), QStringLiteral("backwardSearchDock"), backward_,
-            Qt::RightDockWidgetArea);
+    // The status column fits its longest word ("unreachable").
+    backward_->graphView()->header()->resizeSection(
+        BackwardSearchModel::Status,
+        backward_->fontMetrics().horizontalAdvance(tr("unreachable")) + kCellPadding);
+    new ElidedTextToolTip(backward_->graphView());
+    new ElidedTextToolTip(backward_->failureView());
+    addDock(tr("Backward search"), QStringLiteral("backwardSearchDock"),
+            withBanner(backward_, false), Qt::RightDockWidgetArea);
 }
 
 void MainWindow::createApproximatePlanDock() {
@@ -170,6 +229,8 @@ void MainWindow::createApproximatePlanDock() {
                                   "while the planner expands states."),
                                content);
     caption->setWordWrap(true);
+    caption->setObjectName(QStringLiteral("approximatePlanCaption"));
+    approximateCaption_ = caption;
     connect(approximateModel_, &ApproximatePlanModel::captionChanged, caption,
             [caption](const QString& text) {
                 if (!text.isEmpty()) caption->setText(tr("Relaxed plan of %1").arg(text));
@@ -178,10 +239,11 @@ void MainWindow::createApproximatePlanDock() {
     approximateList_->setObjectName(QStringLiteral("approximatePlanList"));
     approximateList_->setModel(approximateModel_);
     approximateList_->setUniformItemSizes(true);
+    new ElidedTextToolTip(approximateList_);
     layout->addWidget(caption);
     layout->addWidget(approximateList_);
-    addDock(tr("Approximate plan"), QStringLiteral("approximatePlanDock"), content,
-            Qt::RightDockWidgetArea);
+    addDock(tr("Approximate plan"), QStringLiteral("approximatePlanDock"),
+            withBanner(content, false), Qt::RightDockWidgetArea);
 }
 
 void MainWindow::createForwardSearchDock() {
@@ -191,15 +253,32 @@ void MainWindow::createForwardSearchDock() {
     forwardTable_->setModel(forwardModel_);
     forwardTable_->verticalHeader()->hide();
     forwardTable_->verticalHeader()->setDefaultSectionSize(20);
-    forwardTable_->horizontalHeader()->setStretchLastSection(true);
     forwardTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    addDock(tr("Forward search"), QStringLiteral("forwardSearchDock"), forwardTable_,
-            Qt::RightDockWidgetArea);
+    forwardTable_->setWordWrap(false);
+    // The numbers as wide as their header or five digits, the creating action the rest; measured
+    // once (ResizeToContents would measure rows on every batch).
+    QHeaderView* header = forwardTable_->horizontalHeader();
+    header->setStretchLastSection(true);
+    header->setSectionResizeMode(QHeaderView::Interactive);
+    const QFontMetrics metrics(header->font());
+    int numbers = metrics.horizontalAdvance(QStringLiteral("00000"));
+    for (int c = 0; c + 1 < ForwardSearchModel::ColumnCount; ++c) {
+        const QString title =
+            forwardModel_->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString();
+        numbers = std::max(numbers, metrics.horizontalAdvance(title));
+    }
+    // The default size, not resizeSection(): a model reset (a new run) puts sections back to it.
+    header->setMinimumSectionSize(std::min(header->minimumSectionSize(), numbers + kCellPadding));
+    header->setDefaultSectionSize(numbers + kCellPadding);
+    new ElidedTextToolTip(forwardTable_);
+    addDock(tr("Forward search"), QStringLiteral("forwardSearchDock"),
+            withBanner(forwardTable_, false), Qt::RightDockWidgetArea);
 }
 
 void MainWindow::createPlanDock() {
     plan_ = new PlanPanel(view_, this);
-    addDock(tr("Plan"), QStringLiteral("planDock"), plan_, Qt::BottomDockWidgetArea);
+    addDock(tr("Plan"), QStringLiteral("planDock"), withBanner(plan_, false),
+            Qt::BottomDockWidgetArea);
     connect(plan_, &PlanPanel::message, this,
             [this](const QString& text) { log(LogPanel::Level::Info, text); });
     connect(planner_->runner(), &PlannerRunner::started, this, [this] {

@@ -184,6 +184,7 @@ void MainWindow::finishLoading() {
 // A discrete problem has no 3D scene: it goes to the Planner dock only.
 void MainWindow::showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec,
                                         const QString& path) {
+    forgetRun();  // the docks showed a run of another problem
     std::size_t blocks = 0;
     for (const auto& stack : spec.initial) blocks += stack.size();
     planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
@@ -201,11 +202,13 @@ void MainWindow::showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec
 }
 
 bool MainWindow::save() {
+    commitFocusedField();  // a value typed but not yet entered is part of what is saved
     if (document_->filePath().isEmpty()) return saveAs();
     return saveTo(document_->filePath());
 }
 
 bool MainWindow::saveAs() {
+    commitFocusedField();
     const QString path = prompts_.saveFileName();
     if (path.isEmpty()) return false;
     return saveTo(path);

@@ -26,6 +26,7 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     stats_ = new QLabel(this);
     stats_->setObjectName(QStringLiteral("plannerStatistics"));
     stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    stats_->setWordWrap(true);  // a longer line during a run must not widen the dock
     layout->addWidget(stats_);
     status_ = new QLabel(this);
     status_->setWordWrap(true);
@@ -176,6 +177,11 @@ void PlannerPanel::stepSampler() {
 
 void PlannerPanel::cancel() {
     runner_->cancel();
+}
+
+void PlannerPanel::clearResult() {
+    runner_->clear();
+    status_->clear();
 }
 
 void PlannerPanel::updateButtons() {

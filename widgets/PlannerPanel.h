@@ -51,6 +51,8 @@ class PlannerPanel : public QWidget {
     void step();
     void stepSampler();
     void cancel();
+    // Forgets the last run's outcome and statistics (another scene was opened).
+    void clearResult();
 
   signals:
     // One line for the log / status bar.

@@ -122,6 +122,16 @@ void PlannerRunner::cancel() {
     if (isActive()) control_->cancel();
 }
 
+void PlannerRunner::clear() {
+    if (isActive()) return;
+    control_.reset();  // the finished run's clock
+    stats_ = {};
+    bestH_ = planner::kInfinity;
+    events_ = 0;
+    setState(RunState::Idle);
+    emit statisticsChanged();
+}
+
 bool PlannerRunner::waitForFinished(int milliseconds) {
     if (!isActive()) return true;
     QEventLoop loop;
@@ -150,6 +160,11 @@ void PlannerRunner::flush() {
     }
     for (const planner::SearchEvent& e : batch) {
         if (const auto* s = std::get_if<planner::StatisticsUpdate>(&e)) stats_ = s->stats;
+        // The graph's size as of the last event, as the Backward search dock counts it: a
+        // statistics update comes once per expansion, nodes and edges also between them.
+        if (std::holds_alternative<planner::ConstraintNodeAdded>(e)) ++stats_.graphConstraints;
+        if (std::holds_alternative<planner::ActionNodeAdded>(e)) ++stats_.graphActions;
+        if (std::holds_alternative<planner::AchieverEdgeAdded>(e)) ++stats_.graphEdges;
         if (const auto* x = std::get_if<planner::StateExpanded>(&e)) bestH_ = std::min(bestH_, x->h);
     }
     events_ += static_cast<std::int64_t>(batch.size());

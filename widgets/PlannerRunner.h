@@ -45,6 +45,8 @@ public:
     void stepExpansion();
     void stepSamplerCall();
     void cancel();
+    // Forgets the last run's statistics (another scene was opened); nothing while a run is active.
+    void clear();
     // Blocks until the run ends (tests, and the window's close); true when it ended in time.
     bool waitForFinished(int milliseconds);
 

@@ -7,6 +7,7 @@
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -79,9 +80,20 @@ QDoubleSpinBox* PropertiesPanel::addSpin(const QString& name, const QString& lab
     spin->setSuffix(suffix);
     // Commit on Enter, focus loss or arrows, not on every keystroke.
     spin->setKeyboardTracking(false);
+    spin->installEventFilter(this);
     layout_->addRow(label, spin);
     fields_.append({name, spin});
     return spin;
+}
+
+bool PropertiesPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::KeyPress) {
+        const int key = static_cast<QKeyEvent*>(event)->key();
+        // After the field has handled Enter (applied its value): queued, so it runs after.
+        if (key == Qt::Key_Return || key == Qt::Key_Enter)
+            QMetaObject::invokeMethod(this, &PropertiesPanel::fieldEntered, Qt::QueuedConnection);
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void PropertiesPanel::rebuild() {
@@ -138,6 +150,7 @@ void PropertiesPanel::addIdentityRows(const EntityId& e, const scene::Scene& s) 
     } else {
         id_->setText(QString::fromStdString(e.id));
         connect(id_, &QLineEdit::editingFinished, this, &PropertiesPanel::commitRename);
+        id_->installEventFilter(this);
     }
     layout_->addRow(e.kind == EntityId::Kind::Robot ? tr("Robot") : tr("Id"), id_);
     error_ = new QLabel(form_);

@@ -38,6 +38,14 @@ public:
     // Applies a colour as the colour button does (the dialog itself is modal).
     void applyColor(const QColor& colour);
 
+signals:
+    // Enter was pressed in a field and its value applied: the window gives the focus back to the
+    // 3D view, so the next keys (F, Delete, Ctrl+Z) act on the scene.
+    void fieldEntered();
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     // Rebuilds the form for the selected entity, row group by row group.
     void rebuild();

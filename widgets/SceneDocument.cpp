@@ -546,7 +546,12 @@ Eigen::Isometry3d SceneDocument::clampToSupport(const QString& entity,
     return clamped;
 }
 
-bool SceneDocument::setColor(const QString& entity, const scene::Color& color) {
+bool SceneDocument::setColor(const QString& entity, const scene::Color& requested) {
+    // Three decimals: every 8-bit channel value survives (1/255 > 0.001), and a saved file reads
+    // 0.667, not the 0.6666666865348816 of a colour dialog's float.
+    auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+    const scene::Color color{round3(requested.r), round3(requested.g), round3(requested.b),
+                             round3(requested.a)};
     const EntityId e = EntityId::parse(entity);
     return edit(
         tr("Recolour %1").arg(QString::fromStdString(e.id)),

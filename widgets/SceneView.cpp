@@ -582,11 +582,18 @@ void SceneView::mouseDoubleClickEvent(QMouseEvent* event) {
     requestFrame();
 }
 
+double SceneView::cameraDistance() const {
+    return orbit_->getDistance();
+}
+
 void SceneView::wheelEvent(QWheelEvent* event) {
     const int dy = event->angleDelta().y();
     if (dy == 0) return;
-    eventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                                     : osgGA::GUIEventAdapter::SCROLL_DOWN);
+    // OSG's orbit manipulator moves the eye away on SCROLL_UP; a wheel turned forward (dy > 0)
+    // zooms in unless inverted.
+    const bool zoomIn = (dy > 0) != wheelInverted_;
+    eventQueue()->mouseScroll(zoomIn ? osgGA::GUIEventAdapter::SCROLL_DOWN
+                                     : osgGA::GUIEventAdapter::SCROLL_UP);
     requestFrame();
 }
 

@@ -55,6 +55,12 @@ class SceneView : public QWidget {
 
     // Aim the camera so that the whole content is in view.
     void fitToScene();
+    // The wheel zooms in when turned forward (away from the user), as in most 3D tools;
+    // inverted, it zooms out (View > Invert Wheel Zoom, kept in the settings).
+    void setWheelZoomInverted(bool inverted) { wheelInverted_ = inverted; }
+    bool wheelZoomInverted() const { return wheelInverted_; }
+    // The orbit camera's distance to its centre (m), as of the last frame drawn.
+    double cameraDistance() const;
     void setGridVisible(bool visible);
     void setAxesVisible(bool visible);
 
@@ -169,6 +175,7 @@ class SceneView : public QWidget {
     QStringList hidden_;
     QPoint pressPos_;
     bool pressed_ = false;
+    bool wheelInverted_ = false;
     quint64 frames_ = 0;
     double worstFrameMs_ = 0;
 };

@@ -64,3 +64,15 @@ foreach(scene_file ${hbf_every_scene_files})
   set_tests_properties(gui_every_scene_${scene_name} PROPERTIES LABELS gui TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
 endforeach()
+
+# One document, one run; the keys from a Properties field (the Benchmark trial runs the real hbf).
+hbf_add_gui_test(gui_document_run DocumentRunTest.cpp)
+add_dependencies(gui_document_run hbf)
+target_compile_definitions(gui_document_run PRIVATE HBF_EXECUTABLE="$<TARGET_FILE:hbf>")
+# The default layout at the two common screen sizes.
+hbf_add_gui_test(gui_window_layout WindowLayoutTest.cpp)
+target_link_libraries(gui_window_layout PRIVATE Qt6::Charts)
+add_test(NAME gui_window_layout_1920x1080
+         COMMAND ${HBF_XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:gui_window_layout>)
+set_tests_properties(gui_window_layout_1920x1080 PROPERTIES LABELS gui TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
