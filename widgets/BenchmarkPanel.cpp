@@ -92,6 +92,7 @@ QWidget* BenchmarkPanel::buildSettings() {
     auto* column = new QWidget(this);
     auto* form = new QFormLayout(column);
     form->setContentsMargins(0, 0, 0, 0);
+    form->setRowWrapPolicy(QFormLayout::WrapAllRows);  // labels above fields: a narrow column
     auto button = [&](const QString& text, const char* name) {
         auto* b = new QPushButton(text, column);
         b->setObjectName(QLatin1String(name));
@@ -100,10 +101,8 @@ QWidget* BenchmarkPanel::buildSettings() {
     run_ = button(tr("Run Trials"), "benchmarkRun");
     cancel_ = button(tr("Cancel"), "benchmarkCancel");
     save_ = button(tr("Save Charts…"), "benchmarkSave");
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(run_);
-    buttons->addWidget(cancel_);
-    form->addRow(buttons);
+    form->addRow(run_);
+    form->addRow(cancel_);
     form->addRow(save_);
     summary_ = new QLabel(tr("No trials yet."), column);
     summary_->setObjectName(QStringLiteral("benchmarkSummary"));

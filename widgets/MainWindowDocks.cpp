@@ -133,6 +133,7 @@ void MainWindow::createSceneDock() {
     tree_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     tree_->header()->setStretchLastSection(false);
+    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);  // a few dozen rows
     tree_->setUniformRowHeights(true);
     new ElidedTextToolTip(tree_);
     connect(treeModel_, &SceneTreeModel::renameRefused, this,

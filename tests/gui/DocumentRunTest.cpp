@@ -80,6 +80,15 @@ void discardOnClose(MainWindow& window) {
     window.setPrompts(prompts);
 }
 
+// p6 with H_0 runs until cancelled (docs/benchmarks.md: H_0 does not solve it).
+void openP6WithHZero(MainWindow& window) {
+    window.show();
+    discardOnClose(window);
+    open(window, kP6);
+    auto* box = window.plannerPanel()->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
+    box->setCurrentIndex(box->findData(int(hbf::planner::HeuristicKind::Zero)));
+}
+
 // "N constraints" at the start of the Backward search dock's counts.
 int backwardConstraints(const MainWindow& window) {
     const QString text = window.backwardSearchPanel()->model()->countsText();
@@ -140,11 +149,7 @@ class DocumentRunTest : public QObject {
 
     void openingDuringARunCancelsItAndClears() {
         MainWindow window;
-        window.show();
-        discardOnClose(window);
-        open(window, kP6);
-        auto* box = window.plannerPanel()->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
-        box->setCurrentIndex(box->findData(int(hbf::planner::HeuristicKind::Zero)));
+        openP6WithHZero(window);
         window.plannerPanel()->run();
         QTRY_VERIFY_WITH_TIMEOUT(window.backwardSearchPanel()->model()->rowCount() > 0, 20000);
         open(window, kPushCabinet);
@@ -211,11 +216,7 @@ class DocumentRunTest : public QObject {
     // while paused between expansions (nodes come from sampler calls too).
     void plannerAndBackwardSearchCountTheSameConstraints() {
         MainWindow window;
-        window.show();
-        discardOnClose(window);
-        open(window, kP6);
-        auto* box = window.plannerPanel()->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
-        box->setCurrentIndex(box->findData(int(hbf::planner::HeuristicKind::Zero)));
+        openP6WithHZero(window);
         hbf::gui::PlannerRunner* runner = window.plannerPanel()->runner();
         for (int round = 0; round < 3; ++round) {
             if (round == 0) window.plannerPanel()->run();
