@@ -80,6 +80,25 @@ void discardOnClose(MainWindow& window) {
     window.setPrompts(prompts);
 }
 
+// A shown, active window (window shortcuts need an active window) that discards on close.
+void showActive(MainWindow& window) {
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    discardOnClose(window);
+}
+
+// Focuses a Properties field and types `text` over its value, without Enter.
+QDoubleSpinBox* typeInto(MainWindow& window, const char* field, const QString& text) {
+    QDoubleSpinBox* spin = window.propertiesPanel()->field(QString::fromLatin1(field));
+    if (!spin) return nullptr;
+    spin->setFocus();
+    if (!QTest::qWaitFor([spin] { return spin->hasFocus(); })) return nullptr;
+    spin->selectAll();
+    QTest::keyClicks(spin, text);
+    return spin;
+}
+
 // p6 with H_0 runs until cancelled (docs/benchmarks.md: H_0 does not solve it).
 void openP6WithHZero(MainWindow& window) {
     window.show();
@@ -118,6 +137,16 @@ class DocumentRunTest : public QObject {
         auto* forward = window.findChild<QTableView*>(QStringLiteral("forwardSearchTable"));
         forward->setCurrentIndex(forward->model()->index(forward->model()->rowCount() - 1, 0));
         QTRY_VERIFY(window.ghostController()->layer()->robotGhosts() > 0);
+        auto* legend = window.findChild<QLabel*>(QStringLiteral("ghostLegend"));
+        QVERIFY(legend && !legend->isHidden());
+        QVERIFY2(legend->text().startsWith(QStringLiteral("Ghosts: ")), qPrintable(legend->text()));
+        QVERIFY(legend->toolTip().contains(QStringLiteral("cyan")));
+        // Playing the plan hides the search's ghosts (no translucent arm over the playback).
+        window.planPanel()->seek(1.0);
+        QCOMPARE(window.ghostController()->layer()->robotGhosts(), 0);
+        QVERIFY(legend->isHidden());
+        forward->setCurrentIndex(forward->model()->index(0, 0));
+        QTRY_VERIFY(window.ghostController()->layer()->robotGhosts() > 0);
         hbf::gui::BenchmarkPanel* bench = window.benchmarkPanel();
         bench->setExecutable(QStringLiteral(HBF_EXECUTABLE));
         QVERIFY(bench->start(1, {QStringLiteral("ff")}, 30, 1));
@@ -136,6 +165,7 @@ class DocumentRunTest : public QObject {
         QCOMPARE(rows(QStringLiteral("approximatePlanList"), window), 0);
         QCOMPARE(window.ghostController()->layer()->robotGhosts(), 0);
         QVERIFY(!window.ghostController()->layer()->scene());
+        QVERIFY(legend->isHidden());
         auto* plan = window.findChild<QListWidget*>(QStringLiteral("planList"));
         QCOMPARE(plan->count(), 1);  // the "no plan yet" line
         QVERIFY2(!plan->item(0)->text().startsWith(QStringLiteral("1.")),
@@ -267,20 +297,13 @@ class DocumentRunTest : public QObject {
     // then the document's undo runs (the field's own text undo does not swallow the key).
     void undoAndRedoWorkFromAPropertiesField() {
         MainWindow window;
-        window.show();
-        window.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&window));
-        discardOnClose(window);
+        showActive(window);
         hbf::gui::SceneDocument* doc = window.document();
         const QString box = doc->addObject(hbf::geometry::ShapeKind::Box);  // an undo step
         QVERIFY(!box.isEmpty());
         const double x0 = doc->scene().objects.back().pose.isometry().translation().x();
-        QDoubleSpinBox* x = window.propertiesPanel()->field(QStringLiteral("x"));
+        QDoubleSpinBox* x = typeInto(window, "x", QStringLiteral("0.5"));
         QVERIFY(x);
-        x->setFocus();
-        QTRY_VERIFY(x->hasFocus());
-        x->selectAll();
-        QTest::keyClicks(x, QStringLiteral("0.5"));
         QCOMPARE(doc->scene().objects.back().pose.isometry().translation().x(), x0);  // typed only
         QTest::keySequence(x, QKeySequence::Undo);
         // Applied, then undone: the box is where it was, the move can be redone.
@@ -299,17 +322,11 @@ class DocumentRunTest : public QObject {
 
     void enterInAFieldAppliesItAndReturnsTheFocusToTheView() {
         MainWindow window;
-        window.show();
-        window.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&window));
-        discardOnClose(window);
+        showActive(window);
         hbf::gui::SceneDocument* doc = window.document();
         QVERIFY(!doc->addObject(hbf::geometry::ShapeKind::Box).isEmpty());
-        QDoubleSpinBox* y = window.propertiesPanel()->field(QStringLiteral("y"));
-        y->setFocus();
-        QTRY_VERIFY(y->hasFocus());
-        y->selectAll();
-        QTest::keyClicks(y, QStringLiteral("0.1"));
+        QDoubleSpinBox* y = typeInto(window, "y", QStringLiteral("0.1"));
+        QVERIFY(y);
         QTest::keyClick(y, Qt::Key_Return);
         QCOMPARE(doc->scene().objects.back().pose.isometry().translation().y(), 0.1);
         QTRY_COMPARE(window.focusWidget(), static_cast<QWidget*>(window.sceneView()));
@@ -317,9 +334,7 @@ class DocumentRunTest : public QObject {
 
     void saveAsHasCtrlShiftSAndWorksFromAField() {
         MainWindow window;
-        window.show();
-        window.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&window));
+        showActive(window);
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("saved_as.json"));
         MainWindow::Prompts prompts;
@@ -333,11 +348,8 @@ class DocumentRunTest : public QObject {
                                  "editRedo", "helpGuide"})
             QVERIFY2(!window.action(QString::fromLatin1(name))->shortcut().isEmpty(), name);
         QVERIFY(!window.document()->addObject(hbf::geometry::ShapeKind::Sphere).isEmpty());
-        QDoubleSpinBox* z = window.propertiesPanel()->field(QStringLiteral("radius"));
-        z->setFocus();
-        QTRY_VERIFY(z->hasFocus());
-        z->selectAll();
-        QTest::keyClicks(z, QStringLiteral("0.04"));
+        QDoubleSpinBox* z = typeInto(window, "radius", QStringLiteral("0.04"));
+        QVERIFY(z);
         QTest::keySequence(z, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
         QVERIFY(QFile::exists(file));
         QVERIFY(!window.document()->isModified());
