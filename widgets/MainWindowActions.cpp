@@ -169,7 +169,8 @@ void MainWindow::renameSelection() {
 
 void MainWindow::deleteSelection() {
     const QString entity = document_->selection();
-    if (document_->removeEntity(entity)) log(LogPanel::Level::Info, tr("deleted %1").arg(entity));
+    const QString name = describeEntity(entity);  // before it is gone
+    if (document_->removeEntity(entity)) log(LogPanel::Level::Info, tr("deleted %1").arg(name));
 }
 
 void MainWindow::createPlannerMenu() {

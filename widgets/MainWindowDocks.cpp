@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QListView>
 #include <QScrollArea>
+#include <QStyle>
 #include <QTableView>
 #include <QToolTip>
 #include <QTreeView>
@@ -42,7 +43,10 @@ class ElidedTextToolTip : public QObject {
         const QModelIndex index = view_->indexAt(help->pos());
         if (!index.isValid() || index.data(Qt::ToolTipRole).isValid()) return false;
         const QString text = index.data(Qt::DisplayRole).toString();
-        const int room = view_->visualRect(index).width() - 8;  // the delegate's margins
+        // The delegate's margins, and the swatch or icon before the text when there is one.
+        int room = view_->visualRect(index).width() - 8;
+        if (index.data(Qt::DecorationRole).isValid())
+            room -= view_->style()->pixelMetric(QStyle::PM_SmallIconSize, nullptr, view_) + 4;
         if (view_->fontMetrics().horizontalAdvance(text) > room)
             QToolTip::showText(help->globalPos(), text, view_->viewport());
         else

@@ -22,6 +22,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QHelpEvent>
 #include <QLabel>
 #include <QListView>
 #include <QListWidget>
@@ -33,6 +34,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QToolTip>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -99,6 +101,26 @@ QDoubleSpinBox* typeInto(MainWindow& window, const char* field, const QString& t
     return spin;
 }
 
+// A creating action cut off in the Forward search table shows all of its text as a tooltip.
+void checkElidedCellsHaveTooltips(MainWindow& window, QTableView* table) {
+    window.dock(QStringLiteral("forwardSearchDock"))->raise();
+    QTest::qWait(50);
+    const int column = hbf::gui::ForwardSearchModel::CreatingAction;
+    for (int r = 0; r < table->model()->rowCount(); ++r) {
+        const QModelIndex i = table->model()->index(r, column);
+        const QString text = i.data().toString();
+        const QRect cell = table->visualRect(i);
+        if (cell.isEmpty() || table->fontMetrics().horizontalAdvance(text) <= cell.width()) continue;
+        QHelpEvent help(QEvent::ToolTip, cell.center(),
+                        table->viewport()->mapToGlobal(cell.center()));
+        QApplication::sendEvent(table->viewport(), &help);
+        QTRY_COMPARE(QToolTip::text(), text);
+        QToolTip::hideText();
+        return;
+    }
+    QFAIL("no creating action is cut off at the default width");
+}
+
 // p6 with H_0 runs until cancelled (docs/benchmarks.md: H_0 does not solve it).
 void openP6WithHZero(MainWindow& window) {
     window.show();
@@ -135,6 +157,7 @@ class DocumentRunTest : public QObject {
         QVERIFY(status->text().startsWith(QStringLiteral("solved")));
         // A ghost of a forward state, and a benchmark trial of this scene.
         auto* forward = window.findChild<QTableView*>(QStringLiteral("forwardSearchTable"));
+        checkElidedCellsHaveTooltips(window, forward);
         forward->setCurrentIndex(forward->model()->index(forward->model()->rowCount() - 1, 0));
         QTRY_VERIFY(window.ghostController()->layer()->robotGhosts() > 0);
         auto* legend = window.findChild<QLabel*>(QStringLiteral("ghostLegend"));
