@@ -32,14 +32,16 @@ hbf::planio::PlanFile headlessPlan(const QString& file, std::uint64_t seed,
     hbf::ParamSet params = hbf::planio::allParams();
     hbf::planner::PlannerOptions options;
     options.seed = seed;
+    hbf::planio::ParamSettings settings;
     for (const QString& s : sets) {
         const auto error = params.assign(s.toStdString());
         if (error) qFatal("%s", error->c_str());
         const std::string name = s.section(QLatin1Char('='), 0, 0).toStdString();
+        settings.emplace_back(name, params.value(name));
         if (name.rfind("search.", 0) == 0) (void)options.set(name, params.value(name));
     }
     const hbf::planio::LoadedProblem loaded =
-        hbf::planio::loadProblemFile(file.toStdString(), params);
+        hbf::planio::loadProblemFile(file.toStdString(), settings);
     hbf::planner::Control control;
     control.setTimeLimit(60);
     const hbf::planner::Result r = hbf::planner::Planner(options).solve(*loaded.problem, control);
@@ -223,9 +225,8 @@ class ParamEditorTest : public QObject {
             const auto gui = finished.front().front().value<hbf::planner::Result>();
             QVERIFY(gui.solved());
             // Exported through the headless problem, so both plans are files of the same kind.
-            hbf::ParamSet params = hbf::planio::allParams();
-            for (const QString& s : sets) QVERIFY(!params.assign(s.toStdString()));
-            const auto loaded = hbf::planio::loadProblemFile(kP4.toStdString(), params);
+            const auto loaded =
+                hbf::planio::loadProblemFile(kP4.toStdString(), planner->paramEditor()->settings());
             const auto fromGui = hbf::planio::exportPlan(*loaded.problem, gui,
                                                          planner->runOptions(), {}, loaded.world());
             const auto headless = headlessPlan(kP4, seed, sets);
