@@ -180,7 +180,7 @@ TEST(BenchmarkReport, ACsvThatIsNotBenchRowsNamesItsLineAndField) {
         EXPECT_EQ(e.line(), 1u);
         EXPECT_EQ(e.field(), "header");
     }
-    io::writeFileAtomically(path, trialsCsvHeader() + "\np,ff,gbfs,1,solved,x,,,,,,,\n");
+    io::writeFileAtomically(path, trialsCsvHeader() + "\np,ff,gbfs,1,solved,x,,,,,,,,\n");
     try {
         readTrialsCsv(path);
         FAIL() << "'x' was read as a time";
