@@ -177,6 +177,9 @@ void MainWindow::finishLoading() {
     }
     autosave_->clear();
     setDocument(new SceneDocument(*result.scene, loadingAsCopy_ ? QString() : path, this));
+    // The scene's own planner settings, as `hbf plan` would take them.
+    const QString unshown = planner_->applySceneSettings(result.scene->planner);
+    if (!unshown.isEmpty()) log(LogPanel::Level::Warning, unshown);
     if (!loadingAsCopy_) recent_->add(path);
     log(LogPanel::Level::Info,
         loadingAsCopy_ ? tr("new scene from %1").arg(path) : tr("opened %1").arg(path));

@@ -12,7 +12,9 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace hbf::gui {
 
@@ -129,6 +131,35 @@ void PlannerPanel::setProblem(const QString& description, PlannerRunner::Problem
     scene_ = std::move(scene);
     updateButtons();
     updateStatistics();
+}
+
+QString PlannerPanel::applySceneSettings(const scene::PlannerSettings& s) {
+    const auto select = [](QComboBox* box, int value) {
+        const int index = box->findData(value);
+        if (index >= 0) box->setCurrentIndex(index);
+    };
+    if (s.search) {
+        if (const auto kind = planner::parseSearch(*s.search)) select(search_, int(*kind));
+    }
+    if (s.heuristic) {
+        if (const auto kind = planner::parseHeuristic(*s.heuristic)) select(heuristic_, int(*kind));
+    }
+    QString problem;
+    if (s.seed) {
+        if (*s.seed <= static_cast<std::uint64_t>(seed_->maximum()))
+            seed_->setValue(static_cast<int>(*s.seed));
+        else
+            problem = tr("The scene's seed %1 is beyond the Seed box (at most %2): `hbf plan` "
+                         "runs it.")
+                          .arg(*s.seed)
+                          .arg(seed_->maximum());
+    }
+    if (s.timeoutS) timeLimit_->setValue(std::min(*s.timeoutS, timeLimit_->maximum()));
+    if (s.maxIterations) {
+        iterations_->setValue(static_cast<int>(std::min<std::uint64_t>(
+            *s.maxIterations, static_cast<std::uint64_t>(iterations_->maximum()))));
+    }
+    return problem;
 }
 
 planner::PlannerOptions PlannerPanel::options() const {

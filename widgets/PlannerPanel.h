@@ -34,6 +34,11 @@ class PlannerPanel : public QWidget {
     // a problem without one): the views that draw a run's values take it from runScene().
     void setProblem(const QString& description, PlannerRunner::ProblemFactory factory,
                     std::shared_ptr<const scene::Scene> scene = {});
+    // The typed settings an opened scene's planner block carries (search, heuristic, seed, time
+    // limit, expansion limit) become the dock's values, as `hbf plan` takes them when its command
+    // line gives none (planio::layeredOptions); the others keep theirs. Returns what could not be
+    // shown (a seed beyond the seed box's range), one line, or an empty string.
+    QString applySceneSettings(const scene::PlannerSettings& settings);
     // The scene of the current (or last) run, fixed when it started; null when it had none.
     std::shared_ptr<const scene::Scene> runScene() const { return runScene_; }
     bool hasProblem() const { return static_cast<bool>(factory_); }

@@ -12,9 +12,12 @@
 #include "planner/Planner.h"
 
 #include <QApplication>
+#include <QDoubleSpinBox>
+#include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QtTest>
@@ -197,6 +200,40 @@ class ParamEditorTest : public QObject {
         QCOMPARE(third.params().integer("manip.ik.restarts"), std::int64_t(12));
         QVERIFY(!hbf::gui::openSettings()->contains(
             QStringLiteral("plannerParameters/manip.ik.restarts")));
+    }
+
+    // An opened scene's planner block sets the dock as `hbf plan` reads it: the typed settings
+    // become the dock's values, the parameters the editor's baseline (not the user's changes).
+    void anOpenedScenesPlannerBlockSetsTheDock() {
+        QFile in(kP4);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.readAll();
+        const int end = text.lastIndexOf('}');
+        text = text.left(end) +
+               ",\n\"planner\": {\"heuristic\": \"zero\", \"seed\": 7, \"timeout_s\": 12, "
+               "\"params\": {\"manip.ik.restarts\": 9}}\n}\n";
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("p4_block.json"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text);
+        out.close();
+        // The scene's relative paths (none in p4: a built-in robot) would resolve from dir.
+        MainWindow window;
+        window.show();
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(path);
+        QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 10000);
+        hbf::gui::PlannerPanel* planner = window.plannerPanel();
+        QCOMPARE(planner->options().heuristic, hbf::planner::HeuristicKind::Zero);
+        QCOMPARE(planner->options().seed, std::uint64_t(7));
+        QCOMPARE(planner->findChild<QDoubleSpinBox*>(QStringLiteral("plannerTimeLimit"))->value(),
+                 12.0);
+        ParamEditor* editor = planner->paramEditor();
+        editor->resetAll();  // the app settings are shared by every test of this process
+        QCOMPARE(editor->params().integer("manip.ik.restarts"), std::int64_t(9));
+        QVERIFY(!editor->isChanged("manip.ik.restarts"));
+        QVERIFY(editor->settings().empty());
     }
 
     // Same settings and seed in the window and in `hbf plan --set`: the same plan; and the setting
