@@ -17,7 +17,8 @@ void Control::pause() {
 void Control::resume() {
     std::lock_guard lock(mutex_);
     paused_ = false;
-    expansionTokens_ = samplerTokens_ = 0;
+    steps_.clear();
+    finishingExpansion_ = seekingSamplerCall_ = false;
     changed_.notify_all();
 }
 
@@ -28,76 +29,89 @@ bool Control::isPaused() const {
 
 void Control::stepExpansion(int count) {
     std::lock_guard lock(mutex_);
-    expansionTokens_ += count;
+    for (int i = 0; i < count; ++i) steps_.push_back(Step::Expansion);
     changed_.notify_all();
 }
 
 void Control::stepSamplerCall(int count) {
     std::lock_guard lock(mutex_);
-    samplerTokens_ += count;
+    for (int i = 0; i < count; ++i) steps_.push_back(Step::SamplerCall);
     changed_.notify_all();
+}
+
+bool Control::isBlocked() const {
+    std::lock_guard lock(mutex_);
+    return blocking_;
+}
+
+std::int64_t Control::blockCount() const {
+    std::lock_guard lock(mutex_);
+    return blockCount_;
 }
 
 void Control::start() {
     std::lock_guard lock(mutex_);
     start_ = Clock::now();
-    blockedNanos_ = 0;
+    blocked_ = {};
+    started_ = true;
 }
 
 double Control::elapsedSeconds() const {
-    Clock::time_point s;
-    {
-        std::lock_guard lock(mutex_);
-        s = start_;
-    }
-    const auto total =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - s).count();
-    return static_cast<double>(total - blockedNanos_.load()) * 1e-9;
+    std::lock_guard lock(mutex_);
+    if (!started_) return 0.0;
+    const Clock::time_point now = Clock::now();
+    // A block in progress counts as blocked already, so the clock stands still while paused and
+    // never jumps back when the block ends.
+    const Clock::duration running =
+        (now - start_) - blocked_ - (blocking_ ? now - blockedSince_ : Clock::duration{});
+    return std::chrono::duration<double>(running).count();
 }
 
 bool Control::timeExpired() const {
     return timeLimit_ > 0 && elapsedSeconds() >= timeLimit_;
 }
 
+// The predicates below run under the lock, possibly many times per block; they change the step
+// state only when they let the planner pass.
 bool Control::passExpansion() {
-    // The previous stepped expansion (if any) ends at this gate.
-    inSteppedExpansion_ = false;
     if (!paused_) return true;
-    if (passedForSampler_) {
-        // A sampler step let the previous expansion through but it made no sampler call: the step
-        // is used up here, so a step never runs more than one expansion.
-        passedForSampler_ = false;
-        if (samplerTokens_ > 0) --samplerTokens_;
-    }
-    if (expansionTokens_ > 0) {
-        --expansionTokens_;
-        inSteppedExpansion_ = true;
-        return true;
-    }
-    if (samplerTokens_ > 0) {
-        passedForSampler_ = true;
-        return true;
-    }
-    return false;
+    finishingExpansion_ = false;  // an expansion step ends at the next expansion gate
+    if (seekingSamplerCall_) return true;
+    if (steps_.empty()) return false;
+    const Step step = steps_.front();
+    steps_.pop_front();
+    (step == Step::Expansion ? finishingExpansion_ : seekingSamplerCall_) = true;
+    return true;
 }
 
 bool Control::passSampler() {
-    if (!paused_ || inSteppedExpansion_) return true;
-    if (samplerTokens_ > 0) {
-        --samplerTokens_;
-        passedForSampler_ = false;
+    if (!paused_ || finishingExpansion_) return true;
+    if (seekingSamplerCall_) {
+        seekingSamplerCall_ = false;  // this is the call the step was for
         return true;
     }
-    return false;
+    if (steps_.empty()) return false;
+    const Step step = steps_.front();
+    steps_.pop_front();
+    // An expansion step asked in the middle of an expansion finishes that expansion.
+    if (step == Step::Expansion) finishingExpansion_ = true;
+    return true;
 }
 
 bool Control::waitLocked(std::unique_lock<std::mutex>& lock, bool (Control::*mayPass)()) {
     if (isCancelled()) return false;
     if ((this->*mayPass)()) return true;
-    const auto t0 = Clock::now();
+    blocking_ = true;
+    blockedSince_ = Clock::now();
+    ++blockCount_;
+    if (onBlocked_) {
+        lock.unlock();
+        onBlocked_();
+        lock.lock();
+    }
     changed_.wait(lock, [&] { return isCancelled() || (this->*mayPass)(); });
-    blockedNanos_ +=
-        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    blocked_ += Clock::now() - blockedSince_;
+    blocking_ = false;
     return !isCancelled();
 }
 
