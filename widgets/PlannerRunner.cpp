@@ -33,9 +33,15 @@ public:
             planner::Planner planner(options);
             planner.setObserver(this);
             result = planner.solve(*problem, *control);
+            // The clock stops here, before the problem and the planner are torn down: the time
+            // reported is the time the panel showed last.
+            control->stopClock();
+            result.stats.timeSeconds = control->elapsedSeconds();
         } catch (const std::exception& e) {
+            control->stopClock();
             result.status = planner::PlanStatus::Error;
             result.message = e.what();
+            result.stats.timeSeconds = control->elapsedSeconds();
         }
         auto shared = std::make_shared<const planner::Result>(std::move(result));
         PlannerRunner* runner = runner_;
@@ -70,12 +76,20 @@ PlannerRunner::~PlannerRunner() {
 }
 
 bool PlannerRunner::start(ProblemFactory factory, const planner::PlannerOptions& options,
-                          double timeLimitSeconds, std::int64_t iterationLimit, bool startPaused) {
+                          double timeLimitSeconds, std::int64_t iterationLimit, Start how) {
     if (isActive()) return false;
     control_ = std::make_shared<planner::Control>();
     control_->setTimeLimit(timeLimitSeconds);
     control_->setIterationLimit(iterationLimit);
+    const bool startPaused = how != Start::Running;
     if (startPaused) control_->pause();
+    if (how == Start::StepExpansion) control_->stepExpansion();
+    if (how == Start::StepSamplerCall) control_->stepSamplerCall();
+    // Called on the planner thread; the queued call runs on this (GUI) thread. The destructor
+    // joins the planner thread before this object goes away.
+    control_->setBlockedCallback([this] {
+        QMetaObject::invokeMethod(this, &PlannerRunner::onPlannerBlocked, Qt::QueuedConnection);
+    });
     {
         const std::lock_guard lock(mutex_);
         pending_.clear();
@@ -148,13 +162,36 @@ void PlannerRunner::flush() {
         if (isActive()) emit statisticsChanged();  // the clock moves even when nothing happens
         return;
     }
-    for (const planner::SearchEvent& e : batch) {
-        if (const auto* s = std::get_if<planner::StatisticsUpdate>(&e)) stats_ = s->stats;
-        if (const auto* x = std::get_if<planner::StateExpanded>(&e)) bestH_ = std::min(bestH_, x->h);
-    }
+    for (const planner::SearchEvent& e : batch) count(e);
     events_ += static_cast<std::int64_t>(batch.size());
     emit eventsReady(batch);
     emit statisticsChanged();
+}
+
+// The statistics as of this event: the latest snapshot, plus what happened since.
+void PlannerRunner::count(const planner::SearchEvent& e) {
+    if (const auto* s = std::get_if<planner::StatisticsUpdate>(&e)) {
+        stats_ = s->stats;
+    } else if (const auto* x = std::get_if<planner::StateExpanded>(&e)) {
+        bestH_ = std::min(bestH_, x->h);
+    } else if (const auto* c = std::get_if<planner::SamplerCalled>(&e)) {
+        ++stats_.samplerCalls;
+        stats_.samplesTried += c->stats.tried;
+        stats_.samplesAccepted += c->stats.accepted;
+    } else if (std::holds_alternative<planner::ConstraintNodeAdded>(e)) {
+        ++stats_.graphConstraints;
+    } else if (const auto* a = std::get_if<planner::ActionNodeAdded>(&e)) {
+        ++stats_.graphActions;
+        stats_.graphEdges += static_cast<std::int64_t>(a->preconditions.size());
+    } else if (std::holds_alternative<planner::AchieverEdgeAdded>(e)) {
+        ++stats_.graphEdges;
+    }
+}
+
+void PlannerRunner::onPlannerBlocked() {
+    if (!isActive()) return;
+    flush();  // the step's events, now rather than at the next tick
+    emit plannerBlocked();
 }
 
 void PlannerRunner::onFinished(std::shared_ptr<const planner::Result> result) {

@@ -23,8 +23,15 @@ namespace hbf::gui {
 // QThread and calls Planner::solve; the problem is built there by a factory that captured an
 // immutable copy of what to plan, so editing the open scene never races a run. The planner's
 // SearchObserver events are appended to a locked batch on the planner thread; the GUI thread takes
-// the batch every 50 ms (eventsReady), so models change only on the GUI thread and the pause state
-// cannot strand a half-sent batch. Pause, resume, steps and cancel go to core's Control.
+// the batch every 50 ms (eventsReady), and at once whenever the planner blocks in a gate (a pause
+// or the end of a step), so models change only on the GUI thread, the pause state cannot strand a
+// half-sent batch, and the docks show a step as soon as it is done. Pause, resume, steps and cancel
+// go to core's Control; the elapsed time is Control's clock, which stands still while paused.
+//
+// statistics() follows the event stream: the planner's StatisticsUpdate (sent after each expansion)
+// plus what the events since then added (sampler calls, samples, graph nodes and edges), so a
+// sampler step shows in the counts before its expansion ends, and the counts agree with the
+// Backward search dock's.
 class PlannerRunner : public QObject {
     Q_OBJECT
 public:
@@ -37,9 +44,13 @@ public:
     // Cancels a run and joins its thread (requestInterruption, quit, wait — never terminate).
     ~PlannerRunner() override;
 
+    // How a run starts: running, paused, or paused with a first step asked for (before the planner
+    // thread starts, so the step cannot miss the run's first gate).
+    enum class Start { Running, Paused, StepExpansion, StepSamplerCall };
+
     // Starts a run; false when one is already going. The factory runs on the planner thread.
     bool start(ProblemFactory factory, const planner::PlannerOptions& options, double timeLimitSeconds,
-               std::int64_t iterationLimit, bool startPaused = false);
+               std::int64_t iterationLimit, Start how = Start::Running);
     void pause();
     void resume();
     void stepExpansion();
@@ -65,11 +76,15 @@ signals:
     void eventsReady(const std::vector<planner::SearchEvent>& events);
     void statisticsChanged();
     void stateChanged(hbf::gui::PlannerRunner::RunState state);
+    // The planner blocked in a gate and every event before the block has been delivered.
+    void plannerBlocked();
     void finished(const planner::Result& result);
 
 private:
     class Worker;
     void flush();
+    void onPlannerBlocked();
+    void count(const planner::SearchEvent& event);
     void onFinished(std::shared_ptr<const planner::Result> result);
     void setState(RunState state);
 

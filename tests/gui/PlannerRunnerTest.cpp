@@ -85,7 +85,7 @@ private slots:
         connect(&runner, &PlannerRunner::eventsReady, this, [&](const std::vector<planner::SearchEvent>& events) {
             for (const auto& e : events) expanded += std::holds_alternative<planner::StateExpanded>(e);
         });
-        QVERIFY(runner.start(factoryFor(spec), {}, -1, -1, /*startPaused=*/true));
+        QVERIFY(runner.start(factoryFor(spec), {}, -1, -1, PlannerRunner::Start::Paused));
         QCOMPARE(runner.state(), PlannerRunner::RunState::Paused);
         QTest::qWait(150);
         QCOMPARE(expanded, 0);

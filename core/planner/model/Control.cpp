@@ -54,12 +54,21 @@ void Control::start() {
     start_ = Clock::now();
     blocked_ = {};
     started_ = true;
+    stopped_ = false;
+}
+
+void Control::stopClock() {
+    std::lock_guard lock(mutex_);
+    if (started_ && !stopped_) {
+        stopped_ = true;
+        stoppedAt_ = Clock::now();
+    }
 }
 
 double Control::elapsedSeconds() const {
     std::lock_guard lock(mutex_);
     if (!started_) return 0.0;
-    const Clock::time_point now = Clock::now();
+    const Clock::time_point now = stopped_ ? stoppedAt_ : Clock::now();
     // A block in progress counts as blocked already, so the clock stands still while paused and
     // never jumps back when the block ends.
     const Clock::duration running =

@@ -54,6 +54,10 @@ class Control {
     bool isBlocked() const;
     std::int64_t blockCount() const;
 
+    // The run is over: the clock stops for good (a caller that still shows it after the planner
+    // returned shows the run's time, not the time since).
+    void stopClock();
+
     // --- planner side ---
     void start();                   // starts the clock (called by the planner)
     double elapsedSeconds() const;  // since start(), minus time blocked in gates; 0 before it
@@ -85,6 +89,8 @@ class Control {
     bool finishingExpansion_ = false;  // an expansion step runs: sampler gates open
     bool seekingSamplerCall_ = false;  // a sampler step runs: expansion gates open
     bool started_ = false;
+    bool stopped_ = false;
+    Clock::time_point stoppedAt_{};
     Clock::time_point start_{};
     Clock::duration blocked_{};        // time blocked in gates, finished blocks
     bool blocking_ = false;
