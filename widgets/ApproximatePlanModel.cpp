@@ -11,26 +11,65 @@ void ApproximatePlanModel::clear() {
     plan_ = {};
     havePlan_ = false;
     pinned_ = planner::kNoId;
+    plans_.clear();
     byState_.clear();
-    latest_ = {};
+    expansions_ = 0;
+    limit_ = -1;
     actionNames_.clear();
     endResetModel();
     emit captionChanged(caption());
 }
 
 void ApproximatePlanModel::addEvents(const std::vector<planner::SearchEvent>& events) {
-    const planner::ApproximatePlan* latest = nullptr;
+    bool added = false;
     for (const planner::SearchEvent& e : events) {
         if (const auto* a = std::get_if<planner::ActionNodeAdded>(&e)) {
             actionNames_[a->id] = QString::fromStdString(a->name);
         } else if (const auto* p = std::get_if<planner::ApproximatePlan>(&e)) {
-            latest = p;
-            byState_[p->state] = *p;
+            // A plan comes before the StateExpanded of the expansion that computed it.
+            byState_[p->state].push_back(plans_.size());
+            plans_.push_back({expansions_ + 1, *p});
+            added = true;
+        } else if (std::holds_alternative<planner::StateExpanded>(e)) {
+            ++expansions_;
         }
     }
-    if (!latest) return;  // only the newest plan of a batch is worth showing
-    latest_ = *latest;
-    if (pinned_ == planner::kNoId) show(latest_);
+    // Only the newest plan of a batch is worth showing; a pinned plan or a past moment shown stays.
+    if (added && limit_ < 0 && pinned_ == planner::kNoId) refresh();
+}
+
+const planner::ApproximatePlan* ApproximatePlanModel::newest(planner::StateId state) const {
+    const auto within = [this](const Computed& c) { return limit_ < 0 || c.expansion <= limit_; };
+    if (state == planner::kNoId) {
+        for (auto it = plans_.rbegin(); it != plans_.rend(); ++it)
+            if (within(*it)) return &it->plan;
+        return nullptr;
+    }
+    const auto found = byState_.find(state);
+    if (found == byState_.end()) return nullptr;
+    for (auto it = found->second.rbegin(); it != found->second.rend(); ++it)
+        if (within(plans_[*it])) return &plans_[*it].plan;
+    return nullptr;
+}
+
+void ApproximatePlanModel::refresh() {
+    const planner::ApproximatePlan* plan = newest(pinned_);
+    if (!plan && pinned_ != planner::kNoId) plan = newest(planner::kNoId);
+    if (plan)
+        show(*plan);
+    else
+        showNothing();
+}
+
+void ApproximatePlanModel::showFirst(int expansions) {
+    limit_ = std::clamp(expansions, 0, expansions_);
+    refresh();
+}
+
+void ApproximatePlanModel::showLive() {
+    if (limit_ < 0) return;
+    limit_ = -1;
+    refresh();
 }
 
 void ApproximatePlanModel::show(const planner::ApproximatePlan& plan) {
@@ -41,16 +80,18 @@ void ApproximatePlanModel::show(const planner::ApproximatePlan& plan) {
     emit captionChanged(caption());
 }
 
+void ApproximatePlanModel::showNothing() {
+    beginResetModel();
+    plan_ = {};
+    havePlan_ = false;
+    endResetModel();
+    emit captionChanged(caption());
+}
+
 bool ApproximatePlanModel::pinState(planner::StateId state) {
-    if (state == planner::kNoId) {
-        pinned_ = planner::kNoId;
-        if (latest_.state != planner::kNoId) show(latest_);
-        return true;
-    }
-    const auto it = byState_.find(state);
-    if (it == byState_.end()) return false;
+    if (state != planner::kNoId && !newest(state)) return false;
     pinned_ = state;
-    show(it->second);
+    refresh();
     return true;
 }
 

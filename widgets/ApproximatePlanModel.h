@@ -11,7 +11,9 @@
 namespace hbf::gui {
 
 // The Approximate plan dock: the relaxed plan (§3: the FF plan the heuristic counts) of the state
-// expanded last, action by action, replaced as the search moves on.
+// expanded last, action by action, replaced as the search moves on. History: showFirst(k) shows the
+// plan as it was after the first k expansions (the newest plan computed by then, or the pinned
+// state's newest by then); showLive() follows the search again.
 class ApproximatePlanModel : public QAbstractListModel {
     Q_OBJECT
 public:
@@ -19,6 +21,8 @@ public:
 
     void clear();
     void addEvents(const std::vector<planner::SearchEvent>& events);
+    void showFirst(int expansions);
+    void showLive();
     // "state 12, h = 5" for the plan shown, "" before the first one.
     QString caption() const;
     // Shows the relaxed plan computed for this state (a selected forward state) instead of the
@@ -35,14 +39,25 @@ signals:
     void captionChanged(const QString& caption);
 
 private:
+    struct Computed {
+        int expansion = 0;  // 1-based: the expansion that computed it
+        planner::ApproximatePlan plan;
+    };
     void show(const planner::ApproximatePlan& plan);
+    void showNothing();
+    void refresh();
+    // The newest plan computed in the first `limit_` expansions (of `state`, or of any state for
+    // kNoId); null for none.
+    const planner::ApproximatePlan* newest(planner::StateId state) const;
 
     planner::ApproximatePlan plan_;
     bool havePlan_ = false;
     planner::StateId pinned_ = planner::kNoId;
-    // The newest plan of every state expanded so far (the latest expansion's is the one shown).
-    std::unordered_map<planner::StateId, planner::ApproximatePlan> byState_;
-    planner::ApproximatePlan latest_;
+    std::vector<Computed> plans_;  // every plan of the run, in order
+    // The indexes in plans_ of each state's plans, in order.
+    std::unordered_map<planner::StateId, std::vector<std::size_t>> byState_;
+    int expansions_ = 0;  // StateExpanded events taken in
+    int limit_ = -1;      // expansions shown; -1: all (live)
     std::unordered_map<planner::ActionId, QString> actionNames_;
 };
 

@@ -55,8 +55,65 @@ void BackwardSearchModel::clear() {
     constraintCount_ = actionCount_ = 0;
     satisfiedCount_ = reachedCount_ = reachedActionCount_ = 0;
     reachState_ = planner::kNoId;
+    seq_ = 0;
+    limit_ = -1;
+    constraintBorn_.clear();
+    actionBorn_.clear();
+    latest_ = {};
     endResetModel();
     emit countsChanged();
+}
+
+int BackwardSearchModel::constraintCount() const {
+    if (limit_ < 0) return constraintCount_;
+    return static_cast<int>(std::upper_bound(constraintBorn_.begin(), constraintBorn_.end(), limit_) -
+                            constraintBorn_.begin());
+}
+
+int BackwardSearchModel::actionCount() const {
+    if (limit_ < 0) return actionCount_;
+    return static_cast<int>(std::upper_bound(actionBorn_.begin(), actionBorn_.end(), limit_) -
+                            actionBorn_.begin());
+}
+
+int BackwardSearchModel::shownChildren(const Item& item) const {
+    if (limit_ < 0) return static_cast<int>(item.children.size());
+    const auto end = std::upper_bound(item.children.begin(), item.children.end(), limit_,
+                                      [](std::int64_t l, const Item* c) { return l < c->born; });
+    return static_cast<int>(end - item.children.begin());
+}
+
+int BackwardSearchModel::shownAchievers(const ConstraintInfo& c) const {
+    if (limit_ < 0) return static_cast<int>(c.achievers.size());
+    return static_cast<int>(std::upper_bound(c.achieverBorn.begin(), c.achieverBorn.end(), limit_) -
+                            c.achieverBorn.begin());
+}
+
+void BackwardSearchModel::showAt(std::int64_t events, const planner::GraphReachability& reachability) {
+    beginResetModel();
+    limit_ = std::clamp<std::int64_t>(events, 0, seq_);
+    setFlags(reachability);
+    endResetModel();
+    emit countsChanged();
+}
+
+void BackwardSearchModel::showLive() {
+    if (limit_ < 0) return;
+    beginResetModel();
+    limit_ = -1;
+    setFlags(latest_);
+    endResetModel();
+    emit countsChanged();
+}
+
+std::int64_t BackwardSearchModel::keyOf(const QModelIndex& index) const {
+    return index.isValid() ? static_cast<const Item*>(index.internalPointer())->slot : -1;
+}
+
+QModelIndex BackwardSearchModel::indexOfKey(std::int64_t key) const {
+    if (key < 0 || static_cast<std::size_t>(key) >= items_.size()) return {};
+    const Item& item = items_[static_cast<std::size_t>(key)];
+    return item.announced && shown(item) ? indexOf(&item) : QModelIndex();
 }
 
 BackwardSearchModel::ConstraintInfo& BackwardSearchModel::constraintInfo(planner::ConstraintId id) {
@@ -86,6 +143,8 @@ const BackwardSearchModel::ActionInfo* BackwardSearchModel::findAction(planner::
 
 BackwardSearchModel::Item* BackwardSearchModel::addChild(Item* parent, bool action, std::int32_t id) {
     Item& item = items_.emplace_back();
+    item.slot = static_cast<std::int64_t>(items_.size()) - 1;
+    item.born = seq_;
     item.parent = parent;
     item.action = action;
     item.id = id;
@@ -143,9 +202,11 @@ void BackwardSearchModel::expandPending() {
 void BackwardSearchModel::commitInserts() {
     for (auto& [parent, rows] : staged_) {
         const int first = static_cast<int>(parent->children.size());
-        beginInsertRows(indexOf(parent), first, first + static_cast<int>(rows.size()) - 1);
+        // While a past moment is shown, the new rows are born after it: views never see them.
+        const bool signal = limit_ < 0;
+        if (signal) beginInsertRows(indexOf(parent), first, first + static_cast<int>(rows.size()) - 1);
         parent->children.insert(parent->children.end(), rows.begin(), rows.end());
-        endInsertRows();
+        if (signal) endInsertRows();
         parent->stagedSlot = -1;
     }
     staged_.clear();
@@ -157,6 +218,7 @@ void BackwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& eve
     const planner::GraphReachability* latest = nullptr;
     const int before = constraintCount_ + actionCount_;
     for (const planner::SearchEvent& e : events) {
+        ++seq_;  // the nodes this event makes are born in it
         if (const auto* c = std::get_if<planner::ConstraintNodeAdded>(&e)) {
             if (c->id < 0) continue;
             ConstraintInfo& info = constraintInfo(c->id);
@@ -166,6 +228,7 @@ void BackwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& eve
             info.test = c->test;
             info.text = QString::fromStdString(c->text);
             ++constraintCount_;
+            constraintBorn_.push_back(seq_);
             if (c->goal) {
                 goals_.push_back(c->id);
                 addChild(&root_, false, c->id);
@@ -180,11 +243,13 @@ void BackwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& eve
             for (const std::string& eff : a->effects) info.effects << QString::fromStdString(eff);
             info.payload = a->payload;
             ++actionCount_;
+            actionBorn_.push_back(seq_);
         } else if (const auto* edge = std::get_if<planner::AchieverEdgeAdded>(&e)) {
             if (edge->action < 0 || edge->constraint < 0) continue;
             actionInfo(edge->action);  // make sure both tables cover the ids
             ConstraintInfo& c = constraintInfo(edge->constraint);
             c.achievers.push_back(edge->action);
+            c.achieverBorn.push_back(seq_);
             if (c.primary) addChild(c.primary, true, edge->action);
         } else if (const auto* s = std::get_if<planner::SamplerCalled>(&e)) {
             if (s->sampler < 0) continue;
@@ -214,22 +279,41 @@ void BackwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& eve
             }
         }
     }
-    if (latest) applyReachability(*latest);
-    if (latest || constraintCount_ + actionCount_ != before) emit countsChanged();
+    if (latest) {
+        latest_ = *latest;
+        if (limit_ < 0) applyReachability(*latest);
+    }
+    if (limit_ < 0 && (latest || constraintCount_ + actionCount_ != before)) emit countsChanged();
 }
 
-void BackwardSearchModel::applyReachability(const planner::GraphReachability& r) {
+// The styling flags and counts of a reachability (none when its state is kNoId).
+void BackwardSearchModel::setFlags(const planner::GraphReachability& r) {
     std::vector<std::uint8_t> sat(constraints_.size(), 0), reach(constraints_.size(), 0);
     std::vector<std::uint8_t> areach(actions_.size(), 0);
     for (planner::ConstraintId c : r.satisfied)
         if (c >= 0 && static_cast<std::size_t>(c) < sat.size()) sat[static_cast<std::size_t>(c)] = 1;
-    for (planner::ConstraintId c : r.reached) {
-        if (c < 0 || static_cast<std::size_t>(c) >= reach.size()) continue;
-        reach[static_cast<std::size_t>(c)] = 1;
-        constraints_[static_cast<std::size_t>(c)].everReached = true;
-    }
+    for (planner::ConstraintId c : r.reached)
+        if (c >= 0 && static_cast<std::size_t>(c) < reach.size()) reach[static_cast<std::size_t>(c)] = 1;
     for (planner::ActionId a : r.reachedActions)
         if (a >= 0 && static_cast<std::size_t>(a) < areach.size()) areach[static_cast<std::size_t>(a)] = 1;
+    satisfied_ = std::move(sat);
+    reached_ = std::move(reach);
+    actionReached_ = std::move(areach);
+    satisfiedCount_ = static_cast<int>(r.satisfied.size());
+    reachedCount_ = static_cast<int>(r.reached.size());
+    reachedActionCount_ = static_cast<int>(r.reachedActions.size());
+    reachState_ = r.state;
+}
+
+void BackwardSearchModel::applyReachability(const planner::GraphReachability& r) {
+    for (planner::ConstraintId c : r.reached) {
+        if (c >= 0 && static_cast<std::size_t>(c) < constraints_.size())
+            constraints_[static_cast<std::size_t>(c)].everReached = true;
+    }
+    const std::vector<std::uint8_t> oldSat = std::move(satisfied_), oldReach = std::move(reached_);
+    const std::vector<std::uint8_t> oldAreach = std::move(actionReached_);
+    const bool first = reachState_ == planner::kNoId;
+    setFlags(r);
 
     // The rows whose style changes, as one row range per parent (dataChanged cannot span parents).
     std::map<Item*, std::pair<int, int>> ranges;
@@ -242,23 +326,15 @@ void BackwardSearchModel::applyReachability(const planner::GraphReachability& r)
             }
         }
     };
-    const bool first = reachState_ == planner::kNoId;
     for (std::size_t c = 0; c < constraints_.size(); ++c) {
-        const bool changed = first || sat[c] != flag(satisfied_, std::int32_t(c)) ||
-                             reach[c] != flag(reached_, std::int32_t(c));
+        const bool changed = first || satisfied_[c] != flag(oldSat, std::int32_t(c)) ||
+                             reached_[c] != flag(oldReach, std::int32_t(c));
         if (changed && constraints_[c].known) touch(constraints_[c].occurrences);
     }
     for (std::size_t a = 0; a < actions_.size(); ++a) {
-        const bool changed = first || areach[a] != flag(actionReached_, std::int32_t(a));
+        const bool changed = first || actionReached_[a] != flag(oldAreach, std::int32_t(a));
         if (changed && actions_[a].known) touch(actions_[a].occurrences);
     }
-    satisfied_ = std::move(sat);
-    reached_ = std::move(reach);
-    actionReached_ = std::move(areach);
-    satisfiedCount_ = static_cast<int>(r.satisfied.size());
-    reachedCount_ = static_cast<int>(r.reached.size());
-    reachedActionCount_ = static_cast<int>(r.reachedActions.size());
-    reachState_ = r.state;
     for (const auto& [parent, range] : ranges) {
         const QModelIndex p = indexOf(parent);
         emit dataChanged(index(range.first, 0, p), index(range.second, ColumnCount - 1, p),
@@ -274,7 +350,7 @@ QModelIndex BackwardSearchModel::indexOf(const Item* item, int column) const {
 QModelIndex BackwardSearchModel::index(int row, int column, const QModelIndex& parent) const {
     if (column < 0 || column >= ColumnCount || (parent.isValid() && parent.column() != 0)) return {};
     const Item* p = parent.isValid() ? static_cast<const Item*>(parent.internalPointer()) : &root_;
-    if (row < 0 || static_cast<std::size_t>(row) >= p->children.size()) return {};
+    if (row < 0 || row >= shownChildren(*p)) return {};
     return createIndex(row, column, p->children[static_cast<std::size_t>(row)]);
 }
 
@@ -284,9 +360,9 @@ QModelIndex BackwardSearchModel::parent(const QModelIndex& child) const {
 }
 
 int BackwardSearchModel::rowCount(const QModelIndex& parent) const {
-    if (!parent.isValid()) return static_cast<int>(root_.children.size());
+    if (!parent.isValid()) return shownChildren(root_);
     if (parent.column() != 0) return 0;
-    return static_cast<int>(static_cast<const Item*>(parent.internalPointer())->children.size());
+    return shownChildren(*static_cast<const Item*>(parent.internalPointer()));
 }
 
 int BackwardSearchModel::columnCount(const QModelIndex&) const { return ColumnCount; }
@@ -350,7 +426,7 @@ QVariant BackwardSearchModel::data(const QModelIndex& index, int role) const {
         }
         case Count: {
             if (item.action) return a ? static_cast<int>(a->preconditions.size()) : 0;
-            return c ? static_cast<int>(c->achievers.size()) : 0;
+            return c ? shownAchievers(*c) : 0;
         }
         default: break;
     }
@@ -368,10 +444,10 @@ QVariant BackwardSearchModel::headerData(int section, Qt::Orientation orientatio
 
 QString BackwardSearchModel::countsText() const {
     QString text = tr("%1 constraints (%2 satisfied, %3 reachable) · %4 actions (%5 reachable)")
-                       .arg(constraintCount_)
+                       .arg(constraintCount())
                        .arg(satisfiedCount_)
                        .arg(reachedCount_)
-                       .arg(actionCount_)
+                       .arg(actionCount())
                        .arg(reachedActionCount_);
     if (reachState_ != planner::kNoId) text += tr(" · in state %1").arg(reachState_);
     return text;
@@ -392,12 +468,14 @@ bool BackwardSearchModel::isReference(const QModelIndex& index) const {
 
 QModelIndex BackwardSearchModel::indexOfConstraint(planner::ConstraintId id) const {
     const ConstraintInfo* c = findConstraint(id);
-    return c && c->primary && c->primary->announced ? indexOf(c->primary) : QModelIndex();
+    return c && c->primary && c->primary->announced && shown(*c->primary) ? indexOf(c->primary)
+                                                                          : QModelIndex();
 }
 
 QModelIndex BackwardSearchModel::indexOfAction(planner::ActionId id) const {
     const ActionInfo* a = findAction(id);
-    return a && a->primary && a->primary->announced ? indexOf(a->primary) : QModelIndex();
+    return a && a->primary && a->primary->announced && shown(*a->primary) ? indexOf(a->primary)
+                                                                          : QModelIndex();
 }
 
 QString BackwardSearchModel::constraintText(planner::ConstraintId id) const {

@@ -25,6 +25,12 @@ namespace hbf::gui {
 // was last grown for, reachable under the delete relaxation, or unreachable. Events come in the
 // runner's 50 ms batches; each batch appends rows with one beginInsertRows per parent that gains
 // children (a new node arrives with its subtree already in place), never a reset.
+//
+// History: the graph grows by additions only, so the graph as it was after the first L events is
+// the part of this tree born in them (every node remembers the event that made it; children are in
+// birth order). showAt(L, reachability) shows that part, styled by the reachability of that moment,
+// with one model reset; showLive() returns to the whole graph. Events that arrive while a past
+// moment is shown are taken in but not shown.
 class BackwardSearchModel : public QAbstractItemModel {
     Q_OBJECT
 public:
@@ -43,6 +49,16 @@ public:
 
     void clear();
     void addEvents(const std::vector<planner::SearchEvent>& events);
+    // Shows the graph after the first `events` events of the run, styled by `reachability` (the
+    // GraphReachability of that moment; empty ids for none). One reset.
+    void showAt(std::int64_t events, const planner::GraphReachability& reachability);
+    void showLive();
+    bool isLive() const { return limit_ < 0; }
+    std::int64_t eventsSeen() const { return seq_; }
+    // A key for a node occurrence (stable for the run, across showAt/showLive; -1 for an invalid
+    // index), and the index of a key when that occurrence is shown (invalid otherwise).
+    std::int64_t keyOf(const QModelIndex& index) const;
+    QModelIndex indexOfKey(std::int64_t key) const;
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
     QModelIndex parent(const QModelIndex& child) const override;
@@ -52,8 +68,9 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
     // --- what the panel, the ghosts and the tests ask ---
-    int constraintCount() const { return constraintCount_; }
-    int actionCount() const { return actionCount_; }
+    // Counts of what is shown (the whole graph when live).
+    int constraintCount() const;
+    int actionCount() const;
     int satisfiedCount() const { return satisfiedCount_; }
     int reachedCount() const { return reachedCount_; }
     int reachedActionCount() const { return reachedActionCount_; }
@@ -92,7 +109,9 @@ private:
         int row = 0;
         bool action = false;
         bool reference = false;
-        bool announced = false;  // views know about it (it existed before the current batch)
+        bool announced = false;  // in its parent's children (it existed before the current batch)
+        std::int64_t born = 0;   // 1 + the index of the event that made it
+        std::int64_t slot = 0;   // its place in items_ (its key)
         int stagedSlot = -1;     // its entry in staged_ during a batch
         std::int32_t id = planner::kNoId;
         std::vector<Item*> children;
@@ -104,6 +123,7 @@ private:
         bool everReached = false;
         QString text;
         std::vector<planner::ActionId> achievers;
+        std::vector<std::int64_t> achieverBorn;  // the event of each achiever edge (1-based)
         Item* primary = nullptr;
         std::vector<Item*> occurrences;
         std::vector<int> samplers;
@@ -126,6 +146,10 @@ private:
     void expandPending();
     void commitInserts();
     void applyReachability(const planner::GraphReachability& r);
+    void setFlags(const planner::GraphReachability& r);
+    bool shown(const Item& item) const { return limit_ < 0 || item.born <= limit_; }
+    int shownChildren(const Item& item) const;
+    int shownAchievers(const ConstraintInfo& c) const;
     NodeStatus statusOf(const Item& item) const;
     QModelIndex indexOf(const Item* item, int column = 0) const;
 
@@ -142,6 +166,10 @@ private:
     int constraintCount_ = 0, actionCount_ = 0;
     int satisfiedCount_ = 0, reachedCount_ = 0, reachedActionCount_ = 0;
     planner::StateId reachState_ = planner::kNoId;
+    std::int64_t seq_ = 0;     // events taken in
+    std::int64_t limit_ = -1;  // events shown; -1: all (live)
+    std::vector<std::int64_t> constraintBorn_, actionBorn_;  // ascending, one per node
+    planner::GraphReachability latest_;  // the newest reachability, kept while a past one shows
 };
 
 }  // namespace hbf::gui

@@ -16,6 +16,9 @@
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <vector>
+
 namespace hbf::gui {
 
 namespace {
@@ -131,6 +134,15 @@ void BackwardSearchPanel::connectViews() {
         if (index == 1 && !haveFinalDiagnosis_) refreshFailureFromModel();
     });
     connect(model_, &BackwardSearchModel::countsChanged, this, &BackwardSearchPanel::updateCounts);
+    // A reset (a move in the history) closes every node: the view's own slot runs first (it was
+    // connected by setModel), then this one opens again the nodes that were open and are shown.
+    connect(graphView_, &QTreeView::expanded, this, [this](const QModelIndex& i) {
+        expanded_.insert(model_->keyOf(proxy_->mapToSource(i)));
+    });
+    connect(graphView_, &QTreeView::collapsed, this, [this](const QModelIndex& i) {
+        expanded_.erase(model_->keyOf(proxy_->mapToSource(i)));
+    });
+    connect(proxy_, &QAbstractItemModel::modelReset, this, &BackwardSearchPanel::restoreExpanded);
     connect(proxy_, &QAbstractItemModel::rowsInserted, this, &BackwardSearchPanel::onRowsInserted);
     connect(graphView_->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) {
@@ -153,6 +165,7 @@ void BackwardSearchPanel::connectViews() {
 void BackwardSearchPanel::attach(PlannerRunner* runner) {
     runner_ = runner;
     connect(runner, &PlannerRunner::started, this, [this] {
+        expanded_.clear();
         model_->clear();
         failure_->removeRows(0, failure_->rowCount());
         failureSummary_.clear();
@@ -193,7 +206,25 @@ BackwardSearchPanel::Mode BackwardSearchPanel::mode() const {
 
 void BackwardSearchPanel::setMode(Mode mode) { modeBox_->setCurrentIndex(mode == Mode::WhyFailed ? 1 : 0); }
 
+void BackwardSearchPanel::restoreExpanded() {
+    // Parents before children: a key's ancestors were opened first (their keys are smaller).
+    std::vector<std::int64_t> keys(expanded_.begin(), expanded_.end());
+    std::sort(keys.begin(), keys.end());
+    for (std::int64_t key : keys) {
+        const QModelIndex i = proxy_->mapFromSource(model_->indexOfKey(key));
+        if (i.isValid()) graphView_->expand(i);
+    }
+}
+
 void BackwardSearchPanel::refreshFailureFromModel() {
+    if (!model_->isLive()) {
+        // The analysis needs the samplers' whole story; a past moment has only its graph.
+        failure_->removeRows(0, failure_->rowCount());
+        failureSummary_.clear();
+        failureHeading_->setText(tr("The history shows a past expansion: move it to its end (Live) "
+                                    "to see what blocks the goal."));
+        return;
+    }
     if (model_->reachabilityState() == planner::kNoId) {
         failure_->removeRows(0, failure_->rowCount());
         failureSummary_.clear();

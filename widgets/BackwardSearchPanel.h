@@ -8,6 +8,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <unordered_set>
 
 class QComboBox;
 class QHBoxLayout;
@@ -27,7 +28,9 @@ class PlannerRunner;
 // which shows only what blocks the goal — the goal constraints never reachable, the frontier of
 // their backward cone, and each frontier sampler's rejections by reason. That mode opens by itself
 // when a run ends without a plan; while a run is paused it shows the same analysis made on what
-// the view has seen so far. Selecting a node asks for its ghosts (nodeSelected); selecting a row
+// the view has seen so far. When the search history shows a past expansion (SearchHistory), the
+// graph is the graph of that moment; the nodes open in the view stay open across those moves.
+// Selecting a node asks for its ghosts (nodeSelected); selecting a row
 // of the failure report asks for the scene object or region it names (entityRequested).
 class BackwardSearchPanel : public QWidget {
     Q_OBJECT
@@ -75,6 +78,7 @@ private:
     void refreshFailureFromModel();
     void onRowsInserted(const QModelIndex& parent, int first, int last);
     void updateCounts();
+    void restoreExpanded();
 
     BackwardSearchModel* model_ = nullptr;
     QSortFilterProxyModel* proxy_ = nullptr;
@@ -91,6 +95,7 @@ private:
     std::shared_ptr<const scene::Scene> scene_;
     QString failureSummary_;
     bool haveFinalDiagnosis_ = false;
+    std::unordered_set<std::int64_t> expanded_;  // keys (BackwardSearchModel::keyOf) of open nodes
 };
 
 }  // namespace hbf::gui

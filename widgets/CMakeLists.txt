@@ -60,6 +60,8 @@ add_library(hbf_widgets STATIC
   SceneTreeModel.h
   SceneView.cpp
   SceneView.h
+  SearchHistory.cpp
+  SearchHistory.h
   Settings.cpp
   Settings.h
   SurfaceFormat.cpp

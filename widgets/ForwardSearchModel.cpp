@@ -12,6 +12,7 @@ void ForwardSearchModel::clear() {
     rows_.clear();
     generated_.clear();
     actionNames_.clear();
+    limit_ = -1;
     endResetModel();
 }
 
@@ -29,14 +30,44 @@ void ForwardSearchModel::addEvents(const std::vector<planner::SearchEvent>& even
         }
     }
     if (added.empty()) return;
+    if (limit_ >= 0) {  // a past moment is shown: the new rows wait
+        rows_.insert(rows_.end(), added.begin(), added.end());
+        return;
+    }
     const int first = static_cast<int>(rows_.size());
     beginInsertRows({}, first, first + static_cast<int>(added.size()) - 1);
     rows_.insert(rows_.end(), added.begin(), added.end());
     endInsertRows();
 }
 
+void ForwardSearchModel::setShown(int rows) {
+    const int now = rowCount();
+    if (rows < now) {
+        beginRemoveRows({}, rows, now - 1);
+        limit_ = rows;
+        endRemoveRows();
+    } else if (rows > now) {
+        beginInsertRows({}, now, rows - 1);
+        limit_ = rows;
+        endInsertRows();
+    }
+}
+
+void ForwardSearchModel::showFirst(int expansions) {
+    const int rows = std::clamp(expansions, 0, expansionCount());
+    setShown(rows);
+    limit_ = rows;
+}
+
+void ForwardSearchModel::showLive() {
+    if (limit_ < 0) return;
+    setShown(expansionCount());
+    limit_ = -1;
+}
+
 int ForwardSearchModel::rowCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+    if (parent.isValid()) return 0;
+    return limit_ < 0 ? static_cast<int>(rows_.size()) : limit_;
 }
 
 int ForwardSearchModel::columnCount(const QModelIndex& parent) const {

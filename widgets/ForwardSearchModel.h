@@ -13,6 +13,8 @@ namespace hbf::gui {
 // The Forward search dock: one row per forward expansion (re-expansions are rows of their own,
 // with their generation), with the state, its parent, g, h, the successors it produced and the
 // action that created it. Rows are appended once per event batch, so a long run stays cheap.
+// History: showFirst(k) shows the first k expansions only (rows are removed or inserted back, never
+// a reset); showLive() shows them all again. Expansions that arrive meanwhile wait unseen.
 class ForwardSearchModel : public QAbstractTableModel {
     Q_OBJECT
 public:
@@ -22,6 +24,11 @@ public:
 
     void clear();
     void addEvents(const std::vector<planner::SearchEvent>& events);
+    void showFirst(int expansions);
+    void showLive();
+    bool isLive() const { return limit_ < 0; }
+    // Expansions taken in (shown or not).
+    int expansionCount() const { return static_cast<int>(rows_.size()); }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -42,7 +49,10 @@ private:
         planner::StateId parent = planner::kNoId;
         std::vector<planner::ActionId> actions;
     };
+    void setShown(int rows);
+
     std::vector<planner::StateExpanded> rows_;
+    int limit_ = -1;  // rows shown; -1: all (live)
     std::vector<Generated> generated_;  // by state id
     std::unordered_map<planner::ActionId, QString> actionNames_;
 };

@@ -149,6 +149,7 @@ void MainWindow::createSearchDocks() {
     connect(runner, &PlannerRunner::eventsReady, forwardModel_, &ForwardSearchModel::addEvents);
     connect(runner, &PlannerRunner::eventsReady, approximateModel_,
             &ApproximatePlanModel::addEvents);
+    planner_->history()->setModels(forwardModel_, approximateModel_, backward_->model());
 }
 
 void MainWindow::createBackwardSearchDock() {

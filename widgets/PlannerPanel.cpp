@@ -4,9 +4,12 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -16,6 +19,8 @@ namespace hbf::gui {
 
 PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     runner_ = new PlannerRunner(this);
+    history_ = new SearchHistory(this);
+    history_->attach(runner_);
     auto* layout = new QVBoxLayout(this);
     problem_ = new QLabel(this);
     problem_->setWordWrap(true);
@@ -23,6 +28,7 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(problem_);
     layout->addWidget(createSettings());
     layout->addLayout(createButtons());
+    layout->addLayout(createHistory());
     stats_ = new QLabel(this);
     stats_->setObjectName(QStringLiteral("plannerStatistics"));
     stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -36,6 +42,8 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
     connect(runner_, &PlannerRunner::statisticsChanged, this, &PlannerPanel::updateStatistics);
     connect(runner_, &PlannerRunner::stateChanged, this, &PlannerPanel::updateButtons);
     connect(runner_, &PlannerRunner::finished, this, &PlannerPanel::reportFinished);
+    connect(history_, &SearchHistory::changed, this, &PlannerPanel::updateHistory);
+    connect(runner_, &PlannerRunner::stateChanged, this, &PlannerPanel::updateHistory);
     setProblem(tr("Nothing to plan yet: open a scene or a blocksworld problem."), {});
 }
 
@@ -103,6 +111,60 @@ QGridLayout* PlannerPanel::createButtons() {
     return buttons;
 }
 
+// The History row: a slider over the recorded expansions, where it is, and Live.
+QLayout* PlannerPanel::createHistory() {
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("History"), this));
+    historySlider_ = new QSlider(Qt::Horizontal, this);
+    historySlider_->setObjectName(QStringLiteral("plannerHistorySlider"));
+    historySlider_->setToolTip(tr("While paused or after a run: scrub back through the expansions; "
+                                  "the search docks show the search as it was then"));
+    historySlider_->setRange(0, 0);
+    historySlider_->setPageStep(50);
+    historyLabel_ = new QLabel(this);
+    historyLabel_->setObjectName(QStringLiteral("plannerHistoryLabel"));
+    historyLive_ = new QPushButton(tr("Live"), this);
+    historyLive_->setObjectName(QStringLiteral("plannerHistoryLive"));
+    historyLive_->setToolTip(tr("Show the search as it is now"));
+    row->addWidget(historySlider_, 1);
+    row->addWidget(historyLabel_);
+    row->addWidget(historyLive_);
+    connect(historySlider_, &QSlider::valueChanged, this, &PlannerPanel::onHistoryMoved);
+    connect(historyLive_, &QPushButton::clicked, history_, &SearchHistory::showLive);
+    return row;
+}
+
+void PlannerPanel::onHistoryMoved(int value) {
+    // The right end is the live search.
+    if (value >= history_->expansionCount())
+        history_->showLive();
+    else
+        history_->seek(value);
+}
+
+void PlannerPanel::updateHistory() {
+    const int count = history_->expansionCount();
+    const auto state = runner_->state();
+    // Scrubbing needs a search that stands still: paused, or over.
+    const bool still = state == PlannerRunner::RunState::Paused || state == PlannerRunner::RunState::Finished;
+    if (!still && !history_->isLive()) history_->showLive();  // running again: follow it
+    {
+        const QSignalBlocker block(historySlider_);
+        historySlider_->setRange(count > 0 ? 1 : 0, count);
+        historySlider_->setValue(history_->shownExpansion());
+    }
+    historySlider_->setEnabled(still && count > 1);
+    historyLive_->setEnabled(!history_->isLive());
+    if (history_->isLive()) {
+        historyLabel_->setText(count > 0 ? tr("live (%1)").arg(count) : QString());
+    } else {
+        historyLabel_->setText(tr("%1 of %2").arg(history_->shownExpansion()).arg(count));
+    }
+    if (history_->isTruncated())
+        historyLabel_->setToolTip(tr("The history holds the first %1 expansions (its memory bound)").arg(count));
+    updateStatistics();
+}
+
 void PlannerPanel::reportFinished(const planner::Result& r) {
     QString text = tr("%1 after %2 s: %3 expansions")
                        .arg(QString::fromLatin1(planner::toString(r.status)))
@@ -136,7 +198,7 @@ QPushButton* PlannerPanel::button(const QString& objectName) const {
     return findChild<QPushButton*>(objectName);
 }
 
-void PlannerPanel::startRun(bool paused) {
+void PlannerPanel::startRun(PlannerRunner::Start how) {
     const double limit = timeLimit_->value() > 0 ? timeLimit_->value() : -1.0;
     const std::int64_t iterations = iterations_->value() > 0 ? iterations_->value() : -1;
     // Set before start(): its started() signal is where the views take the run's scene.
@@ -145,12 +207,12 @@ void PlannerPanel::startRun(bool paused) {
     runOptions_ = options();
     runTimeLimit_ = limit;
     runIterations_ = iterations;
-    runner_->start(factory_, options(), limit, iterations, paused);
+    runner_->start(factory_, options(), limit, iterations, how);
 }
 
 void PlannerPanel::run() {
     if (!factory_ || runner_->isActive()) return;
-    startRun(false);
+    startRun(PlannerRunner::Start::Running);
     emit message(tr("planner started (seed %1)").arg(seed_->value()));
 }
 
@@ -162,16 +224,21 @@ void PlannerPanel::pauseOrResume() {
 }
 
 void PlannerPanel::step() {
+    history_->showLive();  // a step shows the search as it is after it
     if (!runner_->isActive() && factory_) {
         // Step on an idle panel starts a paused run and takes its first expansion.
-        startRun(true);
+        startRun(PlannerRunner::Start::StepExpansion);
+    } else {
+        runner_->stepExpansion();
     }
-    runner_->stepExpansion();
 }
 
 void PlannerPanel::stepSampler() {
-    if (!runner_->isActive() && factory_) startRun(true);
-    runner_->stepSamplerCall();
+    history_->showLive();
+    if (!runner_->isActive() && factory_)
+        startRun(PlannerRunner::Start::StepSamplerCall);
+    else
+        runner_->stepSamplerCall();
 }
 
 void PlannerPanel::cancel() {
@@ -205,12 +272,15 @@ QString PlannerPanel::statisticsText() const {
 }
 
 void PlannerPanel::updateStatistics() {
-    const planner::SearchStatistics& s = runner_->statistics();
-    const double h = runner_->bestH();
-    stats_->setText(tr("elapsed %1 s · expansions %2 · visited %3 · generated %4\n"
-                       "sampler calls %5 · samples %6/%7 · best h %8\n"
+    // Scrubbed back, the counts are those right after the expansion shown, on the planner's clock.
+    const bool past = !history_->isLive();
+    const int shown = history_->shownExpansion();
+    const planner::SearchStatistics& s = past ? history_->statisticsAfter(shown) : runner_->statistics();
+    const double h = past ? history_->hOf(shown) : runner_->bestH();
+    stats_->setText(tr("%12elapsed %1 s · expansions %2 · visited %3 · generated %4\n"
+                       "sampler calls %5 · samples %6/%7 · %13 %8\n"
                        "graph: %9 constraints, %10 actions, %11 edges")
-                        .arg(runner_->elapsedSeconds(), 0, 'f', 3)
+                        .arg(past ? s.timeSeconds : runner_->elapsedSeconds(), 0, 'f', 3)
                         .arg(s.expansions)
                         .arg(s.statesVisited)
                         .arg(s.statesGenerated)
@@ -220,7 +290,12 @@ void PlannerPanel::updateStatistics() {
                         .arg(std::isinf(h) ? QStringLiteral("∞") : QString::number(h))
                         .arg(s.graphConstraints)
                         .arg(s.graphActions)
-                        .arg(s.graphEdges));
+                        .arg(s.graphEdges)
+                        .arg(past ? tr("[history: after expansion %1, state %2] ")
+                                        .arg(shown)
+                                        .arg(history_->stateOf(shown))
+                                  : QString())
+                        .arg(past ? tr("h") : tr("best h")));
 }
 
 }  // namespace hbf::gui

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "PlannerRunner.h"
+#include "SearchHistory.h"
 #include "planner/Result.h"
 #include "scene/Scene.h"
 
@@ -9,23 +10,29 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QGridLayout;
+class QLayout;
 class QGroupBox;
 class QLabel;
 class QPushButton;
+class QSlider;
 class QSpinBox;
 
 namespace hbf::gui {
 
 // The Planner dock: what will be planned, the planner's settings (search, heuristic, seed, time
 // and expansion budgets), Run / Pause / Resume / Step / Step sampler / Cancel, and live
-// statistics (elapsed, expansions, states visited, sampler calls, graph size, best h). The run
-// happens in a PlannerRunner; the panel only reads its batched statistics.
+// statistics (elapsed, expansions, states visited, sampler calls, graph size, best h), and the
+// History slider: while the run is paused or after it, it scrubs back through the expansions and
+// the search docks show the search as it was then (SearchHistory); its right end is the live
+// search. The run happens in a PlannerRunner; the panel only reads its batched statistics.
 class PlannerPanel : public QWidget {
     Q_OBJECT
   public:
     explicit PlannerPanel(QWidget* parent = nullptr);
 
     PlannerRunner* runner() const { return runner_; }
+    SearchHistory* history() const { return history_; }
+    QSlider* historySlider() const { return historySlider_; }
     // Something to plan: a description for the panel and a factory building the problem from an
     // immutable copy (it runs on the planner thread). An empty factory means nothing to plan,
     // with `description` saying why. `scene` is the tabletop snapshot the factory plans (null for
@@ -62,10 +69,14 @@ class PlannerPanel : public QWidget {
     QGridLayout* createButtons();
     void reportFinished(const planner::Result& r);
     void updateButtons();
-    void startRun(bool paused);
+    void startRun(PlannerRunner::Start how);
     void updateStatistics();
+    QLayout* createHistory();
+    void updateHistory();
+    void onHistoryMoved(int value);
 
     PlannerRunner* runner_ = nullptr;
+    SearchHistory* history_ = nullptr;
     PlannerRunner::ProblemFactory factory_;
     std::shared_ptr<const scene::Scene> scene_, runScene_;
     PlannerRunner::ProblemFactory runFactory_;
@@ -83,6 +94,9 @@ class PlannerPanel : public QWidget {
     QPushButton* step_ = nullptr;
     QPushButton* stepSampler_ = nullptr;
     QPushButton* cancel_ = nullptr;
+    QSlider* historySlider_ = nullptr;
+    QLabel* historyLabel_ = nullptr;
+    QPushButton* historyLive_ = nullptr;
     QLabel* stats_ = nullptr;
     QLabel* status_ = nullptr;
 };
