@@ -47,6 +47,7 @@ add_dependencies(gui_benchmark hbf)
 target_compile_definitions(gui_benchmark PRIVATE
   HBF_EXECUTABLE="$<TARGET_FILE:hbf>" HBF_CLI_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/cli")
 hbf_add_gui_test(gui_backward_search_scale BackwardSearchScaleTest.cpp)
+hbf_add_gui_test(gui_stepping SteppingTest.cpp)
 
 # Every bundled tabletop scene opens, draws, and (the small ones) plans and plays from the window:
 # one executable, one ctest test per scene (its QtTest data row), each well under 10 s.
