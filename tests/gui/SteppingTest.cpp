@@ -54,9 +54,11 @@ void openP6(MainWindow& window, int seed) {
     QVERIFY(panel->hasProblem());
 }
 
-// The elapsed time the panel shows ("elapsed 1.234 s · ..."), in seconds.
+// The elapsed time the panel shows for the live search ("elapsed 1.234 s · ..."), in seconds; -1
+// while the history shows a past expansion (its time is that moment's).
 double shownElapsed(const PlannerPanel* panel) {
     const QString text = panel->statisticsText();
+    if (text.startsWith(QLatin1Char('['))) return -1.0;
     const int at = text.indexOf(QStringLiteral("elapsed "));
     return at < 0 ? -1.0 : text.mid(at + 8).section(QLatin1Char(' '), 0, 0).toDouble();
 }
@@ -67,6 +69,7 @@ struct ClockWatch {
         QObject::connect(panel->runner(), &PlannerRunner::started, panel, [this] { last = 0; });
         QObject::connect(panel->runner(), &PlannerRunner::statisticsChanged, panel, [this, panel] {
             const double t = shownElapsed(panel);
+            if (t < 0) return;
             if (t < last) wentBack = QStringLiteral("%1 -> %2").arg(last).arg(t);
             last = std::max(last, t);
         });
@@ -173,6 +176,17 @@ private slots:
         const double steppedAt = shownElapsed(panel);
         QTest::qWait(200);
         QCOMPARE(shownElapsed(panel), steppedAt);  // still paused after the steps
+        // Paused, the history scrubs back; a step returns to the live search and takes its step.
+        QSlider* slider = panel->historySlider();
+        QVERIFY(slider->isEnabled());
+        const int recorded = panel->history()->expansionCount();
+        QCOMPARE(recorded, table->model()->rowCount());
+        slider->setValue(recorded - 2);
+        QCOMPARE(table->model()->rowCount(), recorded - 2);
+        QVERIFY(panel->statisticsText().startsWith(QStringLiteral("[history: after expansion")));
+        QVERIFY(pressAndWait(window, Qt::Key_F10));
+        QVERIFY(panel->history()->isLive());
+        QCOMPARE(table->model()->rowCount(), recorded + 1);
         const auto expansions = runner->statistics().expansions;
         QTest::mouseClick(panel->button(QStringLiteral("plannerPause")), Qt::LeftButton);  // Resume
         QCOMPARE(runner->state(), PlannerRunner::RunState::Running);
