@@ -29,7 +29,7 @@ class SearchHistory : public QObject {
     Q_OBJECT
 public:
     // What the history may hold of one run (the reachability snapshots), in bytes. A p6 run of
-    // 5,000 expansions takes a few MB (docs/decisions/0100); past the bound the history stops
+    // 5,000 expansions takes about 17 MB (docs/decisions/0101); past the bound the history stops
     // growing (the live docks do not) and isTruncated() says so.
     static constexpr std::size_t kMaxBytes = std::size_t(256) << 20;
 

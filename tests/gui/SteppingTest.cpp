@@ -37,22 +37,32 @@ namespace {
 
 const QString kP6 = QStringLiteral(HBF_SOURCE_DIR "/scenes/paper/p6_separate.json");
 
-// Opens p6 in a shown window and chooses H_0 and a seed.
-void openP6(MainWindow& window, int seed) {
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.activateWindow();
-    QTest::qWaitForWindowActive(&window);  // shortcuts need the active window
-    QSignalSpy opened(&window, &MainWindow::documentOpened);
-    window.openFile(kP6);
-    QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 20000);
-    PlannerPanel* panel = window.plannerPanel();
-    auto* box = panel->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
-    QVERIFY(box);
-    box->setCurrentIndex(box->findData(int(planner::HeuristicKind::Zero)));
-    panel->findChild<QSpinBox*>(QStringLiteral("plannerSeed"))->setValue(seed);
-    QVERIFY(panel->hasProblem());
-}
+// p6 open in a shown window, with H_0 and a seed chosen.
+struct P6Window {
+    struct Parts {
+        MainWindow& window;
+        PlannerPanel* panel;
+        PlannerRunner* runner;
+    };
+    explicit P6Window(int seed) {
+        window.show();
+        if (!QTest::qWaitForWindowExposed(&window)) return;
+        window.activateWindow();
+        QTest::qWaitForWindowActive(&window);  // shortcuts need the active window
+        QSignalSpy opened(&window, &MainWindow::documentOpened);
+        window.openFile(kP6);
+        if (!opened.wait(20000) && opened.count() == 0) return;
+        PlannerPanel* panel = window.plannerPanel();
+        auto* box = panel->findChild<QComboBox*>(QStringLiteral("plannerHeuristic"));
+        box->setCurrentIndex(box->findData(int(planner::HeuristicKind::Zero)));
+        panel->findChild<QSpinBox*>(QStringLiteral("plannerSeed"))->setValue(seed);
+        ok = panel->hasProblem() && panel->options().heuristic == planner::HeuristicKind::Zero;
+    }
+    Parts parts() { return {window, window.plannerPanel(), window.plannerPanel()->runner()}; }
+
+    MainWindow window;
+    bool ok = false;
+};
 
 // The elapsed time the panel shows for the live search ("elapsed 1.234 s · ..."), in seconds; -1
 // while the history shows a past expansion (its time is that moment's).
@@ -94,6 +104,16 @@ bool pressAndWait(MainWindow& window, Qt::Key key) {
     return blocked.wait(20000) || blocked.count() > 0;
 }
 
+// The test's data rows: one per seed; and the seed of the row running.
+void addSeeds(std::initializer_list<int> seeds) {
+    QTest::addColumn<int>("seed");
+    for (int seed : seeds) QTest::addRow("seed %d", seed) << seed;
+}
+int seedOfThisRow() {
+    QFETCH(int, seed);
+    return seed;
+}
+
 QTableView* forwardTable(MainWindow& window) {
     return window.findChild<QTableView*>(QStringLiteral("forwardSearchTable"));
 }
@@ -120,6 +140,66 @@ void runToTheEnd(MainWindow& window, int expansions) {
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 280000);
 }
 
+// The history of one run against fresh models fed the same events (see the test below).
+void checkHistoryOfOneRun(int seed) {
+    P6Window p6(seed);
+    QVERIFY(p6.ok);
+    auto [window, panel, runner] = p6.parts();
+    std::vector<planner::SearchEvent> stream;
+    QObject::connect(panel->runner(), &PlannerRunner::eventsReady, panel,
+            [&stream](const std::vector<planner::SearchEvent>& batch) {
+                stream.insert(stream.end(), batch.begin(), batch.end());
+            });
+    constexpr int kExpansions = 120;
+    runToTheEnd(window, kExpansions);
+    hbf::gui::SearchHistory* history = panel->history();
+    QCOMPARE(history->expansionCount(), kExpansions);
+    QSlider* slider = panel->historySlider();
+    QVERIFY(slider->isEnabled());
+    QCOMPARE(slider->value(), kExpansions);
+    auto* backward = window.backwardSearchPanel()->model();
+    auto* forward = forwardTable(window)->model();
+    const int liveConstraints = backward->constraintCount();
+    for (int k : {1, 2, 7, 60, 119, 3}) {
+        slider->setValue(k);
+        QVERIFY(!history->isLive());
+        QCOMPARE(history->shownExpansion(), k);
+        const std::vector<planner::SearchEvent> prefix(
+            stream.begin(), stream.begin() + static_cast<std::ptrdiff_t>(history->eventsThrough(k)));
+        hbf::gui::BackwardSearchModel freshBackward;
+        freshBackward.addEvents(prefix);
+        hbf::gui::ForwardSearchModel freshForward;
+        freshForward.addEvents(prefix);
+        hbf::gui::ApproximatePlanModel freshApproximate;
+        freshApproximate.addEvents(prefix);
+        QCOMPARE(backward->constraintCount(), freshBackward.constraintCount());
+        QCOMPARE(backward->actionCount(), freshBackward.actionCount());
+        QCOMPARE(backward->countsText(), freshBackward.countsText());
+        QVERIFY(backward->constraintCount() <= liveConstraints);
+        int budget = 20000;
+        compareTrees(*backward, freshBackward, {}, {}, budget);
+        if (QTest::currentTestFailed()) return;
+        QCOMPARE(forward->rowCount(), k);
+        QCOMPARE(freshForward.rowCount(), k);
+        for (int r = 0; r < k; ++r) {
+            for (int c = 0; c < hbf::gui::ForwardSearchModel::ColumnCount; ++c)
+                QCOMPARE(forward->index(r, c).data(), freshForward.index(r, c).data());
+        }
+        auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"))->model();
+        QCOMPARE(static_cast<hbf::gui::ApproximatePlanModel*>(approximate)->caption(),
+                 freshApproximate.caption());
+        QCOMPARE(approximate->rowCount(), freshApproximate.rowCount());
+        // The panel's statistics are those right after expansion k.
+        QCOMPARE(history->statisticsAfter(k).expansions, std::int64_t(k));
+        QVERIFY2(panel->statisticsText().contains(QStringLiteral("expansions %1 ").arg(k)),
+                 qPrintable(panel->statisticsText()));
+    }
+    slider->setValue(kExpansions);  // the right end: live again
+    QVERIFY(history->isLive());
+    QCOMPARE(backward->constraintCount(), liveConstraints);
+    QCOMPARE(forward->rowCount(), kExpansions);
+}
+
 }  // namespace
 
 class SteppingTest : public QObject {
@@ -129,15 +209,12 @@ private slots:
 
     // The user's sequence: Run, Pause, Step ×3, Step sampler ×3, Resume, Cancel.
     void pausedRunStepsExactlyAndTheClockNeverGoesBack_data() {
-        QTest::addColumn<int>("seed");
-        for (int seed : {1, 2, 3}) QTest::addRow("seed %d", seed) << seed;
+        addSeeds({1, 2, 3});
     }
     void pausedRunStepsExactlyAndTheClockNeverGoesBack() {
-        QFETCH(int, seed);
-        MainWindow window;
-        openP6(window, seed);
-        PlannerPanel* panel = window.plannerPanel();
-        PlannerRunner* runner = panel->runner();
+        P6Window p6(seedOfThisRow());
+        QVERIFY(p6.ok);
+        auto [window, panel, runner] = p6.parts();
         ClockWatch clock(panel);
         QSignalSpy finished(panel, &PlannerPanel::finished);
         QTest::mouseClick(panel->button(QStringLiteral("plannerRun")), Qt::LeftButton);
@@ -206,15 +283,12 @@ private slots:
 
     // Step on an idle panel starts a paused run; Step sampler then makes one sampler call.
     void stepFromIdleStartsAPausedRun_data() {
-        QTest::addColumn<int>("seed");
-        for (int seed : {1, 4}) QTest::addRow("seed %d", seed) << seed;
+        addSeeds({1, 4});
     }
     void stepFromIdleStartsAPausedRun() {
-        QFETCH(int, seed);
-        MainWindow window;
-        openP6(window, seed);
-        PlannerPanel* panel = window.plannerPanel();
-        PlannerRunner* runner = panel->runner();
+        P6Window p6(seedOfThisRow());
+        QVERIFY(p6.ok);
+        auto [window, panel, runner] = p6.parts();
         ClockWatch clock(panel);
         QVERIFY(pressAndWait(window, Qt::Key_F10));
         QCOMPARE(runner->state(), PlannerRunner::RunState::Paused);
@@ -241,76 +315,18 @@ private slots:
 
     // After a run, the history shows the search as a fresh set of models fed the events up to
     // that expansion shows it.
-    void historyShowsTheSearchAsItWas_data() {
-        QTest::addColumn<int>("seed");
-        for (int seed : {1, 2}) QTest::addRow("seed %d", seed) << seed;
-    }
     void historyShowsTheSearchAsItWas() {
-        QFETCH(int, seed);
-        MainWindow window;
-        openP6(window, seed);
-        PlannerPanel* panel = window.plannerPanel();
-        std::vector<planner::SearchEvent> stream;
-        connect(panel->runner(), &PlannerRunner::eventsReady, this,
-                [&stream](const std::vector<planner::SearchEvent>& batch) {
-                    stream.insert(stream.end(), batch.begin(), batch.end());
-                });
-        constexpr int kExpansions = 120;
-        runToTheEnd(window, kExpansions);
-        hbf::gui::SearchHistory* history = panel->history();
-        QCOMPARE(history->expansionCount(), kExpansions);
-        QSlider* slider = panel->historySlider();
-        QVERIFY(slider->isEnabled());
-        QCOMPARE(slider->value(), kExpansions);
-        auto* backward = window.backwardSearchPanel()->model();
-        auto* forward = forwardTable(window)->model();
-        const int liveConstraints = backward->constraintCount();
-        for (int k : {1, 2, 7, 60, 119, 3}) {
-            slider->setValue(k);
-            QVERIFY(!history->isLive());
-            QCOMPARE(history->shownExpansion(), k);
-            const std::vector<planner::SearchEvent> prefix(
-                stream.begin(), stream.begin() + static_cast<std::ptrdiff_t>(history->eventsThrough(k)));
-            hbf::gui::BackwardSearchModel freshBackward;
-            freshBackward.addEvents(prefix);
-            hbf::gui::ForwardSearchModel freshForward;
-            freshForward.addEvents(prefix);
-            hbf::gui::ApproximatePlanModel freshApproximate;
-            freshApproximate.addEvents(prefix);
-            QCOMPARE(backward->constraintCount(), freshBackward.constraintCount());
-            QCOMPARE(backward->actionCount(), freshBackward.actionCount());
-            QCOMPARE(backward->countsText(), freshBackward.countsText());
-            QVERIFY(backward->constraintCount() <= liveConstraints);
-            int budget = 20000;
-            compareTrees(*backward, freshBackward, {}, {}, budget);
+        for (int seed : {1, 2}) {
+            checkHistoryOfOneRun(seed);
             if (QTest::currentTestFailed()) return;
-            QCOMPARE(forward->rowCount(), k);
-            QCOMPARE(freshForward.rowCount(), k);
-            for (int r = 0; r < k; ++r) {
-                for (int c = 0; c < hbf::gui::ForwardSearchModel::ColumnCount; ++c)
-                    QCOMPARE(forward->index(r, c).data(), freshForward.index(r, c).data());
-            }
-            auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"))->model();
-            QCOMPARE(static_cast<hbf::gui::ApproximatePlanModel*>(approximate)->caption(),
-                     freshApproximate.caption());
-            QCOMPARE(approximate->rowCount(), freshApproximate.rowCount());
-            // The panel's statistics are those right after expansion k.
-            QCOMPARE(history->statisticsAfter(k).expansions, std::int64_t(k));
-            QVERIFY2(panel->statisticsText().contains(QStringLiteral("expansions %1 ").arg(k)),
-                     qPrintable(panel->statisticsText()));
         }
-        slider->setValue(kExpansions);  // the right end: live again
-        QVERIFY(history->isLive());
-        QCOMPARE(backward->constraintCount(), liveConstraints);
-        QCOMPARE(forward->rowCount(), kExpansions);
     }
-
     // Scrubbing a long run stays interactive: each move of the slider, drawn, well under 100 ms.
     void scrubbingAP6RunOf5000ExpansionsStaysInteractive() {
-        MainWindow window;
+        P6Window p6(1);
+        QVERIFY(p6.ok);
+        auto [window, panel, runner] = p6.parts();
         window.resize(1280, 800);
-        openP6(window, 1);
-        PlannerPanel* panel = window.plannerPanel();
         constexpr int kExpansions = 5000;
         QElapsedTimer runClock;
         runClock.start();
