@@ -183,6 +183,7 @@ void BackwardSearchPanel::attach(PlannerRunner* runner) {
             failure_->removeRows(0, failure_->rowCount());
             failureSummary_.clear();
             failureHeading_->setText(tr("The run found a plan: nothing blocks the goal."));
+            setMode(Mode::Graph);  // "why it failed" opened for an earlier run has nothing to say
             return;
         }
         if (r.status == planner::PlanStatus::Cancelled || r.status == planner::PlanStatus::Error) {

@@ -1,4 +1,5 @@
 #include "ApproximatePlanModel.h"
+#include "BackwardSearchPanel.h"
 #include "ForwardSearchModel.h"
 #include "PlannerPanel.h"
 #include "PlannerRunner.h"
@@ -129,6 +130,20 @@ private slots:
         QVERIFY2(worstTickMs < 100, qPrintable(QString::number(worstTickMs)));
         runner.cancel();
         QVERIFY(runner.waitForFinished(2000));
+    }
+
+    // A solved run leaves "why it failed" (picked for an earlier run) for the graph.
+    void solvedRunShowsTheGraphNotWhyItFailed() {
+        const auto spec = blocksworld::BlocksWorldLoader::loadFile(problemPath("sussman.json").toStdString());
+        PlannerRunner runner;
+        hbf::gui::BackwardSearchPanel backward;
+        backward.attach(&runner);
+        backward.setMode(hbf::gui::BackwardSearchPanel::Mode::WhyFailed);
+        QSignalSpy finished(&runner, &PlannerRunner::finished);
+        QVERIFY(runner.start(factoryFor(spec), {}, 30, -1));
+        QVERIFY(runner.waitForFinished(20000));
+        QVERIFY(finished.front().front().value<planner::Result>().solved());
+        QCOMPARE(backward.mode(), hbf::gui::BackwardSearchPanel::Mode::Graph);
     }
 
     void panelRunsAndReportsStatistics() {
