@@ -48,6 +48,12 @@ target_compile_definitions(gui_benchmark PRIVATE
   HBF_EXECUTABLE="$<TARGET_FILE:hbf>" HBF_CLI_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/cli")
 hbf_add_gui_test(gui_backward_search_scale BackwardSearchScaleTest.cpp)
 hbf_add_gui_test(gui_stepping SteppingTest.cpp)
+# The scrub of a 5,000-expansion p6 run: minutes of planning in the window on a loaded machine.
+add_test(NAME gui_stepping_scrub
+         COMMAND ${HBF_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:gui_stepping>
+                 scrubbingAP6RunOf5000ExpansionsStaysInteractive)
+set_tests_properties(gui_stepping_scrub PROPERTIES LABELS gui TIMEOUT 900
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;HBF_SETTINGS_ISOLATED=1")
 
 # Every bundled tabletop scene opens, draws, and (the small ones) plans and plays from the window:
 # one executable, one ctest test per scene (its QtTest data row), each well under 10 s.

@@ -137,7 +137,7 @@ void runToTheEnd(MainWindow& window, int expansions) {
     panel->findChild<QDoubleSpinBox*>(QStringLiteral("plannerTimeLimit"))->setValue(0);
     QSignalSpy finished(panel, &PlannerPanel::finished);
     panel->run();
-    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 280000);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 800000);
 }
 
 // The history of one run against fresh models fed the same events (see the test below).
@@ -322,7 +322,11 @@ private slots:
         }
     }
     // Scrubbing a long run stays interactive: each move of the slider, drawn, well under 100 ms.
+    // A run of minutes on a loaded machine: it runs only when named on the command line (ctest's
+    // gui_stepping_scrub does), so that gui_stepping stays short.
     void scrubbingAP6RunOf5000ExpansionsStaysInteractive() {
+        if (!QCoreApplication::arguments().contains(QString::fromLatin1(QTest::currentTestFunction())))
+            QSKIP("a long run: ctest runs it as gui_stepping_scrub");
         P6Window p6(1);
         QVERIFY(p6.ok);
         auto [window, panel, runner] = p6.parts();
