@@ -4,8 +4,8 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
-#include <QHBoxLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -123,6 +123,9 @@ QLayout* PlannerPanel::createHistory() {
     historySlider_->setPageStep(50);
     historyLabel_ = new QLabel(this);
     historyLabel_->setObjectName(QStringLiteral("plannerHistoryLabel"));
+    // As wide as its widest text from the start, so the dock keeps its width while it changes.
+    const QString widest = tr("%1 of %2").arg(99999).arg(99999);
+    historyLabel_->setMinimumWidth(historyLabel_->fontMetrics().horizontalAdvance(widest));
     historyLive_ = new QPushButton(tr("Live"), this);
     historyLive_->setObjectName(QStringLiteral("plannerHistoryLive"));
     historyLive_->setToolTip(tr("Show the search as it is now"));
@@ -146,7 +149,8 @@ void PlannerPanel::updateHistory() {
     const int count = history_->expansionCount();
     const auto state = runner_->state();
     // Scrubbing needs a search that stands still: paused, or over.
-    const bool still = state == PlannerRunner::RunState::Paused || state == PlannerRunner::RunState::Finished;
+    const bool still =
+        state == PlannerRunner::RunState::Paused || state == PlannerRunner::RunState::Finished;
     if (!still && !history_->isLive()) history_->showLive();  // running again: follow it
     {
         const QSignalBlocker block(historySlider_);
@@ -161,7 +165,8 @@ void PlannerPanel::updateHistory() {
         historyLabel_->setText(tr("%1 of %2").arg(history_->shownExpansion()).arg(count));
     }
     if (history_->isTruncated())
-        historyLabel_->setToolTip(tr("The history holds the first %1 expansions (its memory bound)").arg(count));
+        historyLabel_->setToolTip(
+            tr("The history holds the first %1 expansions (its memory bound)").arg(count));
     updateStatistics();
 }
 
@@ -275,7 +280,8 @@ void PlannerPanel::updateStatistics() {
     // Scrubbed back, the counts are those right after the expansion shown, on the planner's clock.
     const bool past = !history_->isLive();
     const int shown = history_->shownExpansion();
-    const planner::SearchStatistics& s = past ? history_->statisticsAfter(shown) : runner_->statistics();
+    const planner::SearchStatistics& s =
+        past ? history_->statisticsAfter(shown) : runner_->statistics();
     const double h = past ? history_->hOf(shown) : runner_->bestH();
     stats_->setText(tr("%12elapsed %1 s · expansions %2 · visited %3 · generated %4\n"
                        "sampler calls %5 · samples %6/%7 · %13 %8\n"
@@ -291,7 +297,7 @@ void PlannerPanel::updateStatistics() {
                         .arg(s.graphConstraints)
                         .arg(s.graphActions)
                         .arg(s.graphEdges)
-                        .arg(past ? tr("[history: after expansion %1, state %2] ")
+                        .arg(past ? tr("[history: after expansion %1, state %2]\n")
                                         .arg(shown)
                                         .arg(history_->stateOf(shown))
                                   : QString())

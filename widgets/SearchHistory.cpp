@@ -26,7 +26,8 @@ std::vector<std::int32_t> ids(const std::vector<std::uint64_t>& words) {
     std::vector<std::int32_t> out;
     for (std::size_t w = 0; w < words.size(); ++w) {
         for (std::uint64_t x = words[w]; x != 0; x &= x - 1)
-            out.push_back(static_cast<std::int32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
+            out.push_back(
+                static_cast<std::int32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))));
     }
     return out;
 }
@@ -35,7 +36,8 @@ std::vector<std::int32_t> ids(const std::vector<std::uint64_t>& words) {
 
 std::size_t SearchHistory::Snapshot::bytes() const {
     return sizeof(Snapshot) +
-           (satisfied.capacity() + reached.capacity() + reachedActions.capacity()) * sizeof(std::uint64_t);
+           (satisfied.capacity() + reached.capacity() + reachedActions.capacity()) *
+               sizeof(std::uint64_t);
 }
 
 SearchHistory::Snapshot SearchHistory::encode(const planner::GraphReachability& r) {
@@ -120,7 +122,8 @@ void SearchHistory::seek(int expansion) {
     shown_ = k;
     if (forward_) forward_->showFirst(k);
     if (approximate_) approximate_->showFirst(k);
-    if (backward_) backward_->showAt(m.events, m.reach ? decode(*m.reach) : planner::GraphReachability{});
+    if (backward_)
+        backward_->showAt(m.events, m.reach ? decode(*m.reach) : planner::GraphReachability{});
     emit changed();
 }
 

@@ -27,7 +27,7 @@ class PlannerRunner;
 // relaxed plan, not a replay.
 class SearchHistory : public QObject {
     Q_OBJECT
-public:
+  public:
     // What the history may hold of one run (the reachability snapshots), in bytes. A p6 run of
     // 5,000 expansions takes about 17 MB (docs/decisions/0101); past the bound the history stops
     // growing (the live docks do not) and isTruncated() says so.
@@ -62,11 +62,11 @@ public:
     std::int64_t eventsThrough(int expansion) const;
     std::size_t bytes() const { return bytes_; }
 
-signals:
+  signals:
     // The recorded count or the expansion shown changed.
     void changed();
 
-private:
+  private:
     struct Snapshot {
         planner::StateId state = planner::kNoId;
         std::vector<std::uint64_t> satisfied, reached, reachedActions;  // bit sets by id
@@ -87,7 +87,7 @@ private:
     ApproximatePlanModel* approximate_ = nullptr;
     BackwardSearchModel* backward_ = nullptr;
     std::vector<Moment> moments_;
-    std::int64_t seq_ = 0;                    // events taken in
+    std::int64_t seq_ = 0;                     // events taken in
     std::shared_ptr<const Snapshot> pending_;  // the reachability of the expansion under way
     planner::SearchStatistics stats_;          // the latest statistics
     bool afterExpansion_ = false;              // the previous event was a StateExpanded

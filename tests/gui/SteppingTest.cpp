@@ -16,8 +16,8 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
-#include <QPushButton>
 #include <QListView>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -147,9 +147,9 @@ void checkHistoryOfOneRun(int seed) {
     auto [window, panel, runner] = p6.parts();
     std::vector<planner::SearchEvent> stream;
     QObject::connect(panel->runner(), &PlannerRunner::eventsReady, panel,
-            [&stream](const std::vector<planner::SearchEvent>& batch) {
-                stream.insert(stream.end(), batch.begin(), batch.end());
-            });
+                     [&stream](const std::vector<planner::SearchEvent>& batch) {
+                         stream.insert(stream.end(), batch.begin(), batch.end());
+                     });
     constexpr int kExpansions = 120;
     runToTheEnd(window, kExpansions);
     hbf::gui::SearchHistory* history = panel->history();
@@ -165,7 +165,8 @@ void checkHistoryOfOneRun(int seed) {
         QVERIFY(!history->isLive());
         QCOMPARE(history->shownExpansion(), k);
         const std::vector<planner::SearchEvent> prefix(
-            stream.begin(), stream.begin() + static_cast<std::ptrdiff_t>(history->eventsThrough(k)));
+            stream.begin(),
+            stream.begin() + static_cast<std::ptrdiff_t>(history->eventsThrough(k)));
         hbf::gui::BackwardSearchModel freshBackward;
         freshBackward.addEvents(prefix);
         hbf::gui::ForwardSearchModel freshForward;
@@ -185,7 +186,8 @@ void checkHistoryOfOneRun(int seed) {
             for (int c = 0; c < hbf::gui::ForwardSearchModel::ColumnCount; ++c)
                 QCOMPARE(forward->index(r, c).data(), freshForward.index(r, c).data());
         }
-        auto* approximate = window.findChild<QListView*>(QStringLiteral("approximatePlanList"))->model();
+        auto* approximate =
+            window.findChild<QListView*>(QStringLiteral("approximatePlanList"))->model();
         QCOMPARE(static_cast<hbf::gui::ApproximatePlanModel*>(approximate)->caption(),
                  freshApproximate.caption());
         QCOMPARE(approximate->rowCount(), freshApproximate.rowCount());
@@ -204,13 +206,11 @@ void checkHistoryOfOneRun(int seed) {
 
 class SteppingTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { QVERIFY(QFile::exists(kP6)); }
 
     // The user's sequence: Run, Pause, Step ×3, Step sampler ×3, Resume, Cancel.
-    void pausedRunStepsExactlyAndTheClockNeverGoesBack_data() {
-        addSeeds({1, 2, 3});
-    }
+    void pausedRunStepsExactlyAndTheClockNeverGoesBack_data() { addSeeds({1, 2, 3}); }
     void pausedRunStepsExactlyAndTheClockNeverGoesBack() {
         P6Window p6(seedOfThisRow());
         QVERIFY(p6.ok);
@@ -274,17 +274,17 @@ private slots:
         QCOMPARE(result.status, planner::PlanStatus::Cancelled);
         QVERIFY2(clock.wentBack.isEmpty(), qPrintable(clock.wentBack));
         // "Cancelled after X s" is the clock the panel showed: never less than what it showed.
-        QVERIFY2(result.stats.timeSeconds + 1e-3 >= clock.last,
-                 qPrintable(QStringLiteral("%1 < %2").arg(result.stats.timeSeconds).arg(clock.last)));
+        QVERIFY2(
+            result.stats.timeSeconds + 1e-3 >= clock.last,
+            qPrintable(QStringLiteral("%1 < %2").arg(result.stats.timeSeconds).arg(clock.last)));
         QVERIFY(shownElapsed(panel) + 1e-3 >= clock.last);
         auto* status = panel->findChild<QLabel*>(QStringLiteral("plannerStatus"));
-        QVERIFY2(status->text().startsWith(QStringLiteral("cancelled after ")), qPrintable(status->text()));
+        QVERIFY2(status->text().startsWith(QStringLiteral("cancelled after ")),
+                 qPrintable(status->text()));
     }
 
     // Step on an idle panel starts a paused run; Step sampler then makes one sampler call.
-    void stepFromIdleStartsAPausedRun_data() {
-        addSeeds({1, 4});
-    }
+    void stepFromIdleStartsAPausedRun_data() { addSeeds({1, 4}); }
     void stepFromIdleStartsAPausedRun() {
         P6Window p6(seedOfThisRow());
         QVERIFY(p6.ok);
@@ -325,7 +325,8 @@ private slots:
     // A run of minutes on a loaded machine: it runs only when named on the command line (ctest's
     // gui_stepping_scrub does), so that gui_stepping stays short.
     void scrubbingAP6RunOf5000ExpansionsStaysInteractive() {
-        if (!QCoreApplication::arguments().contains(QString::fromLatin1(QTest::currentTestFunction())))
+        if (!QCoreApplication::arguments().contains(
+                QString::fromLatin1(QTest::currentTestFunction())))
             QSKIP("a long run: ctest runs it as gui_stepping_scrub");
         P6Window p6(1);
         QVERIFY(p6.ok);
@@ -346,8 +347,9 @@ private slots:
         QTableView* table = forwardTable(window);
         auto* list = window.findChild<QListView*>(QStringLiteral("approximatePlanList"));
         std::vector<int> positions;
-        for (int k = kExpansions - 1; k > kExpansions - 21; --k) positions.push_back(k);  // single steps
-        for (int k = 4500; k >= 500; k -= 500) positions.push_back(k);                      // jumps
+        for (int k = kExpansions - 1; k > kExpansions - 21; --k)
+            positions.push_back(k);                                     // single steps
+        for (int k = 4500; k >= 500; k -= 500) positions.push_back(k);  // jumps
         for (int k = 1; k <= 20; ++k) positions.push_back(k);
         for (int k = 2500; k <= 2520; ++k) positions.push_back(k);
         positions.push_back(kExpansions);  // live again
@@ -369,11 +371,13 @@ private slots:
         const double median = sorted[sorted.size() / 2];
         const double p95 = sorted[sorted.size() * 95 / 100];
         const double worst = sorted.back();
-        qInfo("history scrub, %zu moves drawn: median %.1f ms, 95th percentile %.1f ms, worst %.1f ms "
-              "(graph: %d constraints, %d actions, %d rows)",
-              ms.size(), median, p95, worst, window.backwardSearchPanel()->model()->constraintCount(),
-              window.backwardSearchPanel()->model()->actionCount(),
-              window.backwardSearchPanel()->model()->occurrenceCount());
+        qInfo(
+            "history scrub, %zu moves drawn: median %.1f ms, 95th percentile %.1f ms, worst %.1f "
+            "ms "
+            "(graph: %d constraints, %d actions, %d rows)",
+            ms.size(), median, p95, worst, window.backwardSearchPanel()->model()->constraintCount(),
+            window.backwardSearchPanel()->model()->actionCount(),
+            window.backwardSearchPanel()->model()->occurrenceCount());
         // 100 ms is the goal; the bounds leave room for a loaded 2-core test machine.
         QVERIFY2(median < 100, qPrintable(QString::number(median)));
         QVERIFY2(worst < 500, qPrintable(QString::number(worst)));
