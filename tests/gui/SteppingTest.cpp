@@ -378,6 +378,13 @@ class SteppingTest : public QObject {
             ms.size(), median, p95, worst, window.backwardSearchPanel()->model()->constraintCount(),
             window.backwardSearchPanel()->model()->actionCount(),
             window.backwardSearchPanel()->model()->occurrenceCount());
+        std::vector<std::size_t> slowest(ms.size());
+        for (std::size_t i = 0; i < ms.size(); ++i) slowest[i] = i;
+        std::sort(slowest.begin(), slowest.end(),
+                  [&](std::size_t x, std::size_t y) { return ms[x] > ms[y]; });
+        for (std::size_t i = 0; i < 3 && i < slowest.size(); ++i)
+            qInfo("slow move %zu: to expansion %d, %.1f ms", i + 1, positions[slowest[i]],
+                  ms[slowest[i]]);
         // 100 ms is the goal; the bounds leave room for a loaded 2-core test machine.
         QVERIFY2(median < 100, qPrintable(QString::number(median)));
         QVERIFY2(worst < 500, qPrintable(QString::number(worst)));
