@@ -63,6 +63,8 @@ add_library(hbf_widgets STATIC
   SceneTreeModel.h
   SceneView.cpp
   SceneView.h
+  SearchHistory.cpp
+  SearchHistory.h
   Settings.cpp
   Settings.h
   SurfaceFormat.cpp
