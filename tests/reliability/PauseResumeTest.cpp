@@ -41,8 +41,9 @@ PlanRun plan(const hbf::scene::Scene& scene, bool interrupt) {
     if (interrupt) {
         pauser = std::thread([&] {
             std::mt19937 rng(11);
-            // Short gaps: the kitchen plans in about 0.1 s of CPU under greedy growth.
-            std::uniform_int_distribution<int> gap(1, 15), hold(5, 30);
+            // Short gaps: the kitchen plans in a few tens of milliseconds of CPU under greedy
+            // growth, and the time held paused does not count (the planner's clock stands still).
+            std::uniform_int_distribution<int> gap(1, 5), hold(2, 10);
             while (!done.load()) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(gap(rng)));
                 if (done.load()) break;
