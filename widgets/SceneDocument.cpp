@@ -574,6 +574,20 @@ bool SceneDocument::setShape(const QString& entity, const scene::ShapeSpec& shap
         [&](scene::Scene& s) {
             scene::ShapeSpec* spec = shapeOf(s, e);
             if (!spec || *spec == shape) return false;
+            // A movable object keeps its bottom where it was (resting on its support stays
+            // resting), as a resize in a 3D editor grows from the floor, not from the centre.
+            scene::MovableObject* o =
+                e.kind == EntityId::Kind::Object ? findIn(s.objects, e.id) : nullptr;
+            if (o) {
+                const geometry::Pose pose = o->pose.isometry();
+                const double rise = spec->shape.worldBounds(pose).min().z() -
+                                    shape.shape.worldBounds(pose).min().z();
+                Eigen::Vector3d xyz = o->pose.xyz();
+                xyz.z() += rise;
+                o->pose = o->pose.form() == scene::ScenePose::Form::Rpy
+                              ? scene::ScenePose::fromRpy(xyz, o->pose.rpy())
+                              : scene::ScenePose::fromQuaternion(xyz, o->pose.wxyz());
+            }
             *spec = shape;
             return true;
         },

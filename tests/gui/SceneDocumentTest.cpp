@@ -22,6 +22,8 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <cmath>
+
 using hbf::gui::EntityId;
 using hbf::gui::MainWindow;
 using hbf::gui::SceneDocument;
@@ -123,6 +125,38 @@ private slots:
         QCOMPARE(doc.scene().regions.size(), std::size_t(1));
         QVERIFY(doc.goalIssues().isEmpty());
         QVERIFY(!doc.removeEntity(EntityId::robot()));
+    }
+
+    // A resize grows an object from its bottom: one resting on the table stays resting, for every
+    // shape kind the window adds and for a turned box.
+    void resizingAnObjectKeepsItsBottom() {
+        SceneDocument doc(SceneDocument::readFile(pushCabinet()), pushCabinet());
+        const QString a = EntityId::object("A");
+        const auto bottom = [&] {
+            const scene::MovableObject& o = *doc.scene().findObject("A");
+            return o.shape.shape.worldBounds(o.pose.isometry()).min().z();
+        };
+        const double before = bottom();
+        for (const double yaw : {0.0, 0.7}) {
+            const Eigen::Vector3d xyz = doc.scene().findObject("A")->pose.xyz();
+            if (yaw != 0.0) QVERIFY(doc.setPose(a, xyz, {0, 0, yaw}));
+            scene::ShapeSpec bigger = doc.scene().findObject("A")->shape;
+            bigger.shape.size *= 1.7;
+            QVERIFY(doc.setShape(a, bigger));
+            QVERIFY(std::abs(bottom() - before) < 1e-12);
+            scene::ShapeSpec smaller = doc.scene().findObject("A")->shape;
+            smaller.shape.size *= 0.5;
+            QVERIFY(doc.setShape(a, smaller));
+            QVERIFY(std::abs(bottom() - before) < 1e-12);
+        }
+        scene::ShapeSpec cylinder = doc.scene().findObject("A")->shape;
+        cylinder.shape = geometry::Shape::cylinder(0.04, 0.2);
+        QVERIFY(doc.setShape(a, cylinder));
+        QVERIFY(std::abs(bottom() - before) < 1e-12);
+        // One undo step restores size and height together.
+        doc.undoStack()->undo();
+        QVERIFY(std::abs(bottom() - before) < 1e-12);
+        QCOMPARE(doc.scene().findObject("A")->shape.shape.kind, geometry::ShapeKind::Box);
     }
 
     void typingIntoOneFieldIsOneUndoStep() {
