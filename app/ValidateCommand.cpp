@@ -5,6 +5,8 @@
 #include "Commands.h"
 
 #include "blocksworld/BlocksWorldLoader.h"
+#include "manipulation/InitialStateCheck.h"
+#include "manipulation/ManipulationWorld.h"
 #include "planio/PlanCheck.h"
 #include "planio/ProblemFile.h"
 #include "scene/RobotJointCount.h"
@@ -40,6 +42,15 @@ QString validateFile(const std::string& path) {
     }
     const scene::Scene s = scene::loadScene(path, planio::problemLoadOptions());
     const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
+    // The initial state's checks (the robot's collisions, overlaps, resting), each a line on
+    // stderr ("hbf validate: FILE: warning|error: what", naming the bodies).
+    const planio::LoadedProblem loaded = planio::loadProblemFile(path);
+    for (const manipulation::SceneFinding& f : manipulation::checkInitialState(*loaded.world())) {
+        printError(QStringLiteral("validate"),
+                   QStringLiteral("%1: %2: %3")
+                       .arg(QString::fromStdString(path), QString::fromLatin1(toString(f.severity)),
+                          QString::fromStdString(f.message)));
+    }
     return QStringLiteral("tabletop scene%1: robot %2 (%3), %4, %5, %6, %7")
         .arg(quoted(s.name), QString::fromStdString(robot),
              count(s.robot.initial.size(), "joint", "joints"),

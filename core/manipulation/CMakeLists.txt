@@ -2,6 +2,7 @@
 # the samplers and the stages they are composed of, and the independent plan validator.
 hbf_core_library(manipulation SOURCES
   ApproachRetreat.cpp
+  InitialStateCheck.cpp
   AttributeSampler.cpp
   DomainSampler.cpp
   GraspGenerator.cpp

@@ -1,5 +1,6 @@
 hbf_add_core_test(manipulation_tests
   DomainStatisticsTest.cpp
+  InitialStateCheckTest.cpp
   ManipulationStagesTest.cpp
   ManipulationPlanTest.cpp
   ManipulationSamplerTest.cpp
