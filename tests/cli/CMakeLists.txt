@@ -63,7 +63,8 @@ file(GLOB_RECURSE HBF_SHIPPED_SCENES RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SO
 list(SORT HBF_SHIPPED_SCENES)
 hbf_add_cli_test(validate_all_shipped_scenes EXIT 0 STDOUT "sussman\\.json: OK: blocksworld problem.*push_cabinet\\.json: OK: tabletop scene.*p6_separate\\.json: OK: tabletop scene"
   ARGS validate ${HBF_SHIPPED_SCENES})
-hbf_add_cli_test(validate_one_bad_among_good EXIT 2 STDOUT "minimal\\.json: OK" STDERR "^hbf validate: [^\n]*nan\\.json:14:"
+# (not anchored: minimal.json's initial-state warning comes first on stderr)
+hbf_add_cli_test(validate_one_bad_among_good EXIT 2 STDOUT "minimal\\.json: OK" STDERR "hbf validate: [^\n]*nan\\.json:14:"
   ARGS validate tests/data/scenes/valid/minimal.json tests/data/scenes/invalid/nan.json)
 hbf_add_cli_test(validate_missing_file EXIT 2 STDERR "no-such-scene\\.json: cannot open: no such file" ARGS validate no-such-scene.json)
 hbf_add_cli_test(validate_invalid_malformed_json EXIT 2 STDERR "malformed_json\\.json:3:3: .*malformed JSON: expected ',' or '}' after an object member"
@@ -346,3 +347,10 @@ hbf_add_cli_test(plan_print_plan_stack_words EXIT 0
 hbf_add_cli_test(plan_print_plan_blocksworld_words EXIT 0
   STDOUT "^solved: 8 actions[^\n]*\n  1\\. Unstack c from a  \\[unstack\\(c, a\\)\\]\n.*Put [a-z] down on the table  \\[place\\([a-z]\\)\\].*Pick up [a-z] from the table  \\[pick\\([a-z]\\)\\]"
   ARGS plan scenes/blocksworld/sussman.json --print-plan)
+
+# The initial state's checks: a scene without a table says its object rests on nothing, and the
+# file stays valid (exit 0).
+hbf_add_cli_test(validate_initial_state_warning EXIT 0
+  STDOUT "minimal\\.json: OK"
+  STDERR "minimal\\.json: warning: object A rests on nothing"
+  ARGS validate tests/data/scenes/valid/minimal.json)
