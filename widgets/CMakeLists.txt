@@ -34,6 +34,7 @@ add_library(hbf_widgets STATIC
   MainWindowActions.cpp
   MainWindowDocks.cpp
   MainWindowFiles.cpp
+  MainWindowCheck.cpp
   MainWindowRun.cpp
   PlanAnimation.cpp
   PlanAnimation.h

@@ -51,6 +51,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setDockNestingEnabled(true);
     createDocks();
     createActions();
+    sceneCheck_ = new QLabel(this);
+    sceneCheck_->setObjectName(QStringLiteral("sceneCheck"));
+    sceneCheck_->hide();
     ghostLegend_ = new QLabel(this);
     ghostLegend_->setObjectName(QStringLiteral("ghostLegend"));
     ghostLegend_->setToolTip(
@@ -60,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
            "scene and go when the selection is cleared, the plan plays or the scene is edited."));
     ghostLegend_->hide();
     connectRunOwnership();
+    connect(planner_->runner(), &PlannerRunner::started, this, &MainWindow::warnIfSceneHasErrors);
     connect(properties_, &PropertiesPanel::fieldEntered, view_,
             [this] { view_->setFocus(Qt::OtherFocusReason); });
     qApp->installEventFilter(this);
@@ -82,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setDocument(new SceneDocument(SceneDocument::defaultScene(), {}, this));
     resize(1280, 800);
     plannerStatus_ = new QLabel(tr("Planner: idle"), this);
+    statusBar()->addPermanentWidget(sceneCheck_);
     statusBar()->addPermanentWidget(ghostLegend_);
     statusBar()->addPermanentWidget(plannerStatus_);
     statusBar()->showMessage(tr("Ready"));
@@ -135,6 +140,7 @@ void MainWindow::setDocument(SceneDocument* document) {
     // Editing shows the document again, not the plan's playback of the run's scene.
     connect(document_, &SceneDocument::sceneChanged, plan_, &PlanPanel::stopPlayback);
     connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::updatePlannerProblem);
+    connect(document_, &SceneDocument::sceneChanged, this, &MainWindow::checkScene);
     connect(document_, &SceneDocument::structureChanged, tree_, &QTreeView::expandAll);
     connect(document_, &SceneDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(document_, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
@@ -156,6 +162,8 @@ void MainWindow::setDocument(SceneDocument* document) {
     view_->setSelectedEntity({});
     plan_->stopPlayback();
     updatePlannerProblem();
+    sceneFindings_.clear();  // another document: its findings are all new
+    checkScene();
     fitOnNextBuild_ = true;
     rebuildView();
     updateTitle();

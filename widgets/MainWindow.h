@@ -216,6 +216,11 @@ class MainWindow : public QMainWindow {
     void rebuildView();
     void updateTitle();
     void updatePlannerProblem();
+    // The initial-state checks of the document's scene (manipulation::checkInitialState), after
+    // every edit: the Scene tree marks the bodies named, the status bar counts them, the Log
+    // gets each new one once. A run started on a scene with an error says so first.
+    void checkScene();
+    void warnIfSceneHasErrors();
     void updateEditActions();
     void showError(const QString& title, const QString& text);
     void restoreLayout();
@@ -227,6 +232,8 @@ class MainWindow : public QMainWindow {
     QMenu* docksMenu_ = nullptr;
     QLabel* plannerStatus_ = nullptr;
     QLabel* ghostLegend_ = nullptr;
+    QLabel* sceneCheck_ = nullptr;
+    QStringList sceneFindings_;  // "error: ..." / "warning: ...", as last checked
     QLabel* approximateCaption_ = nullptr;
     QList<QLabel*> runBanners_, trialBanners_;
     // The scene of the run the docks show (null: none, or a problem without a scene).

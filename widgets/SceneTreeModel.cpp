@@ -112,8 +112,12 @@ QVariant SceneTreeModel::data(const QModelIndex& index, int role) const {
     const scene::Scene& s = document_->scene();
     if (index.internalId() == kTop) {
         if (role == EntityRole) return entityAt(index);
-        if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
         const int row = index.row();
+        if (row == RobotRow && findings_.count("robot")) {
+            if (role == Qt::ForegroundRole) return QColor(0xb0, 0x00, 0x20);
+            if (role == Qt::ToolTipRole) return findings_.at("robot");
+        }
+        if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
         if (index.column() == 1) {
             if (row == RobotRow) {
                 return QString::fromStdString(s.robot.model.empty() ? s.robot.urdf : s.robot.model);
@@ -161,10 +165,34 @@ QVariant SceneTreeModel::data(const QModelIndex& index, int role) const {
         case Qt::EditRole:
             return index.column() == 0 ? QVariant(QString::fromStdString(id)) : QVariant();
         case Qt::DecorationRole: return index.column() == 0 ? QVariant(colour) : QVariant();
-        case Qt::ToolTipRole: return QStringLiteral("%1 — %2").arg(QString::fromStdString(id), kind);
+        case Qt::ForegroundRole:
+            return findings_.count(id) ? QVariant(QColor(0xb0, 0x00, 0x20)) : QVariant();
+        case Qt::ToolTipRole: {
+            const QString base = QStringLiteral("%1 — %2").arg(QString::fromStdString(id), kind);
+            const auto f = findings_.find(id);
+            return f == findings_.end() ? base : base + QLatin1Char('\n') + f->second;
+        }
         case EntityRole: return entityAt(index);
         default: return {};
     }
+}
+
+void SceneTreeModel::setFindings(std::map<std::string, QString> byBody) {
+    if (byBody == findings_) return;
+    findings_ = std::move(byBody);
+    // Every row may have changed colour or tooltip: the groups' rows and their children.
+    const QList<int> roles{Qt::ForegroundRole, Qt::ToolTipRole};
+    for (int group = 0; group < GroupCount; ++group) {
+        const QModelIndex top = index(group, 0);
+        emit dataChanged(top, index(group, columnCount() - 1), roles);
+        const int n = rowCount(top);
+        if (n > 0) emit dataChanged(index(0, 0, top), index(n - 1, columnCount() - 1, top), roles);
+    }
+}
+
+QString SceneTreeModel::findingsOf(const std::string& id) const {
+    const auto f = findings_.find(id);
+    return f == findings_.end() ? QString() : f->second;
 }
 
 bool SceneTreeModel::setData(const QModelIndex& index, const QVariant& value, int role) {

@@ -3,6 +3,9 @@
 #include <QAbstractItemModel>
 #include <QPointer>
 
+#include <map>
+#include <string>
+
 namespace hbf::gui {
 
 class SceneDocument;
@@ -23,6 +26,10 @@ public:
 
     // The row of an entity ("object/red", "robot", ...), invalid when it has none.
     QModelIndex indexOf(const QString& entity) const;
+    // The scene checks' findings by body id ("robot" for the robot): those rows are drawn in the
+    // warning colour, with the findings in their tooltips.
+    void setFindings(std::map<std::string, QString> byBody);
+    QString findingsOf(const std::string& id) const;
     QString entityAt(const QModelIndex& index) const;
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
@@ -40,6 +47,7 @@ signals:
 
 private:
     int childCount(int group) const;
+    std::map<std::string, QString> findings_;
 
     QPointer<SceneDocument> document_;
 };

@@ -4,6 +4,7 @@
 #include "PlannerPanel.h"
 #include "RecentFiles.h"
 #include "SceneDocument.h"
+#include "SceneTreeModel.h"
 #include "SceneView.h"
 #include "Settings.h"
 #include "SurfaceFormat.h"
@@ -110,6 +111,37 @@ class MainWindowTest : public QObject {
             }
         }
         QVERIFY2(wood, "no table-coloured pixel in the frame");
+    }
+
+    // An edit that leaves an object floating is said at once: the Scene tree marks the object
+    // with the finding in its tooltip, the status bar counts it, the Log says it once; undoing
+    // the edit clears it. A robot moved into the table is an error.
+    void editsThatBreakTheSceneAreSaidAtOnce() {
+        MainWindow window;
+        window.show();
+        hbf::gui::SceneDocument* doc = window.document();
+        auto* label = window.findChild<QLabel*>(QStringLiteral("sceneCheck"));
+        QVERIFY(label);
+        QVERIFY(label->isHidden());  // the default scene is sound
+        // A box added by the window stands on the table: still sound.
+        QVERIFY(!doc->addObject(hbf::geometry::ShapeKind::Box).isEmpty());
+        QVERIFY(label->isHidden());
+        QCOMPARE(doc->scene().objects.size(), std::size_t(1));
+        const QString a = hbf::gui::EntityId::object(doc->scene().objects.front().id);
+        const std::string id = doc->scene().objects.front().id;
+        Eigen::Vector3d xyz = doc->scene().objects.front().pose.xyz();
+        QVERIFY(doc->setPose(a, xyz + Eigen::Vector3d(0, 0, 0.05),
+                             doc->scene().objects.front().pose.rpy()));
+        QVERIFY(window.sceneTreeModel()->findingsOf(id).contains(QStringLiteral("floats 5 cm")));
+        QVERIFY(!label->isHidden());
+        QVERIFY(label->text().contains(QStringLiteral("1 warning")));
+        const QModelIndex row = window.sceneTreeModel()->indexOf(a);
+        QVERIFY(row.data(Qt::ToolTipRole).toString().contains(QStringLiteral("floats 5 cm")));
+        QVERIFY(row.data(Qt::ForegroundRole).isValid());
+        doc->undoStack()->undo();
+        QVERIFY(window.sceneTreeModel()->findingsOf(id).isEmpty());
+        QVERIFY(label->isHidden());
+        QVERIFY(!row.data(Qt::ForegroundRole).isValid());
     }
 
     void titleShowsTheFileName() {
