@@ -40,16 +40,17 @@ QString validateFile(const std::string& path) {
             .arg(quoted(spec.name), count(blocks, "block", "blocks"),
                  count(spec.goal.size(), "goal stack", "goal stacks"));
     }
-    const scene::Scene s = scene::loadScene(path, planio::problemLoadOptions());
-    const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
-    // The initial state's checks (the robot's collisions, overlaps, resting), each a line on
+    // Loaded once, as `hbf plan` loads it: the scene (problemLoadOptions()) and its world, whose
+    // initial state is checked (the robot's collisions, overlaps, resting), each finding a line on
     // stderr ("hbf validate: FILE: warning|error: what", naming the bodies).
     const planio::LoadedProblem loaded = planio::loadProblemFile(path);
+    const scene::Scene& s = loaded.world()->scene();
+    const std::string robot = s.robot.model.empty() ? s.robot.urdf : s.robot.model;
     for (const manipulation::SceneFinding& f : manipulation::checkInitialState(*loaded.world())) {
         printError(QStringLiteral("validate"),
                    QStringLiteral("%1: %2: %3")
                        .arg(QString::fromStdString(path), QString::fromLatin1(toString(f.severity)),
-                          QString::fromStdString(f.message)));
+                            QString::fromStdString(f.message)));
     }
     return QStringLiteral("tabletop scene%1: robot %2 (%3), %4, %5, %6, %7")
         .arg(quoted(s.name), QString::fromStdString(robot),
