@@ -17,6 +17,11 @@ ParamSet allParams() {
     return params;
 }
 
+const ParamSet& declaredParams() {
+    static const ParamSet declared = allParams();
+    return declared;
+}
+
 const std::vector<planner::OptionPreset>& presets() {
     static const std::vector<planner::OptionPreset> all = [] {
         std::vector<planner::OptionPreset> v{

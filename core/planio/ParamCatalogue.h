@@ -17,6 +17,8 @@ namespace hbf::planio {
 
 // Every declared parameter: the search's (search.*, planner::declareParams), then the domains'.
 ParamSet allParams();
+// The same, built once: what readers check a name and a value against (never set).
+const ParamSet& declaredParams();
 
 // The named presets, one per scene kind (named as the kind), as Fast Downward's aliases name
 // option sets: "tabletop" = the tabletop domain's (greedy growth), "blocksworld" = the declared

@@ -110,8 +110,7 @@ class Reader {
     // planner.params: each a declared parameter, its value checked against the declaration.
     void readParams(const JsonValue& v, PlanSettings& settings) const {
         expectType(v, JsonValue::Type::Object, "planner.params", "an object");
-        static const ParamSet declared = allParams();
-        ParamSet check = declared;
+        ParamSet check = declaredParams();
         for (const JsonValue& m : v.children()) {
             const std::string field = join("planner.params", m.key());
             const double value = m.isBool() ? (m.boolValue() ? 1.0 : 0.0) : number(m, field);

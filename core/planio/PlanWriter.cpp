@@ -94,10 +94,9 @@ std::string writePlan(const PlanFile& plan) {
     if (s.maxIterations) planner.set("max_iterations", JsonValue::integer(*s.maxIterations));
     if (s.greedyGrowth) planner.set("greedy_growth", JsonValue::boolean(*s.greedyGrowth));
     if (!s.params.empty()) {
-        static const ParamSet declared = allParams();
         JsonValue params = JsonValue::object();
         for (const auto& [name, value] : s.params) {
-            const ParamSpec* spec = declared.find(name);
+            const ParamSpec* spec = declaredParams().find(name);
             params.set(name, spec && spec->type == ParamType::Boolean
                                  ? JsonValue::boolean(value != 0.0)
                                  : JsonValue::number(value));

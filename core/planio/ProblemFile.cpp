@@ -23,9 +23,8 @@ const manipulation::ManipulationWorld* LoadedProblem::world() const {
 }
 
 scene::SceneLoadOptions problemLoadOptions() {
-    static const ParamSet declared = allParams();
     scene::SceneLoadOptions options = scene::fullLoadOptions();
-    options.declaredParams = &declared;
+    options.declaredParams = &declaredParams();
     return options;
 }
 
