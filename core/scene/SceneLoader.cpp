@@ -422,21 +422,19 @@ class Loader : public detail::FieldReader {
         const double value = v.isBool() ? (v.boolValue() ? 1.0 : 0.0) : v.numberValue();
         if (const ParamSet* declared = options_.declaredParams) {
             const ParamSpec* spec = declared->find(name);
-            if (!spec) {
-                const std::string message = *ParamSet(*declared).set(name, value);
-                if (namePos) fail(*namePos, path, message);
-                fail(v, path, message);
-            }
-            const bool wantsBool = spec->type == ParamType::Boolean;
-            if (wantsBool != v.isBool()) {
+            if (spec && (spec->type == ParamType::Boolean) != v.isBool()) {
                 fail(v, path,
                      "parameter '" + name + "' " +
-                         (wantsBool ? "is true or false" : "is a number in " +
-                                                               ParamSet::rangeText(*spec)) +
+                         (spec->type == ParamType::Boolean
+                              ? "is true or false"
+                              : "is a number in " + ParamSet::rangeText(*spec)) +
                          ", got " + io::describeType(v.type()));
             }
+            // The declaration's own message: a did-you-mean for an unknown name (at the name), the
+            // range for a value outside it (at the value).
             ParamSet check(*declared);
-            if (const auto error = check.set(name, value)) fail(v, path, *error);
+            if (const auto error = check.set(name, value))
+                fail(!spec && namePos ? *namePos : v.pos(), path, *error);
         }
         s.setParam(name, value, v.isBool());
     }
