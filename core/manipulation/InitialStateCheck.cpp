@@ -34,13 +34,11 @@ void checkRobot(const ManipulationWorld& w, const std::vector<collision::ObjectP
                 std::vector<SceneFinding>& out) {
     const collision::CollisionWorld& c = w.collision();
     if (!c.hasRobot()) return;
-    std::set<std::string> named;
+    std::set<std::string> named;  // a link touching one body several times is said once
     for (const collision::Contact& k : c.robotContacts(w.initialConfiguration(), {}, all)) {
-        const std::string what = k.b.kind == BodyKind::Link
-                                     ? "robot link " + c.bodyName(k.a) + " in collision with " +
-                                           describe(c, k.b) + " (self-collision)"
-                                     : "robot link " + c.bodyName(k.a) + " in collision with " +
-                                           describe(c, k.b);
+        const std::string what = "robot link " + c.bodyName(k.a) + " in collision with " +
+                                 describe(c, k.b) +
+                                 (k.b.kind == BodyKind::Link ? " (self-collision)" : "");
         if (!named.insert(what).second) continue;
         out.push_back({Severity::Error, {"robot", idOf(c, k.b)},
                        what + " at its initial configuration"});
