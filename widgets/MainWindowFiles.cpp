@@ -12,6 +12,7 @@
 #include "blocksworld/BlocksWorldDomain.h"
 #include "blocksworld/BlocksWorldLoader.h"
 #include "planio/ParamCatalogue.h"
+#include "planio/ProblemFile.h"
 #include "robot/RobotModel.h"
 #include "scene/SceneLoader.h"
 
@@ -193,7 +194,7 @@ void MainWindow::showBlocksworldProblem(const blocksworld::BlocksWorldSpec& spec
     forgetRun();  // the docks showed a run of another problem
     std::size_t blocks = 0;
     for (const auto& stack : spec.initial) blocks += stack.size();
-    planner_->paramEditor()->setPreset(planio::presetFor(scene::SceneKind::Blocksworld));
+    planner_->paramEditor()->setBaseline(planio::runParams(scene::SceneKind::Blocksworld, {}));
     planner_->setProblem(tr("Blocksworld problem %1 (%2): %n block(s).", nullptr, int(blocks))
                              .arg(QFileInfo(path).fileName(), QString::fromStdString(spec.name)),
                          [spec] { return blocksworld::BlocksWorldDomain(spec).makeProblem(); });

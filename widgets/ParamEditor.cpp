@@ -2,6 +2,7 @@
 
 #include "Settings.h"
 #include "planio/ParamCatalogue.h"
+#include "planio/ProblemFile.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -68,7 +69,7 @@ ParamEditor::ParamEditor(QWidget* parent)
     layout->addWidget(body_, 1);
 
     buildTree();
-    setPreset(planio::presetFor(scene::SceneKind::Tabletop));
+    setBaseline(planio::runParams(scene::SceneKind::Tabletop, {}));
     restore();
     connect(toggle_, &QToolButton::toggled, this, &ParamEditor::setExpanded);
     connect(resetAll_, &QPushButton::clicked, this, &ParamEditor::resetAll);
@@ -109,12 +110,6 @@ void ParamEditor::buildTree() {
     }
     tree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     tree_->header()->setStretchLastSection(false);
-}
-
-void ParamEditor::setPreset(const planner::OptionPreset& preset) {
-    ParamSet next = planio::allParams();
-    (void)planner::applyPresetValues(next, preset);
-    setBaseline(std::move(next));
 }
 
 std::vector<std::pair<std::string, double>> ParamEditor::settings() const {

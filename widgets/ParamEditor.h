@@ -1,6 +1,5 @@
 #pragma once
 
-#include "planner/model/OptionPreset.h"
 #include "planner/model/PlannerOptions.h"
 #include "util/Params.h"
 
@@ -27,8 +26,9 @@ namespace hbf::gui {
 // prefix, one row a parameter with its value, unit, range and default, the one-line description as
 // its tooltip. A typed value is checked against the declaration; a bad one turns its cell red with
 // the reason and is not applied. Values that differ from their default are bold, with a Reset per
-// row and a Reset all. The defaults are the declared ones with the domain's option preset applied
-// (tabletop: greedy growth), so a row is "changed" exactly when it changes the run. Locked (read
+// row and a Reset all. The defaults are what the open problem asks for by itself (declared value,
+// the domain's preset, the scene's planner.params), so a row is "changed" exactly when it changes
+// the run. Locked (read
 // only) while a run is active. The section is collapsible ("Parameters"), closed at first.
 //
 // The values persist in the application settings (group "plannerParameters", only the changed
@@ -41,12 +41,10 @@ class ParamEditor : public QWidget {
     explicit ParamEditor(QWidget* parent = nullptr);
 
     // The current values: every declared parameter, the edits applied. manip.* go into the
-    // problem the run builds (planio::buildTabletopProblem), search.* into the run's options.
+    // problem the run builds (planio::tabletopProblem), search.* into the run's options.
     const ParamSet& params() const { return params_; }
-    // The declared defaults with the preset applied: what "changed" is measured against.
+    // The baseline (setBaseline): what "changed" is measured against.
     const ParamSet& defaults() const { return defaults_; }
-    // A domain's preset for the defaults (values changed by the user stay as they are).
-    void setPreset(const planner::OptionPreset& preset);
     // The values the open problem asks for by itself (planio::runParams: declared defaults, the
     // domain's preset, the scene's planner.params) as the defaults; values changed by the user
     // stay as they are, the others follow.

@@ -92,7 +92,7 @@ class ParamEditorTest : public QObject {
         QCOMPARE(editor.row("search.greedy_growth")->checkState(ParamEditor::ValueColumn),
                  Qt::Checked);
         // A blocksworld problem's preset is the declared defaults: the unchanged row follows it.
-        editor.setPreset(hbf::planio::presetFor(hbf::scene::SceneKind::Blocksworld));
+        editor.setBaseline(hbf::planio::runParams(hbf::scene::SceneKind::Blocksworld, {}));
         QVERIFY(!editor.params().flag("search.greedy_growth"));
         QVERIFY(!editor.isChanged("search.greedy_growth"));
     }
@@ -136,8 +136,8 @@ class ParamEditorTest : public QObject {
         greedy->setCheckState(ParamEditor::ValueColumn, Qt::Unchecked);
         QVERIFY(!editor.params().flag("search.greedy_growth"));
         QVERIFY(greedy->font(ParamEditor::NameColumn).bold());
-        // The window sets the open problem's preset again after every edit: a changed value stays.
-        editor.setPreset(hbf::planio::presetFor(hbf::scene::SceneKind::Tabletop));
+        // The window sets the open problem's baseline again after every edit: a changed value stays.
+        editor.setBaseline(hbf::planio::runParams(hbf::scene::SceneKind::Tabletop, {}));
         QVERIFY(!editor.params().flag("search.greedy_growth"));
         QVERIFY(editor.isChanged("search.greedy_growth"));
         QCOMPARE(editor.setArguments(),
